@@ -1,0 +1,33 @@
+# inkrig_add_library(<lib> SOURCES ...): target inkrig_<lib>, alias inkrig::<lib>, public headers
+# in libs/<lib>/include, private ones in libs/<lib>/src.
+function(inkrig_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  add_library(inkrig_${name} STATIC ${ARG_SOURCES})
+  add_library(inkrig::${name} ALIAS inkrig_${name})
+  target_include_directories(inkrig_${name}
+    PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+    PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  inkrig_set_warnings(inkrig_${name})
+endfunction()
+
+function(inkrig_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+# inkrig_add_test(<lib> <unit> SOURCES ... LIBS ... [ENV ...]): one QtTest executable
+# tst_<unit>, registered as <lib>::<unit> with label <lib>.
+function(inkrig_add_test lib unit)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENV" ${ARGN})
+  set(target tst_${lib}_${unit})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE Qt6::Test ${ARG_LIBS})
+  target_compile_definitions(${target} PRIVATE
+    INKRIG_RESOURCES_DIR="${INKRIG_RESOURCES_DIR}"
+    INKRIG_SHARED_DATA_DIR="${INKRIG_SHARED_DATA_DIR}"
+    INKRIG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  inkrig_set_warnings(${target})
+  add_test(NAME ${lib}::${unit} COMMAND ${target})
+  set_tests_properties(${lib}::${unit} PROPERTIES LABELS ${lib}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${ARG_ENV}")
+endfunction()

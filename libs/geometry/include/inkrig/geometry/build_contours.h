@@ -1,0 +1,52 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "inkrig/base/error.h"
+#include "inkrig/geometry/inflation_params.h"
+#include "inkrig/geometry/types.h"
+
+namespace inkrig::geometry {
+
+/// One connected region of the sketch plane, ready to triangulate.
+///
+/// Invariants:
+/// 1. loops is not empty; loops[0] is the outer boundary, counter-clockwise; the others are
+///    holes, clockwise, each inside loops[0].
+/// 2. Every loop has at least kMinLoopSamples points, about `spacing` apart, none repeated.
+/// 3. The loops are simple and pairwise disjoint.
+/// 4. sampleSource has the shape of loops; each entry indexes sources.
+/// 5. sources is not empty and lists each input outline at most once.
+struct Shape {
+    struct Source {
+        int outline = 0;               ///< index of the input outline
+        std::vector<Vec2> polygon;     ///< that outline cleaned: no repeats, its own orientation
+    };
+    std::vector<std::vector<Vec2>> loops;   ///< resampled boundary loops, sketch plane
+    std::vector<std::vector<int>> sampleSource;  ///< per loop, per sample: index into sources
+    std::vector<Source> sources;  ///< the input outlines united into this shape
+
+    /// Indices into sources of the outlines containing p (on the boundary counts as inside).
+    std::vector<int> sourcesContaining(const Vec2& p) const;
+};
+
+constexpr int kMinLoopSamples = 8;
+/// Samples allowed over all loops; a spacing that would need more is rejected.
+constexpr int kMaxContourSamples = 200000;
+
+/// The outlines of a sketch, cleaned, united and resampled.
+struct ContourSet {
+    std::vector<Shape> shapes;  ///< disjoint shapes, largest area first
+    double spacing = 0.0;       ///< sample spacing actually used, sketch units
+    Warnings warnings;
+};
+
+/// Cleans every outline (drops repeated points, orients it), checks it, unites overlapping
+/// outlines, splits disjoint ones into shapes and resamples each boundary uniformly.
+/// Fails with EmptyInput (no outlines), TooFewPoints (< 3 distinct points), ZeroArea (all
+/// points on a line), SelfIntersection (an outline crosses itself; the message says where),
+/// OutlineTooThin (an explicit spacing is too coarse for a thin part) or InvalidParameter.
+Result<ContourSet> buildContours(std::span<const Outline> outlines, const InflationParams& params);
+
+}  // namespace inkrig::geometry

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "inkrig/geometry/types.h"
+
+namespace inkrig::geometry {
+
+// Numbers in user-facing messages: short, but precise enough for small sketch units.
+inline std::string numberText(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    return buffer;
+}
+
+inline std::string pointText(const Vec2& p) {
+    return "(" + numberText(p.x()) + ", " + numberText(p.y()) + ")";
+}
+
+}  // namespace inkrig::geometry

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <vector>
+
+#include "inkrig/geometry/types.h"
+
+namespace inkrig::geometry {
+
+double closedPolylineLength(const std::vector<Vec2>& polygon);
+
+// `count` ≥ minSamples points evenly spaced by arc length along the closed polyline, starting
+// at its first point; count is the perimeter over spacing, rounded.
+std::vector<Vec2> resampleClosedPolyline(const std::vector<Vec2>& polygon, double spacing,
+                                         int minSamples);
+
+double distanceToSegment(const Vec2& a, const Vec2& b, const Vec2& p);
+double distanceToClosedPolyline(const std::vector<Vec2>& polygon, const Vec2& p);
+
+// Even-odd point in polygon; points exactly on an edge may go either way.
+bool polygonContains(const std::vector<Vec2>& polygon, const Vec2& p);
+
+}  // namespace inkrig::geometry
