@@ -1,1 +1,3 @@
-
+add_subdirectory(support)
+add_subdirectory(geometry)
+add_subdirectory(io)

@@ -6,11 +6,11 @@ inkrig_add_library(geometry SOURCES
   src/inflate_smooth.cpp
   src/inflate_teddy.cpp
   src/lift_height_field.cpp
+  src/oval_layout.cpp
   src/polyline.cpp
   src/prune_chordal_axis.cpp
   src/segment_grid.cpp
   src/surface.cpp
-  src/triangle_locator.cpp
   src/triangulate_shape.cpp
   src/types.cpp)
 target_link_libraries(inkrig_geometry

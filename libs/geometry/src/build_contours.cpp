@@ -49,10 +49,16 @@ Result<std::vector<Vec2>> cleanOutline(const Outline& outline, int index, double
         return fail(ErrorCode::TooFewPoints,
                     outlineName(index) + " has " + std::to_string(points.size()) +
                         " distinct point(s); an outline needs at least 3");
-    Eigen::AlignedBox2d box;
-    for (const Vec2& p : points) box.extend(p);
-    const double diagonal = box.diagonal().norm();
-    if (std::abs(signedArea2(points)) <= 1e-6 * diagonal * diagonal)
+    // All points on (or within rounding of) one line: nothing to inflate. Tested before the
+    // crossing test, which would call the doubled-back line a crossing.
+    size_t far = 0;
+    for (size_t i = 1; i < points.size(); ++i)
+        if ((points[i] - points[0]).squaredNorm() > (points[far] - points[0]).squaredNorm()) far = i;
+    const Vec2 axis = (points[far] - points[0]).normalized();
+    double width = 0.0;
+    for (const Vec2& p : points) width = std::max(width, std::abs(axis.x() * (p - points[0]).y() - axis.y() * (p - points[0]).x()));
+    const double length = (points[far] - points[0]).norm();
+    if (width <= 1e-6 * length)
         return fail(ErrorCode::ZeroArea, outlineName(index) + " encloses no area: its points lie on a line");
     const std::vector<Vec2> single[] = {points};
     if (auto crossing = findSelfIntersection(single))
@@ -87,6 +93,8 @@ struct Union {
 
 Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::vector<bool>& isHole,
                     bool fillHoles) {
+    // One outline is its own union: it was checked to be simple.
+    if (cleaned.size() == 1 && !isHole[0]) return Union{{UnitedRegion{{cleaned[0]}, {0}}}, 0};
     Eigen::AlignedBox2d box;
     for (const auto& polygon : cleaned)
         for (const Vec2& p : polygon) box.extend(p);

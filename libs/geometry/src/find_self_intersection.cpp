@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace inkrig::geometry {
 namespace {
@@ -78,28 +77,42 @@ std::optional<SelfIntersection> findSelfIntersection(std::span<const std::vector
         return false;
     };
 
-    const double cell = std::max(totalLength / segments.size(), 1e-12);
+    // A uniform grid of about one cell per segment, in compressed rows: cell c lists the
+    // segments whose bounding boxes overlap it.
+    const double n = static_cast<double>(segments.size());
+    const double cell = std::max({totalLength / n, std::sqrt(box.volume() / n), box.sizes().maxCoeff() / 4096.0, 1e-300});
     const Vec2 origin = box.min();
-    auto cellOf = [&](double v, double o) { return static_cast<long long>(std::floor((v - o) / cell)); };
-    std::unordered_map<long long, std::vector<int>> grid;
-    grid.reserve(segments.size() * 2);
-    auto key = [](long long x, long long y) { return (x << 32) ^ (y & 0xffffffffLL); };
+    const int width = static_cast<int>(box.sizes().x() / cell) + 1;
+    const int height = static_cast<int>(box.sizes().y() / cell) + 1;
+    auto cellRange = [&](const Segment& s, int& x0, int& x1, int& y0, int& y1) {
+        x0 = static_cast<int>((std::min(s.a.x(), s.b.x()) - origin.x()) / cell);
+        x1 = std::min(width - 1, static_cast<int>((std::max(s.a.x(), s.b.x()) - origin.x()) / cell));
+        y0 = static_cast<int>((std::min(s.a.y(), s.b.y()) - origin.y()) / cell);
+        y1 = std::min(height - 1, static_cast<int>((std::max(s.a.y(), s.b.y()) - origin.y()) / cell));
+    };
+    std::vector<int> start(static_cast<size_t>(width) * height + 1, 0);
+    for (const Segment& s : segments) {
+        int x0, x1, y0, y1;
+        cellRange(s, x0, x1, y0, y1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) ++start[static_cast<size_t>(y) * width + x + 1];
+    }
+    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    std::vector<int> items(start.back());
+    std::vector<int> fill(start.begin(), start.end() - 1);
     for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
-        const Segment& s = segments[i];
-        const long long x0 = cellOf(std::min(s.a.x(), s.b.x()), origin.x());
-        const long long x1 = cellOf(std::max(s.a.x(), s.b.x()), origin.x());
-        const long long y0 = cellOf(std::min(s.a.y(), s.b.y()), origin.y());
-        const long long y1 = cellOf(std::max(s.a.y(), s.b.y()), origin.y());
-        for (long long x = x0; x <= x1; ++x)
-            for (long long y = y0; y <= y1; ++y) grid[key(x, y)].push_back(i);
+        int x0, x1, y0, y1;
+        cellRange(segments[i], x0, x1, y0, y1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) items[fill[static_cast<size_t>(y) * width + x]++] = i;
     }
 
     std::optional<SelfIntersection> best;
-    for (const auto& [unused, members] : grid) {
-        for (size_t i = 0; i < members.size(); ++i) {
-            for (size_t j = i + 1; j < members.size(); ++j) {
-                const Segment& s = segments[members[i]];
-                const Segment& t = segments[members[j]];
+    for (size_t c = 0; c + 1 < start.size(); ++c) {
+        for (int i = start[c]; i < start[c + 1]; ++i) {
+            for (int j = i + 1; j < start[c + 1]; ++j) {
+                const Segment& s = segments[items[i]];
+                const Segment& t = segments[items[j]];
                 Vec2 where;
                 const bool meet = adjacent(s, t) ? spike(s, t, where) : segmentsMeet(s, t, where);
                 if (!meet) continue;

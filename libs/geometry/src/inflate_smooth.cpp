@@ -2,135 +2,136 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include <Eigen/SparseCholesky>
 
 #include "lift_height_field.h"
+#include "oval_layout.h"
 
 namespace inkrig::geometry {
 namespace {
 
-// An edge inside the shape with both ends on the contour would lie at z = 0 on the front and
-// on the back, joining four triangles. Every such chord gets its midpoint as a new interior
-// vertex, and the triangles beside it are split to match.
-void splitContourChords(PlanarMesh& mesh) {
-    const int P = mesh.boundaryCount;
-    auto key = [](int a, int b) { return (static_cast<long long>(std::min(a, b)) << 32) | std::max(a, b); };
-    std::unordered_map<long long, int> chordUses;
-    for (const Tri& t : mesh.triangles)
+constexpr int kRelaxSweeps = 10;
+
+// Solves −Δh = 1 with the cotangent Laplacian and lumped areas on the given triangles, h = 0
+// on vertices below `fixed` (the contour). Only vertices the triangles use get a value.
+Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points, const std::vector<Tri>& triangles,
+                                         int fixed) {
+    std::vector<int> unknown(points.size(), -1);
+    int unknowns = 0;
+    for (const Tri& t : triangles)
+        for (int v : t)
+            if (v >= fixed && unknown[v] < 0) unknown[v] = unknowns++;
+    std::vector<double> h(points.size(), 0.0);
+    if (unknowns == 0) return h;
+
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(triangles.size() * 9);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+    for (const Tri& t : triangles) {
+        const Vec2& a = points[t[0]];
+        const Vec2& b = points[t[1]];
+        const Vec2& c = points[t[2]];
+        const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+        if (!(area2 > 0.0)) continue;
         for (int k = 0; k < 3; ++k) {
-            const int a = t[(k + 1) % 3], b = t[(k + 2) % 3];
-            if (a < P && b < P) ++chordUses[key(a, b)];
-        }
-    std::unordered_map<long long, int> midpoint;
-    for (const auto& [edge, uses] : chordUses) {
-        if (uses < 2) continue;  // a contour edge
-        const int a = static_cast<int>(edge >> 32), b = static_cast<int>(edge & 0xffffffff);
-        midpoint[edge] = static_cast<int>(mesh.points.size());
-        mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]));
-    }
-    if (midpoint.empty()) return;
-    std::vector<Tri> triangles;
-    triangles.reserve(mesh.triangles.size() + 3 * midpoint.size());
-    for (const Tri& t : mesh.triangles) {
-        int m[3], splits = 0;
-        for (int k = 0; k < 3; ++k) {
-            const auto it = midpoint.find(key(t[(k + 1) % 3], t[(k + 2) % 3]));
-            m[k] = it == midpoint.end() ? -1 : it->second;
-            splits += m[k] >= 0;
-        }
-        if (splits == 0) {
-            triangles.push_back(t);
-        } else if (splits == 1) {
-            int k = 0;
-            while (m[k] < 0) ++k;
-            triangles.push_back({t[k], t[(k + 1) % 3], m[k]});
-            triangles.push_back({t[k], m[k], t[(k + 2) % 3]});
-        } else if (splits == 2) {
-            int j = 0;  // the edge left whole
-            while (m[j] >= 0) ++j;
-            const int v0 = t[j], v1 = t[(j + 1) % 3], v2 = t[(j + 2) % 3];
-            const int m01 = m[(j + 2) % 3], m20 = m[(j + 1) % 3];
-            triangles.push_back({v0, m01, m20});
-            triangles.push_back({m01, v1, v2});
-            triangles.push_back({m01, v2, m20});
-        } else {
-            triangles.push_back({t[0], m[2], m[1]});
-            triangles.push_back({t[1], m[0], m[2]});
-            triangles.push_back({t[2], m[1], m[0]});
-            triangles.push_back({m[0], m[1], m[2]});
+            const int i = unknown[t[(k + 1) % 3]], j = unknown[t[(k + 2) % 3]];
+            const Vec2 u = points[t[(k + 1) % 3]] - points[t[k]];
+            const Vec2 w = points[t[(k + 2) % 3]] - points[t[k]];
+            const double weight = 0.5 * u.dot(w) / area2;  // ½ cot of the angle at corner k
+            if (i >= 0) entries.emplace_back(i, i, weight);
+            if (j >= 0) entries.emplace_back(j, j, weight);
+            if (i >= 0 && j >= 0) {
+                entries.emplace_back(i, j, -weight);
+                entries.emplace_back(j, i, -weight);
+            }
+            if (unknown[t[k]] >= 0) rhs[unknown[t[k]]] += area2 / 6.0;
         }
     }
-    mesh.triangles = std::move(triangles);
+    Eigen::SparseMatrix<double> laplacian(unknowns, unknowns);
+    laplacian.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+    if (solver.info() != Eigen::Success)
+        return fail(ErrorCode::SurfaceFailed, "the height equation could not be factorised");
+    const Eigen::VectorXd solution = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !solution.allFinite())
+        return fail(ErrorCode::SurfaceFailed, "the height equation could not be solved");
+    for (size_t v = 0; v < points.size(); ++v)
+        if (unknown[v] >= 0) h[v] = std::max(0.0, solution[unknown[v]]);
+    return h;
+}
+
+// Damped Jacobi sweeps of −Δh = 1 on the fine layout, from the coarse solution: they remove
+// the small, local error the coarse mesh and the ray interpolation leave where rays are long.
+void relaxPoisson(const std::vector<Vec2>& points, const std::vector<Tri>& triangles, int fixed,
+                  int sweeps, std::vector<double>& h) {
+    const size_t V = points.size();
+    std::vector<std::array<double, 3>> weight(triangles.size());
+    std::vector<double> diagonal(V, 0.0), area(V, 0.0), residual(V);
+    for (size_t f = 0; f < triangles.size(); ++f) {
+        const Tri& t = triangles[f];
+        const Vec2& a = points[t[0]];
+        const Vec2& b = points[t[1]];
+        const Vec2& c = points[t[2]];
+        const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+        for (int k = 0; k < 3; ++k) {
+            const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+            const double w = area2 > 0.0 ? 0.5 * (points[i] - points[t[k]]).dot(points[j] - points[t[k]]) / area2 : 0.0;
+            weight[f][k] = w;
+            diagonal[i] += w;
+            diagonal[j] += w;
+            area[t[k]] += std::max(area2, 0.0) / 6.0;
+        }
+    }
+    constexpr double kDamping = 0.6;
+    for (int sweep = 0; sweep < sweeps; ++sweep) {
+        std::copy(area.begin(), area.end(), residual.begin());
+        for (size_t f = 0; f < triangles.size(); ++f) {
+            const Tri& t = triangles[f];
+            for (int k = 0; k < 3; ++k) {
+                const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+                const double flow = weight[f][k] * (h[i] - h[j]);
+                residual[i] -= flow;
+                residual[j] += flow;
+            }
+        }
+        for (size_t v = fixed; v < V; ++v)
+            if (diagonal[v] > 0.0) h[v] = std::max(0.0, h[v] + kDamping * residual[v] / diagonal[v]);
+    }
 }
 
 }  // namespace
 
 Result<Surface> inflateSmooth(const Triangulation& tri, const PrunedAxis& axis,
                               const InflationParams& params) {
+    OvalLayout layout = buildOvalLayout(tri, axis, params.rings);
     const int P = static_cast<int>(tri.points.size());
-    double contourLength = 0.0;
-    for (int v = 0; v < P; ++v) contourLength += (tri.points[tri.nextOnLoop(v)] - tri.points[v]).norm();
-    const double spacing = contourLength / P;
-    const double widest = axis.radius.empty() ? spacing : *std::max_element(axis.radius.begin(), axis.radius.end());
-    const double maxEdge = std::max(spacing, widest / params.rings);
+    // h is smooth inside and linear at the contour, so the coarse layout (axis nodes and one
+    // sample per ray) resolves it; the steep √h profile is then evaluated on every sample.
+    auto coarse = solvePoisson(layout.points, layout.coarseTriangles, P);
+    if (!coarse) return std::unexpected(coarse.error());
+    std::vector<double>& h = *coarse;
 
-    auto refined = refineTriangulation(tri, maxEdge);
-    if (!refined) return std::unexpected(refined.error());
-    PlanarMesh& mesh = *refined;
-    splitContourChords(mesh);
-    const int V = static_cast<int>(mesh.points.size());
-    const int unknowns = V - P;
-
-    std::vector<double> h(V, 0.0);
-    if (unknowns > 0) {
-        // Cotangent Laplacian and lumped areas; contour vertices are fixed at h = 0, so only
-        // interior rows and columns are kept.
-        std::vector<Eigen::Triplet<double>> entries;
-        entries.reserve(mesh.triangles.size() * 9);
-        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
-        for (const Tri& t : mesh.triangles) {
-            const Vec2& a = mesh.points[t[0]];
-            const Vec2& b = mesh.points[t[1]];
-            const Vec2& c = mesh.points[t[2]];
-            const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-            if (!(area2 > 0.0)) continue;
-            for (int k = 0; k < 3; ++k) {
-                const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-                const Vec2 u = mesh.points[i] - mesh.points[t[k]];
-                const Vec2 w = mesh.points[j] - mesh.points[t[k]];
-                const double weight = 0.5 * u.dot(w) / area2;  // ½ cot of the angle at corner k
-                if (i >= P) entries.emplace_back(i - P, i - P, weight);
-                if (j >= P) entries.emplace_back(j - P, j - P, weight);
-                if (i >= P && j >= P) {
-                    entries.emplace_back(i - P, j - P, -weight);
-                    entries.emplace_back(j - P, i - P, -weight);
-                }
-                if (t[k] >= P) rhs[t[k] - P] += area2 / 6.0;
-            }
+    // Along a ray h is close to quadratic in the ray parameter t (exactly so across a strip):
+    // h(t) = (1 − t)(h₀ + βt), through the node (t = 0), the mid sample and the contour (t = 1).
+    const double tm = layout.rayParameter[layout.midRing];
+    for (const OvalLayout::Ray& ray : layout.rays) {
+        const double h0 = h[ray.node];
+        const double hm = h[ray.first + layout.midRing - 1];
+        const double beta = std::max((hm / (1.0 - tm) - h0) / tm, -h0);
+        for (int k = 1; k < layout.rings; ++k) {
+            if (k == layout.midRing) continue;
+            const double t = layout.rayParameter[k];
+            h[ray.first + k - 1] = (1.0 - t) * (h0 + beta * t);
         }
-        Eigen::SparseMatrix<double> laplacian(unknowns, unknowns);
-        laplacian.setFromTriplets(entries.begin(), entries.end());
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-        if (solver.info() != Eigen::Success)
-            return fail(ErrorCode::SurfaceFailed, "the height equation could not be factorised");
-        const Eigen::VectorXd solution = solver.solve(rhs);
-        if (solver.info() != Eigen::Success || !solution.allFinite())
-            return fail(ErrorCode::SurfaceFailed, "the height equation could not be solved");
-        for (int i = 0; i < unknowns; ++i) h[P + i] = solution[i];
     }
-
+    relaxPoisson(layout.points, layout.triangles, P, kRelaxSweeps, h);
     HeightField field;
-    field.points = mesh.points;
-    field.triangles = mesh.triangles;
-    field.heights.resize(V);
-    field.origins.resize(V);
-    for (int v = 0; v < V; ++v) {
-        field.heights[v] = v < P ? 0.0 : params.amount * std::sqrt(2.0 * std::max(h[v], 0.0));
-        field.origins[v] = v < P ? VertexOrigin{VertexSource::ContourSample, v, -1}
-                                 : VertexOrigin{VertexSource::Interior, -1, -1};
-    }
+    field.heights.resize(layout.points.size());
+    for (size_t v = 0; v < h.size(); ++v) field.heights[v] = params.amount * std::sqrt(2.0 * h[v]);
+    field.points = std::move(layout.points);
+    field.origins = std::move(layout.origins);
+    field.triangles = std::move(layout.triangles);
     return liftHeightField(field, tri);
 }
 

@@ -1,6 +1,5 @@
 #include "lift_height_field.h"
 
-#include "triangle_locator.h"
 
 namespace inkrig::geometry {
 
@@ -24,22 +23,10 @@ Result<Surface> liftHeightField(const HeightField& field, const Triangulation& t
     surface.positions.reserve(2 * front - rim);
     surface.origins.reserve(2 * front - rim);
 
-    const TriangleLocator locator(tri);
-    std::vector<int> rimTriangle(rim, -1);
-    for (int t = 0; t < static_cast<int>(tri.triangles.size()); ++t)
-        for (int v : tri.triangles[t]) rimTriangle[v] = t;
-
     for (int v = 0; v < front; ++v) {
         const Vec2& p = field.points[v];
         surface.positions.emplace_back(p.x(), p.y(), v < rim ? 0.0 : field.heights[v]);
-        VertexOrigin origin = field.origins[v];
-        // Teddy vertices name their axis node and contour sample; only interior points need
-        // to be found in the triangulation.
-        if (v < rim)
-            origin.triangle = rimTriangle[v];
-        else if (origin.source == VertexSource::Interior)
-            origin.triangle = locator.locate(p);
-        surface.origins.push_back(origin);
+        surface.origins.push_back(field.origins[v]);
     }
     for (int v = rim; v < front; ++v) {
         const Vec3& p = surface.positions[v];

@@ -1,13 +1,9 @@
-// The only translation unit that includes CGAL (it compiles slowly): the constrained Delaunay
-// triangulation of a shape and its Delaunay refinement for the smooth inflation.
+// The only translation unit that includes CGAL (it compiles slowly).
 #include "inkrig/geometry/triangulate_shape.h"
 
 #include <queue>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Delaunay_mesh_face_base_2.h>
-#include <CGAL/Delaunay_mesh_size_criteria_2.h>
-#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -24,11 +20,11 @@ struct VertexInfo {
 struct FaceInfo {
     int nesting = -1;
     int index = -1;
+    bool inDomain() const { return nesting % 2 == 1; }
 };
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
-using FaceBase = CGAL::Delaunay_mesh_face_base_2<
-    Kernel, CGAL::Constrained_triangulation_face_base_2<
-                Kernel, CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>>>;
+using FaceBase = CGAL::Constrained_triangulation_face_base_2<
+    Kernel, CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
 using Point = Cdt::Point;
@@ -60,8 +56,6 @@ void markDomain(Cdt& cdt) {
             }
         }
     }
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-        f->set_in_domain(!cdt.is_infinite(f) && f->info().nesting % 2 == 1);
 }
 
 // Builds the CDT of the triangulation's contour loops, checking every sample became a vertex.
@@ -131,7 +125,7 @@ Result<Triangulation> triangulateShape(const Shape& shape) {
         if (auto ok = buildCdt(result.points, result.loopStart, cdt); !ok) return ok;
         int count = 0;
         for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-            f->info().index = f->is_in_domain() ? count++ : -1;
+            f->info().index = f->info().inDomain() ? count++ : -1;
         result.triangles.resize(count);
         result.neighbors.resize(count);
         result.classes.resize(count);
@@ -142,7 +136,7 @@ Result<Triangulation> triangulateShape(const Shape& shape) {
             for (int k = 0; k < 3; ++k) {
                 result.triangles[t][k] = f->vertex(k)->info().index;
                 const auto n = f->neighbor(k);
-                result.neighbors[t][k] = n->is_in_domain() ? n->info().index : -1;
+                result.neighbors[t][k] = n->info().inDomain() && !cdt.is_infinite(n) ? n->info().index : -1;
                 contourEdges += result.neighbors[t][k] < 0;
             }
             if (contourEdges == 3)
@@ -156,35 +150,6 @@ Result<Triangulation> triangulateShape(const Shape& shape) {
     if (!built) return std::unexpected(built.error());
     if (result.triangles.empty())
         return fail(ErrorCode::TriangulationFailed, "the contour encloses no triangle");
-    return result;
-}
-
-Result<PlanarMesh> refineTriangulation(const Triangulation& triangulation, double maxEdgeLength) {
-    PlanarMesh result;
-    auto built = guarded([&]() -> Result<void> {
-        Cdt cdt;
-        if (auto ok = buildCdt(triangulation.points, triangulation.loopStart, cdt); !ok) return ok;
-        using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
-        CGAL::Delaunay_mesher_no_edge_refinement_2<Cdt, Criteria> mesher(cdt,
-                                                                        Criteria(0.125, maxEdgeLength));
-        mesher.init(true);
-        mesher.refine_mesh();
-        // New vertices are interior: the mesher never splits a contour edge.
-        result.points = triangulation.points;
-        result.boundaryCount = static_cast<int>(triangulation.points.size());
-        for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-            if (v->info().index >= 0) continue;
-            v->info().index = static_cast<int>(result.points.size());
-            result.points.emplace_back(v->point().x(), v->point().y());
-        }
-        for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-            if (!f->is_in_domain()) continue;
-            result.triangles.push_back(
-                {f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index});
-        }
-        return {};
-    });
-    if (!built) return std::unexpected(built.error());
     return result;
 }
 

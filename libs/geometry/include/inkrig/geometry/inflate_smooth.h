@@ -7,12 +7,12 @@
 
 namespace inkrig::geometry {
 
-/// Smooth inflation: refines the triangulation with interior points, solves −Δh = 1 (cotangent
-/// Laplacian, Eigen's sparse Cholesky) with h = 0 on the contour, and raises each vertex to
-/// amount × √(2h): exactly a half circle across a long strip of any width, an ellipse of
-/// height R/√2 on a disc of radius R, with no crease anywhere. The axis gives the widest
-/// part's radius, which sets the interior density (params.rings rings across it).
-/// Fails with TriangulationFailed or SurfaceFailed only on broken inputs.
+/// Smooth inflation: solves −Δh = 1 with h = 0 on the contour (cotangent Laplacian on the
+/// shape's triangulation around the pruned axis, Eigen's sparse Cholesky) and raises each
+/// vertex to amount × √(2h): a half circle across a long strip of any width, a half ellipse
+/// of height R/√2 on a disc of radius R, and no crease along the axis or at junctions. The
+/// mesh has the same vertices and triangles as inflateTeddy() with the same parameters.
+/// Fails with SurfaceFailed only if the inputs break their invariants.
 Result<Surface> inflateSmooth(const Triangulation& triangulation, const PrunedAxis& axis,
                               const InflationParams& params);
 

@@ -24,7 +24,7 @@ struct InflationParams {
     int smoothingPasses = 2;
     /// Samples per quarter cross-section, from the contour to the top (≥ 2). In smooth mode
     /// it sets the interior density: the widest part gets about this many rings.
-    int rings = 6;
+    int rings = 4;
     /// Height scale: 1 gives round cross-sections on limbs, 0.5 a flatter model. In (0, 10].
     double amount = 1.0;
     /// Teddy's pruning of small axis branches (on by default; off keeps every branch).

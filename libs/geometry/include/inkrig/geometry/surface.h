@@ -12,15 +12,15 @@ namespace inkrig::geometry {
 enum class VertexSource : std::uint8_t {
     ContourSample,  ///< a contour sample, on the rim (z = 0), shared by front and back
     AxisNode,       ///< an elevated node of the pruned chordal axis (Teddy mode)
-    CrossSection,   ///< a sample of the quarter oval from an axis node to a contour sample
-    Interior,       ///< an interior point of the refined triangulation (smooth mode)
+    CrossSection,   ///< a sample of the cross-section from an axis node to a contour sample
 };
 
+/// The triangulation element a vertex comes from: a contour sample, an axis node, or the
+/// cross-section (the ray) joining the two.
 struct VertexOrigin {
-    VertexSource source = VertexSource::Interior;
+    VertexSource source = VertexSource::ContourSample;
     int contourPoint = -1;  ///< ContourSample, CrossSection: the Triangulation point
     int axisNode = -1;      ///< AxisNode, CrossSection: the PrunedAxis node
-    int triangle = -1;      ///< the CDT triangle containing the vertex's sketch-plane position
     bool back = false;      ///< on the back half (z < 0)
 };
 

@@ -44,18 +44,4 @@ struct Triangulation {
 /// (buildContours() rules both out, so this means a broken Shape).
 Result<Triangulation> triangulateShape(const Shape& shape);
 
-/// A planar triangulation of a shape with interior points, for the smooth inflation.
-/// Invariants: the first #P points are the Triangulation's points, in order, and are the only
-/// boundary vertices; triangles are counter-clockwise.
-struct PlanarMesh {
-    std::vector<Vec2> points;   ///< #V: #P contour samples, then interior points
-    std::vector<Tri> triangles; ///< #F
-    int boundaryCount = 0;      ///< #P
-};
-
-/// Adds interior points (Delaunay refinement without splitting the contour) until every
-/// triangle has angles ≥ ~20° where the contour allows it and edges ≤ maxEdgeLength.
-/// Fails with TriangulationFailed if CGAL rejects the input.
-Result<PlanarMesh> refineTriangulation(const Triangulation& triangulation, double maxEdgeLength);
-
 }  // namespace inkrig::geometry

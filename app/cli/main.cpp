@@ -1,0 +1,47 @@
+// inkrig: the command-line tool for batch work.
+#include <cstdio>
+#include <exception>
+
+#include <QGuiApplication>
+
+#include "mesh_command.h"
+
+namespace {
+
+void printUsage(std::FILE* to) {
+    std::fputs(
+        "usage: inkrig <command> [options]\n"
+        "\n"
+        "commands:\n"
+        "  mesh <input> -o <out.obj|ply|stl|glb>   inflate an outline into a mesh\n"
+        "\n"
+        "Run 'inkrig <command> --help' for a command's options.\n",
+        to);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Reading SVG drawings renders them; the tool never opens a window.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    try {
+        QGuiApplication app(argc, argv);
+        QStringList arguments = app.arguments().mid(1);
+        if (arguments.isEmpty()) {
+            printUsage(stderr);
+            return inkrig::cli::kExitBadInput;
+        }
+        const QString command = arguments.takeFirst();
+        if (command == "mesh") return inkrig::cli::runMeshCommand(arguments);
+        if (command == "--help" || command == "-h" || command == "help") {
+            printUsage(stdout);
+            return inkrig::cli::kExitOk;
+        }
+        std::fprintf(stderr, "inkrig: unknown command '%s'\n\n", qPrintable(command));
+        printUsage(stderr);
+        return inkrig::cli::kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "inkrig: internal error: %s\n", e.what());
+        return inkrig::cli::kExitFailure;
+    }
+}

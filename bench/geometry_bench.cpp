@@ -1,0 +1,134 @@
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "bench_support.h"
+#include "inkrig/geometry/build_model.h"
+#include "inkrig/geometry/inflate_smooth.h"
+#include "inkrig/geometry/inflate_teddy.h"
+#include "inkrig/io/read_outlines.h"
+
+namespace inkrig::bench {
+namespace {
+
+using namespace inkrig::geometry;
+
+ContourSet lobsterContours(int samples) {
+    InflationParams params;
+    params.spacing = lobsterSpacingFor(samples);
+    auto set = buildContours(lobsterOutlines(), params);
+    if (!set) std::abort();
+    return std::move(*set);
+}
+
+int contourSamples(double spacing) {
+    InflationParams params;
+    params.spacing = spacing;
+    auto set = buildContours(lobsterOutlines(), params);
+    if (!set) std::abort();
+    int total = 0;
+    for (const auto& shape : set->shapes)
+        for (const auto& loop : shape.loops) total += static_cast<int>(loop.size());
+    return total;
+}
+
+// Bare CGAL CDT of the resampled lobster contour: the yardstick for the pipeline.
+void BM_BareCgalCdt(benchmark::State& state) {
+    const ContourSet set = lobsterContours(static_cast<int>(state.range(0)));
+    const auto& polygon = set.shapes[0].loops[0];
+    for (auto _ : state) benchmark::DoNotOptimize(bareCdt(polygon));
+    state.counters["samples"] = static_cast<double>(polygon.size());
+    state.SetComplexityN(static_cast<int64_t>(polygon.size()));
+}
+
+// The whole pipeline, outline in, finished mesh (with normals) out.
+void runPipeline(benchmark::State& state, InflationMode mode) {
+    InflationParams params;
+    params.mode = mode;
+    params.spacing = lobsterSpacingFor(static_cast<int>(state.range(0)));
+    size_t vertices = 0, samples = 0;
+    for (auto _ : state) {
+        auto model = buildModel(lobsterOutlines(), params);
+        if (!model) {
+            state.SkipWithError(model.error().message.c_str());
+            return;
+        }
+        vertices = model->shapes[0].surface.positions.size();
+        samples = model->shapes[0].triangulation.points.size();
+        benchmark::DoNotOptimize(model);
+    }
+    state.counters["samples"] = static_cast<double>(samples);
+    state.counters["vertices"] = static_cast<double>(vertices);
+    state.SetComplexityN(static_cast<int64_t>(samples));
+}
+void BM_PipelineSmooth(benchmark::State& state) { runPipeline(state, InflationMode::Smooth); }
+void BM_PipelineTeddy(benchmark::State& state) { runPipeline(state, InflationMode::Teddy); }
+
+// Stages one at a time, on the 243-sample lobster.
+void BM_StageContours(benchmark::State& state) {
+    InflationParams params;
+    params.spacing = lobsterSpacingFor(243);
+    for (auto _ : state) benchmark::DoNotOptimize(buildContours(lobsterOutlines(), params));
+}
+void BM_StageTriangulate(benchmark::State& state) {
+    const ContourSet set = lobsterContours(243);
+    for (auto _ : state) benchmark::DoNotOptimize(triangulateShape(set.shapes[0]));
+}
+void BM_StageAxisAndPruning(benchmark::State& state) {
+    const ContourSet set = lobsterContours(243);
+    const Triangulation tri = *triangulateShape(set.shapes[0]);
+    for (auto _ : state) {
+        const ChordalAxis axis = computeChordalAxis(tri);
+        benchmark::DoNotOptimize(pruneChordalAxis(tri, axis, true));
+    }
+}
+void runInflate(benchmark::State& state, InflationMode mode) {
+    const ContourSet set = lobsterContours(243);
+    const Triangulation tri = *triangulateShape(set.shapes[0]);
+    const PrunedAxis pruned = pruneChordalAxis(tri, computeChordalAxis(tri), true);
+    InflationParams params;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(mode == InflationMode::Smooth ? inflateSmooth(tri, pruned, params)
+                                                               : inflateTeddy(tri, pruned, params));
+}
+void BM_StageInflateSmooth(benchmark::State& state) { runInflate(state, InflationMode::Smooth); }
+void BM_StageInflateTeddy(benchmark::State& state) { runInflate(state, InflationMode::Teddy); }
+
+}  // namespace
+
+BENCHMARK(BM_BareCgalCdt)->Arg(243)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_PipelineSmooth)->Arg(243)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_PipelineTeddy)->Arg(243)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_StageContours)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StageTriangulate)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StageAxisAndPruning)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StageInflateSmooth)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StageInflateTeddy)->Unit(benchmark::kMicrosecond);
+
+const std::vector<geometry::Outline>& lobsterOutlines() {
+    static const std::vector<geometry::Outline> outlines = [] {
+        const QString path = QString(INKRIG_RESOURCES_DIR) + "/sketches/lobster.json";
+        auto file = io::readOutlines(path);
+        if (!file) {
+            std::fprintf(stderr, "cannot read %s: %s\n", qPrintable(path), file.error().message.c_str());
+            std::exit(1);
+        }
+        return file->outlines;
+    }();
+    return outlines;
+}
+
+double lobsterSpacingFor(int samples) {
+    // Samples fall as spacing grows: bisect on the log of the spacing.
+    double lo = 1e-3, hi = 1e3;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = std::sqrt(lo * hi);
+        if (contourSamples(mid) > samples) lo = mid;
+        else hi = mid;
+    }
+    return hi;
+}
+
+}  // namespace inkrig::bench

@@ -1,0 +1,4 @@
+set(geometry_test_libs inkrig::geometry inkrig::test_support)
+inkrig_add_test(geometry contours SOURCES tst_contours.cpp LIBS ${geometry_test_libs})
+inkrig_add_test(geometry triangulation SOURCES tst_triangulation.cpp LIBS ${geometry_test_libs})
+inkrig_add_test(geometry inflation SOURCES tst_inflation.cpp LIBS ${geometry_test_libs})
