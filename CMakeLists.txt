@@ -19,9 +19,19 @@ include(InkrigHelpers)
 
 set(INKRIG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(INKRIG_RESOURCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
-# Real-world test data lives beside the checkout and is never shipped (DESIGN.md).
-set(INKRIG_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
-    CACHE PATH "Folder with the real BVH clips and silhouettes used by tests")
+# Real-world test data lives beside the checkout (../shared/data) and is never shipped
+# (DESIGN.md). A clone elsewhere finds the workplace copy, or is told with -D or $INKRIG_SHARED_DATA.
+set(_inkrig_shared_candidates "$ENV{INKRIG_SHARED_DATA}" "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" "/work/shared/data")
+foreach(_candidate IN LISTS _inkrig_shared_candidates)
+  if(_candidate AND EXISTS "${_candidate}/shapes" AND NOT INKRIG_SHARED_DATA_DIR)
+    get_filename_component(_candidate "${_candidate}" ABSOLUTE)
+    set(INKRIG_SHARED_DATA_DIR "${_candidate}" CACHE PATH "Folder with the real BVH clips and silhouettes used by tests")
+  endif()
+endforeach()
+if(NOT INKRIG_SHARED_DATA_DIR)
+  message(WARNING "No shared test data found (../shared/data): the corpus tests will fail. Set INKRIG_SHARED_DATA_DIR.")
+  set(INKRIG_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+endif()
 
 add_subdirectory(libs/base)
 add_subdirectory(libs/geometry)

@@ -1,3 +1,5 @@
 add_subdirectory(support)
 add_subdirectory(geometry)
 add_subdirectory(io)
+add_subdirectory(document)
+add_subdirectory(app)

@@ -103,7 +103,7 @@ int runMeshCommand(const QStringList& arguments) {
     std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath), file->outlines.size(),
                 file->outlines.size() == 1 ? "" : "s");
     std::printf("shapes           %zu\n", model->shapes.size());
-    std::printf("contour samples  %zu (spacing %.3g)\n", samples, model->spacing);
+    std::printf("contour samples  %zu (spacing %.3g)\n", samples, model->shapes.front().shape.spacing);
     std::printf("vertices         %zu\n", vertices);
     std::printf("triangles        %zu\n", triangles);
     std::printf("mode             %s\n", qPrintable(modeName));

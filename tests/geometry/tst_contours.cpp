@@ -29,7 +29,7 @@ private slots:
         QCOMPARE(set->shapes.size(), size_t(1));
         const auto& loop = set->shapes[0].loops[0];
         QVERIFY(signedArea2(loop) > 0);
-        QCOMPARE(set->spacing, 5.0);
+        QCOMPARE(set->shapes[0].spacing, 5.0);
         for (size_t i = 0; i < loop.size(); ++i) {
             const double d = (loop[(i + 1) % loop.size()] - loop[i]).norm();
             QVERIFY2(d > 4.0 && d < 5.5, qPrintable(QString::number(d)));
@@ -41,7 +41,7 @@ private slots:
         auto large = build({circle(1000)});
         QVERIFY(small && large);
         QCOMPARE(small->shapes[0].loops[0].size(), large->shapes[0].loops[0].size());
-        QVERIFY(std::abs(large->spacing / small->spacing - 100.0) < 1e-6);
+        QVERIFY(std::abs(large->shapes[0].spacing / small->shapes[0].spacing - 100.0) < 1e-6);
     }
 
     void removesRepeatedPointsAndClosingPoint() {

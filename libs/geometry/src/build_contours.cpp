@@ -245,42 +245,43 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
                                    "outlines " + names + " overlap and were united into one shape"});
     }
 
-    double perimeter = 0.0;
-    for (const UnitedRegion& region : united.regions)
-        for (const auto& loop : region.loops) perimeter += closedPolylineLength(loop);
+    // Each shape is sampled relative to its own size, so a small separate piece (an eye, a
+    // lamp's neck) keeps its corners as well as the main body does.
     const bool automatic = params.spacing == 0.0;
-    double spacing = automatic ? params.relativeSpacing * diagonal : params.spacing;
-    for (int attempt = 0;; ++attempt) {
-        if (perimeter / spacing > kMaxContourSamples)
-            return fail(ErrorCode::InvalidParameter,
-                        "spacing " + numberText(spacing) + " would need " +
-                            std::to_string(static_cast<long long>(perimeter / spacing)) +
-                            " contour samples; the limit is " + std::to_string(kMaxContourSamples));
-        std::vector<Shape> shapes;
-        std::optional<SelfIntersection> crossing;
-        for (const UnitedRegion& region : united.regions) {
-            shapes.push_back(resampleRegion(region, cleaned, spacing, params.smoothingPasses));
-            crossing = findSelfIntersection(shapes.back().loops);
-            if (crossing) break;
+    for (const UnitedRegion& region : united.regions) {
+        Eigen::AlignedBox2d regionBox;
+        for (const Vec2& p : region.loops[0]) regionBox.extend(p);
+        double perimeter = 0.0;
+        for (const auto& loop : region.loops) perimeter += closedPolylineLength(loop);
+        double spacing = automatic ? params.relativeSpacing * regionBox.diagonal().norm() : params.spacing;
+        for (int attempt = 0;; ++attempt) {
+            if (perimeter / spacing > kMaxContourSamples)
+                return fail(ErrorCode::InvalidParameter,
+                            "spacing " + numberText(spacing) + " would need " +
+                                std::to_string(static_cast<long long>(perimeter / spacing)) +
+                                " contour samples; the limit is " + std::to_string(kMaxContourSamples));
+            Shape shape = resampleRegion(region, cleaned, spacing, params.smoothingPasses);
+            const auto crossing = findSelfIntersection(shape.loops);
+            if (!crossing) {
+                shape.spacing = spacing;
+                result.shapes.push_back(std::move(shape));
+                break;
+            }
+            if (!automatic || attempt == kMaxSpacingRefinements)
+                return fail(ErrorCode::OutlineTooThin,
+                            "near " + pointText(crossing->position) +
+                                " the outline is thinner than the sample spacing " + numberText(spacing) +
+                                "; use a smaller spacing or widen that part");
+            spacing *= 0.5;
+            result.warnings.push_back({WarningCode::SpacingReduced,
+                                       "a part near " + pointText(crossing->position) +
+                                           " is thin: sample spacing reduced to " + numberText(spacing)});
         }
-        if (!crossing) {
-            std::stable_sort(shapes.begin(), shapes.end(), [](const Shape& a, const Shape& b) {
-                return signedArea2(a.loops[0]) > signedArea2(b.loops[0]);
-            });
-            result.shapes = std::move(shapes);
-            result.spacing = spacing;
-            return result;
-        }
-        if (!automatic || attempt == kMaxSpacingRefinements)
-            return fail(ErrorCode::OutlineTooThin,
-                        "near " + pointText(crossing->position) +
-                            " the outline is thinner than the sample spacing " + numberText(spacing) +
-                            "; use a smaller spacing or widen that part");
-        spacing *= 0.5;
-        result.warnings.push_back({WarningCode::SpacingReduced,
-                                   "a part near " + pointText(crossing->position) +
-                                       " is thin: sample spacing reduced to " + numberText(spacing)});
     }
+    std::stable_sort(result.shapes.begin(), result.shapes.end(), [](const Shape& a, const Shape& b) {
+        return signedArea2(a.loops[0]) > signedArea2(b.loops[0]);
+    });
+    return result;
 }
 
 }  // namespace inkrig::geometry

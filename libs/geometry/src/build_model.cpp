@@ -25,7 +25,6 @@ Result<Model> buildModel(std::span<const Outline> outlines, const InflationParam
     auto contours = buildContours(outlines, params);
     if (!contours) return std::unexpected(contours.error());
     Model model;
-    model.spacing = contours->spacing;
     model.warnings = std::move(contours->warnings);
     const size_t count = contours->shapes.size();
     for (size_t i = 0; i < count; ++i) {

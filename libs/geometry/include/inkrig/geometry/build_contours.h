@@ -26,6 +26,7 @@ struct Shape {
     std::vector<std::vector<Vec2>> loops;   ///< resampled boundary loops, sketch plane
     std::vector<std::vector<int>> sampleSource;  ///< per loop, per sample: index into sources
     std::vector<Source> sources;  ///< the input outlines united into this shape
+    double spacing = 0.0;         ///< sample spacing used, sketch units
 
     /// Indices into sources of the outlines containing p (on the boundary counts as inside).
     std::vector<int> sourcesContaining(const Vec2& p) const;
@@ -38,12 +39,12 @@ constexpr int kMaxContourSamples = 200000;
 /// The outlines of a sketch, cleaned, united and resampled.
 struct ContourSet {
     std::vector<Shape> shapes;  ///< disjoint shapes, largest area first
-    double spacing = 0.0;       ///< sample spacing actually used, sketch units
     Warnings warnings;
 };
 
 /// Cleans every outline (drops repeated points, orients it), checks it, unites overlapping
-/// outlines, splits disjoint ones into shapes and resamples each boundary uniformly.
+/// outlines, splits disjoint ones into shapes and resamples each boundary uniformly (the
+/// automatic spacing is relative to each shape's own size).
 /// Fails with EmptyInput (no outlines), TooFewPoints (< 3 distinct points), ZeroArea (all
 /// points on a line), SelfIntersection (an outline crosses itself; the message says where),
 /// OutlineTooThin (an explicit spacing is too coarse for a thin part) or InvalidParameter.

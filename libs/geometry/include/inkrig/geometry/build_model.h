@@ -28,7 +28,6 @@ Result<ShapeModel> buildShapeModel(Shape shape, const InflationParams& params);
 /// The whole outline → surface pipeline.
 struct Model {
     std::vector<ShapeModel> shapes;  ///< one per disjoint shape, largest first
-    double spacing = 0.0;            ///< contour sample spacing used, sketch units
     Warnings warnings;
 };
 

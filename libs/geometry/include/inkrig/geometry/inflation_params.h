@@ -14,8 +14,8 @@ enum class InflationMode {
 
 /// Every parameter of the outline → mesh pipeline, with the defaults `inkrig mesh` uses.
 struct InflationParams {
-    /// Distance between contour samples, sketch units. 0 picks relativeSpacing × the
-    /// bounding-box diagonal of all outlines (and refines it where a part is too thin).
+    /// Distance between contour samples, sketch units. 0 picks relativeSpacing × each shape's
+    /// bounding-box diagonal (and refines it where a part is too thin).
     double spacing = 0.0;
     /// Automatic spacing as a fraction of the bounding-box diagonal. Used when spacing == 0.
     double relativeSpacing = 0.011;

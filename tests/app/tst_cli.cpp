@@ -1,0 +1,128 @@
+#include <QtTest>
+
+#include <QImage>
+#include <QProcess>
+
+// The command line as a user runs it: exit codes, messages, and files written or not.
+class TestCli : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+    struct Run {
+        int exitCode = -1;
+        QString out, err;
+    };
+    static Run inkrig(const QStringList& arguments) {
+        QProcess process;
+        process.start(INKRIG_CLI_PATH, arguments);
+        if (!process.waitForFinished(60000)) qFatal("inkrig did not finish");
+        return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+                QString::fromUtf8(process.readAllStandardError())};
+    }
+    QString write(const QString& name, const QByteArray& content) {
+        const QString path = m_dir.filePath(name);
+        QFile file(path);
+        if (!file.open(QIODevice::WriteOnly)) qFatal("cannot write test file");
+        file.write(content);
+        return path;
+    }
+    static QString sample(const QString& name) { return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name; }
+
+private slots:
+    void meshesABundledSample_data() {
+        QTest::addColumn<QString>("output");
+        QTest::addColumn<QStringList>("options");
+        QTest::newRow("obj smooth") << "doll.obj" << QStringList{};
+        QTest::newRow("glb teddy") << "doll.glb" << QStringList{"--mode", "teddy"};
+        QTest::newRow("stl spacing") << "doll.stl" << QStringList{"--spacing", "10"};
+    }
+    void meshesABundledSample() {
+        QFETCH(QString, output);
+        QFETCH(QStringList, options);
+        const QString path = m_dir.filePath(output);
+        const Run run = inkrig(QStringList{"mesh", sample("doll.json"), "-o", path} + options);
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        QVERIFY(run.out.contains("contour samples"));
+        QVERIFY(run.out.contains("vertices"));
+        QVERIFY(run.out.contains("triangles"));
+        QVERIFY(run.out.contains(" ms"));
+        QVERIFY(QFileInfo(path).size() > 1000);
+    }
+
+    void selfCrossingStrokeIsRejectedAndNothingIsWritten() {
+        const QString input = write("eight.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
+        const QString output = m_dir.filePath("eight.obj");
+        const Run run = inkrig({"mesh", input, "-o", output});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains("crosses itself near (50, 50)"), qPrintable(run.err));
+        QVERIFY(!QFile::exists(output));
+    }
+
+    void failureLeavesAnExistingFileAlone() {
+        const QString output = write("existing.obj", "precious");
+        const QString input = write("line.json", "{\"outlines\": [[[0,0],[10,10],[20,20]]]}");
+        const Run run = inkrig({"mesh", input, "-o", output});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY(run.err.contains("no area"));
+        QFile file(output);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), QByteArray("precious"));
+    }
+
+    void badInputsExitWithTwo_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("missing file") << "" << QByteArray() << "file-not-found";
+        QTest::newRow("empty file") << "empty.json" << QByteArray() << "empty";
+        QTest::newRow("garbage") << "garbage.json" << QByteArray("\x01\x02garbage{{{") << "parse-error";
+        QTest::newRow("too few points") << "two.json" << QByteArray("{\"outlines\": [[[0,0],[1,1]]]}") << "too-few-points";
+    }
+    void badInputsExitWithTwo() {
+        QFETCH(QString, file);
+        QFETCH(QByteArray, content);
+        QFETCH(QString, message);
+        const QString input = file.isEmpty() ? m_dir.filePath("does-not-exist.json") : write(file, content);
+        const QString output = m_dir.filePath("bad.obj");
+        const Run run = inkrig({"mesh", input, "-o", output});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains(message), qPrintable(run.err));
+        QVERIFY(!QFile::exists(output));
+    }
+
+    void imageWithoutFigureIsRejected() {
+        QImage image(64, 64, QImage::Format_RGB32);
+        image.fill(Qt::white);
+        const QString input = m_dir.filePath("blank.png");
+        QVERIFY(image.save(input));
+        const Run run = inkrig({"mesh", input, "-o", m_dir.filePath("blank.obj")});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains("no-foreground"), qPrintable(run.err));
+    }
+
+    void usageErrorsExitWithTwo_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::newRow("nothing") << QStringList{};
+        QTest::newRow("unknown command") << QStringList{"frobnicate"};
+        QTest::newRow("no output") << QStringList{"mesh", sample("egg.json")};
+        QTest::newRow("bad extension") << QStringList{"mesh", sample("egg.json"), "-o", "x.fbx"};
+        QTest::newRow("bad mode") << QStringList{"mesh", sample("egg.json"), "-o", "x.obj", "--mode", "puffy"};
+        QTest::newRow("bad spacing") << QStringList{"mesh", sample("egg.json"), "-o", "x.obj", "--spacing", "-3"};
+    }
+    void usageErrorsExitWithTwo() {
+        QFETCH(QStringList, arguments);
+        const Run run = inkrig(arguments);
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY(!run.err.isEmpty());
+    }
+
+    void helpExitsWithZero() {
+        const Run run = inkrig({"mesh", "--help"});
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY(run.out.contains("--mode"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
