@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 
+#include <QDir>
 #include <QGuiApplication>
 
 #include "mesh_command.h"
@@ -22,8 +23,16 @@ void printUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // Reading SVG drawings renders them; the tool never opens a window.
+    // Reading SVG drawings renders them (text needs a QGuiApplication for its fonts); the
+    // tool never opens a window, so the offscreen platform does. That platform wants a
+    // private runtime folder and complains on stderr without one.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        const QString runtime = QDir::tempPath() + "/inkrig-runtime-" + qEnvironmentVariable("USER", "user");
+        if (QDir().mkpath(runtime) &&
+            QFile::setPermissions(runtime, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
+            qputenv("XDG_RUNTIME_DIR", runtime.toLocal8Bit());
+    }
     try {
         QGuiApplication app(argc, argv);
         QStringList arguments = app.arguments().mid(1);

@@ -17,7 +17,13 @@ inline std::string numberText(double v) {
 }
 
 inline std::string pointText(const Vec2& p) {
-    return "(" + numberText(p.x()) + ", " + numberText(p.y()) + ")";
+    // Appended piece by piece: `"(" + std::string` trips GCC 12's -Wrestrict false positive.
+    std::string text = "(";
+    text += numberText(p.x());
+    text += ", ";
+    text += numberText(p.y());
+    text += ")";
+    return text;
 }
 
 }  // namespace inkrig::geometry

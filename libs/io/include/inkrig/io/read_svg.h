@@ -1,0 +1,27 @@
+#pragma once
+
+#include <QByteArray>
+
+#include "inkrig/base/error.h"
+#include "inkrig/io/outline_file.h"
+
+namespace inkrig::io {
+
+/// Reads the silhouette of an SVG drawing: renders it (Qt SVG, SVG Tiny 1.2) on a
+/// transparent image options.rasterSize pixels on its long side, keeping the viewBox's
+/// aspect, traces that image with traceImage() and maps the outlines back to viewBox units:
+/// x as in the SVG, y mirrored inside the viewBox (y = 2 minY + height - ySvg), so for a
+/// viewBox "0 0 w h" the bottom-left corner is (0, 0) and y = h - ySvg.
+///
+/// A drawing on a transparent background gives its filled shapes; a drawing that first
+/// paints a full background square (game-icons.net) gives the figure drawn on top of it.
+/// The simplify tolerance and speck sizes are in rendered pixels. Needs no application
+/// object, except for text: fonts exist only inside a QGuiApplication (any platform,
+/// offscreen included), and without one a drawing with text is refused.
+///
+/// Fails with EmptyInput (no data), ParseError (not a valid SVG document), UnsupportedFormat
+/// (gzip-compressed SVG; text without a QGuiApplication), NoForeground (nothing is drawn)
+/// or InvalidParameter (options.validate()).
+Result<OutlineFile> readSvg(const QByteArray& data, const ReadOptions& options = {});
+
+}  // namespace inkrig::io

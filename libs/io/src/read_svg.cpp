@@ -1,0 +1,97 @@
+#include "inkrig/io/read_svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <QGuiApplication>
+#include <QPainter>
+#include <QSvgRenderer>
+#include <QXmlStreamReader>
+
+#include "inkrig/io/trace_image.h"
+
+namespace inkrig::io {
+namespace {
+
+// Text needs Qt's font database, which exists only inside a QGuiApplication: without one Qt
+// aborts the whole process, so look for text before handing the drawing to Qt.
+std::optional<qint64> findTextElement(const QByteArray& data) {
+    QXmlStreamReader xml(data);
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
+        const auto name = xml.name();
+        if (name == u"text" || name == u"textArea" || name == u"tspan" || name == u"tbreak")
+            return xml.lineNumber();
+    }
+    return std::nullopt;
+}
+
+bool fontsAvailable() {
+    return qobject_cast<QGuiApplication*>(QCoreApplication::instance()) != nullptr;
+}
+
+}  // namespace
+
+Result<OutlineFile> readSvg(const QByteArray& data, const ReadOptions& options) {
+    if (auto valid = options.validate(); !valid)
+        return std::unexpected(valid.error());
+    if (data.trimmed().isEmpty())
+        return fail(ErrorCode::EmptyInput, "the SVG file is empty");
+
+    if (data.startsWith("\x1f\x8b"))
+        return fail(ErrorCode::UnsupportedFormat,
+                    "compressed SVG (.svgz) is not supported; save the drawing as plain SVG");
+    if (!fontsAvailable()) {
+        if (const auto line = findTextElement(data))
+            return fail(ErrorCode::UnsupportedFormat,
+                        "line " + std::to_string(*line) +
+                            ": the drawing contains text, which cannot be rendered here (fonts "
+                            "need a graphical application); convert the text to paths first");
+    }
+
+    QSvgRenderer renderer;
+    if (!renderer.load(data) || !renderer.isValid())
+        return fail(ErrorCode::ParseError,
+                    "not a valid SVG drawing (the XML is malformed or has no <svg> element)");
+    QRectF viewBox = renderer.viewBoxF();
+    if (viewBox.isEmpty())
+        viewBox = QRectF(QPointF(0, 0), QSizeF(renderer.defaultSize()));
+    if (viewBox.isEmpty() || !std::isfinite(viewBox.width()) || !std::isfinite(viewBox.height()))
+        return fail(ErrorCode::ParseError,
+                    "the SVG drawing has no size: give the <svg> element a viewBox or a width "
+                    "and height");
+
+    // Whole pixels on both sides; the viewBox is stretched onto them exactly (the aspect
+    // changes by under a pixel), so a full-canvas background square covers every pixel.
+    const double longSide = std::max(viewBox.width(), viewBox.height());
+    const int width =
+        std::max(1, static_cast<int>(std::lround(options.rasterSize * viewBox.width() / longSide)));
+    const int height = std::max(
+        1, static_cast<int>(std::lround(options.rasterSize * viewBox.height() / longSide)));
+    QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::transparent);
+    {
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
+        renderer.render(&painter, QRectF(0, 0, width, height));
+    }
+
+    auto traced = traceImage(image, options);
+    if (!traced) {
+        if (traced.error().code == ErrorCode::NoForeground)
+            return fail(ErrorCode::NoForeground,
+                        "the SVG drawing has no figure: it draws nothing, or only one colour "
+                        "over the whole canvas");
+        return traced;
+    }
+    const double scaleX = viewBox.width() / width;
+    const double scaleY = viewBox.height() / height;
+    for (geometry::Outline& outline : traced->outlines)
+        for (geometry::Vec2& p : outline.points)
+            p = {viewBox.left() + p.x() * scaleX, viewBox.top() + p.y() * scaleY};
+    return traced;
+}
+
+}  // namespace inkrig::io
