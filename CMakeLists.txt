@@ -35,6 +35,7 @@ endif()
 
 add_subdirectory(libs/base)
 add_subdirectory(libs/geometry)
+add_subdirectory(libs/rig)
 add_subdirectory(libs/io)
 add_subdirectory(libs/document)
 add_subdirectory(app)

@@ -1,0 +1,10 @@
+inkrig_add_library(rig SOURCES
+  src/build_rig.cpp
+  src/build_skeleton.cpp
+  src/build_spine_tree.cpp
+  src/compute_weights.cpp
+  src/find_joints.cpp
+  src/make_demo_motion.cpp
+  src/pose.cpp
+  src/skin_mesh.cpp)
+target_link_libraries(inkrig_rig PUBLIC inkrig::geometry)

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "inkrig/rig/build_spine_tree.h"
+#include "inkrig/rig/skeleton.h"
+
+namespace inkrig::rig {
+
+enum class WeightMethod {
+    /// Falloff along the spine: a smoothstep across a zone around each joint as wide as the
+    /// part there. No crease at the zone's edges. The default.
+    Smooth,
+    /// The paper's rule: near a joint, weights from the 2D distances to the two bones meeting
+    /// there (equal distances give 0.5 each); bound rigidly elsewhere.
+    Paper,
+};
+
+struct WeightParams {
+    WeightMethod method = WeightMethod::Smooth;
+    /// Half-width of the blend zone around a joint, as a multiple of the part's radius there.
+    /// Never more than half the distance to the next joint. In (0, 4].
+    double blend = 1.0;
+};
+
+constexpr int kMaxInfluences = 4;  ///< glTF's limit
+
+/// Skin weights of a surface.
+///
+/// Invariants (validate() checks them): one entry per vertex; joint indices valid; weights
+/// ≥ 0, sorted by decreasing weight, summing to exactly 1 in float; unused slots have weight
+/// 0 and joint 0.
+struct SkinWeights {
+    std::vector<std::array<std::uint16_t, kMaxInfluences>> joints;
+    std::vector<std::array<float, kMaxInfluences>> weights;
+
+    std::string validate(int jointCount) const;
+};
+
+/// Where a vertex is bound: the spine node it projects to and its arc-length position along
+/// the tree (sketch units from the root), and the joint whose bone carries it.
+struct Binding {
+    int node = -1;
+    double arc = 0.0;
+    int joint = 0;
+};
+
+/// Binds every surface vertex to the spine: its sketch-plane projection's closest point on
+/// the axis edges around the node it was made from (contour samples take the nearest node
+/// they are joined to). Cannot fail.
+std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineTree& tree,
+                                 const Skeleton& skeleton);
+
+/// Weights from the bindings. Cannot fail.
+SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
+                           const Skeleton& skeleton, const std::vector<Binding>& bindings,
+                           const WeightParams& params);
+
+}  // namespace inkrig::rig

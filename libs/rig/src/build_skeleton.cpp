@@ -1,0 +1,186 @@
+#include "inkrig/rig/build_skeleton.h"
+
+#include <algorithm>
+#include <set>
+
+namespace inkrig::rig {
+namespace {
+
+const Vec3 kSketchNormal = Vec3::UnitZ();
+
+Vec3 lift(const Vec2& p) { return Vec3(p.x(), p.y(), 0.0); }
+
+// Frames along a path of axis nodes. The chordal axis zig-zags at the scale of the contour
+// sampling, so each tangent spans about the part's radius on either side of its node.
+std::vector<BoneFrame> framesAlong(const geometry::PrunedAxis& axis, const std::vector<int>& nodes) {
+    const size_t count = nodes.size();
+    std::vector<double> arc(count, 0.0);
+    for (size_t i = 1; i < count; ++i)
+        arc[i] = arc[i - 1] + (axis.nodes[nodes[i]].position - axis.nodes[nodes[i - 1]].position).norm();
+    std::vector<BoneFrame> frames(count);
+    for (size_t i = 0; i < count; ++i) {
+        const double window = axis.radius[nodes[i]];
+        size_t behind = i, ahead = i;
+        while (behind > 0 && arc[i] - arc[behind] < window) --behind;
+        while (ahead + 1 < count && arc[ahead] - arc[i] < window) ++ahead;
+        Vec2 direction = axis.nodes[nodes[ahead]].position - axis.nodes[nodes[behind]].position;
+        if (!(direction.squaredNorm() > 0.0)) direction = Vec2(1, 0);  // a bone of one node
+        BoneFrame& f = frames[i];
+        f.position = lift(axis.nodes[nodes[i]].position);
+        f.tangent = lift(direction.normalized());
+        f.normal = kSketchNormal;
+        f.binormal = f.normal.cross(f.tangent);
+        f.arcLength = arc[i];
+    }
+    return frames;
+}
+
+}  // namespace
+
+Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
+                       const std::vector<JointSite>& sites, const JointTypeParams& params) {
+    const geometry::PrunedAxis& axis = shape.prunedAxis;
+    Skeleton skeleton;
+    std::vector<int> jointAt(axis.nodes.size(), -1);
+    for (const JointSite& site : sites) {
+        jointAt[site.node] = static_cast<int>(skeleton.joints.size());
+        Joint joint;
+        joint.node = site.node;
+        joint.origin = site.origin;
+        joint.position = lift(axis.nodes[site.node].position);
+        skeleton.joints.push_back(joint);
+    }
+    // Parents: the nearest joint up the tree. Sites come in pre-order, so parents come first.
+    for (Joint& joint : skeleton.joints) {
+        int up = tree.parent[joint.node];
+        while (up >= 0 && jointAt[up] < 0) up = tree.parent[up];
+        joint.parent = up >= 0 ? jointAt[up] : -1;
+    }
+
+    // Bones: from each joint down its region to every joint or leaf that ends it.
+    for (int j = 0; j < static_cast<int>(skeleton.joints.size()); ++j) {
+        std::vector<std::vector<int>> stack{{skeleton.joints[j].node}};
+        while (!stack.empty()) {
+            std::vector<int> path = std::move(stack.back());
+            stack.pop_back();
+            const int last = path.back();
+            const bool end = path.size() > 1 && (jointAt[last] >= 0 || tree.children[last].empty());
+            if (end || (path.size() == 1 && tree.children[last].empty())) {
+                Bone bone;
+                bone.joint = j;
+                bone.endJoint = path.size() > 1 ? jointAt[last] : -1;
+                bone.nodes = path;
+                bone.frames = framesAlong(axis, path);
+                bone.length = bone.frames.back().arcLength;
+                skeleton.bones.push_back(std::move(bone));
+                continue;
+            }
+            const auto& children = tree.children[last];
+            for (auto it = children.rbegin(); it != children.rend(); ++it) {
+                std::vector<int> next = path;
+                next.push_back(*it);
+                stack.push_back(std::move(next));
+            }
+        }
+    }
+
+    // Orientation: x along the joint's longest bone, z the sketch normal. The root keeps the
+    // model's axes.
+    std::vector<double> longest(skeleton.joints.size(), -1.0);
+    for (const Bone& bone : skeleton.bones) {
+        Joint& joint = skeleton.joints[bone.joint];
+        if (joint.parent < 0 || bone.length <= longest[bone.joint] || bone.frames.size() < 2) continue;
+        longest[bone.joint] = bone.length;
+        const Vec3 x = bone.frames.front().tangent;
+        Eigen::Matrix3d basis;
+        basis.col(0) = x;
+        basis.col(1) = kSketchNormal.cross(x);
+        basis.col(2) = kSketchNormal;
+        joint.orientation = Eigen::Quaterniond(basis).normalized();
+    }
+
+    // Types: a long unbranched part is a hinge about the sketch normal (it bends in the
+    // drawing, like a finger or a leg); a compact or branching part is a ball joint.
+    for (int j = 0; j < static_cast<int>(skeleton.joints.size()); ++j) {
+        Joint& joint = skeleton.joints[j];
+        if (joint.parent < 0) {
+            joint.type = JointType::Ball;
+        } else if (joint.origin == JointOrigin::Chain) {
+            joint.type = JointType::Hinge;
+        } else {
+            int bones = 0;
+            double length = 0.0, width = 0.0;
+            bool branched = false;
+            for (const Bone& bone : skeleton.bones) {
+                if (bone.joint != j) continue;
+                ++bones;
+                length = std::max(length, bone.length);
+                for (int n : bone.nodes) {
+                    width = std::max(width, 2.0 * axis.radius[n]);
+                    branched |= tree.branch[n];
+                }
+            }
+            const bool longAndThin = bones == 1 && !branched && length >= params.hingeAspect * width;
+            joint.type = longAndThin ? JointType::Hinge : JointType::Ball;
+        }
+        if (joint.type == JointType::Hinge) {
+            const double range = joint.origin == JointOrigin::Chain ? params.chainLimit : params.hingeLimit;
+            joint.limits = {-range, range, 0.0, 0.0};
+        } else {
+            joint.limits = {0.0, 0.0, params.ballSwing, params.ballTwist};
+        }
+    }
+
+    // Names: the root, then limbs round the body. A joint continues its parent's limb when it
+    // is the parent's first child joint; otherwise it starts a new limb.
+    std::vector<int> limb(skeleton.joints.size(), 0), index(skeleton.joints.size(), 0);
+    std::vector<int> childCount(skeleton.joints.size(), 0);
+    int limbs = 0;
+    for (int j = 0; j < static_cast<int>(skeleton.joints.size()); ++j) {
+        Joint& joint = skeleton.joints[j];
+        if (joint.parent < 0) {
+            joint.name = "root";
+            continue;
+        }
+        const int p = joint.parent;
+        if (skeleton.joints[p].parent < 0 || childCount[p] > 0) {
+            limb[j] = ++limbs;
+            index[j] = 1;
+        } else {
+            limb[j] = limb[p];
+            index[j] = index[p] + 1;
+        }
+        ++childCount[p];
+        joint.name = "limb_" + std::to_string(limb[j]) + "_joint_" + std::to_string(index[j]);
+    }
+    return skeleton;
+}
+
+std::string Skeleton::validate() const {
+    if (joints.empty()) return "the skeleton has no joint";
+    std::set<std::string> names;
+    for (int j = 0; j < static_cast<int>(joints.size()); ++j) {
+        const Joint& joint = joints[j];
+        if ((j == 0) != (joint.parent < 0)) return "joint " + std::to_string(j) + ": only the first joint may be the root";
+        if (joint.parent >= j) return "joint " + std::to_string(j) + " comes before its parent";
+        if (joint.name.empty() || !names.insert(joint.name).second) return "joint name '" + joint.name + "' is empty or repeated";
+        if (joint.type == JointType::Hinge && !(joint.limits.minAngle <= 0.0 && 0.0 <= joint.limits.maxAngle))
+            return "joint " + joint.name + ": hinge limits do not contain 0";
+        if (joint.type == JointType::Ball && !(joint.limits.swing >= 0.0 && joint.limits.twist >= 0.0))
+            return "joint " + joint.name + ": negative ball limits";
+    }
+    for (const Bone& bone : bones) {
+        if (bone.joint < 0 || bone.joint >= static_cast<int>(joints.size())) return "a bone has no valid joint";
+        if (bone.endJoint >= 0 && joints[bone.endJoint].parent != bone.joint) return "a bone ends at a joint that is not a child of its own";
+        if (bone.frames.size() != bone.nodes.size()) return "a bone's frames do not match its nodes";
+        for (const BoneFrame& f : bone.frames) {
+            const bool unit = std::abs(f.tangent.norm() - 1) < 1e-9 && std::abs(f.normal.norm() - 1) < 1e-9 &&
+                              std::abs(f.binormal.norm() - 1) < 1e-9;
+            const bool orthogonal = std::abs(f.tangent.dot(f.normal)) < 1e-9 && std::abs(f.tangent.dot(f.binormal)) < 1e-9;
+            if (!unit || !orthogonal) return "a bone frame is not orthonormal";
+        }
+    }
+    return {};
+}
+
+}  // namespace inkrig::rig
