@@ -1,5 +1,6 @@
 add_subdirectory(support)
 add_subdirectory(geometry)
+add_subdirectory(rig)
 add_subdirectory(io)
 add_subdirectory(document)
 add_subdirectory(app)

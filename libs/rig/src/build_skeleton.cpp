@@ -108,19 +108,19 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
         } else if (joint.origin == JointOrigin::Chain) {
             joint.type = JointType::Hinge;
         } else {
-            int bones = 0;
+            // The part's length against its mean width, over the joint's bones; a part that
+            // forks (several bones) is not a simple finger or leg.
+            int bones = 0, nodes = 0;
             double length = 0.0, width = 0.0;
-            bool branched = false;
             for (const Bone& bone : skeleton.bones) {
                 if (bone.joint != j) continue;
                 ++bones;
                 length = std::max(length, bone.length);
-                for (int n : bone.nodes) {
-                    width = std::max(width, 2.0 * axis.radius[n]);
-                    branched |= tree.branch[n];
-                }
+                for (int n : bone.nodes) width += 2.0 * axis.radius[n];
+                nodes += static_cast<int>(bone.nodes.size());
             }
-            const bool longAndThin = bones == 1 && !branched && length >= params.hingeAspect * width;
+            width /= std::max(nodes, 1);
+            const bool longAndThin = bones == 1 && length >= params.hingeAspect * width;
             joint.type = longAndThin ? JointType::Hinge : JointType::Ball;
         }
         if (joint.type == JointType::Hinge) {

@@ -31,6 +31,7 @@ public:
         markSignificant();
         limbJoints();
         connectionJoints();
+        dropLimbJointsAboveConnections();
         if (m_params.chains) chainJoints();
         return pruneCrowded();
     }
@@ -130,10 +131,36 @@ private:
         }
     }
 
+    int countLimbJoints() const {
+        int count = 0;
+        for (size_t n = 0; n < m_site.size(); ++n)
+            count += m_site[n] >= 0 && m_sites[m_site[n]].origin != JointOrigin::Root;
+        return count;
+    }
+
+    // A separately drawn part is already jointed where it was drawn on: the paper's joint on
+    // the same branch, a little inside the body, would only duplicate it.
+    void dropLimbJointsAboveConnections() {
+        for (size_t i = 0; i < m_sites.size(); ++i) {
+            if (m_sites[i].origin != JointOrigin::Limb) continue;
+            int m = m_sites[i].node;
+            while (true) {
+                if (m != m_sites[i].node && m_site[m] >= 0 && m_sites[m_site[m]].origin == JointOrigin::Connection) {
+                    m_site[m_sites[i].node] = -1;
+                    break;
+                }
+                if ((m != m_sites[i].node && branchPoint(m)) || m_kept[m].size() != 1) break;
+                m = m_kept[m][0];
+            }
+        }
+    }
+
     // Unbranched runs of the spine between joints, branch nodes and leaves, inside limbs (the
-    // body between the root and its limbs stays whole), or along all of a rigid shape.
+    // body between the root and its limbs stays whole), or along all of a shape that is one
+    // unbranched part (a snake: the root has at most two parts below it).
     void chainJoints() {
-        std::vector<bool> inLimb(m_axis.nodes.size(), m_tree.rigid);
+        const bool onePart = m_kept[m_tree.root].size() <= 2 && countLimbJoints() == 0;
+        std::vector<bool> inLimb(m_axis.nodes.size(), onePart);
         for (int n : m_tree.order) {
             const int p = m_tree.parent[n];
             if (p >= 0 && (inLimb[p] || (m_site[n] >= 0 && m_sites[m_site[n]].origin != JointOrigin::Root))) inLimb[n] = true;

@@ -9,8 +9,8 @@ namespace inkrig::rig {
 
 /// How joint types and limits are chosen.
 struct JointTypeParams {
-    /// A joint whose part is unbranched and at least this × its width long (a finger, a leg,
-    /// an antenna) is a hinge about the sketch-plane normal; others are ball joints.
+    /// A joint with a single bone at least this × its mean width long (a finger, a leg, an
+    /// antenna) is a hinge about the sketch-plane normal; others are ball joints.
     double hingeAspect = 2.0;
     double hingeLimit = 100.0 * std::numbers::pi / 180.0;  ///< hinge range ±, radians
     double chainLimit = 45.0 * std::numbers::pi / 180.0;   ///< chain hinge range ±, radians

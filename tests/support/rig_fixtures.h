@@ -1,0 +1,35 @@
+#pragma once
+
+#include <QString>
+
+#include "inkrig/io/read_outlines.h"
+#include "inkrig/rig/build_rig.h"
+
+// Bundled samples and real shapes, meshed and rigged, for the rig tests.
+namespace inkrig::test {
+
+inline QString samplePath(const QString& name) { return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name + ".json"; }
+inline QString shapePath(const QString& file) { return QString(INKRIG_SHARED_DATA_DIR) + "/shapes/" + file; }
+
+struct Rigged {
+    geometry::Model model;
+    std::vector<rig::ShapeRig> rigs;
+};
+
+inline Rigged rigFile(const QString& path, const rig::RigParams& params = {}, const geometry::InflationParams& inflation = {}) {
+    auto file = io::readOutlines(path);
+    if (!file) qFatal("%s: %s", qPrintable(path), file.error().message.c_str());
+    auto model = geometry::buildModel(file->outlines, inflation);
+    if (!model) qFatal("%s: %s", qPrintable(path), model.error().message.c_str());
+    auto rigs = rig::buildRig(*model, params);
+    if (!rigs) qFatal("%s: %s", qPrintable(path), rigs.error().message.c_str());
+    return {std::move(*model), std::move(*rigs)};
+}
+
+inline int countOrigin(const rig::Skeleton& skeleton, rig::JointOrigin origin) {
+    int count = 0;
+    for (const auto& joint : skeleton.joints) count += joint.origin == origin;
+    return count;
+}
+
+}  // namespace inkrig::test
