@@ -1,0 +1,118 @@
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <random>
+
+#include "bench_support.h"
+#include "inkrig/rig/build_rig.h"
+#include "inkrig/rig/make_demo_motion.h"
+#include "inkrig/rig/skin_mesh.h"
+
+namespace inkrig::bench {
+namespace {
+
+using namespace inkrig::rig;
+
+const geometry::Model& lobsterModel() {
+    static const geometry::Model model = [] {
+        geometry::InflationParams params;
+        params.spacing = lobsterSpacingFor(243);
+        return *geometry::buildModel(lobsterOutlines(), params);
+    }();
+    return model;
+}
+
+// Spine tree, joints, skeleton, binding and weights for the lobster-size model.
+void BM_RigStages(benchmark::State& state) {
+    const geometry::ShapeModel& shape = lobsterModel().shapes[0];
+    RigParams params;
+    params.weights.method = state.range(0) == 0 ? WeightMethod::Smooth : WeightMethod::Paper;
+    size_t joints = 0;
+    for (auto _ : state) {
+        ShapeRig rig = buildShapeRig(shape, params);
+        joints = rig.skeleton.joints.size();
+        benchmark::DoNotOptimize(rig);
+    }
+    state.counters["vertices"] = static_cast<double>(shape.surface.positions.size());
+    state.counters["joints"] = static_cast<double>(joints);
+    state.SetLabel(state.range(0) == 0 ? "smooth weights" : "paper weights");
+}
+
+// 100 000 vertices, every one with 4 influences, on the lobster's skeleton in a demo pose.
+struct BigSkin {
+    SkinningMesh mesh;
+    std::vector<SkinMatrix> matrices;
+};
+const BigSkin& bigSkin() {
+    static const BigSkin skin = [] {
+        const geometry::ShapeModel& shape = lobsterModel().shapes[0];
+        const ShapeRig rig = buildShapeRig(shape, {});
+        const SkinningMesh small = SkinningMesh::from(shape.surface, rig.weights);
+        BigSkin big;
+        const size_t count = 100000;
+        const int joints = static_cast<int>(rig.skeleton.joints.size());
+        std::mt19937 random(7);
+        for (size_t v = 0; v < count; ++v) {
+            const size_t s = v % small.vertexCount();
+            for (int k = 0; k < 3; ++k) {
+                big.mesh.positions.push_back(small.positions[3 * s + k]);
+                big.mesh.normals.push_back(small.normals[3 * s + k]);
+            }
+            std::array<std::uint16_t, kMaxInfluences> j{};
+            for (auto& index : j) index = static_cast<std::uint16_t>(random() % joints);
+            big.mesh.joints.push_back(j);
+            big.mesh.weights.push_back({0.4f, 0.3f, 0.2f, 0.1f});
+        }
+        const SampledClip clip = makeDemoMotion(rig.skeleton, 2.0, 30.0);
+        big.matrices = skinningMatrices(rig.skeleton, clip.frames[clip.frames.size() / 3]);
+        return big;
+    }();
+    return skin;
+}
+
+// The yardstick: copying the data skinning reads (positions, joint indices, weights).
+void BM_Copy100k(benchmark::State& state) {
+    const BigSkin& skin = bigSkin();
+    const size_t count = skin.mesh.vertexCount();
+    std::vector<float> positions(3 * count);
+    std::vector<std::array<std::uint16_t, kMaxInfluences>> joints(count);
+    std::vector<std::array<float, kMaxInfluences>> weights(count);
+    for (auto _ : state) {
+        std::memcpy(positions.data(), skin.mesh.positions.data(), positions.size() * sizeof(float));
+        std::memcpy(joints.data(), skin.mesh.joints.data(), joints.size() * sizeof(joints[0]));
+        std::memcpy(weights.data(), skin.mesh.weights.data(), weights.size() * sizeof(weights[0]));
+        benchmark::ClobberMemory();
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * count * (12 + 8 + 16));
+}
+
+void BM_SkinLinear100k(benchmark::State& state) {
+    const BigSkin& skin = bigSkin();
+    std::vector<float> out(skin.mesh.positions.size()), normals(skin.mesh.normals.size());
+    const bool withNormals = state.range(0) != 0;
+    for (auto _ : state) {
+        skinLinear(skin.mesh, skin.matrices, out.data(), withNormals ? normals.data() : nullptr);
+        benchmark::ClobberMemory();
+    }
+    state.SetLabel(withNormals ? "positions and normals" : "positions");
+}
+
+void BM_SkinDualQuaternion100k(benchmark::State& state) {
+    const BigSkin& skin = bigSkin();
+    std::vector<float> out(skin.mesh.positions.size()), normals(skin.mesh.normals.size());
+    const bool withNormals = state.range(0) != 0;
+    for (auto _ : state) {
+        skinDualQuaternion(skin.mesh, skin.matrices, out.data(), withNormals ? normals.data() : nullptr);
+        benchmark::ClobberMemory();
+    }
+    state.SetLabel(withNormals ? "positions and normals" : "positions");
+}
+
+}  // namespace
+
+BENCHMARK(BM_RigStages)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Copy100k)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinLinear100k)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinDualQuaternion100k)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace inkrig::bench
