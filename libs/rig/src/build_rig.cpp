@@ -10,8 +10,8 @@ Result<void> validateParams(const RigParams& params) {
     const JointParams& j = params.joints;
     if (!(j.sensitivity > 0.0 && j.sensitivity <= 10.0))
         return bad("joint sensitivity must be in (0, 10], got " + std::to_string(j.sensitivity));
-    if (!(j.minPartSize >= 0.0 && j.minPartSize <= 10.0))
-        return bad("minimum part size must be in [0, 10], got " + std::to_string(j.minPartSize));
+    if (!(j.minPartSize >= -1.0 && j.minPartSize <= 10.0))
+        return bad("minimum part size must be in [-1, 10], got " + std::to_string(j.minPartSize));
     if (!(j.chainAspect >= 1.0 && j.chainSpacing > 0.0 && std::isfinite(j.chainAspect) && std::isfinite(j.chainSpacing)))
         return bad("chain aspect must be ≥ 1 and chain spacing > 0");
     if (!(params.weights.blend > 0.0 && params.weights.blend <= 4.0))

@@ -58,7 +58,8 @@ private:
         for (int a : m_tree.order) {
             if (!m_tree.branch[a] || (m_tree.children[a].size() < 2 && a != m_tree.root)) continue;
             const geometry::Circle circle = m_circleOfChordalNode.at(m_axis.chordalNode[a]);
-            for (int c : m_tree.children[a]) m_significant[c] = protrusion(circle, c) >= m_params.minPartSize;
+            for (int c : m_tree.children[a])
+                m_significant[c] = m_params.minPartSize < 0.0 || protrusion(circle, c) >= m_params.minPartSize;
         }
         m_kept.assign(m_axis.nodes.size(), {});
         for (int n : m_tree.order)

@@ -16,7 +16,8 @@ struct JointParams {
     double sensitivity = 1.0;
     /// A limb joint is removed when its part reaches less than this × its own half-width
     /// beyond its branch node's circumcircle (the paper's "extra joints": a bump on a lamp
-    /// shade, a stub on an egg). 0 keeps every joint that sticks out at all.
+    /// shade, a stub on an egg). 0 keeps every part that sticks out at all; a negative value
+    /// keeps every part (the paper's rule, together with sensitivity 1 and no chains).
     double minPartSize = 1.0;
     /// Joints along long unbranched parts (tails, trunks, snakes) and at strong bends in them.
     bool chains = true;
@@ -28,6 +29,14 @@ struct JointParams {
     /// A turn sharper than this within one width of a part is a bend that gets a joint, radians.
     double bendAngle = 50.0 * std::numbers::pi / 180.0;
 };
+
+/// The paper's rule exactly: sensitivity 1, every branch kept, no chains.
+inline JointParams paperJointRule() {
+    JointParams params;
+    params.minPartSize = -1.0;
+    params.chains = false;
+    return params;
+}
 
 /// Where a joint goes and why; findJoints() returns these in spine-tree pre-order.
 struct JointSite {
