@@ -5,7 +5,9 @@
 #include <QDir>
 #include <QGuiApplication>
 
+#include "cli_common.h"
 #include "mesh_command.h"
+#include "rig_command.h"
 
 namespace {
 
@@ -15,6 +17,7 @@ void printUsage(std::FILE* to) {
         "\n"
         "commands:\n"
         "  mesh <input> -o <out.obj|ply|stl|glb>   inflate an outline into a mesh\n"
+        "  rig  <input> -o <out.glb>               inflate, rig and skin it; write glTF\n"
         "\n"
         "Run 'inkrig <command> --help' for a command's options.\n",
         to);
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
         }
         const QString command = arguments.takeFirst();
         if (command == "mesh") return inkrig::cli::runMeshCommand(arguments);
+        if (command == "rig") return inkrig::cli::runRigCommand(arguments);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return inkrig::cli::kExitOk;

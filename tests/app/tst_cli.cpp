@@ -1,6 +1,9 @@
 #include <QtTest>
 
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 
 // The command line as a user runs it: exit codes, messages, and files written or not.
@@ -115,6 +118,60 @@ private slots:
         const Run run = inkrig(arguments);
         QCOMPARE(run.exitCode, 2);
         QVERIFY(!run.err.isEmpty());
+    }
+
+    void rigsABundledSample() {
+        const QString glb = m_dir.filePath("hand.glb");
+        const QString report = m_dir.filePath("hand.json");
+        const Run run = inkrig({"rig", sample("hand.json"), "-o", glb, "--demo-motion", "--report", report,
+                                "--weights", "paper", "--sensitivity", "1.5"});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        QVERIFY(run.out.contains("joints"));
+        QVERIFY(run.out.contains("animation"));
+        QVERIFY(QFileInfo(glb).size() > 10000);
+        QFile file(report);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+        QCOMPARE(json["format"].toString(), QString("inkrig-rig-report"));
+        QCOMPARE(json["version"].toInt(), 1);
+        const QJsonObject shape = json["shapes"].toArray().first().toObject();
+        QCOMPARE(shape["root"].toString(), QString("root"));
+        const QJsonArray joints = shape["joints"].toArray();
+        QVERIFY(joints.size() >= 6);  // a root and five fingers at least
+        QStringList names;
+        for (const QJsonValue& j : joints) {
+            const QJsonObject joint = j.toObject();
+            names << joint["name"].toString();
+            QVERIFY(joint["position"].toArray().size() == 3);
+            QVERIFY(joint["type"].toString() == "hinge" || joint["type"].toString() == "ball");
+            if (joint["name"] != "root") QVERIFY(names.contains(joint["parent"].toString()));
+        }
+        QVERIFY(!shape["bones"].toArray().isEmpty());
+    }
+
+    void rigRefusesBadInputAndWritesNothing() {
+        const QString input = write("bowtie.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
+        const QString glb = m_dir.filePath("bowtie.glb");
+        const QString report = m_dir.filePath("bowtie-report.json");
+        const Run run = inkrig({"rig", input, "-o", glb, "--report", report});
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY(run.err.contains("crosses itself"));
+        QVERIFY(!QFile::exists(glb));
+        QVERIFY(!QFile::exists(report));
+    }
+
+    void rigUsageErrors_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::newRow("not glb") << QStringList{"rig", sample("egg.json"), "-o", "x.obj"};
+        QTest::newRow("bad weights") << QStringList{"rig", sample("egg.json"), "-o", "x.glb", "--weights", "heavy"};
+        QTest::newRow("bad sensitivity") << QStringList{"rig", sample("egg.json"), "-o", "x.glb", "--sensitivity", "0"};
+    }
+    void rigUsageErrors() {
+        QFETCH(QStringList, arguments);
+        const Run run = inkrig(arguments);
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY(!run.err.isEmpty());
+        QVERIFY(!QFile::exists("x.glb"));
     }
 
     void helpExitsWithZero() {

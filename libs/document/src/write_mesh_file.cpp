@@ -3,10 +3,8 @@
 #include <memory>
 
 #include <QFileInfo>
-#include <QSaveFile>
 
-#include <assimp/Exporter.hpp>
-#include <assimp/scene.h>
+#include "assimp_export.h"
 
 namespace inkrig::document {
 namespace {
@@ -19,31 +17,6 @@ const char* assimpFormatId(MeshFileFormat format) {
         case MeshFileFormat::Glb: return "glb2";
     }
     return "";
-}
-
-aiMesh* toAssimpMesh(const geometry::Surface& surface, const std::string& name) {
-    auto* mesh = new aiMesh;
-    mesh->mName = name;
-    mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-    mesh->mMaterialIndex = 0;
-    mesh->mNumVertices = static_cast<unsigned>(surface.positions.size());
-    mesh->mVertices = new aiVector3D[mesh->mNumVertices];
-    mesh->mNormals = new aiVector3D[mesh->mNumVertices];
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-        const auto& p = surface.positions[v];
-        const auto& n = surface.normals[v];
-        mesh->mVertices[v] = aiVector3D(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-        mesh->mNormals[v] = aiVector3D(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()));
-    }
-    mesh->mNumFaces = static_cast<unsigned>(surface.triangles.size());
-    mesh->mFaces = new aiFace[mesh->mNumFaces];
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-        aiFace& face = mesh->mFaces[f];
-        face.mNumIndices = 3;
-        face.mIndices = new unsigned[3];
-        for (int k = 0; k < 3; ++k) face.mIndices[k] = static_cast<unsigned>(surface.triangles[f][k]);
-    }
-    return mesh;
 }
 
 std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model) {
@@ -85,18 +58,7 @@ Result<void> writeMeshFile(const geometry::Model& model, const QString& path) {
         return fail(ErrorCode::UnsupportedFormat, "cannot write '" + path.toStdString() +
                                                       "': use a .obj, .ply, .stl or .glb file name");
     if (model.shapes.empty()) return fail(ErrorCode::EmptyInput, "there is no surface to write");
-    const auto scene = toAssimpScene(model);
-    Assimp::Exporter exporter;
-    const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), assimpFormatId(*format));
-    if (!blob)
-        return fail(ErrorCode::WriteFailed, std::string("the mesh exporter failed: ") + exporter.GetErrorString());
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(ErrorCode::WriteFailed, "cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
-    file.write(static_cast<const char*>(blob->data), static_cast<qint64>(blob->size));
-    if (!file.commit())
-        return fail(ErrorCode::WriteFailed, "cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
-    return {};
+    return exportScene(*toAssimpScene(model), assimpFormatId(*format), path);
 }
 
 }  // namespace inkrig::document

@@ -4,15 +4,11 @@
 #include <cmath>
 
 namespace inkrig::rig {
-namespace {
-
-Eigen::Quaterniond sane(const Eigen::Quaterniond& q) {
+Eigen::Quaterniond normalizedOrIdentity(const Eigen::Quaterniond& q) {
     const double n = q.norm();
     if (!(n > 1e-12) || !std::isfinite(n)) return Eigen::Quaterniond::Identity();
     return Eigen::Quaterniond(q.coeffs() / n);
 }
-
-}  // namespace
 
 Pose Pose::rest(const Skeleton& skeleton) {
     Pose pose;
@@ -24,7 +20,7 @@ std::vector<Eigen::Isometry3d> restTransforms(const Skeleton& skeleton) {
     std::vector<Eigen::Isometry3d> rest(skeleton.joints.size());
     for (size_t j = 0; j < skeleton.joints.size(); ++j) {
         rest[j] = Eigen::Isometry3d::Identity();
-        rest[j].linear() = sane(skeleton.joints[j].orientation).toRotationMatrix();
+        rest[j].linear() = normalizedOrIdentity(skeleton.joints[j].orientation).toRotationMatrix();
         rest[j].translation() = skeleton.joints[j].position;
     }
     return rest;
@@ -35,7 +31,7 @@ std::vector<Eigen::Isometry3d> posedTransforms(const Skeleton& skeleton, const P
     std::vector<Eigen::Isometry3d> posed(rest.size());
     for (size_t j = 0; j < rest.size(); ++j) {
         const int parent = skeleton.joints[j].parent;
-        const Eigen::Quaterniond r = j < pose.rotations.size() ? sane(pose.rotations[j]) : Eigen::Quaterniond::Identity();
+        const Eigen::Quaterniond r = j < pose.rotations.size() ? normalizedOrIdentity(pose.rotations[j]) : Eigen::Quaterniond::Identity();
         Eigen::Isometry3d rotation = Eigen::Isometry3d::Identity();
         rotation.linear() = r.toRotationMatrix();
         if (parent < 0) {
@@ -61,7 +57,7 @@ Pose clampToLimits(const Skeleton& skeleton, const Pose& pose) {
     clamped.rotations.resize(skeleton.joints.size(), Eigen::Quaterniond::Identity());
     for (size_t j = 0; j < skeleton.joints.size(); ++j) {
         const Joint& joint = skeleton.joints[j];
-        const Eigen::Quaterniond q = sane(clamped.rotations[j]);
+        const Eigen::Quaterniond q = normalizedOrIdentity(clamped.rotations[j]);
         if (joint.parent < 0) {
             clamped.rotations[j] = q;  // the root moves freely
             continue;

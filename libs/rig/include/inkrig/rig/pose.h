@@ -19,6 +19,10 @@ struct Pose {
     static Pose rest(const Skeleton& skeleton);
 };
 
+/// q normalised; a zero or non-finite quaternion becomes the identity. posedTransforms()
+/// applies this to every rotation, and exporters must do the same to match it.
+Eigen::Quaterniond normalizedOrIdentity(const Eigen::Quaterniond& q);
+
 /// #J rest transforms, model space: joint position and orientation.
 std::vector<Eigen::Isometry3d> restTransforms(const Skeleton& skeleton);
 

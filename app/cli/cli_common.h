@@ -1,0 +1,46 @@
+#pragma once
+
+#include <QCommandLineParser>
+#include <QString>
+
+#include "inkrig/base/error.h"
+#include "inkrig/geometry/inflation_params.h"
+#include "inkrig/io/outline_file.h"
+
+// What the commands share: inflation options, reading the input, messages.
+namespace inkrig::cli {
+
+/// Exit codes of the command line tool.
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitFailure = 1,   ///< the work could not be done (writing failed, internal error)
+    kExitBadInput = 2,  ///< the input or the arguments are wrong; the message says how
+};
+
+/// The options of the outline → mesh stages (--mode, --spacing, --rings, --amount,
+/// --no-prune, --keep-holes), added to a parser.
+class InflationOptions {
+public:
+    explicit InflationOptions(QCommandLineParser& parser);
+    /// The parameters, or a message for a usage error.
+    std::expected<geometry::InflationParams, QString> read(const QCommandLineParser& parser) const;
+    QString modeName(const QCommandLineParser& parser) const { return parser.value(m_mode); }
+
+private:
+    QCommandLineOption m_mode, m_spacing, m_rings, m_amount, m_noPrune, m_keepHoles;
+};
+
+void printError(const Error& error);
+void printWarnings(const Warnings& warnings);
+/// Prints "inkrig <command>: <message>" and a pointer to --help; returns kExitBadInput.
+int usageError(const QString& command, const QString& message);
+
+/// Parses `arguments` (after the command name), prints help and usage errors itself. Returns
+/// the exit code to stop with, or nothing when the command should go on.
+std::optional<int> parseCommandLine(QCommandLineParser& parser, const QString& command,
+                                    const QString& synopsis, const QStringList& arguments);
+
+/// Reads an outline file, SVG or image, printing its warnings.
+Result<io::OutlineFile> readInput(const QString& path);
+
+}  // namespace inkrig::cli

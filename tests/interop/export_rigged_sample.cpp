@@ -1,0 +1,40 @@
+// Writes a sketch as a rigged, animated .glb for the interop tests and prints what a viewer
+// should find in it: "joints=<bones of the armature> vertex_groups=<groups per mesh>".
+//
+//   export_rigged_sample SKETCH OUTPUT.glb
+#include <cstdio>
+
+#include <QString>
+
+#include "inkrig/document/write_rigged_gltf.h"
+#include "inkrig/io/read_outlines.h"
+
+using namespace inkrig;
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: export_rigged_sample SKETCH OUTPUT.glb\n");
+        return 2;
+    }
+    const QString input = QString::fromLocal8Bit(argv[1]);
+    auto file = io::readOutlines(input);
+    if (!file)
+        return std::fprintf(stderr, "%s\n", file.error().message.c_str()), 1;
+    auto model = geometry::buildModel(file->outlines, {});
+    if (!model)
+        return std::fprintf(stderr, "%s: %s\n", argv[1], model.error().message.c_str()), 1;
+    auto rigs = rig::buildRig(*model, {});
+    if (!rigs)
+        return std::fprintf(stderr, "%s: %s\n", argv[1], rigs.error().message.c_str()), 1;
+    const rig::SampledClip clip = rig::makeDemoMotion((*rigs)[0].skeleton, 2.0, 24.0);
+    auto written = document::writeRiggedGltf(*model, *rigs, &clip, QString::fromLocal8Bit(argv[2]));
+    if (!written)
+        return std::fprintf(stderr, "%s\n", written.error().message.c_str()), 1;
+    // Assimp writes one skin for all shapes: one armature with every joint, and every mesh
+    // gets a vertex group per joint of that skin.
+    size_t joints = 0;
+    for (const auto& rig : *rigs)
+        joints += rig.skeleton.joints.size();
+    std::printf("joints=%zu vertex_groups=%zu\n", joints, joints);
+    return 0;
+}
