@@ -1,9 +1,9 @@
 inkrig_add_test(document write_mesh_file SOURCES tst_write_mesh_file.cpp
   LIBS inkrig::document inkrig::test_support assimp::assimp)
-inkrig_add_test(document write_rigged_gltf SOURCES tst_write_rigged_gltf.cpp rigged_samples.h
-  LIBS inkrig::document inkrig::io assimp::assimp)
+inkrig_add_test(document write_rigged_gltf SOURCES tst_write_rigged_gltf.cpp
+  LIBS inkrig::document inkrig::io inkrig::test_support assimp::assimp)
 # Runs the Khronos validator (node tools/gltf-validator/validate.js) on the exports.
-inkrig_add_test(document gltf_validator SOURCES tst_gltf_validator.cpp rigged_samples.h
-  LIBS inkrig::document inkrig::io)
+inkrig_add_test(document gltf_validator SOURCES tst_gltf_validator.cpp
+  LIBS inkrig::document inkrig::io inkrig::test_support)
 target_compile_definitions(tst_document_gltf_validator PRIVATE
   INKRIG_GLTF_VALIDATOR="${INKRIG_SOURCE_DIR}/tools/gltf-validator/validate.js")

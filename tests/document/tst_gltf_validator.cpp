@@ -4,7 +4,7 @@
 
 #include "inkrig/document/write_mesh_file.h"
 #include "inkrig/document/write_rigged_gltf.h"
-#include "rigged_samples.h"
+#include "rig_fixtures.h"
 
 using namespace inkrig;
 using namespace inkrig::document;

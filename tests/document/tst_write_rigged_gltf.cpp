@@ -8,7 +8,7 @@
 
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/rig/pose.h"
-#include "rigged_samples.h"
+#include "rig_fixtures.h"
 
 using namespace inkrig;
 using namespace inkrig::document;

@@ -4,6 +4,7 @@
 
 #include "inkrig/io/read_outlines.h"
 #include "inkrig/rig/build_rig.h"
+#include "inkrig/rig/make_demo_motion.h"
 
 // Bundled samples and real shapes, meshed and rigged, for the rig tests.
 namespace inkrig::test {
@@ -24,6 +25,22 @@ inline Rigged rigFile(const QString& path, const rig::RigParams& params = {}, co
     auto rigs = rig::buildRig(*model, params);
     if (!rigs) qFatal("%s: %s", qPrintable(path), rigs.error().message.c_str());
     return {std::move(*model), std::move(*rigs)};
+}
+
+/// A file name under resources/sketches ("doll.json") or ../shared/data/shapes ("x.svg").
+inline QString fixturePath(const QString& name) {
+    return name.endsWith(".json") ? QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name : shapePath(name);
+}
+
+/// A rigged sample with the demo motion of its first shape, 2 s at 24 frames/s.
+struct RiggedSample : Rigged {
+    rig::SampledClip clip;
+};
+
+inline RiggedSample rigSample(const QString& name) {
+    RiggedSample sample{rigFile(fixturePath(name)), {}};
+    sample.clip = rig::makeDemoMotion(sample.rigs[0].skeleton, 2.0, 24.0);
+    return sample;
 }
 
 inline int countOrigin(const rig::Skeleton& skeleton, rig::JointOrigin origin) {
