@@ -6,6 +6,7 @@
 #include <QGuiApplication>
 
 #include "cli_common.h"
+#include "inkrig/base/tune_allocator.h"
 #include "mesh_command.h"
 #include "rig_command.h"
 
@@ -26,6 +27,7 @@ void printUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    inkrig::keepFreedMemoryForReuse();
     // Reading SVG drawings renders them (text needs a QGuiApplication for its fonts); the
     // tool never opens a window, so the offscreen platform does. That platform wants a
     // private runtime folder and complains on stderr without one.

@@ -11,7 +11,7 @@
 namespace inkrig::geometry {
 namespace {
 
-constexpr int kRelaxSweeps = 10;
+constexpr int kRelaxSweeps = 5;
 
 // Solves −Δh = 1 with the cotangent Laplacian and lumped areas on the given triangles, h = 0
 // on vertices below `fixed` (the contour). Only vertices the triangles use get a value.
@@ -41,10 +41,8 @@ Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points, const 
             const double weight = 0.5 * u.dot(w) / area2;  // ½ cot of the angle at corner k
             if (i >= 0) entries.emplace_back(i, i, weight);
             if (j >= 0) entries.emplace_back(j, j, weight);
-            if (i >= 0 && j >= 0) {
-                entries.emplace_back(i, j, -weight);
-                entries.emplace_back(j, i, -weight);
-            }
+            // SimplicialLDLT reads the lower triangle only.
+            if (i >= 0 && j >= 0) entries.emplace_back(std::max(i, j), std::min(i, j), -weight);
             if (unknown[t[k]] >= 0) rhs[unknown[t[k]]] += area2 / 6.0;
         }
     }
@@ -83,7 +81,7 @@ void relaxPoisson(const std::vector<Vec2>& points, const std::vector<Tri>& trian
             area[t[k]] += std::max(area2, 0.0) / 6.0;
         }
     }
-    constexpr double kDamping = 0.6;
+    constexpr double kDamping = 0.8;
     for (int sweep = 0; sweep < sweeps; ++sweep) {
         std::copy(area.begin(), area.end(), residual.begin());
         for (size_t f = 0; f < triangles.size(); ++f) {

@@ -20,8 +20,9 @@ SegmentGrid::SegmentGrid(const std::vector<Vec2>& points, const std::vector<int>
         }
     }
     const double n = static_cast<double>(std::max<size_t>(m_segments.size(), 1));
-    // About two segments per occupied cell, without letting a huge box make a huge grid.
-    m_cellSize = std::max(2.0 * length / n, box.sizes().maxCoeff() / 1024.0);
+    // About as many cells as segments over the whole box: a query from deep inside the shape
+    // then looks at a few rings of cells, not at (depth / spacing)² of them.
+    m_cellSize = std::max({2.0 * length / n, std::sqrt(box.volume() / n), box.sizes().maxCoeff() / 1024.0});
     if (!(m_cellSize > 0.0)) m_cellSize = 1.0;
     m_origin = box.min();
     m_width = std::max(1, static_cast<int>(std::ceil(box.sizes().x() / m_cellSize)) + 1);
