@@ -42,16 +42,7 @@ private slots:
         QVERIFY2(QFile::exists(INKRIG_GLTF_VALIDATOR), INKRIG_GLTF_VALIDATOR " is missing");
     }
 
-    void riggedExportIsValid_data() {
-        QTest::addColumn<QString>("name");
-        QTest::addColumn<bool>("animated");
-        // The egg is rigid (one joint); the person icon gives two shapes.
-        for (const char* name : {"doll.json", "hand.json", "sea_star.json", "robot.json",
-                                 "egg.json", "fontawesome_person.svg"}) {
-            QTest::addRow("%s, rig only", name) << QString(name) << false;
-            QTest::addRow("%s, animated", name) << QString(name) << true;
-        }
-    }
+    void riggedExportIsValid_data() { addExportSampleRows(); }
     void riggedExportIsValid() {
         QFETCH(QString, name);
         QFETCH(bool, animated);

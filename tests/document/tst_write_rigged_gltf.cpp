@@ -86,15 +86,7 @@ class TestWriteRiggedGltf : public QObject {
         return found->second;
     }
 
-    void addSamples() {
-        QTest::addColumn<QString>("name");
-        QTest::addColumn<bool>("animated");
-        for (const char* name : {"doll.json", "hand.json", "sea_star.json", "robot.json",
-                                 "egg.json", "fontawesome_person.svg"}) {
-            QTest::addRow("%s, rig only", name) << QString(name) << false;
-            QTest::addRow("%s, animated", name) << QString(name) << true;
-        }
-    }
+    void addSamples() { addExportSampleRows(); }
 
 private slots:
     void jointNodeNames() {

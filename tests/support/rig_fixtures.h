@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <QTest>
 
 #include "inkrig/io/read_outlines.h"
 #include "inkrig/rig/build_rig.h"
@@ -41,6 +42,17 @@ inline RiggedSample rigSample(const QString& name) {
     RiggedSample sample{rigFile(fixturePath(name)), {}};
     sample.clip = rig::makeDemoMotion(sample.rigs[0].skeleton, 2.0, 24.0);
     return sample;
+}
+
+/// Rows "<name>, rig only" and "<name>, animated" (columns name, animated) over the samples the
+/// export tests use: bundled sketches, a rigid egg (one joint) and a two-shape icon.
+inline void addExportSampleRows() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<bool>("animated");
+    for (const char* name : {"doll.json", "hand.json", "sea_star.json", "robot.json", "egg.json", "fontawesome_person.svg"}) {
+        QTest::addRow("%s, rig only", name) << QString(name) << false;
+        QTest::addRow("%s, animated", name) << QString(name) << true;
+    }
 }
 
 inline int countOrigin(const rig::Skeleton& skeleton, rig::JointOrigin origin) {

@@ -16,7 +16,4 @@ std::vector<Vec2> resampleClosedPolyline(const std::vector<Vec2>& polygon, doubl
 double distanceToSegment(const Vec2& a, const Vec2& b, const Vec2& p);
 double distanceToClosedPolyline(const std::vector<Vec2>& polygon, const Vec2& p);
 
-// Even-odd point in polygon; points exactly on an edge may go either way.
-bool polygonContains(const std::vector<Vec2>& polygon, const Vec2& p);
-
 }  // namespace inkrig::geometry

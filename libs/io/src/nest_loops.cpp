@@ -10,19 +10,6 @@ namespace {
 
 using geometry::Vec2;
 
-bool containsPoint(const std::vector<Vec2>& polygon, const Vec2& p) {
-    bool inside = false;
-    const size_t n = polygon.size();
-    for (size_t i = 0, j = n - 1; i < n; j = i++) {
-        const Vec2& a = polygon[i];
-        const Vec2& b = polygon[j];
-        if ((a.y() > p.y()) != (b.y() > p.y()) &&
-            p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-            inside = !inside;
-    }
-    return inside;
-}
-
 struct Loop {
     std::vector<Vec2> points;
     double area = 0.0;  // unsigned
@@ -75,7 +62,7 @@ NestedLoops nestLoops(std::vector<std::vector<Vec2>> input, double minSpeckFract
         for (size_t o = 0; o < outers.size(); ++o) {
             if (outers[o].area <= holes[h].area || !outers[o].box.contains(holes[h].box))
                 continue;
-            if (!containsPoint(outers[o].points, probe))
+            if (!geometry::polygonContains(outers[o].points, probe))
                 continue;
             if (!parent || outers[o].area < outers[*parent].area)
                 parent = o;

@@ -39,13 +39,29 @@ __attribute__((target("avx2,fma"))) inline void store3(float* out, __m128 value)
     _mm_store_ss(out + 2, _mm_movehl_ps(value, value));
 }
 
+// Vertex v moved by the blended matrix with columns c0 … c3 (x, y, z, 0 each); its normal
+// turned by the linear part and renormalised.
+__attribute__((target("avx2,fma"))) inline void transformVertex(__m128 c0, __m128 c1, __m128 c2, __m128 c3,
+                                                                const SkinningMesh& mesh, size_t v,
+                                                                float* positionsOut, float* normalsOut) {
+    const float* p = mesh.positions.data() + 3 * v;
+    const __m128 r = _mm_fmadd_ps(c0, _mm_broadcast_ss(p),
+                                  _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
+    store3(positionsOut + 3 * v, r);
+    if (normalsOut) {
+        const float* n = mesh.normals.data() + 3 * v;
+        const __m128 m = _mm_fmadd_ps(c0, _mm_broadcast_ss(n),
+                                      _mm_fmadd_ps(c1, _mm_broadcast_ss(n + 1), _mm_mul_ps(c2, _mm_broadcast_ss(n + 2))));
+        const __m128 length = _mm_sqrt_ps(_mm_dp_ps(m, m, 0x7f));
+        store3(normalsOut + 3 * v, _mm_div_ps(m, _mm_max_ps(length, _mm_set1_ps(1e-20f))));
+    }
+}
+
 // Linear blend skinning with AVX2: columns 0|1 and 2|3 of the blended matrix each fill one
 // 8-float register, so blending one influence is two fused multiply-adds.
 __attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh, const float* columns,
                                                         float* positionsOut, float* normalsOut) {
     const size_t count = mesh.vertexCount();
-    const float* positions = mesh.positions.data();
-    const float* normals = mesh.normals.data();
     for (size_t v = 0; v < count; ++v) {
         const auto& j = mesh.joints[v];
         const auto& w = mesh.weights[v];
@@ -58,19 +74,8 @@ __attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh
             c01 = _mm256_fmadd_ps(wk, _mm256_loadu_ps(columns + 16 * j[k]), c01);
             c23 = _mm256_fmadd_ps(wk, _mm256_loadu_ps(columns + 16 * j[k] + 8), c23);
         }
-        const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
-        const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
-        const float* p = positions + 3 * v;
-        const __m128 r = _mm_fmadd_ps(c0, _mm_broadcast_ss(p),
-                                      _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
-        store3(positionsOut + 3 * v, r);
-        if (normalsOut) {
-            const float* n = normals + 3 * v;
-            const __m128 m = _mm_fmadd_ps(c0, _mm_broadcast_ss(n),
-                                          _mm_fmadd_ps(c1, _mm_broadcast_ss(n + 1), _mm_mul_ps(c2, _mm_broadcast_ss(n + 2))));
-            const __m128 length = _mm_sqrt_ps(_mm_dp_ps(m, m, 0x7f));
-            store3(normalsOut + 3 * v, _mm_div_ps(m, _mm_max_ps(length, _mm_set1_ps(1e-20f))));
-        }
+        transformVertex(_mm256_castps256_ps128(c01), _mm256_extractf128_ps(c01, 1), _mm256_castps256_ps128(c23),
+                        _mm256_extractf128_ps(c23, 1), mesh, v, positionsOut, normalsOut);
     }
 }
 
@@ -81,8 +86,6 @@ __attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh
 __attribute__((target("avx512f,avx2,fma"))) void skinLinearAvx512(const SkinningMesh& mesh, const float* columns,
                                                                  float* positionsOut, float* normalsOut) {
     const size_t count = mesh.vertexCount();
-    const float* positions = mesh.positions.data();
-    const float* normals = mesh.normals.data();
     for (size_t v = 0; v < count; ++v) {
         const auto& j = mesh.joints[v];
         const auto& w = mesh.weights[v];
@@ -92,19 +95,8 @@ __attribute__((target("avx512f,avx2,fma"))) void skinLinearAvx512(const Skinning
         const __m512 m23 = _mm512_fmadd_ps(_mm512_set1_ps(w[3]), _mm512_loadu_ps(columns + 16 * j[3]),
                                            _mm512_mul_ps(_mm512_set1_ps(w[2]), _mm512_loadu_ps(columns + 16 * j[2])));
         const __m512 m = _mm512_add_ps(m01, m23);
-        const __m128 c0 = _mm512_castps512_ps128(m), c1 = _mm512_extractf32x4_ps(m, 1);
-        const __m128 c2 = _mm512_extractf32x4_ps(m, 2), c3 = _mm512_extractf32x4_ps(m, 3);
-        const float* p = positions + 3 * v;
-        const __m128 r = _mm_fmadd_ps(c0, _mm_broadcast_ss(p),
-                                      _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
-        store3(positionsOut + 3 * v, r);
-        if (normalsOut) {
-            const float* n = normals + 3 * v;
-            const __m128 nm = _mm_fmadd_ps(c0, _mm_broadcast_ss(n),
-                                           _mm_fmadd_ps(c1, _mm_broadcast_ss(n + 1), _mm_mul_ps(c2, _mm_broadcast_ss(n + 2))));
-            const __m128 length = _mm_sqrt_ps(_mm_dp_ps(nm, nm, 0x7f));
-            store3(normalsOut + 3 * v, _mm_div_ps(nm, _mm_max_ps(length, _mm_set1_ps(1e-20f))));
-        }
+        transformVertex(_mm512_castps512_ps128(m), _mm512_extractf32x4_ps(m, 1), _mm512_extractf32x4_ps(m, 2),
+                        _mm512_extractf32x4_ps(m, 3), mesh, v, positionsOut, normalsOut);
     }
 }
 

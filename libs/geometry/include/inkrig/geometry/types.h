@@ -27,4 +27,7 @@ struct Outline {
 /// Twice the signed area of a closed polygon: positive when counter-clockwise.
 double signedArea2(const std::vector<Vec2>& polygon);
 
+/// Even-odd point-in-polygon test; a point exactly on an edge may go either way.
+bool polygonContains(const std::vector<Vec2>& polygon, const Vec2& p);
+
 }  // namespace inkrig::geometry
