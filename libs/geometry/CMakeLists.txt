@@ -6,10 +6,10 @@ inkrig_add_library(geometry SOURCES
   src/inflate_smooth.cpp
   src/inflate_teddy.cpp
   src/lift_height_field.cpp
+  src/nearest_sample_tree.cpp
   src/oval_layout.cpp
   src/polyline.cpp
   src/prune_chordal_axis.cpp
-  src/segment_grid.cpp
   src/surface.cpp
   src/triangulate_shape.cpp
   src/types.cpp)

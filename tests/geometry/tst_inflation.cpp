@@ -100,13 +100,20 @@ private slots:
     }
 
     void smoothDiscIsAHalfEllipsoid() {
-        // On a disc h = (R² − r²)/4, so the top is at R/√2. The coarse solve over-estimates a
-        // disc's h by a few percent (a strip is exact); 6% of the height is the promise.
+        // On a disc h = (R² − r²)/4, so the top is at R/√2. The coarse solve on the spine
+        // triangulation puts it higher (a third more h at the centre of a fan), never lower;
+        // every cross-section stays a quarter ellipse: z² / top² + r² / R² = 1.
         InflationParams params;
         const Model model = buildOrDie({circle(100)}, params);
-        const double expected = 100.0 / std::sqrt(2.0);
-        QVERIFY2(std::abs(maxHeight(model.shapes[0].surface) - expected) < 0.06 * expected,
-                 qPrintable(QString::number(maxHeight(model.shapes[0].surface))));
+        const Surface& s = model.shapes[0].surface;
+        const double top = maxHeight(s), expected = 100.0 / std::sqrt(2.0);
+        QVERIFY2(top >= expected && top <= 1.2 * expected, qPrintable(QString::number(top)));
+        for (const Vec3& p : s.positions) {
+            if (p.z() <= 0) continue;
+            const double r = p.head<2>().norm();
+            QVERIFY2(std::abs(p.z() * p.z() / (top * top) + r * r / 1e4 - 1.0) < 0.08,
+                     qPrintable(QString("r %1 z %2").arg(r).arg(p.z())));
+        }
     }
 
     void teddyNodesStandAtTheirRadius() {

@@ -104,23 +104,19 @@ Result<Surface> inflateSmooth(const Triangulation& tri, const PrunedAxis& axis,
                               const InflationParams& params) {
     OvalLayout layout = buildOvalLayout(tri, axis, params.rings);
     const int P = static_cast<int>(tri.points.size());
-    // h is smooth inside and linear at the contour, so the coarse layout (axis nodes and one
-    // sample per ray) resolves it; the steep √h profile is then evaluated on every sample.
-    auto coarse = solvePoisson(layout.points, layout.coarseTriangles, P);
+    // h is smooth inside, so a coarse solve on the shape's own spine triangulation (axis nodes
+    // and contour samples) finds it at the nodes: exactly across a strip, where it is the 1D
+    // problem, and a third too high at the centre of a disc. Along each ray h then falls as
+    // h₀(1 − t²), the exact profile across a strip (and an elliptic √h), and the sweeps on the
+    // full layout smooth what the coarse solve left where rays meet at junctions.
+    auto coarse = solvePoisson(layout.points, axis.spineTriangles, P);
     if (!coarse) return std::unexpected(coarse.error());
     std::vector<double>& h = *coarse;
-
-    // Along a ray h is close to quadratic in the ray parameter t (exactly so across a strip):
-    // h(t) = (1 − t)(h₀ + βt), through the node (t = 0), the mid sample and the contour (t = 1).
-    const double tm = layout.rayParameter[layout.midRing];
     for (const OvalLayout::Ray& ray : layout.rays) {
         const double h0 = h[ray.node];
-        const double hm = h[ray.first + layout.midRing - 1];
-        const double beta = std::max((hm / (1.0 - tm) - h0) / tm, -h0);
         for (int k = 1; k < layout.rings; ++k) {
-            if (k == layout.midRing) continue;
             const double t = layout.rayParameter[k];
-            h[ray.first + k - 1] = (1.0 - t) * (h0 + beta * t);
+            h[ray.first + k - 1] = h0 * (1.0 - t * t);
         }
     }
     relaxPoisson(layout.points, layout.triangles, P, kRelaxSweeps, h);

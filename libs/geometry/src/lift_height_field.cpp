@@ -3,19 +3,6 @@
 
 namespace inkrig::geometry {
 
-std::vector<Vec3> vertexNormals(const std::vector<Vec3>& positions, const std::vector<Tri>& triangles) {
-    std::vector<Vec3> normals(positions.size(), Vec3::Zero());
-    for (const Tri& t : triangles) {
-        const Vec3 n = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
-        for (int v : t) normals[v] += n;
-    }
-    for (Vec3& n : normals) {
-        const double length = n.norm();
-        n = length > 0.0 ? Vec3(n / length) : Vec3::UnitZ();
-    }
-    return normals;
-}
-
 Result<Surface> liftHeightField(const HeightField& field, const Triangulation& tri) {
     const int rim = static_cast<int>(tri.points.size());
     const int front = static_cast<int>(field.points.size());
@@ -40,10 +27,23 @@ Result<Surface> liftHeightField(const HeightField& field, const Triangulation& t
     for (const Tri& t : field.triangles) surface.triangles.push_back(t);
     for (const Tri& t : field.triangles) surface.triangles.push_back({backOf(t[0]), backOf(t[2]), backOf(t[1])});
 
-    for (const Tri& t : surface.triangles)
+    // Area-weighted normals. The back mirrors the front, so only the front is summed: a back
+    // vertex takes its front twin's normal with z negated, and on the rim, where front and
+    // back triangles meet, the z parts cancel and the normal lies in the sketch plane.
+    std::vector<Vec3> sum(front, Vec3::Zero());
+    for (const Tri& t : field.triangles) {
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
             return fail(ErrorCode::SurfaceFailed, "the surface has a triangle with a repeated corner");
-    surface.normals = vertexNormals(surface.positions, surface.triangles);
+        const Vec3 n = (surface.positions[t[1]] - surface.positions[t[0]]).cross(surface.positions[t[2]] - surface.positions[t[0]]);
+        for (int v : t) sum[v] += n;
+    }
+    auto unit = [](const Vec3& n) { return n.squaredNorm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ(); };
+    surface.normals.resize(surface.positions.size());
+    for (int v = 0; v < front; ++v) surface.normals[v] = unit(v < rim ? Vec3(sum[v].x(), sum[v].y(), 0.0) : sum[v]);
+    for (int v = rim; v < front; ++v) {
+        const Vec3& n = surface.normals[v];
+        surface.normals[v + front - rim] = Vec3(n.x(), n.y(), -n.z());
+    }
     return surface;
 }
 

@@ -21,9 +21,6 @@ struct HeightField {
 // area-weighted vertex normals. The result is closed and 2-manifold when the height field
 // tiles the shape and is positive inside; tests check that with checkSurface() and OpenMesh.
 // Fails with SurfaceFailed on a triangle with a repeated corner.
-// #V unit normals, weighted by the area of the triangles around each vertex.
-std::vector<Vec3> vertexNormals(const std::vector<Vec3>& positions, const std::vector<Tri>& triangles);
-
 Result<Surface> liftHeightField(const HeightField& field, const Triangulation& triangulation);
 
 }  // namespace inkrig::geometry

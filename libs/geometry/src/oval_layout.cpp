@@ -11,7 +11,6 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
     const int N = static_cast<int>(axis.nodes.size());
     OvalLayout layout;
     layout.rings = rings;
-    layout.midRing = rings / 2;
     layout.points.reserve(P + N + axis.spineTriangles.size() * (rings - 1));
     for (int v = 0; v < P; ++v) {
         layout.points.push_back(tri.points[v]);
@@ -50,9 +49,7 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
         return ids;
     };
 
-    const int m = layout.midRing;
     layout.triangles.reserve(axis.spineTriangles.size() * 2 * rings);
-    layout.coarseTriangles.reserve(axis.spineTriangles.size() * 4);
     for (const Tri& t : axis.spineTriangles) {
         const int nodeCorners = (t[0] >= P) + (t[1] >= P) + (t[2] >= P);
         if (nodeCorners == 1) {
@@ -67,9 +64,6 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
                 layout.triangles.push_back({a[k], a[k + 1], b[k + 1]});
                 layout.triangles.push_back({a[k], b[k + 1], b[k]});
             }
-            layout.coarseTriangles.push_back({s, a[m], b[m]});
-            layout.coarseTriangles.push_back({a[m], a[rings], b[rings]});
-            layout.coarseTriangles.push_back({a[m], b[rings], b[m]});
         } else {
             // (s1, s2, c): a strip between two rays that meet at the contour sample.
             int r = 0;
@@ -82,9 +76,6 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
                 layout.triangles.push_back({a[k], b[k + 1], a[k + 1]});
             }
             layout.triangles.push_back({a[rings - 1], b[rings - 1], c});
-            layout.coarseTriangles.push_back({a[0], b[0], b[m]});
-            layout.coarseTriangles.push_back({a[0], b[m], a[m]});
-            layout.coarseTriangles.push_back({a[m], b[m], c});
         }
     }
     return layout;

@@ -24,9 +24,6 @@ struct OvalLayout {
     std::vector<Ray> rays;
     std::vector<double> rayParameter;  // #rings + 1: sin θ_k, from 0 (node) to 1 (contour)
     int rings = 0;
-    // The same tiling with only the samples at k = midRing: a coarse mesh of the shape.
-    int midRing = 0;
-    std::vector<Tri> coarseTriangles;
 };
 
 OvalLayout buildOvalLayout(const Triangulation& triangulation, const PrunedAxis& axis, int rings);

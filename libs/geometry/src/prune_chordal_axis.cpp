@@ -1,8 +1,9 @@
 #include "inkrig/geometry/prune_chordal_axis.h"
 
 #include <algorithm>
+#include <limits>
 
-#include "segment_grid.h"
+#include "nearest_sample_tree.h"
 
 namespace inkrig::geometry {
 namespace {
@@ -47,9 +48,10 @@ public:
     void growBranch(int terminal, bool prune) {
         std::vector<Frontier> path{{terminal, internalEdgeOfTerminal(m_tri, terminal)}};
         int junction = -1;
+        CircleBound bound;
         while (prune) {
             const Frontier f = path.back();
-            if (!regionInsideCircle(path, f)) break;
+            if (!regionInsideCircle(path, f, bound)) break;
             const int next = m_tri.neighbors[f.triangle][f.edge];
             if (m_branchOf[next] >= 0 || m_tri.classes[next] == TriangleClass::Terminal) break;
             if (m_tri.classes[next] == TriangleClass::Junction) {
@@ -97,14 +99,31 @@ private:
         return 0.5 * (corner(f.triangle, f.edge + 1) + corner(f.triangle, f.edge + 2));
     }
 
-    bool regionInsideCircle(const std::vector<Frontier>& path, const Frontier& f) const {
+    // The farthest region vertex from the centre of the last exact test: with the triangle
+    // inequality it bounds the region's distance from a nearby new centre, so the region is
+    // only walked again when the bound does not settle the test. Without this the test is
+    // quadratic in the region's size, and regions grow with the sample density.
+    struct CircleBound {
+        Vec2 center = Vec2::Zero();
+        double farthest = -1.0;  // < 0: no exact test yet
+        size_t triangles = 0;    // path entries the test covered
+    };
+
+    bool regionInsideCircle(const std::vector<Frontier>& path, const Frontier& f, CircleBound& bound) const {
         const Vec2 center = midpoint(f);
         const double radius = 0.5 * (corner(f.triangle, f.edge + 1) - corner(f.triangle, f.edge + 2)).norm();
         const double limit = radius * (1.0 + kCircleTolerance);
+        if (bound.farthest >= 0.0) {
+            double farthest = bound.farthest + (center - bound.center).norm();
+            for (size_t i = bound.triangles; i < path.size(); ++i)
+                for (int k = 0; k < 3; ++k) farthest = std::max(farthest, (corner(path[i].triangle, k) - center).norm());
+            if (farthest <= limit) return true;
+        }
+        double farthest = 0.0;
         for (const Frontier& step : path)
-            for (int k = 0; k < 3; ++k)
-                if ((corner(step.triangle, k) - center).norm() > limit) return false;
-        return true;
+            for (int k = 0; k < 3; ++k) farthest = std::max(farthest, (corner(step.triangle, k) - center).norm());
+        bound = {center, farthest, path.size()};
+        return farthest <= limit;
     }
 
     bool fanValid(const std::vector<Frontier>& path, const Vec2& center) const {
@@ -209,9 +228,14 @@ PrunedAxis Pruner::finish() const {
         }
     }
 
-    const SegmentGrid grid(tri.points, tri.loopStart);
+    // A node's radius is its distance to the nearest contour sample (the paper's elevation).
+    const NearestSampleTree samples(tri.points);
     result.radius.reserve(result.nodes.size());
-    for (const AxisNode& node : result.nodes) result.radius.push_back(grid.distance(node.position));
+    for (const AxisNode& node : result.nodes) {
+        double nearCorner = std::numeric_limits<double>::infinity();  // the node's own triangle
+        for (int v : tri.triangles[node.triangle]) nearCorner = std::min(nearCorner, (tri.points[v] - node.position).norm());
+        result.radius.push_back(samples.distance(node.position, nearCorner));
+    }
     return result;
 }
 

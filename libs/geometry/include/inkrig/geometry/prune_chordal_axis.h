@@ -29,7 +29,7 @@ struct PrunedBranch {
 struct PrunedAxis {
     std::vector<AxisNode> nodes;
     std::vector<int> chordalNode;     ///< index into ChordalAxis::nodes
-    std::vector<double> radius;       ///< distance to the nearest contour point, sketch units
+    std::vector<double> radius;       ///< distance to the nearest contour sample, sketch units
     std::vector<int> mergedBranches;  ///< pruned branches merged into this node's fan
     std::vector<std::array<int, 2>> edges;
     std::vector<PrunedBranch> branches;
