@@ -19,7 +19,8 @@ ContourSet lobsterContours(int samples) {
     InflationParams params;
     params.spacing = lobsterSpacingFor(samples);
     auto set = buildContours(lobsterOutlines(), params);
-    if (!set) std::abort();
+    if (!set)
+        std::abort();
     return std::move(*set);
 }
 
@@ -27,10 +28,12 @@ int contourSamples(double spacing) {
     InflationParams params;
     params.spacing = spacing;
     auto set = buildContours(lobsterOutlines(), params);
-    if (!set) std::abort();
+    if (!set)
+        std::abort();
     int total = 0;
     for (const auto& shape : set->shapes)
-        for (const auto& loop : shape.loops) total += static_cast<int>(loop.size());
+        for (const auto& loop : shape.loops)
+            total += static_cast<int>(loop.size());
     return total;
 }
 
@@ -38,7 +41,8 @@ int contourSamples(double spacing) {
 void BM_BareCgalCdt(benchmark::State& state) {
     const ContourSet set = lobsterContours(static_cast<int>(state.range(0)));
     const auto& polygon = set.shapes[0].loops[0];
-    for (auto _ : state) benchmark::DoNotOptimize(bareCdt(polygon));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(bareCdt(polygon));
     state.counters["samples"] = static_cast<double>(polygon.size());
     state.SetComplexityN(static_cast<int64_t>(polygon.size()));
 }
@@ -63,18 +67,24 @@ void runPipeline(benchmark::State& state, InflationMode mode) {
     state.counters["vertices"] = static_cast<double>(vertices);
     state.SetComplexityN(static_cast<int64_t>(samples));
 }
-void BM_PipelineSmooth(benchmark::State& state) { runPipeline(state, InflationMode::Smooth); }
-void BM_PipelineTeddy(benchmark::State& state) { runPipeline(state, InflationMode::Teddy); }
+void BM_PipelineSmooth(benchmark::State& state) {
+    runPipeline(state, InflationMode::Smooth);
+}
+void BM_PipelineTeddy(benchmark::State& state) {
+    runPipeline(state, InflationMode::Teddy);
+}
 
 // Stages one at a time, on the 243-sample lobster.
 void BM_StageContours(benchmark::State& state) {
     InflationParams params;
     params.spacing = lobsterSpacingFor(243);
-    for (auto _ : state) benchmark::DoNotOptimize(buildContours(lobsterOutlines(), params));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(buildContours(lobsterOutlines(), params));
 }
 void BM_StageTriangulate(benchmark::State& state) {
     const ContourSet set = lobsterContours(243);
-    for (auto _ : state) benchmark::DoNotOptimize(triangulateShape(set.shapes[0]));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(triangulateShape(set.shapes[0]));
 }
 void BM_StageAxisAndPruning(benchmark::State& state) {
     const ContourSet set = lobsterContours(243);
@@ -93,14 +103,39 @@ void runInflate(benchmark::State& state, InflationMode mode) {
         benchmark::DoNotOptimize(mode == InflationMode::Smooth ? inflateSmooth(tri, pruned, params)
                                                                : inflateTeddy(tri, pruned, params));
 }
-void BM_StageInflateSmooth(benchmark::State& state) { runInflate(state, InflationMode::Smooth); }
-void BM_StageInflateTeddy(benchmark::State& state) { runInflate(state, InflationMode::Teddy); }
+void BM_StageInflateSmooth(benchmark::State& state) {
+    runInflate(state, InflationMode::Smooth);
+}
+void BM_StageInflateTeddy(benchmark::State& state) {
+    runInflate(state, InflationMode::Teddy);
+}
 
 }  // namespace
 
-BENCHMARK(BM_BareCgalCdt)->Arg(243)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
-BENCHMARK(BM_PipelineSmooth)->Arg(243)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
-BENCHMARK(BM_PipelineTeddy)->Arg(243)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_BareCgalCdt)
+    ->Arg(243)
+    ->Arg(250)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_PipelineSmooth)
+    ->Arg(243)
+    ->Arg(250)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_PipelineTeddy)
+    ->Arg(243)
+    ->Arg(250)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oNLogN);
 BENCHMARK(BM_StageContours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StageTriangulate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StageAxisAndPruning)->Unit(benchmark::kMicrosecond);
@@ -112,7 +147,8 @@ const std::vector<geometry::Outline>& lobsterOutlines() {
         const QString path = QString(INKRIG_RESOURCES_DIR) + "/sketches/lobster.json";
         auto file = io::readOutlines(path);
         if (!file) {
-            std::fprintf(stderr, "cannot read %s: %s\n", qPrintable(path), file.error().message.c_str());
+            std::fprintf(stderr, "cannot read %s: %s\n", qPrintable(path),
+                         file.error().message.c_str());
             std::exit(1);
         }
         return file->outlines;
@@ -125,8 +161,10 @@ double lobsterSpacingFor(int samples) {
     double lo = 1e-3, hi = 1e3;
     for (int i = 0; i < 60; ++i) {
         const double mid = std::sqrt(lo * hi);
-        if (contourSamples(mid) > samples) lo = mid;
-        else hi = mid;
+        if (contourSamples(mid) > samples)
+            lo = mid;
+        else
+            hi = mid;
     }
     return hi;
 }

@@ -59,7 +59,8 @@ const BigSkin& bigSkin() {
                 big.mesh.normals.push_back(small.normals[3 * s + k]);
             }
             std::array<std::uint16_t, kMaxInfluences> j{};
-            for (auto& index : j) index = static_cast<std::uint16_t>(random() % joints);
+            for (auto& index : j)
+                index = static_cast<std::uint16_t>(random() % joints);
             big.mesh.joints.push_back(j);
             big.mesh.weights.push_back({0.4f, 0.3f, 0.2f, 0.1f});
         }
@@ -102,7 +103,8 @@ void BM_SkinDualQuaternion100k(benchmark::State& state) {
     std::vector<float> out(skin.mesh.positions.size()), normals(skin.mesh.normals.size());
     const bool withNormals = state.range(0) != 0;
     for (auto _ : state) {
-        skinDualQuaternion(skin.mesh, skin.matrices, out.data(), withNormals ? normals.data() : nullptr);
+        skinDualQuaternion(skin.mesh, skin.matrices, out.data(),
+                           withNormals ? normals.data() : nullptr);
         benchmark::ClobberMemory();
     }
     state.SetLabel(withNormals ? "positions and normals" : "positions");

@@ -8,7 +8,9 @@ namespace inkrig::cli {
 
 InflationOptions::InflationOptions(QCommandLineParser& parser)
     : m_mode("mode", "Inflation: smooth (default) or teddy (the paper's).", "mode", "smooth"),
-      m_spacing("spacing", "Contour sample spacing in sketch units (default: 1.1% of each shape's size).", "S"),
+      m_spacing("spacing",
+                "Contour sample spacing in sketch units (default: 1.1% of each shape's size).",
+                "S"),
       m_rings("rings", "Samples per quarter cross-section (default 4).", "N"),
       m_amount("amount", "Inflation height scale (default 1 = round).", "A"),
       m_noPrune("no-prune", "Keep every chordal-axis branch (no Teddy pruning)."),
@@ -16,15 +18,21 @@ InflationOptions::InflationOptions(QCommandLineParser& parser)
     parser.addOptions({m_mode, m_spacing, m_rings, m_amount, m_noPrune, m_keepHoles});
 }
 
-std::expected<geometry::InflationParams, QString> InflationOptions::read(const QCommandLineParser& parser) const {
+std::expected<geometry::InflationParams, QString> InflationOptions::read(
+    const QCommandLineParser& parser) const {
     geometry::InflationParams params;
     const QString mode = parser.value(m_mode);
-    if (mode == "smooth") params.mode = geometry::InflationMode::Smooth;
-    else if (mode == "teddy") params.mode = geometry::InflationMode::Teddy;
-    else return std::unexpected("unknown --mode '" + mode + "': use smooth or teddy");
+    if (mode == "smooth")
+        params.mode = geometry::InflationMode::Smooth;
+    else if (mode == "teddy")
+        params.mode = geometry::InflationMode::Teddy;
+    else
+        return std::unexpected("unknown --mode '" + mode + "': use smooth or teddy");
     bool ok = true;
-    if (parser.isSet(m_spacing) && !((params.spacing = parser.value(m_spacing).toDouble(&ok)) > 0 && ok))
-        return std::unexpected("--spacing needs a positive number, got '" + parser.value(m_spacing) + "'");
+    if (parser.isSet(m_spacing) &&
+        !((params.spacing = parser.value(m_spacing).toDouble(&ok)) > 0 && ok))
+        return std::unexpected("--spacing needs a positive number, got '" +
+                               parser.value(m_spacing) + "'");
     if (parser.isSet(m_rings) && !((params.rings = parser.value(m_rings).toInt(&ok)), ok))
         return std::unexpected("--rings needs a whole number, got '" + parser.value(m_rings) + "'");
     if (parser.isSet(m_amount) && !((params.amount = parser.value(m_amount).toDouble(&ok)), ok))
@@ -40,22 +48,25 @@ void printError(const Error& error) {
 }
 
 void printWarnings(const Warnings& warnings) {
-    for (const Warning& w : warnings) std::fprintf(stderr, "inkrig: warning: %s\n", w.message.c_str());
+    for (const Warning& w : warnings)
+        std::fprintf(stderr, "inkrig: warning: %s\n", w.message.c_str());
 }
 
 int usageError(const QString& command, const QString& message) {
-    std::fprintf(stderr, "inkrig %s: %s\nTry 'inkrig %s --help'.\n", qPrintable(command), qPrintable(message),
-                 qPrintable(command));
+    std::fprintf(stderr, "inkrig %s: %s\nTry 'inkrig %s --help'.\n", qPrintable(command),
+                 qPrintable(message), qPrintable(command));
     return kExitBadInput;
 }
 
 std::optional<int> parseCommandLine(QCommandLineParser& parser, const QString& command,
                                     const QString& synopsis, const QStringList& arguments) {
     parser.addHelpOption();
-    if (!parser.parse(QStringList{"inkrig " + command} + arguments)) return usageError(command, parser.errorText());
+    if (!parser.parse(QStringList{"inkrig " + command} + arguments))
+        return usageError(command, parser.errorText());
     if (parser.isSet("help")) {
         QString help = parser.helpText();
-        help.replace("inkrig " + command + " [options]", "inkrig " + command + " [options] " + synopsis);
+        help.replace("inkrig " + command + " [options]",
+                     "inkrig " + command + " [options] " + synopsis);
         std::fputs(qPrintable(help), stdout);
         return kExitOk;
     }
@@ -64,7 +75,8 @@ std::optional<int> parseCommandLine(QCommandLineParser& parser, const QString& c
 
 Result<io::OutlineFile> readInput(const QString& path) {
     auto file = io::readOutlines(path);
-    if (file) printWarnings(file->warnings);
+    if (file)
+        printWarnings(file->warnings);
     return file;
 }
 

@@ -31,9 +31,11 @@ int main(int argc, char** argv) {
     // Reading SVG drawings renders them (text needs a QGuiApplication for its fonts); the
     // tool never opens a window, so the offscreen platform does. That platform wants a
     // private runtime folder and complains on stderr without one.
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-        const QString runtime = QDir::tempPath() + "/inkrig-runtime-" + qEnvironmentVariable("USER", "user");
+        const QString runtime =
+            QDir::tempPath() + "/inkrig-runtime-" + qEnvironmentVariable("USER", "user");
         if (QDir().mkpath(runtime) &&
             QFile::setPermissions(runtime, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
             qputenv("XDG_RUNTIME_DIR", runtime.toLocal8Bit());
@@ -46,8 +48,10 @@ int main(int argc, char** argv) {
             return inkrig::cli::kExitBadInput;
         }
         const QString command = arguments.takeFirst();
-        if (command == "mesh") return inkrig::cli::runMeshCommand(arguments);
-        if (command == "rig") return inkrig::cli::runRigCommand(arguments);
+        if (command == "mesh")
+            return inkrig::cli::runMeshCommand(arguments);
+        if (command == "rig")
+            return inkrig::cli::runRigCommand(arguments);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return inkrig::cli::kExitOk;

@@ -5,9 +5,9 @@
 
 #include <QCommandLineParser>
 
+#include "cli_common.h"
 #include "inkrig/document/write_mesh_file.h"
 #include "inkrig/geometry/build_model.h"
-#include "cli_common.h"
 
 namespace inkrig::cli {
 
@@ -21,16 +21,21 @@ int runMeshCommand(const QStringList& arguments) {
     const QCommandLineOption output({"o", "output"}, "Mesh file to write.", "file");
     parser.addOption(output);
     const InflationOptions inflation(parser);
-    if (auto done = parseCommandLine(parser, "mesh", "<input> -o <out>", arguments)) return *done;
+    if (auto done = parseCommandLine(parser, "mesh", "<input> -o <out>", arguments))
+        return *done;
     const QStringList positional = parser.positionalArguments();
-    if (positional.size() != 1) return usageError("mesh", "expected one input file");
-    if (!parser.isSet(output)) return usageError("mesh", "missing the output file (-o out.obj)");
+    if (positional.size() != 1)
+        return usageError("mesh", "expected one input file");
+    if (!parser.isSet(output))
+        return usageError("mesh", "missing the output file (-o out.obj)");
     const QString inputPath = positional.front();
     const QString outputPath = parser.value(output);
     if (!document::meshFileFormatForPath(outputPath))
-        return usageError("mesh", "cannot write '" + outputPath + "': use a .obj, .ply, .stl or .glb file name");
+        return usageError(
+            "mesh", "cannot write '" + outputPath + "': use a .obj, .ply, .stl or .glb file name");
     const auto params = inflation.read(parser);
-    if (!params) return usageError("mesh", params.error());
+    if (!params)
+        return usageError("mesh", params.error());
 
     auto file = readInput(inputPath);
     if (!file) {
@@ -57,10 +62,11 @@ int runMeshCommand(const QStringList& arguments) {
         vertices += shape.surface.positions.size();
         triangles += shape.surface.triangles.size();
     }
-    std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath), file->outlines.size(),
-                file->outlines.size() == 1 ? "" : "s");
+    std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath),
+                file->outlines.size(), file->outlines.size() == 1 ? "" : "s");
     std::printf("shapes           %zu\n", model->shapes.size());
-    std::printf("contour samples  %zu (spacing %.3g)\n", samples, model->shapes.front().shape.spacing);
+    std::printf("contour samples  %zu (spacing %.3g)\n", samples,
+                model->shapes.front().shape.spacing);
     std::printf("vertices         %zu\n", vertices);
     std::printf("triangles        %zu\n", triangles);
     std::printf("mode             %s\n", qPrintable(inflation.modeName(parser)));

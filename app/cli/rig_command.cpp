@@ -23,61 +23,84 @@ constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 QString originName(rig::JointOrigin origin) {
     switch (origin) {
-        case rig::JointOrigin::Root: return "root";
-        case rig::JointOrigin::Limb: return "limb";
-        case rig::JointOrigin::Connection: return "connection";
-        case rig::JointOrigin::Chain: return "chain";
-        case rig::JointOrigin::Manual: return "manual";
+        case rig::JointOrigin::Root:
+            return "root";
+        case rig::JointOrigin::Limb:
+            return "limb";
+        case rig::JointOrigin::Connection:
+            return "connection";
+        case rig::JointOrigin::Chain:
+            return "chain";
+        case rig::JointOrigin::Manual:
+            return "manual";
     }
     return "unknown";
 }
 
-QJsonArray point(const geometry::Vec3& p) { return {p.x(), p.y(), p.z()}; }
+QJsonArray point(const geometry::Vec3& p) {
+    return {p.x(), p.y(), p.z()};
+}
 
 // The skeleton report (documented in the README, "Rig report").
 QByteArray rigReport(const std::vector<rig::ShapeRig>& rigs) {
     QJsonArray shapes;
     for (size_t s = 0; s < rigs.size(); ++s) {
         const rig::Skeleton& skeleton = rigs[s].skeleton;
-        auto name = [&](int joint) { return QString::fromStdString(document::riggedJointNodeName(static_cast<int>(s), skeleton.joints[joint].name)); };
+        auto name = [&](int joint) {
+            return QString::fromStdString(
+                document::riggedJointNodeName(static_cast<int>(s), skeleton.joints[joint].name));
+        };
         QJsonArray joints, bones;
         for (int j = 0; j < static_cast<int>(skeleton.joints.size()); ++j) {
             const rig::Joint& joint = skeleton.joints[j];
             QJsonObject limits;
             if (joint.type == rig::JointType::Hinge) {
-                limits = {{"min", joint.limits.minAngle * kDegrees}, {"max", joint.limits.maxAngle * kDegrees}};
+                limits = {{"min", joint.limits.minAngle * kDegrees},
+                          {"max", joint.limits.maxAngle * kDegrees}};
             } else {
-                limits = {{"swing", joint.limits.swing * kDegrees}, {"twist", joint.limits.twist * kDegrees}};
+                limits = {{"swing", joint.limits.swing * kDegrees},
+                          {"twist", joint.limits.twist * kDegrees}};
             }
             const geometry::Vec3 axis = joint.orientation * geometry::Vec3::UnitZ();
-            QJsonObject entry{{"name", name(j)},
-                              {"parent", joint.parent >= 0 ? QJsonValue(name(joint.parent)) : QJsonValue()},
-                              {"position", point(joint.position)},
-                              {"type", joint.type == rig::JointType::Hinge ? "hinge" : "ball"},
-                              {"origin", originName(joint.origin)},
-                              {"limits", limits}};
-            if (joint.type == rig::JointType::Hinge) entry["axis"] = point(axis);
+            QJsonObject entry{
+                {"name", name(j)},
+                {"parent", joint.parent >= 0 ? QJsonValue(name(joint.parent)) : QJsonValue()},
+                {"position", point(joint.position)},
+                {"type", joint.type == rig::JointType::Hinge ? "hinge" : "ball"},
+                {"origin", originName(joint.origin)},
+                {"limits", limits}};
+            if (joint.type == rig::JointType::Hinge)
+                entry["axis"] = point(axis);
             joints.append(entry);
         }
         for (const rig::Bone& bone : skeleton.bones) {
             QJsonArray points;
-            for (const rig::BoneFrame& frame : bone.frames) points.append(point(frame.position));
-            bones.append(QJsonObject{{"joint", name(bone.joint)},
-                                     {"end", bone.endJoint >= 0 ? QJsonValue(name(bone.endJoint)) : QJsonValue()},
-                                     {"length", bone.length},
-                                     {"points", points}});
+            for (const rig::BoneFrame& frame : bone.frames)
+                points.append(point(frame.position));
+            bones.append(QJsonObject{
+                {"joint", name(bone.joint)},
+                {"end", bone.endJoint >= 0 ? QJsonValue(name(bone.endJoint)) : QJsonValue()},
+                {"length", bone.length},
+                {"points", points}});
         }
-        shapes.append(QJsonObject{{"root", name(0)}, {"rigid", skeleton.joints.size() == 1}, {"joints", joints}, {"bones", bones}});
+        shapes.append(QJsonObject{{"root", name(0)},
+                                  {"rigid", skeleton.joints.size() == 1},
+                                  {"joints", joints},
+                                  {"bones", bones}});
     }
-    return QJsonDocument(QJsonObject{{"format", "inkrig-rig-report"}, {"version", 1}, {"units", "sketch"},
-                                     {"angles", "degrees"}, {"shapes", shapes}})
+    return QJsonDocument(QJsonObject{{"format", "inkrig-rig-report"},
+                                     {"version", 1},
+                                     {"units", "sketch"},
+                                     {"angles", "degrees"},
+                                     {"shapes", shapes}})
         .toJson(QJsonDocument::Indented);
 }
 
 Result<void> writeAtomically(const QString& path, const QByteArray& content) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(content) != content.size() || !file.commit())
-        return fail(ErrorCode::WriteFailed, "cannot write '" + path.toStdString() + "': " + file.errorString().toStdString());
+        return fail(ErrorCode::WriteFailed, "cannot write '" + path.toStdString() +
+                                                "': " + file.errorString().toStdString());
     return {};
 }
 
@@ -90,31 +113,46 @@ int runRigCommand(const QStringList& arguments) {
         "rigged binary glTF (.glb) for Blender, Godot, three.js and game engines.");
     parser.addPositionalArgument("input", "Outline file, SVG or image.");
     const QCommandLineOption output({"o", "output"}, "The .glb file to write.", "file");
-    const QCommandLineOption sensitivity("sensitivity", "Joint sensitivity: above 1 finds more joints, below 1 fewer (default 1, the paper's rule).", "S");
-    const QCommandLineOption weights("weights", "Skin weights: smooth (default) or paper.", "method", "smooth");
-    const QCommandLineOption demoMotion("demo-motion", "Add a short clip that swings every joint within its limits.");
+    const QCommandLineOption sensitivity("sensitivity",
+                                         "Joint sensitivity: above 1 finds more joints, below 1 "
+                                         "fewer (default 1, the paper's rule).",
+                                         "S");
+    const QCommandLineOption weights("weights", "Skin weights: smooth (default) or paper.",
+                                     "method", "smooth");
+    const QCommandLineOption demoMotion(
+        "demo-motion", "Add a short clip that swings every joint within its limits.");
     const QCommandLineOption report("report", "Also write the skeleton as JSON.", "rig.json");
     parser.addOptions({output, sensitivity, weights, demoMotion, report});
     const InflationOptions inflation(parser);
-    if (auto done = parseCommandLine(parser, "rig", "<input> -o <out.glb>", arguments)) return *done;
+    if (auto done = parseCommandLine(parser, "rig", "<input> -o <out.glb>", arguments))
+        return *done;
 
     const QStringList positional = parser.positionalArguments();
-    if (positional.size() != 1) return usageError("rig", "expected one input file");
-    if (!parser.isSet(output)) return usageError("rig", "missing the output file (-o out.glb)");
+    if (positional.size() != 1)
+        return usageError("rig", "expected one input file");
+    if (!parser.isSet(output))
+        return usageError("rig", "missing the output file (-o out.glb)");
     const QString inputPath = positional.front();
     const QString outputPath = parser.value(output);
     if (QFileInfo(outputPath).suffix().toLower() != "glb")
-        return usageError("rig", "cannot write '" + outputPath + "': a rigged model is written as .glb");
+        return usageError("rig",
+                          "cannot write '" + outputPath + "': a rigged model is written as .glb");
     const auto inflationParams = inflation.read(parser);
-    if (!inflationParams) return usageError("rig", inflationParams.error());
+    if (!inflationParams)
+        return usageError("rig", inflationParams.error());
     rig::RigParams rigParams;
     bool ok = true;
-    if (parser.isSet(sensitivity) && !((rigParams.joints.sensitivity = parser.value(sensitivity).toDouble(&ok)), ok))
-        return usageError("rig", "--sensitivity needs a number, got '" + parser.value(sensitivity) + "'");
+    if (parser.isSet(sensitivity) &&
+        !((rigParams.joints.sensitivity = parser.value(sensitivity).toDouble(&ok)), ok))
+        return usageError("rig",
+                          "--sensitivity needs a number, got '" + parser.value(sensitivity) + "'");
     const QString method = parser.value(weights);
-    if (method == "smooth") rigParams.weights.method = rig::WeightMethod::Smooth;
-    else if (method == "paper") rigParams.weights.method = rig::WeightMethod::Paper;
-    else return usageError("rig", "unknown --weights '" + method + "': use smooth or paper");
+    if (method == "smooth")
+        rigParams.weights.method = rig::WeightMethod::Smooth;
+    else if (method == "paper")
+        rigParams.weights.method = rig::WeightMethod::Paper;
+    else
+        return usageError("rig", "unknown --weights '" + method + "': use smooth or paper");
 
     auto file = readInput(inputPath);
     if (!file) {
@@ -137,8 +175,10 @@ int runRigCommand(const QStringList& arguments) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     rig::SampledClip clip;
-    if (parser.isSet(demoMotion)) clip = rig::makeDemoMotion(rigs->front().skeleton);
-    if (auto written = document::writeRiggedGltf(*model, *rigs, parser.isSet(demoMotion) ? &clip : nullptr, outputPath);
+    if (parser.isSet(demoMotion))
+        clip = rig::makeDemoMotion(rigs->front().skeleton);
+    if (auto written = document::writeRiggedGltf(
+            *model, *rigs, parser.isSet(demoMotion) ? &clip : nullptr, outputPath);
         !written) {
         printError(written.error());
         return kExitFailure;
@@ -155,19 +195,22 @@ int runRigCommand(const QStringList& arguments) {
         const rig::Skeleton& skeleton = (*rigs)[s].skeleton;
         joints += skeleton.joints.size();
         bones += skeleton.bones.size();
-        for (const rig::Joint& j : skeleton.joints) hinges += j.type == rig::JointType::Hinge;
+        for (const rig::Joint& j : skeleton.joints)
+            hinges += j.type == rig::JointType::Hinge;
         vertices += model->shapes[s].surface.positions.size();
     }
-    std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath), file->outlines.size(),
-                file->outlines.size() == 1 ? "" : "s");
+    std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath),
+                file->outlines.size(), file->outlines.size() == 1 ? "" : "s");
     std::printf("shapes           %zu\n", model->shapes.size());
     std::printf("vertices         %zu\n", vertices);
     std::printf("joints           %zu (%zu hinge, %zu ball)\n", joints, hinges, joints - hinges);
     std::printf("bones            %zu\n", bones);
     if (parser.isSet(demoMotion))
-        std::printf("animation        %.1f s at %.0f fps\n", clip.durationSeconds(), clip.framesPerSecond);
+        std::printf("animation        %.1f s at %.0f fps\n", clip.durationSeconds(),
+                    clip.framesPerSecond);
     std::printf("time             %.2f ms (outline to rig)\n", milliseconds);
-    std::printf("wrote            %s%s%s\n", qPrintable(outputPath), parser.isSet(report) ? ", " : "",
+    std::printf("wrote            %s%s%s\n", qPrintable(outputPath),
+                parser.isSet(report) ? ", " : "",
                 parser.isSet(report) ? qPrintable(parser.value(report)) : "");
     return kExitOk;
 }

@@ -19,18 +19,22 @@ class TestCli : public QObject {
     static Run inkrig(const QStringList& arguments) {
         QProcess process;
         process.start(INKRIG_CLI_PATH, arguments);
-        if (!process.waitForFinished(60000)) qFatal("inkrig did not finish");
+        if (!process.waitForFinished(60000))
+            qFatal("inkrig did not finish");
         return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
                 QString::fromUtf8(process.readAllStandardError())};
     }
     QString write(const QString& name, const QByteArray& content) {
         const QString path = m_dir.filePath(name);
         QFile file(path);
-        if (!file.open(QIODevice::WriteOnly)) qFatal("cannot write test file");
+        if (!file.open(QIODevice::WriteOnly))
+            qFatal("cannot write test file");
         file.write(content);
         return path;
     }
-    static QString sample(const QString& name) { return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name; }
+    static QString sample(const QString& name) {
+        return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name;
+    }
 
 private slots:
     void meshesABundledSample_data() {
@@ -54,7 +58,8 @@ private slots:
     }
 
     void selfCrossingStrokeIsRejectedAndNothingIsWritten() {
-        const QString input = write("eight.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
+        const QString input =
+            write("eight.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
         const QString output = m_dir.filePath("eight.obj");
         const Run run = inkrig({"mesh", input, "-o", output});
         QCOMPARE(run.exitCode, 2);
@@ -79,14 +84,17 @@ private slots:
         QTest::addColumn<QString>("message");
         QTest::newRow("missing file") << "" << QByteArray() << "file-not-found";
         QTest::newRow("empty file") << "empty.json" << QByteArray() << "empty";
-        QTest::newRow("garbage") << "garbage.json" << QByteArray("\x01\x02garbage{{{") << "parse-error";
-        QTest::newRow("too few points") << "two.json" << QByteArray("{\"outlines\": [[[0,0],[1,1]]]}") << "too-few-points";
+        QTest::newRow("garbage") << "garbage.json" << QByteArray("\x01\x02garbage{{{")
+                                 << "parse-error";
+        QTest::newRow("too few points")
+            << "two.json" << QByteArray("{\"outlines\": [[[0,0],[1,1]]]}") << "too-few-points";
     }
     void badInputsExitWithTwo() {
         QFETCH(QString, file);
         QFETCH(QByteArray, content);
         QFETCH(QString, message);
-        const QString input = file.isEmpty() ? m_dir.filePath("does-not-exist.json") : write(file, content);
+        const QString input =
+            file.isEmpty() ? m_dir.filePath("does-not-exist.json") : write(file, content);
         const QString output = m_dir.filePath("bad.obj");
         const Run run = inkrig({"mesh", input, "-o", output});
         QCOMPARE(run.exitCode, 2);
@@ -110,8 +118,10 @@ private slots:
         QTest::newRow("unknown command") << QStringList{"frobnicate"};
         QTest::newRow("no output") << QStringList{"mesh", sample("egg.json")};
         QTest::newRow("bad extension") << QStringList{"mesh", sample("egg.json"), "-o", "x.fbx"};
-        QTest::newRow("bad mode") << QStringList{"mesh", sample("egg.json"), "-o", "x.obj", "--mode", "puffy"};
-        QTest::newRow("bad spacing") << QStringList{"mesh", sample("egg.json"), "-o", "x.obj", "--spacing", "-3"};
+        QTest::newRow("bad mode") << QStringList{"mesh",  sample("egg.json"), "-o",
+                                                 "x.obj", "--mode",           "puffy"};
+        QTest::newRow("bad spacing")
+            << QStringList{"mesh", sample("egg.json"), "-o", "x.obj", "--spacing", "-3"};
     }
     void usageErrorsExitWithTwo() {
         QFETCH(QStringList, arguments);
@@ -123,8 +133,8 @@ private slots:
     void rigsABundledSample() {
         const QString glb = m_dir.filePath("hand.glb");
         const QString report = m_dir.filePath("hand.json");
-        const Run run = inkrig({"rig", sample("hand.json"), "-o", glb, "--demo-motion", "--report", report,
-                                "--weights", "paper", "--sensitivity", "1.5"});
+        const Run run = inkrig({"rig", sample("hand.json"), "-o", glb, "--demo-motion", "--report",
+                                report, "--weights", "paper", "--sensitivity", "1.5"});
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         QVERIFY(run.out.contains("joints"));
         QVERIFY(run.out.contains("animation"));
@@ -144,13 +154,15 @@ private slots:
             names << joint["name"].toString();
             QVERIFY(joint["position"].toArray().size() == 3);
             QVERIFY(joint["type"].toString() == "hinge" || joint["type"].toString() == "ball");
-            if (joint["name"] != "root") QVERIFY(names.contains(joint["parent"].toString()));
+            if (joint["name"] != "root")
+                QVERIFY(names.contains(joint["parent"].toString()));
         }
         QVERIFY(!shape["bones"].toArray().isEmpty());
     }
 
     void rigRefusesBadInputAndWritesNothing() {
-        const QString input = write("bowtie.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
+        const QString input =
+            write("bowtie.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
         const QString glb = m_dir.filePath("bowtie.glb");
         const QString report = m_dir.filePath("bowtie-report.json");
         const Run run = inkrig({"rig", input, "-o", glb, "--report", report});
@@ -163,8 +175,10 @@ private slots:
     void rigUsageErrors_data() {
         QTest::addColumn<QStringList>("arguments");
         QTest::newRow("not glb") << QStringList{"rig", sample("egg.json"), "-o", "x.obj"};
-        QTest::newRow("bad weights") << QStringList{"rig", sample("egg.json"), "-o", "x.glb", "--weights", "heavy"};
-        QTest::newRow("bad sensitivity") << QStringList{"rig", sample("egg.json"), "-o", "x.glb", "--sensitivity", "0"};
+        QTest::newRow("bad weights")
+            << QStringList{"rig", sample("egg.json"), "-o", "x.glb", "--weights", "heavy"};
+        QTest::newRow("bad sensitivity")
+            << QStringList{"rig", sample("egg.json"), "-o", "x.glb", "--sensitivity", "0"};
     }
     void rigUsageErrors() {
         QFETCH(QStringList, arguments);

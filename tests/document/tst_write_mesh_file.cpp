@@ -1,8 +1,8 @@
 #include <QtTest>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "inkrig/document/write_mesh_file.h"
 #include "synthetic_shapes.h"
@@ -16,7 +16,8 @@ namespace {
 geometry::Model twoShapes() {
     std::vector<geometry::Outline> outlines{star(5), circle(40, 120, geometry::Vec2(400, 0))};
     auto model = geometry::buildModel(outlines, {});
-    if (!model) qFatal("%s", model.error().message.c_str());
+    if (!model)
+        qFatal("%s", model.error().message.c_str());
     return std::move(*model);
 }
 
@@ -49,7 +50,8 @@ private slots:
         QVERIFY2(written, written ? "" : written.error().message.c_str());
 
         Assimp::Importer importer;
-        const aiScene* scene = importer.ReadFile(path.toStdString(), aiProcess_JoinIdenticalVertices);
+        const aiScene* scene =
+            importer.ReadFile(path.toStdString(), aiProcess_JoinIdenticalVertices);
         QVERIFY2(scene, importer.GetErrorString());
         size_t faces = 0, expectedFaces = 0, expectedVertices = 0, vertices = 0;
         for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -61,27 +63,33 @@ private slots:
             expectedVertices += shape.surface.positions.size();
         }
         QCOMPARE(faces, expectedFaces);
-        if (name.endsWith(".stl")) return;  // STL stores no shared vertices or normals
+        if (name.endsWith(".stl"))
+            return;  // STL stores no shared vertices or normals
         QCOMPARE(vertices, expectedVertices);
-        if (name.endsWith(".obj") || name.endsWith(".glb")) QCOMPARE(scene->mNumMeshes, 2u);
+        if (name.endsWith(".obj") || name.endsWith(".glb"))
+            QCOMPARE(scene->mNumMeshes, 2u);
         // Positions survive (as floats): the importers may reorder vertices, so compare the
         // bounds, and where meshes and order are kept (glTF) every vertex.
         Eigen::AlignedBox3d expectedBox, box;
         for (const auto& shape : model.shapes)
-            for (const auto& p : shape.surface.positions) expectedBox.extend(p);
+            for (const auto& p : shape.surface.positions)
+                expectedBox.extend(p);
         for (unsigned m = 0; m < scene->mNumMeshes; ++m)
             for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
                 const aiVector3D& p = scene->mMeshes[m]->mVertices[v];
                 box.extend(geometry::Vec3(p.x, p.y, p.z));
             }
-        QVERIFY((box.min() - expectedBox.min()).norm() < 1e-3 && (box.max() - expectedBox.max()).norm() < 1e-3);
+        QVERIFY((box.min() - expectedBox.min()).norm() < 1e-3 &&
+                (box.max() - expectedBox.max()).norm() < 1e-3);
         if (name.endsWith(".glb")) {
             const aiMesh* first = scene->mMeshes[0];
             const auto& surface = model.shapes[0].surface;
             QCOMPARE(size_t(first->mNumVertices), surface.positions.size());
             for (unsigned v = 0; v < first->mNumVertices; ++v)
-                QVERIFY((geometry::Vec3(first->mVertices[v].x, first->mVertices[v].y, first->mVertices[v].z) -
-                         surface.positions[v]).norm() < 1e-3);
+                QVERIFY((geometry::Vec3(first->mVertices[v].x, first->mVertices[v].y,
+                                        first->mVertices[v].z) -
+                         surface.positions[v])
+                            .norm() < 1e-3);
         }
     }
 

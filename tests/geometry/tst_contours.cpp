@@ -16,7 +16,8 @@ private:
         return buildContours(outlines, params);
     }
     static bool hasWarning(const ContourSet& set, WarningCode code) {
-        return std::any_of(set.warnings.begin(), set.warnings.end(), [&](const Warning& w) { return w.code == code; });
+        return std::any_of(set.warnings.begin(), set.warnings.end(),
+                           [&](const Warning& w) { return w.code == code; });
     }
 
 private slots:
@@ -55,7 +56,8 @@ private slots:
     void smoothingKeepsTheOutline() {
         auto set = build({circle(100)});
         QVERIFY(set);
-        for (const Vec2& p : set->shapes[0].loops[0]) QVERIFY(std::abs(p.norm() - 100.0) < 0.5);
+        for (const Vec2& p : set->shapes[0].loops[0])
+            QVERIFY(std::abs(p.norm() - 100.0) < 0.5);
     }
 
     void emptyInputFails() {
@@ -81,20 +83,24 @@ private slots:
         auto set = build({circle(50, 100, Vec2(500, 500)), figureEight()});
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::SelfIntersection);
-        QVERIFY2(set.error().message.find("outline 2") != std::string::npos, set.error().message.c_str());
-        QVERIFY2(set.error().message.find("(0, 0)") != std::string::npos, set.error().message.c_str());
+        QVERIFY2(set.error().message.find("outline 2") != std::string::npos,
+                 set.error().message.c_str());
+        QVERIFY2(set.error().message.find("(0, 0)") != std::string::npos,
+                 set.error().message.c_str());
     }
 
     void bowTieFails() {
         auto set = build({polygon({{0, 0}, {100, 100}, {100, 0}, {0, 100}})});
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::SelfIntersection);
-        QVERIFY2(set.error().message.find("(50, 50)") != std::string::npos, set.error().message.c_str());
+        QVERIFY2(set.error().message.find("(50, 50)") != std::string::npos,
+                 set.error().message.c_str());
     }
 
     void spikeFails() {
         // Goes out along a line and straight back: the outline folds onto itself.
-        auto set = build({polygon({{0, 0}, {100, 0}, {100, 100}, {50, 100}, {50, 150}, {50, 100}, {0, 100}})});
+        auto set = build(
+            {polygon({{0, 0}, {100, 0}, {100, 100}, {50, 100}, {50, 150}, {50, 100}, {0, 100}})});
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::SelfIntersection);
     }
@@ -116,11 +122,16 @@ private slots:
     void invalidParametersFail() {
         QFETCH(int, which);
         InflationParams params;
-        if (which == 0) params.spacing = -1;
-        if (which == 1) params.rings = 1;
-        if (which == 2) params.amount = 0;
-        if (which == 3) params.relativeSpacing = 0.5;
-        if (which == 4) params.spacing = 1e-6;
+        if (which == 0)
+            params.spacing = -1;
+        if (which == 1)
+            params.rings = 1;
+        if (which == 2)
+            params.amount = 0;
+        if (which == 3)
+            params.relativeSpacing = 0.5;
+        if (which == 4)
+            params.spacing = 1e-6;
         auto set = build({circle(100)}, params);
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::InvalidParameter);
@@ -130,7 +141,16 @@ private slots:
     // resampled chords of its two walls cross when it is much thinner than the spacing.
     static Outline slit(double width) {
         const double w = 100 + width;
-        return polygon({{0, 0}, {300, 0}, {300, 300}, {w, 300}, {w, w}, {250, w}, {250, 100}, {100, 100}, {100, 300}, {0, 300}});
+        return polygon({{0, 0},
+                        {300, 0},
+                        {300, 300},
+                        {w, 300},
+                        {w, w},
+                        {250, w},
+                        {250, 100},
+                        {100, 100},
+                        {100, 300},
+                        {0, 300}});
     }
 
     void thinPartWithExplicitSpacingFails() {
@@ -139,7 +159,8 @@ private slots:
         auto set = build({slit(1)}, params);
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::OutlineTooThin);
-        QVERIFY2(set.error().message.find("spacing 20") != std::string::npos, set.error().message.c_str());
+        QVERIFY2(set.error().message.find("spacing 20") != std::string::npos,
+                 set.error().message.c_str());
     }
 
     void thinPartWithAutomaticSpacingRefines() {
@@ -160,8 +181,10 @@ private slots:
         for (size_t i = 0; i < shape.loops[0].size(); ++i) {
             const Vec2& p = shape.loops[0][i];
             const int outline = shape.sources[shape.sampleSource[0][i]].outline;
-            if (p.x() < 50) QCOMPARE(outline, 0);
-            if (p.x() > 110) QCOMPARE(outline, 1);
+            if (p.x() < 50)
+                QCOMPARE(outline, 0);
+            if (p.x() > 110)
+                QCOMPARE(outline, 1);
         }
         QCOMPARE(shape.sourcesContaining(Vec2(-50, 0)).size(), size_t(1));
         QCOMPARE(shape.sourcesContaining(Vec2(80, 0)).size(), size_t(2));
@@ -198,9 +221,22 @@ private slots:
 
     void ringOfStrokesEnclosesAHole() {
         // Two C-shaped strokes overlapping at both ends enclose a hole between them.
-        auto set = build({polygon({{0, 0}, {200, 0}, {200, 40}, {40, 40}, {40, 160}, {200, 160}, {200, 200}, {0, 200}}),
-                          polygon({{150, -10}, {250, -10}, {250, 210}, {150, 210}, {150, 170}, {210, 170},
-                                   {210, 30}, {150, 30}})});
+        auto set = build({polygon({{0, 0},
+                                   {200, 0},
+                                   {200, 40},
+                                   {40, 40},
+                                   {40, 160},
+                                   {200, 160},
+                                   {200, 200},
+                                   {0, 200}}),
+                          polygon({{150, -10},
+                                   {250, -10},
+                                   {250, 210},
+                                   {150, 210},
+                                   {150, 170},
+                                   {210, 170},
+                                   {210, 30},
+                                   {150, 30}})});
         QVERIFY(set);
         QCOMPARE(set->shapes.size(), size_t(1));
         QVERIFY(hasWarning(*set, WarningCode::HolesFilled));

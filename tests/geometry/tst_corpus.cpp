@@ -22,20 +22,25 @@ class TestCorpus : public QObject {
     QJsonObject m_measured;
     const QString m_goldenPath = QString(INKRIG_TEST_DATA_DIR) + "/sample_counts.json";
 
-    static QString modeName(InflationMode mode) { return mode == InflationMode::Smooth ? "smooth" : "teddy"; }
+    static QString modeName(InflationMode mode) {
+        return mode == InflationMode::Smooth ? "smooth" : "teddy";
+    }
 
     void addRows(const QString& folder, const QStringList& patterns, const QString& kind) {
         const QFileInfoList files = QDir(folder).entryInfoList(patterns, QDir::Files, QDir::Name);
-        if (files.isEmpty()) QTest::qFail(qPrintable("no files in " + folder), __FILE__, __LINE__);
+        if (files.isEmpty())
+            QTest::qFail(qPrintable("no files in " + folder), __FILE__, __LINE__);
         for (const QFileInfo& file : files)
             for (InflationMode mode : {InflationMode::Smooth, InflationMode::Teddy})
-                QTest::newRow(qPrintable(file.fileName() + " " + modeName(mode))) << file.filePath() << mode << kind;
+                QTest::newRow(qPrintable(file.fileName() + " " + modeName(mode)))
+                    << file.filePath() << mode << kind;
     }
 
 private slots:
     void initTestCase() {
         QFile file(m_goldenPath);
-        if (file.open(QIODevice::ReadOnly)) m_golden = QJsonDocument::fromJson(file.readAll()).object();
+        if (file.open(QIODevice::ReadOnly))
+            m_golden = QJsonDocument::fromJson(file.readAll()).object();
     }
 
     void meshes_data() {
@@ -64,26 +69,32 @@ private slots:
             vertices += shape.surface.positions.size();
             triangles += shape.surface.triangles.size();
         }
-        if (kind != "sample") return;
+        if (kind != "sample")
+            return;
         const QString key = QFileInfo(path).completeBaseName() + " " + modeName(mode);
         const QJsonObject counts{{"shapes", qint64(model->shapes.size())},
                                  {"samples", samples},
                                  {"vertices", vertices},
                                  {"triangles", triangles}};
         m_measured[key] = counts;
-        QVERIFY2(m_golden.contains(key), qPrintable("no golden counts for " + key + " (written; check and commit them)"));
+        QVERIFY2(m_golden.contains(key),
+                 qPrintable("no golden counts for " + key + " (written; check and commit them)"));
         QCOMPARE(m_golden[key].toObject(), counts);
     }
 
     void cleanupTestCase() {
         // A missing baseline is written for a person to check, and the test has failed.
         bool missing = false;
-        for (auto it = m_measured.begin(); it != m_measured.end(); ++it) missing |= !m_golden.contains(it.key());
-        if (!missing) return;
+        for (auto it = m_measured.begin(); it != m_measured.end(); ++it)
+            missing |= !m_golden.contains(it.key());
+        if (!missing)
+            return;
         for (auto it = m_golden.begin(); it != m_golden.end(); ++it)
-            if (!m_measured.contains(it.key())) m_measured[it.key()] = it.value();
+            if (!m_measured.contains(it.key()))
+                m_measured[it.key()] = it.value();
         QFile file(m_goldenPath);
-        if (file.open(QIODevice::WriteOnly)) file.write(QJsonDocument(m_measured).toJson());
+        if (file.open(QIODevice::WriteOnly))
+            file.write(QJsonDocument(m_measured).toJson());
     }
 };
 

@@ -14,12 +14,18 @@ namespace {
 
 std::vector<Outline> shapeById(int id) {
     switch (id) {
-        case 0: return {circle(100)};
-        case 1: return {ellipse(200, 40)};
-        case 2: return {star(5)};
-        case 3: return {star(8, 100, 70, 600)};
-        case 4: return {capsule(400, 25)};
-        case 5: return {circle(100), circle(60, 200, Vec2(140, 0))};
+        case 0:
+            return {circle(100)};
+        case 1:
+            return {ellipse(200, 40)};
+        case 2:
+            return {star(5)};
+        case 3:
+            return {star(8, 100, 70, 600)};
+        case 4:
+            return {capsule(400, 25)};
+        case 5:
+            return {circle(100), circle(60, 200, Vec2(140, 0))};
         default: {
             Outline hole = circle(30, 100, Vec2(20, 0));
             hole.hole = true;
@@ -30,13 +36,15 @@ std::vector<Outline> shapeById(int id) {
 
 Model buildOrDie(std::vector<Outline> outlines, const InflationParams& params) {
     auto model = buildModel(outlines, params);
-    if (!model) qFatal("%s", model.error().message.c_str());
+    if (!model)
+        qFatal("%s", model.error().message.c_str());
     return std::move(*model);
 }
 
 double maxHeight(const Surface& s) {
     double z = 0;
-    for (const auto& p : s.positions) z = std::max(z, p.z());
+    for (const auto& p : s.positions)
+        z = std::max(z, p.z());
     return z;
 }
 
@@ -50,10 +58,12 @@ private slots:
         QTest::addColumn<int>("shape");
         QTest::addColumn<InflationMode>("mode");
         QTest::addColumn<bool>("fillHoles");
-        const char* names[] = {"circle", "ellipse", "star5", "star8", "capsule", "two circles", "ring"};
+        const char* names[] = {"circle",  "ellipse",     "star5", "star8",
+                               "capsule", "two circles", "ring"};
         for (int id = 0; id < 7; ++id) {
             for (InflationMode mode : {InflationMode::Smooth, InflationMode::Teddy}) {
-                const QString name = QString("%1 %2").arg(names[id], mode == InflationMode::Smooth ? "smooth" : "teddy");
+                const QString name = QString("%1 %2").arg(
+                    names[id], mode == InflationMode::Smooth ? "smooth" : "teddy");
                 QTest::newRow(qPrintable(name)) << id << mode << (id != 6);
             }
         }
@@ -92,10 +102,12 @@ private slots:
         const Surface& s = model.shapes[0].surface;
         for (size_t v = 0; v < s.positions.size(); ++v) {
             const Vec3& p = s.positions[v];
-            if (std::abs(p.x()) > 150 || p.z() <= 0) continue;
+            if (std::abs(p.x()) > 150 || p.z() <= 0)
+                continue;
             const double expected = std::sqrt(std::max(0.0, 30.0 * 30.0 - p.y() * p.y()));
-            QVERIFY2(std::abs(p.z() - expected) < 0.06 * 30.0,
-                     qPrintable(QString("y %1: z %2, expected %3").arg(p.y()).arg(p.z()).arg(expected)));
+            QVERIFY2(
+                std::abs(p.z() - expected) < 0.06 * 30.0,
+                qPrintable(QString("y %1: z %2, expected %3").arg(p.y()).arg(p.z()).arg(expected)));
         }
     }
 
@@ -109,7 +121,8 @@ private slots:
         const double top = maxHeight(s), expected = 100.0 / std::sqrt(2.0);
         QVERIFY2(top >= expected && top <= 1.2 * expected, qPrintable(QString::number(top)));
         for (const Vec3& p : s.positions) {
-            if (p.z() <= 0) continue;
+            if (p.z() <= 0)
+                continue;
             const double r = p.head<2>().norm();
             QVERIFY2(std::abs(p.z() * p.z() / (top * top) + r * r / 1e4 - 1.0) < 0.08,
                      qPrintable(QString("r %1 z %2").arg(r).arg(p.z())));
@@ -124,7 +137,8 @@ private slots:
         const ShapeModel& shape = model.shapes[0];
         for (size_t v = 0; v < shape.surface.positions.size(); ++v) {
             const VertexOrigin& o = shape.surface.origins[v];
-            if (o.source != VertexSource::AxisNode) continue;
+            if (o.source != VertexSource::AxisNode)
+                continue;
             const double expected = 0.5 * shape.prunedAxis.radius[o.axisNode] * (o.back ? -1 : 1);
             QVERIFY(std::abs(shape.surface.positions[v].z() - expected) < 1e-9);
         }
@@ -148,18 +162,21 @@ private slots:
             switch (o.source) {
                 case VertexSource::ContourSample:
                     QVERIFY(o.contourPoint >= 0 && o.contourPoint < P);
-                    QVERIFY((shape.triangulation.points[o.contourPoint] - p.head<2>()).norm() < 1e-12);
+                    QVERIFY((shape.triangulation.points[o.contourPoint] - p.head<2>()).norm() <
+                            1e-12);
                     QCOMPARE(p.z(), 0.0);
                     break;
                 case VertexSource::AxisNode:
-                    QVERIFY((shape.prunedAxis.nodes[o.axisNode].position - p.head<2>()).norm() < 1e-12);
+                    QVERIFY((shape.prunedAxis.nodes[o.axisNode].position - p.head<2>()).norm() <
+                            1e-12);
                     break;
                 case VertexSource::CrossSection: {
                     // On the segment from its node to its contour sample.
                     const Vec2 a = shape.prunedAxis.nodes[o.axisNode].position;
                     const Vec2 b = shape.triangulation.points[o.contourPoint];
                     const Vec2 q = p.head<2>();
-                    QVERIFY(std::abs((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x()) < 1e-6 * (b - a).squaredNorm());
+                    QVERIFY(std::abs((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x()) <
+                            1e-6 * (b - a).squaredNorm());
                     break;
                 }
             }
@@ -176,10 +193,13 @@ private slots:
         const ShapeModel& a = three.shapes[0];
         const ShapeModel& b = six.shapes[0];
         // Per half: contour + nodes + (rings − 1) per ray; the rim is shared.
-        const long long rays = (static_cast<long long>(a.surface.positions.size()) + a.triangulation.points.size()) / 2 -
-                               a.triangulation.points.size() - a.prunedAxis.nodes.size();
+        const long long rays =
+            (static_cast<long long>(a.surface.positions.size()) + a.triangulation.points.size()) /
+                2 -
+            a.triangulation.points.size() - a.prunedAxis.nodes.size();
         QCOMPARE(rays % 2, 0LL);
-        const long long perHalfB = a.triangulation.points.size() + a.prunedAxis.nodes.size() + rays / 2 * 5;
+        const long long perHalfB =
+            a.triangulation.points.size() + a.prunedAxis.nodes.size() + rays / 2 * 5;
         QCOMPARE(static_cast<long long>(b.surface.positions.size()),
                  2 * perHalfB - static_cast<long long>(a.triangulation.points.size()));
     }

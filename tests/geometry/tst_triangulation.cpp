@@ -15,7 +15,8 @@ double area2(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 Shape shapeOf(std::vector<Outline> outlines, InflationParams params = {}) {
     auto set = buildContours(outlines, params);
-    if (!set) qFatal("%s", set.error().message.c_str());
+    if (!set)
+        qFatal("%s", set.error().message.c_str());
     return set->shapes[0];
 }
 
@@ -40,7 +41,10 @@ private slots:
     }
     void classifiesTriangles() {
         QFETCH(int, shape);
-        const Outline outline = shape == 0 ? ellipse(120, 50) : shape == 1 ? star(5) : shape == 2 ? star(3) : capsule(300, 30);
+        const Outline outline = shape == 0   ? ellipse(120, 50)
+                                : shape == 1 ? star(5)
+                                : shape == 2 ? star(3)
+                                             : capsule(300, 30);
         const Shape s = shapeOf({outline});
         auto tri = triangulateShape(s);
         QVERIFY(tri);
@@ -100,8 +104,8 @@ private slots:
         QCOMPARE(axis.edges.size() + 1, axis.nodes.size());  // a tree
         for (const auto& j : axis.junctions) {
             for (int v : tri->triangles[j.triangle])
-                QVERIFY(std::abs((tri->points[v] - j.circumcircle.center).norm() - j.circumcircle.radius) <
-                        1e-9 * j.circumcircle.radius);
+                QVERIFY(std::abs((tri->points[v] - j.circumcircle.center).norm() -
+                                 j.circumcircle.radius) < 1e-9 * j.circumcircle.radius);
             QVERIFY(j.area > 0);
             QCOMPARE(axis.nodes[j.node].kind, AxisNodeKind::JunctionCentroid);
         }
@@ -122,7 +126,10 @@ private slots:
     void pruningKeepsJunctionsAndTilesTheShape() {
         QFETCH(int, shape);
         QFETCH(bool, prune);
-        const Outline outline = shape == 0 ? star(5) : shape == 1 ? ellipse(150, 60) : shape == 2 ? capsule(300, 30) : circle(100);
+        const Outline outline = shape == 0   ? star(5)
+                                : shape == 1 ? ellipse(150, 60)
+                                : shape == 2 ? capsule(300, 30)
+                                             : circle(100);
         const Shape s = shapeOf({outline});
         auto tri = triangulateShape(s);
         const ChordalAxis axis = computeChordalAxis(*tri);
@@ -130,11 +137,13 @@ private slots:
         const int P = static_cast<int>(tri->points.size());
 
         int centroids = 0;
-        for (const auto& node : pruned.nodes) centroids += node.kind == AxisNodeKind::JunctionCentroid;
+        for (const auto& node : pruned.nodes)
+            centroids += node.kind == AxisNodeKind::JunctionCentroid;
         QCOMPARE(centroids, static_cast<int>(axis.junctions.size()));
         QVERIFY(pruned.nodes.size() <= axis.nodes.size());
         QCOMPARE(pruned.edges.size() + 1, pruned.nodes.size());  // still a tree
-        for (int merged : pruned.mergedBranches) QVERIFY(merged <= 2);
+        for (int merged : pruned.mergedBranches)
+            QVERIFY(merged <= 2);
 
         double area = 0.0;
         auto at = [&](int v) { return v < P ? tri->points[v] : pruned.nodes[v - P].position; };
@@ -146,8 +155,10 @@ private slots:
             area += 0.5 * a;
         }
         QVERIFY(std::abs(area - 0.5 * signedArea2(s.loops[0])) < 1e-9 * area);
-        for (size_t n = 0; n < pruned.nodes.size(); ++n) QVERIFY(pruned.radius[n] > 0);
-        if (!prune) QCOMPARE(pruned.branches.size(), size_t(tri->countOf(TriangleClass::Terminal)));
+        for (size_t n = 0; n < pruned.nodes.size(); ++n)
+            QVERIFY(pruned.radius[n] > 0);
+        if (!prune)
+            QCOMPARE(pruned.branches.size(), size_t(tri->countOf(TriangleClass::Terminal)));
     }
 
     void pruningShortensTheAxis() {
@@ -158,7 +169,8 @@ private slots:
         const PrunedAxis unpruned = pruneChordalAxis(*tri, axis, false);
         QVERIFY(pruned.nodes.size() < unpruned.nodes.size());
         // What is left of an ellipse's axis lies along its major axis.
-        for (const auto& node : pruned.nodes) QVERIFY(std::abs(node.position.y()) < 30);
+        for (const auto& node : pruned.nodes)
+            QVERIFY(std::abs(node.position.y()) < 30);
     }
 };
 

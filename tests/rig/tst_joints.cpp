@@ -13,22 +13,26 @@ namespace {
 
 Rigged rigOutlines(std::vector<geometry::Outline> outlines, const RigParams& params = {}) {
     auto model = geometry::buildModel(outlines, {});
-    if (!model) qFatal("%s", model.error().message.c_str());
+    if (!model)
+        qFatal("%s", model.error().message.c_str());
     auto rigs = buildRig(*model, params);
-    if (!rigs) qFatal("%s", rigs.error().message.c_str());
+    if (!rigs)
+        qFatal("%s", rigs.error().message.c_str());
     return {std::move(*model), std::move(*rigs)};
 }
 
 std::vector<const Joint*> limbJoints(const Skeleton& skeleton) {
     std::vector<const Joint*> joints;
     for (const auto& j : skeleton.joints)
-        if (j.origin == JointOrigin::Limb || j.origin == JointOrigin::Connection) joints.push_back(&j);
+        if (j.origin == JointOrigin::Limb || j.origin == JointOrigin::Connection)
+            joints.push_back(&j);
     return joints;
 }
 
 QStringList allSamples() {
     QStringList names;
-    for (const QFileInfo& f : QDir(QString(INKRIG_RESOURCES_DIR) + "/sketches").entryInfoList({"*.json"}, QDir::Files, QDir::Name))
+    for (const QFileInfo& f : QDir(QString(INKRIG_RESOURCES_DIR) + "/sketches")
+                                  .entryInfoList({"*.json"}, QDir::Files, QDir::Name))
         names << f.completeBaseName();
     return names;
 }
@@ -41,7 +45,8 @@ class TestJoints : public QObject {
 private slots:
     void spineTreeIsAPreOrderTree_data() {
         QTest::addColumn<QString>("sample");
-        for (const QString& name : allSamples()) QTest::newRow(qPrintable(name)) << name;
+        for (const QString& name : allSamples())
+            QTest::newRow(qPrintable(name)) << name;
     }
     void spineTreeIsAPreOrderTree() {
         QFETCH(QString, sample);
@@ -53,27 +58,33 @@ private slots:
             QCOMPARE(tree.order.size(), N);
             QCOMPARE(tree.order.front(), tree.root);
             std::vector<int> position(N);
-            for (size_t i = 0; i < N; ++i) position[tree.order[i]] = static_cast<int>(i);
+            for (size_t i = 0; i < N; ++i)
+                position[tree.order[i]] = static_cast<int>(i);
             for (size_t n = 0; n < N; ++n) {
-                if (static_cast<int>(n) == tree.root) continue;
+                if (static_cast<int>(n) == tree.root)
+                    continue;
                 QVERIFY(position[tree.parent[n]] < position[n]);
                 QVERIFY(tree.distance[n] > tree.distance[tree.parent[n]] - 1e-12);
             }
             // The root is the centroid of the largest junction triangle.
             double largest = 0.0;
-            for (const auto& j : shape.chordalAxis.junctions) largest = std::max(largest, j.area);
+            for (const auto& j : shape.chordalAxis.junctions)
+                largest = std::max(largest, j.area);
             QVERIFY(!tree.rigid);
             const int chordal = shape.prunedAxis.chordalNode[tree.root];
             bool rootIsLargest = false;
-            for (const auto& j : shape.chordalAxis.junctions) rootIsLargest |= j.node == chordal && j.area == largest;
+            for (const auto& j : shape.chordalAxis.junctions)
+                rootIsLargest |= j.node == chordal && j.area == largest;
             QVERIFY(rootIsLargest);
         }
     }
 
     void skeletonsAreValid_data() {
         QTest::addColumn<QString>("path");
-        for (const QString& name : allSamples()) QTest::newRow(qPrintable(name)) << samplePath(name);
-        for (const QFileInfo& f : QDir(QString(INKRIG_SHARED_DATA_DIR) + "/shapes").entryInfoList(QDir::Files, QDir::Name))
+        for (const QString& name : allSamples())
+            QTest::newRow(qPrintable(name)) << samplePath(name);
+        for (const QFileInfo& f : QDir(QString(INKRIG_SHARED_DATA_DIR) + "/shapes")
+                                      .entryInfoList(QDir::Files, QDir::Name))
             QTest::newRow(qPrintable(f.fileName())) << f.filePath();
     }
     void skeletonsAreValid() {
@@ -85,7 +96,8 @@ private slots:
             const std::string problem = skeleton.validate();
             QVERIFY2(problem.empty(), problem.c_str());
             QCOMPARE(skeleton.joints.front().name, std::string("root"));
-            for (const Bone& bone : skeleton.bones) QCOMPARE(bone.nodes.front(), skeleton.joints[bone.joint].node);
+            for (const Bone& bone : skeleton.bones)
+                QCOMPARE(bone.nodes.front(), skeleton.joints[bone.joint].node);
             for (const Joint& joint : skeleton.joints) {
                 QVERIFY(joint.position.allFinite());
                 QVERIFY(std::abs(joint.orientation.norm() - 1.0) < 1e-9);
@@ -104,7 +116,8 @@ private slots:
         const Skeleton& skeleton = r.rigs[0].skeleton;
         const auto limbs = limbJoints(skeleton);
         QCOMPARE(limbs.size(), size_t(5));
-        for (const Joint* j : limbs) QCOMPARE(j->parent, 0);
+        for (const Joint* j : limbs)
+            QCOMPARE(j->parent, 0);
     }
 
     void dollHasHeadArmsAndLegs() {
@@ -113,13 +126,15 @@ private slots:
         auto limbs = limbJoints(skeleton);
         QCOMPARE(limbs.size(), size_t(5));
         const Vec3 root = skeleton.joints[0].position;
-        std::sort(limbs.begin(), limbs.end(), [](const Joint* a, const Joint* b) { return a->position.y() > b->position.y(); });
+        std::sort(limbs.begin(), limbs.end(),
+                  [](const Joint* a, const Joint* b) { return a->position.y() > b->position.y(); });
         // Head on top, legs at the bottom, one arm each side, the root in the torso between.
         const Joint* head = limbs[0];
         QVERIFY(head->position.y() > root.y());
         QVERIFY(std::abs(head->position.x() - root.x()) < 40);
         QVERIFY(limbs[3]->position.y() < root.y() && limbs[4]->position.y() < root.y());
-        const double armSide = (limbs[1]->position.x() - root.x()) * (limbs[2]->position.x() - root.x());
+        const double armSide =
+            (limbs[1]->position.x() - root.x()) * (limbs[2]->position.x() - root.x());
         QVERIFY(armSide < 0);
         QVERIFY(limbs[1]->position.y() > root.y() && limbs[2]->position.y() > root.y());
     }
@@ -127,7 +142,8 @@ private slots:
     void handHasFiveFingers() {
         const Rigged r = rigFile(samplePath("hand"));
         const auto limbs = limbJoints(r.rigs[0].skeleton);
-        QVERIFY2(limbs.size() == 5 || limbs.size() == 6, qPrintable(QString::number(limbs.size())));  // a wrist is acceptable
+        QVERIFY2(limbs.size() == 5 || limbs.size() == 6,
+                 qPrintable(QString::number(limbs.size())));  // a wrist is acceptable
     }
 
     void robotIsJointedWhereItsPartsWereDrawnOn() {
@@ -153,7 +169,10 @@ private slots:
             params.joints.sensitivity = sensitivity;
             params.joints.chains = false;
             const size_t count = limbJoints(rigFile(path, params).rigs[0].skeleton).size();
-            QVERIFY2(count >= previous, qPrintable(QString("sensitivity %1: %2 < %3").arg(sensitivity).arg(count).arg(previous)));
+            QVERIFY2(
+                count >= previous,
+                qPrintable(
+                    QString("sensitivity %1: %2 < %3").arg(sensitivity).arg(count).arg(previous)));
             previous = count;
         }
     }
@@ -177,10 +196,13 @@ private slots:
         std::vector<double> xs;
         for (const Joint& j : skeleton.joints) {
             xs.push_back(j.position.x());
-            if (j.origin == JointOrigin::Chain) QCOMPARE(j.type, JointType::Hinge);
+            if (j.origin == JointOrigin::Chain)
+                QCOMPARE(j.type, JointType::Hinge);
         }
         std::sort(xs.begin(), xs.end());
-        for (size_t i = 1; i < xs.size(); ++i) QVERIFY2(xs[i] - xs[i - 1] > 90 && xs[i] - xs[i - 1] < 270, qPrintable(QString::number(xs[i] - xs[i - 1])));
+        for (size_t i = 1; i < xs.size(); ++i)
+            QVERIFY2(xs[i] - xs[i - 1] > 90 && xs[i] - xs[i - 1] < 270,
+                     qPrintable(QString::number(xs[i] - xs[i - 1])));
     }
 
     void compactBlobStaysRigid() {
@@ -196,7 +218,8 @@ private slots:
 
     void bendGetsAJoint() {
         // An L-shaped tube: a joint near the corner, besides the chains along both arms.
-        const Rigged r = rigOutlines({geometry::Outline{{{0, 0}, {600, 0}, {600, 60}, {60, 60}, {60, 600}, {0, 600}}, {}, false}});
+        const Rigged r = rigOutlines({geometry::Outline{
+            {{0, 0}, {600, 0}, {600, 60}, {60, 60}, {60, 600}, {0, 600}}, {}, false}});
         bool nearCorner = false;
         for (const Joint& j : r.rigs[0].skeleton.joints)
             nearCorner |= j.parent >= 0 && (j.position.head<2>() - Vec2(30, 30)).norm() < 90;
@@ -217,9 +240,11 @@ private slots:
         const Skeleton& skeleton = r.rigs[0].skeleton;
         int hinges = 0;
         for (const Joint& j : skeleton.joints) {
-            if (j.origin != JointOrigin::Limb) continue;
+            if (j.origin != JointOrigin::Limb)
+                continue;
             hinges += j.type == JointType::Hinge;
-            if (j.type == JointType::Hinge) QVERIFY(j.limits.minAngle < 0 && j.limits.maxAngle > 0);
+            if (j.type == JointType::Hinge)
+                QVERIFY(j.limits.minAngle < 0 && j.limits.maxAngle > 0);
         }
         QVERIFY2(hinges >= 4, qPrintable(QString::number(hinges)));
         QCOMPARE(skeleton.joints[0].type, JointType::Ball);

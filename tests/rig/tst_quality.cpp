@@ -31,12 +31,14 @@ class TestQuality : public QObject {
             const Rigged r = rigFile(shapePath(it.key()), params);
             int found = 0;
             for (const ShapeRig& rig : r.rigs)
-                found += countOrigin(rig.skeleton, JointOrigin::Limb) + countOrigin(rig.skeleton, JointOrigin::Connection);
+                found += countOrigin(rig.skeleton, JointOrigin::Limb) +
+                         countOrigin(rig.skeleton, JointOrigin::Connection);
             const int expected = it.value().toInt();
             total.truePositives += std::min(found, expected);
             total.found += found;
             total.expected += expected;
-            if (print) qInfo("%-36s expected %2d found %2d", qPrintable(it.key()), expected, found);
+            if (print)
+                qInfo("%-36s expected %2d found %2d", qPrintable(it.key()), expected, found);
         }
         return total;
     }
@@ -52,8 +54,10 @@ private slots:
     void defaultBeatsThePaperRule() {
         const Score paper = score(paperJointRule(), false);
         const Score ours = score(JointParams{}, true);
-        qInfo("paper rule: precision %.2f recall %.2f (%g found, %g expected)", paper.precision(), paper.recall(), paper.found, paper.expected);
-        qInfo("default:    precision %.2f recall %.2f (%g found, %g expected)", ours.precision(), ours.recall(), ours.found, ours.expected);
+        qInfo("paper rule: precision %.2f recall %.2f (%g found, %g expected)", paper.precision(),
+              paper.recall(), paper.found, paper.expected);
+        qInfo("default:    precision %.2f recall %.2f (%g found, %g expected)", ours.precision(),
+              ours.recall(), ours.found, ours.expected);
         QVERIFY(ours.precision() > paper.precision());
         QVERIFY(ours.precision() >= 0.7);
         QVERIFY(ours.recall() >= 0.9);

@@ -17,14 +17,18 @@ namespace {
 
 double diagonal(const geometry::Surface& s) {
     Eigen::AlignedBox3d box;
-    for (const auto& p : s.positions) box.extend(p);
+    for (const auto& p : s.positions)
+        box.extend(p);
     return box.diagonal().norm();
 }
 
-std::vector<float> skin(const SkinningMesh& mesh, const std::vector<SkinMatrix>& matrices, bool dualQuaternion) {
+std::vector<float> skin(const SkinningMesh& mesh, const std::vector<SkinMatrix>& matrices,
+                        bool dualQuaternion) {
     std::vector<float> out(mesh.positions.size());
-    if (dualQuaternion) skinDualQuaternion(mesh, matrices, out.data());
-    else skinLinear(mesh, matrices, out.data());
+    if (dualQuaternion)
+        skinDualQuaternion(mesh, matrices, out.data());
+    else
+        skinLinear(mesh, matrices, out.data());
     return out;
 }
 
@@ -47,8 +51,11 @@ TwoBones twoBones() {
     t.skeleton.joints = {root, child};
     for (int k = 0; k < 16; ++k) {
         const double a = 2 * M_PI * k / 16;
-        for (float v : {10.0f, static_cast<float>(2 * std::cos(a)), static_cast<float>(2 * std::sin(a))}) t.mesh.positions.push_back(v);
-        for (float v : {0.0f, static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a))}) t.mesh.normals.push_back(v);
+        for (float v :
+             {10.0f, static_cast<float>(2 * std::cos(a)), static_cast<float>(2 * std::sin(a))})
+            t.mesh.positions.push_back(v);
+        for (float v : {0.0f, static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a))})
+            t.mesh.normals.push_back(v);
         t.mesh.joints.push_back({0, 1, 0, 0});
         t.mesh.weights.push_back({0.5f, 0.5f, 0.0f, 0.0f});
     }
@@ -65,13 +72,17 @@ private slots:
         QTest::addColumn<QString>("path");
         QTest::addColumn<WeightMethod>("method");
         QStringList paths;
-        for (const QFileInfo& f : QDir(QString(INKRIG_RESOURCES_DIR) + "/sketches").entryInfoList({"*.json"}, QDir::Files, QDir::Name))
+        for (const QFileInfo& f : QDir(QString(INKRIG_RESOURCES_DIR) + "/sketches")
+                                      .entryInfoList({"*.json"}, QDir::Files, QDir::Name))
             paths << f.filePath();
-        for (const QFileInfo& f : QDir(QString(INKRIG_SHARED_DATA_DIR) + "/shapes").entryInfoList(QDir::Files, QDir::Name))
+        for (const QFileInfo& f : QDir(QString(INKRIG_SHARED_DATA_DIR) + "/shapes")
+                                      .entryInfoList(QDir::Files, QDir::Name))
             paths << f.filePath();
         for (const QString& path : paths) {
-            QTest::newRow(qPrintable(QFileInfo(path).fileName() + " smooth")) << path << WeightMethod::Smooth;
-            QTest::newRow(qPrintable(QFileInfo(path).fileName() + " paper")) << path << WeightMethod::Paper;
+            QTest::newRow(qPrintable(QFileInfo(path).fileName() + " smooth"))
+                << path << WeightMethod::Smooth;
+            QTest::newRow(qPrintable(QFileInfo(path).fileName() + " paper"))
+                << path << WeightMethod::Paper;
         }
     }
     void weightsAreValidEverywhere() {
@@ -83,7 +94,8 @@ private slots:
         for (size_t s = 0; s < r.rigs.size(); ++s) {
             const ShapeRig& rig = r.rigs[s];
             QCOMPARE(rig.weights.joints.size(), r.model.shapes[s].surface.positions.size());
-            const std::string problem = rig.weights.validate(static_cast<int>(rig.skeleton.joints.size()));
+            const std::string problem =
+                rig.weights.validate(static_cast<int>(rig.skeleton.joints.size()));
             QVERIFY2(problem.empty(), problem.c_str());
         }
     }
@@ -106,7 +118,8 @@ private slots:
         const std::vector<float> out = skin(mesh, matrices, dualQuaternion);
         const double tolerance = 1e-6 * diagonal(surface);
         for (size_t v = 0; v < surface.positions.size(); ++v)
-            for (int k = 0; k < 3; ++k) QVERIFY(std::abs(out[3 * v + k] - mesh.positions[3 * v + k]) <= tolerance);
+            for (int k = 0; k < 3; ++k)
+                QVERIFY(std::abs(out[3 * v + k] - mesh.positions[3 * v + k]) <= tolerance);
     }
 
     void oneJointMovesOnlyItsPart_data() {
@@ -128,17 +141,24 @@ private slots:
         for (size_t j = 1; j < skeleton.joints.size(); ++j) {
             std::vector<bool> moving(skeleton.joints.size(), false);
             moving[j] = true;
-            for (size_t k = j + 1; k < skeleton.joints.size(); ++k) moving[k] = moving[skeleton.joints[k].parent];
+            for (size_t k = j + 1; k < skeleton.joints.size(); ++k)
+                moving[k] = moving[skeleton.joints[k].parent];
             Pose pose = Pose::rest(skeleton);
             pose.rotations[j] = Eigen::AngleAxisd(0.5, Vec3::UnitZ());
-            const std::vector<float> out = skin(mesh, skinningMatrices(skeleton, pose), dualQuaternion);
+            const std::vector<float> out =
+                skin(mesh, skinningMatrices(skeleton, pose), dualQuaternion);
             int moved = 0;
             for (size_t v = 0; v < weights.joints.size(); ++v) {
                 bool influenced = false;
-                for (int k = 0; k < kMaxInfluences; ++k) influenced |= weights.weights[v][k] > 0 && moving[weights.joints[v][k]];
-                const double shift = Eigen::Vector3f(out[3 * v] - mesh.positions[3 * v], out[3 * v + 1] - mesh.positions[3 * v + 1],
-                                                     out[3 * v + 2] - mesh.positions[3 * v + 2]).norm();
-                if (!influenced) QVERIFY2(shift <= tolerance, qPrintable(QString("joint %1 moved vertex %2").arg(j).arg(v)));
+                for (int k = 0; k < kMaxInfluences; ++k)
+                    influenced |= weights.weights[v][k] > 0 && moving[weights.joints[v][k]];
+                const double shift = Eigen::Vector3f(out[3 * v] - mesh.positions[3 * v],
+                                                     out[3 * v + 1] - mesh.positions[3 * v + 1],
+                                                     out[3 * v + 2] - mesh.positions[3 * v + 2])
+                                         .norm();
+                if (!influenced)
+                    QVERIFY2(shift <= tolerance,
+                             qPrintable(QString("joint %1 moved vertex %2").arg(j).arg(v)));
                 moved += shift > tolerance;
             }
             QVERIFY2(moved > 0, qPrintable(QString("joint %1 moves nothing").arg(j)));
@@ -150,15 +170,18 @@ private slots:
         const Skeleton& skeleton = r.rigs[0].skeleton;
         const auto rest = restTransforms(skeleton);
         Pose pose = Pose::rest(skeleton);
-        for (size_t j = 0; j < pose.rotations.size(); ++j) pose.rotations[j] = Eigen::AngleAxisd(0.1 * j, Vec3(0.3, 0.4, 1).normalized());
+        for (size_t j = 0; j < pose.rotations.size(); ++j)
+            pose.rotations[j] = Eigen::AngleAxisd(0.1 * j, Vec3(0.3, 0.4, 1).normalized());
         pose.rootTranslation = Vec3(5, -3, 2);
         const auto posed = posedTransforms(skeleton, pose);
         for (size_t j = 1; j < skeleton.joints.size(); ++j) {
             const int p = skeleton.joints[j].parent;
-            const Eigen::Isometry3d expected = posed[p] * rest[p].inverse() * rest[j] * Eigen::Isometry3d(pose.rotations[j]);
+            const Eigen::Isometry3d expected =
+                posed[p] * rest[p].inverse() * rest[j] * Eigen::Isometry3d(pose.rotations[j]);
             QVERIFY((expected.matrix() - posed[j].matrix()).norm() < 1e-9);
         }
-        QVERIFY((posed[0].translation() - (rest[0].translation() + pose.rootTranslation)).norm() < 1e-9);
+        QVERIFY((posed[0].translation() - (rest[0].translation() + pose.rootTranslation)).norm() <
+                1e-9);
     }
 
     void brokenPosesGiveNoNaN() {
@@ -166,13 +189,15 @@ private slots:
         const Skeleton& skeleton = r.rigs[0].skeleton;
         Pose pose = Pose::rest(skeleton);
         pose.rotations[1] = Eigen::Quaterniond(0, 0, 0, 0);
-        if (pose.rotations.size() > 2) pose.rotations[2] = Eigen::Quaterniond(std::nan(""), 0, 0, 1);
+        if (pose.rotations.size() > 2)
+            pose.rotations[2] = Eigen::Quaterniond(std::nan(""), 0, 0, 1);
         pose.rotations.pop_back();  // one rotation missing
         pose.rootTranslation = Vec3(std::nan(""), 0, 0);
         const SkinningMesh mesh = SkinningMesh::from(r.model.shapes[0].surface, r.rigs[0].weights);
         for (bool dq : {false, true}) {
             const std::vector<float> out = skin(mesh, skinningMatrices(skeleton, pose), dq);
-            for (float v : out) QVERIFY(std::isfinite(v));
+            for (float v : out)
+                QVERIFY(std::isfinite(v));
         }
     }
 
@@ -182,7 +207,8 @@ private slots:
         Pose pose = Pose::rest(t.skeleton);
         pose.rotations[1] = Eigen::AngleAxisd(1.0, Vec3::UnitZ());
         for (bool dq : {false, true})
-            for (float v : skin(t.mesh, skinningMatrices(t.skeleton, pose), dq)) QVERIFY(std::isfinite(v));
+            for (float v : skin(t.mesh, skinningMatrices(t.skeleton, pose), dq))
+                QVERIFY(std::isfinite(v));
     }
 
     void dualQuaternionsKeepVolumeUnderTwist() {
@@ -197,7 +223,8 @@ private slots:
             linearRadius += std::hypot(linear[3 * v + 1], linear[3 * v + 2]) / t.mesh.vertexCount();
             dualRadius += std::hypot(dual[3 * v + 1], dual[3 * v + 2]) / t.mesh.vertexCount();
         }
-        QVERIFY2(linearRadius < 0.5, qPrintable(QString::number(linearRadius)));  // the candy wrapper
+        QVERIFY2(linearRadius < 0.5,
+                 qPrintable(QString::number(linearRadius)));  // the candy wrapper
         QVERIFY2(std::abs(dualRadius - 2.0) < 1e-3, qPrintable(QString::number(dualRadius)));
     }
 
@@ -217,7 +244,8 @@ private slots:
         ball.limits = {0, 0, 0.4, 0.2};
         skeleton.joints = {root, hinge, ball};
         Pose pose = Pose::rest(skeleton);
-        pose.rotations[1] = Eigen::AngleAxisd(2.0, Vec3::UnitZ()) * Eigen::AngleAxisd(0.7, Vec3::UnitX());
+        pose.rotations[1] =
+            Eigen::AngleAxisd(2.0, Vec3::UnitZ()) * Eigen::AngleAxisd(0.7, Vec3::UnitX());
         pose.rotations[2] = Eigen::AngleAxisd(1.2, Vec3::UnitY());
         const Pose clamped = clampToLimits(skeleton, pose);
         const Eigen::AngleAxisd h(clamped.rotations[1]);
@@ -225,7 +253,8 @@ private slots:
         const Eigen::AngleAxisd b(clamped.rotations[2]);
         QVERIFY(std::abs(b.angle() - 0.4) < 1e-9);
         const Pose again = clampToLimits(skeleton, clamped);
-        for (int j = 0; j < 3; ++j) QVERIFY(again.rotations[j].angularDistance(clamped.rotations[j]) < 1e-9);
+        for (int j = 0; j < 3; ++j)
+            QVERIFY(again.rotations[j].angularDistance(clamped.rotations[j]) < 1e-9);
     }
 
     void demoMotionStaysInLimits() {
@@ -239,13 +268,16 @@ private slots:
             const Pose clamped = clampToLimits(skeleton, pose);
             for (size_t j = 0; j < skeleton.joints.size(); ++j) {
                 QVERIFY(pose.rotations[j].angularDistance(clamped.rotations[j]) < 1e-6);
-                largest = std::max(largest, pose.rotations[j].angularDistance(Eigen::Quaterniond::Identity()));
+                largest = std::max(
+                    largest, pose.rotations[j].angularDistance(Eigen::Quaterniond::Identity()));
             }
         }
         QVERIFY(largest > 0.2);  // it does move
         for (size_t j = 0; j < skeleton.joints.size(); ++j) {
-            QVERIFY(clip.frames.front().rotations[j].angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
-            QVERIFY(clip.frames.back().rotations[j].angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
+            QVERIFY(clip.frames.front().rotations[j].angularDistance(
+                        Eigen::Quaterniond::Identity()) < 1e-9);
+            QVERIFY(clip.frames.back().rotations[j].angularDistance(
+                        Eigen::Quaterniond::Identity()) < 1e-9);
         }
         QVERIFY(makeDemoMotion(skeleton, 0.0).frames.empty());
     }

@@ -23,7 +23,8 @@ struct Segments {
     std::vector<std::pair<Vec2, Vec2>> items;
     double distance(const Vec2& p) const {
         double best = std::numeric_limits<double>::infinity();
-        for (const auto& [a, b] : items) best = std::min(best, segmentDistance(a, b, p));
+        for (const auto& [a, b] : items)
+            best = std::min(best, segmentDistance(a, b, p));
         return best;
     }
     // Largest distance from points along these segments (every `step`) to `other`.
@@ -31,7 +32,8 @@ struct Segments {
         double worst = 0.0;
         for (const auto& [a, b] : items) {
             const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-            for (int i = 0; i <= n; ++i) worst = std::max(worst, other.distance(a + (b - a) * (double(i) / n)));
+            for (int i = 0; i <= n; ++i)
+                worst = std::max(worst, other.distance(a + (b - a) * (double(i) / n)));
         }
         return worst;
     }
@@ -39,7 +41,8 @@ struct Segments {
 
 Segments loopSegments(const std::vector<Vec2>& loop) {
     Segments s;
-    for (size_t i = 0; i < loop.size(); ++i) s.items.push_back({loop[i], loop[(i + 1) % loop.size()]});
+    for (size_t i = 0; i < loop.size(); ++i)
+        s.items.push_back({loop[i], loop[(i + 1) % loop.size()]});
     return s;
 }
 
@@ -65,21 +68,26 @@ bool openMeshAccepts(const geometry::Surface& surface, std::string* problem) {
     };
     OpenMesh::TriMesh_ArrayKernelT<Traits> mesh;
     std::vector<OpenMesh::VertexHandle> handles;
-    for (const auto& p : surface.positions) handles.push_back(mesh.add_vertex({p.x(), p.y(), p.z()}));
+    for (const auto& p : surface.positions)
+        handles.push_back(mesh.add_vertex({p.x(), p.y(), p.z()}));
     auto fail = [&](std::string what) {
-        if (problem) *problem = std::move(what);
+        if (problem)
+            *problem = std::move(what);
         return false;
     };
     for (const auto& t : surface.triangles) {
         // Debian's OpenMesh aborts on a face with a repeated vertex: reject it first.
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return fail("face with a repeated vertex");
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+            return fail("face with a repeated vertex");
         if (!mesh.add_face(handles[t[0]], handles[t[1]], handles[t[2]]).is_valid())
             return fail("OpenMesh rejected a face (complex edge or vertex)");
     }
     for (const auto h : mesh.halfedges())
-        if (mesh.is_boundary(h)) return fail("OpenMesh finds a boundary edge");
+        if (mesh.is_boundary(h))
+            return fail("OpenMesh finds a boundary edge");
     for (const auto v : mesh.vertices())
-        if (!mesh.is_manifold(v)) return fail("OpenMesh finds a non-manifold vertex");
+        if (!mesh.is_manifold(v))
+            return fail("OpenMesh finds a non-manifold vertex");
     return true;
 }
 
@@ -105,7 +113,8 @@ InvariantReport checkShapeInvariants(const geometry::ShapeModel& model) {
     Eigen::AlignedBox2d box;
     Segments contour;
     for (const auto& loop : loops) {
-        for (const Vec2& p : loop) box.extend(p);
+        for (const Vec2& p : loop)
+            box.extend(p);
         auto s = loopSegments(loop);
         contour.items.insert(contour.items.end(), s.items.begin(), s.items.end());
     }
@@ -126,7 +135,8 @@ InvariantReport checkShapeInvariants(const geometry::ShapeModel& model) {
     }
     Segments silhouette;
     for (const auto& [edge, normals] : edgeFaces) {
-        if (normals.size() != 2 || (normals[0] > 0) == (normals[1] > 0)) continue;
+        if (normals.size() != 2 || (normals[0] > 0) == (normals[1] > 0))
+            continue;
         const auto& p = surface.positions[edge.first];
         const auto& q = surface.positions[edge.second];
         silhouette.items.push_back({Vec2(p.x(), p.y()), Vec2(q.x(), q.y())});
@@ -136,7 +146,8 @@ InvariantReport checkShapeInvariants(const geometry::ShapeModel& model) {
         return report;
     }
     const double step = 0.25 * tolerance;
-    report.silhouetteDistance = std::max(silhouette.farthestFrom(contour, step), contour.farthestFrom(silhouette, step));
+    report.silhouetteDistance =
+        std::max(silhouette.farthestFrom(contour, step), contour.farthestFrom(silhouette, step));
     if (report.silhouetteDistance > tolerance) {
         report.problem = "silhouette is " + std::to_string(report.silhouetteDistance) +
                          " from the contour (limit " + std::to_string(tolerance) + ")";
@@ -152,14 +163,17 @@ InvariantReport checkShapeInvariants(const geometry::ShapeModel& model) {
     // The contour follows the input: every outer sample lies near one of the source outlines
     // (holes come from hole outlines, which are not sources).
     std::vector<Segments> sources;
-    for (const auto& source : model.shape.sources) sources.push_back(loopSegments(source.polygon));
+    for (const auto& source : model.shape.sources)
+        sources.push_back(loopSegments(source.polygon));
     for (const Vec2& p : loops[0]) {
         double nearest = std::numeric_limits<double>::infinity();
-        for (const auto& s : sources) nearest = std::min(nearest, s.distance(p));
+        for (const auto& s : sources)
+            nearest = std::min(nearest, s.distance(p));
         report.inputDistance = std::max(report.inputDistance, nearest);
     }
     if (report.inputDistance > tolerance) {
-        report.problem = "contour is " + std::to_string(report.inputDistance) + " from the input outline";
+        report.problem =
+            "contour is " + std::to_string(report.inputDistance) + " from the input outline";
         return report;
     }
     return report;

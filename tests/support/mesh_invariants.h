@@ -9,10 +9,10 @@ namespace inkrig::test {
 
 /// Everything the geometry issue promises about one shape's surface.
 struct InvariantReport {
-    std::string problem;           ///< empty when every invariant holds
-    double silhouetteDistance = 0; ///< Hausdorff distance, silhouette ↔ contour, sketch units
-    double inputDistance = 0;      ///< largest distance of a contour sample from its input outline
-    double diagonal = 0;           ///< bounding-box diagonal of the contour
+    std::string problem;            ///< empty when every invariant holds
+    double silhouetteDistance = 0;  ///< Hausdorff distance, silhouette ↔ contour, sketch units
+    double inputDistance = 0;       ///< largest distance of a contour sample from its input outline
+    double diagonal = 0;            ///< bounding-box diagonal of the contour
     bool ok() const { return problem.empty(); }
 };
 

@@ -10,27 +10,36 @@
 // Bundled samples and real shapes, meshed and rigged, for the rig tests.
 namespace inkrig::test {
 
-inline QString samplePath(const QString& name) { return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name + ".json"; }
-inline QString shapePath(const QString& file) { return QString(INKRIG_SHARED_DATA_DIR) + "/shapes/" + file; }
+inline QString samplePath(const QString& name) {
+    return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name + ".json";
+}
+inline QString shapePath(const QString& file) {
+    return QString(INKRIG_SHARED_DATA_DIR) + "/shapes/" + file;
+}
 
 struct Rigged {
     geometry::Model model;
     std::vector<rig::ShapeRig> rigs;
 };
 
-inline Rigged rigFile(const QString& path, const rig::RigParams& params = {}, const geometry::InflationParams& inflation = {}) {
+inline Rigged rigFile(const QString& path, const rig::RigParams& params = {},
+                      const geometry::InflationParams& inflation = {}) {
     auto file = io::readOutlines(path);
-    if (!file) qFatal("%s: %s", qPrintable(path), file.error().message.c_str());
+    if (!file)
+        qFatal("%s: %s", qPrintable(path), file.error().message.c_str());
     auto model = geometry::buildModel(file->outlines, inflation);
-    if (!model) qFatal("%s: %s", qPrintable(path), model.error().message.c_str());
+    if (!model)
+        qFatal("%s: %s", qPrintable(path), model.error().message.c_str());
     auto rigs = rig::buildRig(*model, params);
-    if (!rigs) qFatal("%s: %s", qPrintable(path), rigs.error().message.c_str());
+    if (!rigs)
+        qFatal("%s: %s", qPrintable(path), rigs.error().message.c_str());
     return {std::move(*model), std::move(*rigs)};
 }
 
 /// A file name under resources/sketches ("doll.json") or ../shared/data/shapes ("x.svg").
 inline QString fixturePath(const QString& name) {
-    return name.endsWith(".json") ? QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name : shapePath(name);
+    return name.endsWith(".json") ? QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name
+                                  : shapePath(name);
 }
 
 /// A rigged sample with the demo motion of its first shape, 2 s at 24 frames/s.
@@ -49,7 +58,8 @@ inline RiggedSample rigSample(const QString& name) {
 inline void addExportSampleRows() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<bool>("animated");
-    for (const char* name : {"doll.json", "hand.json", "sea_star.json", "robot.json", "egg.json", "fontawesome_person.svg"}) {
+    for (const char* name : {"doll.json", "hand.json", "sea_star.json", "robot.json", "egg.json",
+                             "fontawesome_person.svg"}) {
         QTest::addRow("%s, rig only", name) << QString(name) << false;
         QTest::addRow("%s, animated", name) << QString(name) << true;
     }
@@ -57,7 +67,8 @@ inline void addExportSampleRows() {
 
 inline int countOrigin(const rig::Skeleton& skeleton, rig::JointOrigin origin) {
     int count = 0;
-    for (const auto& joint : skeleton.joints) count += joint.origin == origin;
+    for (const auto& joint : skeleton.joints)
+        count += joint.origin == origin;
     return count;
 }
 

@@ -11,7 +11,8 @@ namespace inkrig::test {
 using geometry::Outline;
 using geometry::Vec2;
 
-inline Outline ellipse(double rx, double ry, int n = 200, Vec2 center = Vec2(0, 0), bool clockwise = false) {
+inline Outline ellipse(double rx, double ry, int n = 200, Vec2 center = Vec2(0, 0),
+                       bool clockwise = false) {
     Outline o;
     for (int i = 0; i < n; ++i) {
         const double t = 2 * std::numbers::pi * i / n * (clockwise ? -1 : 1);
@@ -20,7 +21,9 @@ inline Outline ellipse(double rx, double ry, int n = 200, Vec2 center = Vec2(0, 
     return o;
 }
 
-inline Outline circle(double r, int n = 200, Vec2 center = Vec2(0, 0)) { return ellipse(r, r, n, center); }
+inline Outline circle(double r, int n = 200, Vec2 center = Vec2(0, 0)) {
+    return ellipse(r, r, n, center);
+}
 
 // A star with rounded arms: radius r0 + r1 cos(arms·t).
 inline Outline star(int arms, double r0 = 100, double r1 = 60, int n = 400) {
@@ -36,12 +39,14 @@ inline Outline star(int arms, double r0 = 100, double r1 = 60, int n = 400) {
 // A stadium: a strip of half-width w and straight length l, with round ends.
 inline Outline capsule(double l, double w, int perEnd = 60, int perSide = 120) {
     Outline o;
-    for (int i = 0; i < perSide; ++i) o.points.push_back(Vec2(-l / 2 + l * i / perSide, -w));
+    for (int i = 0; i < perSide; ++i)
+        o.points.push_back(Vec2(-l / 2 + l * i / perSide, -w));
     for (int i = 0; i < perEnd; ++i) {
         const double t = -std::numbers::pi / 2 + std::numbers::pi * i / perEnd;
         o.points.push_back(Vec2(l / 2 + w * std::cos(t), w * std::sin(t)));
     }
-    for (int i = 0; i < perSide; ++i) o.points.push_back(Vec2(l / 2 - l * i / perSide, w));
+    for (int i = 0; i < perSide; ++i)
+        o.points.push_back(Vec2(l / 2 - l * i / perSide, w));
     for (int i = 0; i < perEnd; ++i) {
         const double t = std::numbers::pi / 2 + std::numbers::pi * i / perEnd;
         o.points.push_back(Vec2(-l / 2 + w * std::cos(t), w * std::sin(t)));

@@ -9,7 +9,8 @@
 namespace inkrig::document {
 
 aiVector3D toAssimp(const geometry::Vec3& v) {
-    return aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()), static_cast<ai_real>(v.z()));
+    return aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()),
+                      static_cast<ai_real>(v.z()));
 }
 
 aiMesh* toAssimpMesh(const geometry::Surface& surface, const std::string& name) {
@@ -30,7 +31,8 @@ aiMesh* toAssimpMesh(const geometry::Surface& surface, const std::string& name) 
         aiFace& face = mesh->mFaces[f];
         face.mNumIndices = 3;
         face.mIndices = new unsigned[3];
-        for (int k = 0; k < 3; ++k) face.mIndices[k] = static_cast<unsigned>(surface.triangles[f][k]);
+        for (int k = 0; k < 3; ++k)
+            face.mIndices[k] = static_cast<unsigned>(surface.triangles[f][k]);
     }
     return mesh;
 }
@@ -41,13 +43,17 @@ Result<void> exportScene(const aiScene& scene, const char* formatId, const QStri
         Assimp::Exporter exporter;
         const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, formatId);
         if (!blob)
-            return fail(ErrorCode::WriteFailed, std::string("the mesh exporter failed: ") + exporter.GetErrorString());
+            return fail(ErrorCode::WriteFailed,
+                        std::string("the mesh exporter failed: ") + exporter.GetErrorString());
         QSaveFile file(path);
-        if (!file.open(QIODevice::WriteOnly)) return fail(ErrorCode::WriteFailed, where + file.errorString().toStdString());
+        if (!file.open(QIODevice::WriteOnly))
+            return fail(ErrorCode::WriteFailed, where + file.errorString().toStdString());
         file.write(static_cast<const char*>(blob->data), static_cast<qint64>(blob->size));
-        if (!file.commit()) return fail(ErrorCode::WriteFailed, where + file.errorString().toStdString());
+        if (!file.commit())
+            return fail(ErrorCode::WriteFailed, where + file.errorString().toStdString());
     } catch (const std::exception& error) {
-        return fail(ErrorCode::WriteFailed, std::string("the mesh exporter failed: ") + error.what());
+        return fail(ErrorCode::WriteFailed,
+                    std::string("the mesh exporter failed: ") + error.what());
     }
     return {};
 }

@@ -11,10 +11,14 @@ namespace {
 
 const char* assimpFormatId(MeshFileFormat format) {
     switch (format) {
-        case MeshFileFormat::Obj: return "objnomtl";
-        case MeshFileFormat::Ply: return "plyb";
-        case MeshFileFormat::Stl: return "stlb";
-        case MeshFileFormat::Glb: return "glb2";
+        case MeshFileFormat::Obj:
+            return "objnomtl";
+        case MeshFileFormat::Ply:
+            return "plyb";
+        case MeshFileFormat::Stl:
+            return "stlb";
+        case MeshFileFormat::Glb:
+            return "glb2";
     }
     return "";
 }
@@ -23,7 +27,7 @@ std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model) {
     auto scene = std::make_unique<aiScene>();
     scene->mRootNode = new aiNode("inkrig_model");
     scene->mNumMaterials = 1;
-    scene->mMaterials = new aiMaterial*[1]{new aiMaterial};
+    scene->mMaterials = new aiMaterial* [1] { new aiMaterial };
     const unsigned count = static_cast<unsigned>(model.shapes.size());
     scene->mNumMeshes = count;
     scene->mMeshes = new aiMesh*[count];
@@ -45,19 +49,25 @@ std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model) {
 
 std::optional<MeshFileFormat> meshFileFormatForPath(const QString& path) {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == "obj") return MeshFileFormat::Obj;
-    if (suffix == "ply") return MeshFileFormat::Ply;
-    if (suffix == "stl") return MeshFileFormat::Stl;
-    if (suffix == "glb") return MeshFileFormat::Glb;
+    if (suffix == "obj")
+        return MeshFileFormat::Obj;
+    if (suffix == "ply")
+        return MeshFileFormat::Ply;
+    if (suffix == "stl")
+        return MeshFileFormat::Stl;
+    if (suffix == "glb")
+        return MeshFileFormat::Glb;
     return std::nullopt;
 }
 
 Result<void> writeMeshFile(const geometry::Model& model, const QString& path) {
     const auto format = meshFileFormatForPath(path);
     if (!format)
-        return fail(ErrorCode::UnsupportedFormat, "cannot write '" + path.toStdString() +
-                                                      "': use a .obj, .ply, .stl or .glb file name");
-    if (model.shapes.empty()) return fail(ErrorCode::EmptyInput, "there is no surface to write");
+        return fail(
+            ErrorCode::UnsupportedFormat,
+            "cannot write '" + path.toStdString() + "': use a .obj, .ply, .stl or .glb file name");
+    if (model.shapes.empty())
+        return fail(ErrorCode::EmptyInput, "there is no surface to write");
     return exportScene(*toAssimpScene(model), assimpFormatId(*format), path);
 }
 

@@ -27,7 +27,7 @@ aiMatrix4x4 toAssimpMatrix(const Eigen::Isometry3d& transform) {
 }
 
 aiMesh* toSkinnedMesh(const geometry::Surface& surface, const rig::ShapeRig& rig, int shape,
-                     const std::string& name) {
+                      const std::string& name) {
     aiMesh* mesh = toAssimpMesh(surface, name);
 
     // Assimp stores weights per bone; every joint becomes a bone, even one that moves no

@@ -19,7 +19,9 @@ constexpr double kTaubinLambda = 0.5;
 constexpr double kTaubinMu = -0.53;
 constexpr int kMaxSpacingRefinements = 3;
 
-std::string outlineName(int index) { return "outline " + std::to_string(index + 1); }
+std::string outlineName(int index) {
+    return "outline " + std::to_string(index + 1);
+}
 
 // Clipper works on integers; map the sketch into ±2^30 so its fast 64-bit path applies.
 struct IntegerFrame {
@@ -27,7 +29,8 @@ struct IntegerFrame {
     double scale = 1.0;
     cl::IntPoint toInt(const Vec2& p) const {
         const Vec2 q = (p - center) * scale;
-        return {static_cast<cl::cInt>(std::llround(q.x())), static_cast<cl::cInt>(std::llround(q.y()))};
+        return {static_cast<cl::cInt>(std::llround(q.x())),
+                static_cast<cl::cInt>(std::llround(q.y()))};
     }
     Vec2 toSketch(const cl::IntPoint& p) const {
         return center + Vec2(static_cast<double>(p.X), static_cast<double>(p.Y)) / scale;
@@ -41,25 +44,32 @@ Result<std::vector<Vec2>> cleanOutline(const Outline& outline, int index, double
         const Vec2& p = outline.points[i];
         if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
             return fail(ErrorCode::InvalidParameter, outlineName(index) + ", point " +
-                                                         std::to_string(i + 1) + " is not a finite number");
-        if (points.empty() || (p - points.back()).norm() > tolerance) points.push_back(p);
+                                                         std::to_string(i + 1) +
+                                                         " is not a finite number");
+        if (points.empty() || (p - points.back()).norm() > tolerance)
+            points.push_back(p);
     }
-    while (points.size() > 1 && (points.front() - points.back()).norm() <= tolerance) points.pop_back();
+    while (points.size() > 1 && (points.front() - points.back()).norm() <= tolerance)
+        points.pop_back();
     if (points.size() < 3)
-        return fail(ErrorCode::TooFewPoints,
-                    outlineName(index) + " has " + std::to_string(points.size()) +
-                        " distinct point(s); an outline needs at least 3");
+        return fail(ErrorCode::TooFewPoints, outlineName(index) + " has " +
+                                                 std::to_string(points.size()) +
+                                                 " distinct point(s); an outline needs at least 3");
     // All points on (or within rounding of) one line: nothing to inflate. Tested before the
     // crossing test, which would call the doubled-back line a crossing.
     size_t far = 0;
     for (size_t i = 1; i < points.size(); ++i)
-        if ((points[i] - points[0]).squaredNorm() > (points[far] - points[0]).squaredNorm()) far = i;
+        if ((points[i] - points[0]).squaredNorm() > (points[far] - points[0]).squaredNorm())
+            far = i;
     const Vec2 axis = (points[far] - points[0]).normalized();
     double width = 0.0;
-    for (const Vec2& p : points) width = std::max(width, std::abs(axis.x() * (p - points[0]).y() - axis.y() * (p - points[0]).x()));
+    for (const Vec2& p : points)
+        width = std::max(width,
+                         std::abs(axis.x() * (p - points[0]).y() - axis.y() * (p - points[0]).x()));
     const double length = (points[far] - points[0]).norm();
     if (width <= 1e-6 * length)
-        return fail(ErrorCode::ZeroArea, outlineName(index) + " encloses no area: its points lie on a line");
+        return fail(ErrorCode::ZeroArea,
+                    outlineName(index) + " encloses no area: its points lie on a line");
     const std::vector<Vec2> single[] = {points};
     if (auto crossing = findSelfIntersection(single))
         return fail(ErrorCode::SelfIntersection,
@@ -94,10 +104,12 @@ struct Union {
 Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::vector<bool>& isHole,
                     bool fillHoles) {
     // One outline is its own union: it was checked to be simple.
-    if (cleaned.size() == 1 && !isHole[0]) return Union{{UnitedRegion{{cleaned[0]}, {0}}}, 0};
+    if (cleaned.size() == 1 && !isHole[0])
+        return Union{{UnitedRegion{{cleaned[0]}, {0}}}, 0};
     Eigen::AlignedBox2d box;
     for (const auto& polygon : cleaned)
-        for (const Vec2& p : polygon) box.extend(p);
+        for (const Vec2& p : polygon)
+            box.extend(p);
     IntegerFrame frame;
     frame.center = box.center();
     frame.scale = double(1 << 29) / std::max(box.sizes().maxCoeff(), 1e-300);
@@ -106,8 +118,10 @@ Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::ve
     cl::Paths paths;
     for (size_t i = 0; i < cleaned.size(); ++i) {
         cl::Path path;
-        for (const Vec2& p : cleaned[i]) path.push_back(frame.toInt(p));
-        if (cl::Orientation(path) == isHole[i]) std::reverse(path.begin(), path.end());
+        for (const Vec2& p : cleaned[i])
+            path.push_back(frame.toInt(p));
+        if (cl::Orientation(path) == isHole[i])
+            std::reverse(path.begin(), path.end());
         paths.push_back(std::move(path));
     }
     cl::Clipper clipper;
@@ -119,12 +133,14 @@ Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::ve
     auto toSketch = [&](const cl::Path& path) {
         std::vector<Vec2> loop;
         loop.reserve(path.size());
-        for (const auto& p : path) loop.push_back(frame.toSketch(p));
+        for (const auto& p : path)
+            loop.push_back(frame.toSketch(p));
         return loop;
     };
     Union result;
     std::vector<const cl::PolyNode*> outers;
-    for (const cl::PolyNode* node : tree.Childs) outers.push_back(node);
+    for (const cl::PolyNode* node : tree.Childs)
+        outers.push_back(node);
     for (size_t k = 0; k < outers.size(); ++k) {
         const cl::PolyNode* outer = outers[k];
         UnitedRegion region;
@@ -135,10 +151,12 @@ Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::ve
                 continue;
             }
             region.loops.push_back(toSketch(hole->Contour));
-            for (const cl::PolyNode* island : hole->Childs) outers.push_back(island);
+            for (const cl::PolyNode* island : hole->Childs)
+                outers.push_back(island);
         }
         for (size_t i = 0; i < cleaned.size(); ++i) {
-            if (isHole[i]) continue;
+            if (isHole[i])
+                continue;
             if (cl::PointInPolygon(frame.toInt(cleaned[i].front()), outer->Contour) != 0)
                 region.outlines.push_back(static_cast<int>(i));
         }
@@ -150,12 +168,14 @@ Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::ve
 Shape resampleRegion(const UnitedRegion& region, const std::vector<std::vector<Vec2>>& cleaned,
                      double spacing, int smoothingPasses) {
     Shape shape;
-    for (int outline : region.outlines) shape.sources.push_back({outline, cleaned[outline]});
+    for (int outline : region.outlines)
+        shape.sources.push_back({outline, cleaned[outline]});
     for (size_t l = 0; l < region.loops.size(); ++l) {
         std::vector<Vec2> loop = resampleClosedPolyline(region.loops[l], spacing, kMinLoopSamples);
         taubinSmooth(loop, smoothingPasses);
         const bool outer = l == 0;
-        if ((signedArea2(loop) > 0) != outer) std::reverse(loop.begin(), loop.end());
+        if ((signedArea2(loop) > 0) != outer)
+            std::reverse(loop.begin(), loop.end());
         shape.loops.push_back(std::move(loop));
     }
     for (const auto& loop : shape.loops) {
@@ -180,13 +200,17 @@ Shape resampleRegion(const UnitedRegion& region, const std::vector<std::vector<V
 Result<void> validateParams(const InflationParams& params) {
     auto bad = [](std::string what) { return fail(ErrorCode::InvalidParameter, std::move(what)); };
     if (!(params.spacing >= 0.0) || !std::isfinite(params.spacing))
-        return bad("spacing must be a positive number (or 0 for automatic), got " + numberText(params.spacing));
+        return bad("spacing must be a positive number (or 0 for automatic), got " +
+                   numberText(params.spacing));
     if (!(params.relativeSpacing > 0.0 && params.relativeSpacing <= 0.2))
-        return bad("relative spacing must be in (0, 0.2], got " + numberText(params.relativeSpacing));
+        return bad("relative spacing must be in (0, 0.2], got " +
+                   numberText(params.relativeSpacing));
     if (params.smoothingPasses < 0 || params.smoothingPasses > 20)
-        return bad("smoothing passes must be in [0, 20], got " + std::to_string(params.smoothingPasses));
+        return bad("smoothing passes must be in [0, 20], got " +
+                   std::to_string(params.smoothingPasses));
     if (params.rings < 2 || params.rings > 64)
-        return bad("rings per cross-section must be in [2, 64], got " + std::to_string(params.rings));
+        return bad("rings per cross-section must be in [2, 64], got " +
+                   std::to_string(params.rings));
     if (!(params.amount > 0.0 && params.amount <= 10.0))
         return bad("inflation amount must be in (0, 10], got " + numberText(params.amount));
     return {};
@@ -197,18 +221,22 @@ Result<void> validateParams(const InflationParams& params) {
 std::vector<int> Shape::sourcesContaining(const Vec2& p) const {
     std::vector<int> result;
     for (size_t s = 0; s < sources.size(); ++s)
-        if (polygonContains(sources[s].polygon, p)) result.push_back(static_cast<int>(s));
+        if (polygonContains(sources[s].polygon, p))
+            result.push_back(static_cast<int>(s));
     return result;
 }
 
 Result<ContourSet> buildContours(std::span<const Outline> outlines, const InflationParams& params) {
-    if (auto valid = validateParams(params); !valid) return std::unexpected(valid.error());
-    if (outlines.empty()) return fail(ErrorCode::EmptyInput, "there is no outline to inflate");
+    if (auto valid = validateParams(params); !valid)
+        return std::unexpected(valid.error());
+    if (outlines.empty())
+        return fail(ErrorCode::EmptyInput, "there is no outline to inflate");
 
     Eigen::AlignedBox2d box;
     for (const Outline& outline : outlines)
         for (const Vec2& p : outline.points)
-            if (p.allFinite()) box.extend(p);
+            if (p.allFinite())
+                box.extend(p);
     const double diagonal = box.isEmpty() ? 0.0 : box.diagonal().norm();
     const double tolerance = 1e-9 * diagonal;
 
@@ -218,31 +246,37 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
     size_t removedPoints = 0;
     for (int i = 0; i < static_cast<int>(outlines.size()); ++i) {
         auto polygon = cleanOutline(outlines[i], i, tolerance);
-        if (!polygon) return std::unexpected(polygon.error());
+        if (!polygon)
+            return std::unexpected(polygon.error());
         removedPoints += outlines[i].points.size() - polygon->size();
         cleaned.push_back(std::move(*polygon));
         isHole.push_back(outlines[i].hole);
     }
     if (removedPoints > 1)  // a closing point that repeats the first is expected
-        result.warnings.push_back({WarningCode::DuplicatePoints,
-                                   "removed " + std::to_string(removedPoints) + " repeated points"});
+        result.warnings.push_back(
+            {WarningCode::DuplicatePoints,
+             "removed " + std::to_string(removedPoints) + " repeated points"});
 
     Union united = uniteOutlines(cleaned, isHole, params.fillHoles);
     if (united.regions.empty())
         return fail(ErrorCode::ZeroArea, "the outlines enclose no area (holes cover everything)");
     if (united.holesFilled > 0)
-        result.warnings.push_back(
-            {WarningCode::HolesFilled, "filled " + std::to_string(united.holesFilled) +
-                                           (united.holesFilled == 1 ? " hole" : " holes") +
-                                           " inside the outline (keep them with fillHoles = false)"});
+        result.warnings.push_back({WarningCode::HolesFilled,
+                                   "filled " + std::to_string(united.holesFilled) +
+                                       (united.holesFilled == 1 ? " hole" : " holes") +
+                                       " inside the outline (keep them with fillHoles = false)"});
     for (const UnitedRegion& region : united.regions) {
-        if (region.outlines.size() < 2) continue;
+        if (region.outlines.size() < 2)
+            continue;
         std::string names;
         for (size_t k = 0; k < region.outlines.size(); ++k)
-            names += (k == 0 ? "" : k + 1 == region.outlines.size() ? " and " : ", ") +
+            names += (k == 0                            ? ""
+                      : k + 1 == region.outlines.size() ? " and "
+                                                        : ", ") +
                      std::to_string(region.outlines[k] + 1);
-        result.warnings.push_back({WarningCode::OutlinesMerged,
-                                   "outlines " + names + " overlap and were united into one shape"});
+        result.warnings.push_back(
+            {WarningCode::OutlinesMerged,
+             "outlines " + names + " overlap and were united into one shape"});
     }
 
     // Each shape is sampled relative to its own size, so a small separate piece (an eye, a
@@ -250,16 +284,20 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
     const bool automatic = params.spacing == 0.0;
     for (const UnitedRegion& region : united.regions) {
         Eigen::AlignedBox2d regionBox;
-        for (const Vec2& p : region.loops[0]) regionBox.extend(p);
+        for (const Vec2& p : region.loops[0])
+            regionBox.extend(p);
         double perimeter = 0.0;
-        for (const auto& loop : region.loops) perimeter += closedPolylineLength(loop);
-        double spacing = automatic ? params.relativeSpacing * regionBox.diagonal().norm() : params.spacing;
+        for (const auto& loop : region.loops)
+            perimeter += closedPolylineLength(loop);
+        double spacing =
+            automatic ? params.relativeSpacing * regionBox.diagonal().norm() : params.spacing;
         for (int attempt = 0;; ++attempt) {
             if (perimeter / spacing > kMaxContourSamples)
                 return fail(ErrorCode::InvalidParameter,
                             "spacing " + numberText(spacing) + " would need " +
                                 std::to_string(static_cast<long long>(perimeter / spacing)) +
-                                " contour samples; the limit is " + std::to_string(kMaxContourSamples));
+                                " contour samples; the limit is " +
+                                std::to_string(kMaxContourSamples));
             Shape shape = resampleRegion(region, cleaned, spacing, params.smoothingPasses);
             const auto crossing = findSelfIntersection(shape.loops);
             if (!crossing) {
@@ -270,17 +308,19 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
             if (!automatic || attempt == kMaxSpacingRefinements)
                 return fail(ErrorCode::OutlineTooThin,
                             "near " + pointText(crossing->position) +
-                                " the outline is thinner than the sample spacing " + numberText(spacing) +
-                                "; use a smaller spacing or widen that part");
+                                " the outline is thinner than the sample spacing " +
+                                numberText(spacing) + "; use a smaller spacing or widen that part");
             spacing *= 0.5;
-            result.warnings.push_back({WarningCode::SpacingReduced,
-                                       "a part near " + pointText(crossing->position) +
-                                           " is thin: sample spacing reduced to " + numberText(spacing)});
+            result.warnings.push_back(
+                {WarningCode::SpacingReduced, "a part near " + pointText(crossing->position) +
+                                                  " is thin: sample spacing reduced to " +
+                                                  numberText(spacing)});
         }
     }
-    std::stable_sort(result.shapes.begin(), result.shapes.end(), [](const Shape& a, const Shape& b) {
-        return signedArea2(a.loops[0]) > signedArea2(b.loops[0]);
-    });
+    std::stable_sort(result.shapes.begin(), result.shapes.end(),
+                     [](const Shape& a, const Shape& b) {
+                         return signedArea2(a.loops[0]) > signedArea2(b.loops[0]);
+                     });
     return result;
 }
 

@@ -9,21 +9,24 @@ Result<ShapeModel> buildShapeModel(Shape shape, const InflationParams& params) {
     ShapeModel model;
     model.shape = std::move(shape);
     auto triangulation = triangulateShape(model.shape);
-    if (!triangulation) return std::unexpected(triangulation.error());
+    if (!triangulation)
+        return std::unexpected(triangulation.error());
     model.triangulation = std::move(*triangulation);
     model.chordalAxis = computeChordalAxis(model.triangulation);
     model.prunedAxis = pruneChordalAxis(model.triangulation, model.chordalAxis, params.prune);
     auto surface = params.mode == InflationMode::Teddy
                        ? inflateTeddy(model.triangulation, model.prunedAxis, params)
                        : inflateSmooth(model.triangulation, model.prunedAxis, params);
-    if (!surface) return std::unexpected(surface.error());
+    if (!surface)
+        return std::unexpected(surface.error());
     model.surface = std::move(*surface);
     return model;
 }
 
 Result<Model> buildModel(std::span<const Outline> outlines, const InflationParams& params) {
     auto contours = buildContours(outlines, params);
-    if (!contours) return std::unexpected(contours.error());
+    if (!contours)
+        return std::unexpected(contours.error());
     Model model;
     model.warnings = std::move(contours->warnings);
     const size_t count = contours->shapes.size();
@@ -31,7 +34,8 @@ Result<Model> buildModel(std::span<const Outline> outlines, const InflationParam
         auto shape = buildShapeModel(std::move(contours->shapes[i]), params);
         if (!shape) {
             Error error = shape.error();
-            if (count > 1) error.message = "shape " + std::to_string(i + 1) + ": " + error.message;
+            if (count > 1)
+                error.message = "shape " + std::to_string(i + 1) + ": " + error.message;
             return std::unexpected(std::move(error));
         }
         model.shapes.push_back(std::move(*shape));

@@ -10,7 +10,8 @@ namespace inkrig::geometry {
 
 // Numbers in user-facing messages: short, but precise enough for small sketch units.
 inline std::string numberText(double v) {
-    if (std::abs(v) < 5e-10) v = 0.0;  // rounding noise, not a coordinate anyone drew
+    if (std::abs(v) < 5e-10)
+        v = 0.0;  // rounding noise, not a coordinate anyone drew
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.4g", v);
     return buffer;

@@ -15,15 +15,17 @@ constexpr int kRelaxSweeps = 5;
 
 // Solves −Δh = 1 with the cotangent Laplacian and lumped areas on the given triangles, h = 0
 // on vertices below `fixed` (the contour). Only vertices the triangles use get a value.
-Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points, const std::vector<Tri>& triangles,
-                                         int fixed) {
+Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points,
+                                         const std::vector<Tri>& triangles, int fixed) {
     std::vector<int> unknown(points.size(), -1);
     int unknowns = 0;
     for (const Tri& t : triangles)
         for (int v : t)
-            if (v >= fixed && unknown[v] < 0) unknown[v] = unknowns++;
+            if (v >= fixed && unknown[v] < 0)
+                unknown[v] = unknowns++;
     std::vector<double> h(points.size(), 0.0);
-    if (unknowns == 0) return h;
+    if (unknowns == 0)
+        return h;
 
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(triangles.size() * 9);
@@ -33,17 +35,22 @@ Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points, const 
         const Vec2& b = points[t[1]];
         const Vec2& c = points[t[2]];
         const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-        if (!(area2 > 0.0)) continue;
+        if (!(area2 > 0.0))
+            continue;
         for (int k = 0; k < 3; ++k) {
             const int i = unknown[t[(k + 1) % 3]], j = unknown[t[(k + 2) % 3]];
             const Vec2 u = points[t[(k + 1) % 3]] - points[t[k]];
             const Vec2 w = points[t[(k + 2) % 3]] - points[t[k]];
             const double weight = 0.5 * u.dot(w) / area2;  // ½ cot of the angle at corner k
-            if (i >= 0) entries.emplace_back(i, i, weight);
-            if (j >= 0) entries.emplace_back(j, j, weight);
+            if (i >= 0)
+                entries.emplace_back(i, i, weight);
+            if (j >= 0)
+                entries.emplace_back(j, j, weight);
             // SimplicialLDLT reads the lower triangle only.
-            if (i >= 0 && j >= 0) entries.emplace_back(std::max(i, j), std::min(i, j), -weight);
-            if (unknown[t[k]] >= 0) rhs[unknown[t[k]]] += area2 / 6.0;
+            if (i >= 0 && j >= 0)
+                entries.emplace_back(std::max(i, j), std::min(i, j), -weight);
+            if (unknown[t[k]] >= 0)
+                rhs[unknown[t[k]]] += area2 / 6.0;
         }
     }
     Eigen::SparseMatrix<double> laplacian(unknowns, unknowns);
@@ -55,7 +62,8 @@ Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points, const 
     if (solver.info() != Eigen::Success || !solution.allFinite())
         return fail(ErrorCode::SurfaceFailed, "the height equation could not be solved");
     for (size_t v = 0; v < points.size(); ++v)
-        if (unknown[v] >= 0) h[v] = std::max(0.0, solution[unknown[v]]);
+        if (unknown[v] >= 0)
+            h[v] = std::max(0.0, solution[unknown[v]]);
     return h;
 }
 
@@ -74,7 +82,9 @@ void relaxPoisson(const std::vector<Vec2>& points, const std::vector<Tri>& trian
         const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
         for (int k = 0; k < 3; ++k) {
             const int i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-            const double w = area2 > 0.0 ? 0.5 * (points[i] - points[t[k]]).dot(points[j] - points[t[k]]) / area2 : 0.0;
+            const double w =
+                area2 > 0.0 ? 0.5 * (points[i] - points[t[k]]).dot(points[j] - points[t[k]]) / area2
+                            : 0.0;
             weight[f][k] = w;
             diagonal[i] += w;
             diagonal[j] += w;
@@ -94,7 +104,8 @@ void relaxPoisson(const std::vector<Vec2>& points, const std::vector<Tri>& trian
             }
         }
         for (size_t v = fixed; v < V; ++v)
-            if (diagonal[v] > 0.0) h[v] = std::max(0.0, h[v] + kDamping * residual[v] / diagonal[v]);
+            if (diagonal[v] > 0.0)
+                h[v] = std::max(0.0, h[v] + kDamping * residual[v] / diagonal[v]);
     }
 }
 
@@ -110,7 +121,8 @@ Result<Surface> inflateSmooth(const Triangulation& tri, const PrunedAxis& axis,
     // h₀(1 − t²), the exact profile across a strip (and an elliptic √h), and the sweeps on the
     // full layout smooth what the coarse solve left where rays meet at junctions.
     auto coarse = solvePoisson(layout.points, axis.spineTriangles, P);
-    if (!coarse) return std::unexpected(coarse.error());
+    if (!coarse)
+        return std::unexpected(coarse.error());
     std::vector<double>& h = *coarse;
     for (const OvalLayout::Ray& ray : layout.rays) {
         const double h0 = h[ray.node];
@@ -122,7 +134,8 @@ Result<Surface> inflateSmooth(const Triangulation& tri, const PrunedAxis& axis,
     relaxPoisson(layout.points, layout.triangles, P, kRelaxSweeps, h);
     HeightField field;
     field.heights.resize(layout.points.size());
-    for (size_t v = 0; v < h.size(); ++v) field.heights[v] = params.amount * std::sqrt(2.0 * h[v]);
+    for (size_t v = 0; v < h.size(); ++v)
+        field.heights[v] = params.amount * std::sqrt(2.0 * h[v]);
     field.points = std::move(layout.points);
     field.origins = std::move(layout.origins);
     field.triangles = std::move(layout.triangles);

@@ -13,7 +13,8 @@ Result<Surface> inflateTeddy(const Triangulation& tri, const PrunedAxis& axis,
     const int P = static_cast<int>(tri.points.size());
     HeightField field;
     field.heights.assign(layout.points.size(), 0.0);
-    for (size_t n = 0; n < axis.nodes.size(); ++n) field.heights[P + n] = params.amount * axis.radius[n];
+    for (size_t n = 0; n < axis.nodes.size(); ++n)
+        field.heights[P + n] = params.amount * axis.radius[n];
     for (const OvalLayout::Ray& ray : layout.rays) {
         const double top = field.heights[ray.node];
         for (int k = 1; k < layout.rings; ++k) {

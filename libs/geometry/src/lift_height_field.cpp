@@ -1,6 +1,5 @@
 #include "lift_height_field.h"
 
-
 namespace inkrig::geometry {
 
 Result<Surface> liftHeightField(const HeightField& field, const Triangulation& tri) {
@@ -24,8 +23,10 @@ Result<Surface> liftHeightField(const HeightField& field, const Triangulation& t
     }
     auto backOf = [&](int v) { return v < rim ? v : v + front - rim; };
     surface.triangles.reserve(2 * field.triangles.size());
-    for (const Tri& t : field.triangles) surface.triangles.push_back(t);
-    for (const Tri& t : field.triangles) surface.triangles.push_back({backOf(t[0]), backOf(t[2]), backOf(t[1])});
+    for (const Tri& t : field.triangles)
+        surface.triangles.push_back(t);
+    for (const Tri& t : field.triangles)
+        surface.triangles.push_back({backOf(t[0]), backOf(t[2]), backOf(t[1])});
 
     // Area-weighted normals. The back mirrors the front, so only the front is summed: a back
     // vertex takes its front twin's normal with z negated, and on the rim, where front and
@@ -33,13 +34,19 @@ Result<Surface> liftHeightField(const HeightField& field, const Triangulation& t
     std::vector<Vec3> sum(front, Vec3::Zero());
     for (const Tri& t : field.triangles) {
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-            return fail(ErrorCode::SurfaceFailed, "the surface has a triangle with a repeated corner");
-        const Vec3 n = (surface.positions[t[1]] - surface.positions[t[0]]).cross(surface.positions[t[2]] - surface.positions[t[0]]);
-        for (int v : t) sum[v] += n;
+            return fail(ErrorCode::SurfaceFailed,
+                        "the surface has a triangle with a repeated corner");
+        const Vec3 n = (surface.positions[t[1]] - surface.positions[t[0]])
+                           .cross(surface.positions[t[2]] - surface.positions[t[0]]);
+        for (int v : t)
+            sum[v] += n;
     }
-    auto unit = [](const Vec3& n) { return n.squaredNorm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ(); };
+    auto unit = [](const Vec3& n) {
+        return n.squaredNorm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ();
+    };
     surface.normals.resize(surface.positions.size());
-    for (int v = 0; v < front; ++v) surface.normals[v] = unit(v < rim ? Vec3(sum[v].x(), sum[v].y(), 0.0) : sum[v]);
+    for (int v = 0; v < front; ++v)
+        surface.normals[v] = unit(v < rim ? Vec3(sum[v].x(), sum[v].y(), 0.0) : sum[v]);
     for (int v = rim; v < front; ++v) {
         const Vec3& n = surface.normals[v];
         surface.normals[v + front - rim] = Vec3(n.x(), n.y(), -n.z());

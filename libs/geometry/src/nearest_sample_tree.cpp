@@ -11,7 +11,8 @@ NearestSampleTree::NearestSampleTree(const std::vector<Vec2>& points) : m_points
 }
 
 void NearestSampleTree::build(int begin, int end, int depth) {
-    if (end - begin <= 1) return;
+    if (end - begin <= 1)
+        return;
     const int axis = depth % 2;
     const int middle = (begin + end) / 2;
     std::nth_element(m_points.begin() + begin, m_points.begin() + middle, m_points.begin() + end,
@@ -21,7 +22,8 @@ void NearestSampleTree::build(int begin, int end, int depth) {
 }
 
 void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, double& best2) const {
-    if (begin >= end) return;
+    if (begin >= end)
+        return;
     const int middle = (begin + end) / 2;
     const Vec2& q = m_points[middle];
     best2 = std::min(best2, (q - p).squaredNorm());
@@ -31,10 +33,12 @@ void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, dou
     // than the best so far.
     if (offset < 0.0) {
         search(begin, middle, depth + 1, p, best2);
-        if (offset * offset < best2) search(middle + 1, end, depth + 1, p, best2);
+        if (offset * offset < best2)
+            search(middle + 1, end, depth + 1, p, best2);
     } else {
         search(middle + 1, end, depth + 1, p, best2);
-        if (offset * offset < best2) search(begin, middle, depth + 1, p, best2);
+        if (offset * offset < best2)
+            search(begin, middle, depth + 1, p, best2);
     }
 }
 

@@ -14,7 +14,8 @@ public:
     explicit NearestSampleTree(const std::vector<Vec2>& points);
     /// `upperBound`: a distance known not to be beaten by much (a sample near p), which lets
     /// the search skip most of the tree.
-    double distance(const Vec2& p, double upperBound = std::numeric_limits<double>::infinity()) const;
+    double distance(const Vec2& p,
+                    double upperBound = std::numeric_limits<double>::infinity()) const;
 
 private:
     void build(int begin, int end, int depth);

@@ -44,7 +44,8 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
         }
         const OvalLayout::Ray& r = layout.rays[it->second];
         ids[0] = s;
-        for (int k = 1; k < rings; ++k) ids[k] = r.first + k - 1;
+        for (int k = 1; k < rings; ++k)
+            ids[k] = r.first + k - 1;
         ids[rings] = c;
         return ids;
     };
@@ -55,7 +56,8 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
         if (nodeCorners == 1) {
             // (s, c1, c2), counter-clockwise: a fan of rows from the node down to the rim.
             int r = 0;
-            while (t[r] < P) ++r;
+            while (t[r] < P)
+                ++r;
             const int s = t[r];
             const std::vector<int> a = ray(s, t[(r + 1) % 3]);
             const std::vector<int>& b = ray(s, t[(r + 2) % 3]);
@@ -67,7 +69,8 @@ OvalLayout buildOvalLayout(const Triangulation& tri, const PrunedAxis& axis, int
         } else {
             // (s1, s2, c): a strip between two rays that meet at the contour sample.
             int r = 0;
-            while (t[r] >= P) ++r;
+            while (t[r] >= P)
+                ++r;
             const int c = t[r];
             const std::vector<int> a = ray(t[(r + 1) % 3], c);
             const std::vector<int>& b = ray(t[(r + 2) % 3], c);

@@ -20,7 +20,7 @@ struct OvalLayout {
     };
     std::vector<Vec2> points;
     std::vector<VertexOrigin> origins;
-    std::vector<Tri> triangles;        // counter-clockwise, tiling the shape
+    std::vector<Tri> triangles;  // counter-clockwise, tiling the shape
     std::vector<Ray> rays;
     std::vector<double> rayParameter;  // #rings + 1: sin θ_k, from 0 (node) to 1 (contour)
     int rings = 0;

@@ -27,7 +27,8 @@ std::vector<Vec2> resampleClosedPolyline(const std::vector<Vec2>& polygon, doubl
     size_t segment = 0;
     for (int k = 0; k < count; ++k) {
         const double target = k * step;
-        while (segment + 1 < n && cumulative[segment + 1] <= target) ++segment;
+        while (segment + 1 < n && cumulative[segment + 1] <= target)
+            ++segment;
         const double span = cumulative[segment + 1] - cumulative[segment];
         const double t = span > 0.0 ? (target - cumulative[segment]) / span : 0.0;
         samples.push_back(polygon[segment] + t * (polygon[(segment + 1) % n] - polygon[segment]));
@@ -38,7 +39,8 @@ std::vector<Vec2> resampleClosedPolyline(const std::vector<Vec2>& polygon, doubl
 double distanceToSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
     const Vec2 ab = b - a;
     const double lengthSquared = ab.squaredNorm();
-    const double t = lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
+    const double t =
+        lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
     return (a + t * ab - p).norm();
 }
 

@@ -16,14 +16,16 @@ double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 int internalEdgeOfTerminal(const Triangulation& tri, int t) {
     for (int k = 0; k < 3; ++k)
-        if (tri.neighbors[t][k] >= 0) return k;
+        if (tri.neighbors[t][k] >= 0)
+            return k;
     return -1;
 }
 
 // The edge of triangle `t` across which `from` lies.
 int edgeToward(const Triangulation& tri, int t, int from) {
     for (int k = 0; k < 3; ++k)
-        if (tri.neighbors[t][k] == from) return k;
+        if (tri.neighbors[t][k] == from)
+            return k;
     return -1;
 }
 
@@ -41,7 +43,8 @@ public:
         m_mergedInto.assign(count, 0);
         // A fan must not fold over: its triangles need a clearly positive area.
         Eigen::AlignedBox2d box;
-        for (const Vec2& p : tri.points) box.extend(p);
+        for (const Vec2& p : tri.points)
+            box.extend(p);
         m_minArea2 = 1e-12 * box.diagonal().squaredNorm();
     }
 
@@ -51,24 +54,29 @@ public:
         CircleBound bound;
         while (prune) {
             const Frontier f = path.back();
-            if (!regionInsideCircle(path, f, bound)) break;
+            if (!regionInsideCircle(path, f, bound))
+                break;
             const int next = m_tri.neighbors[f.triangle][f.edge];
-            if (m_branchOf[next] >= 0 || m_tri.classes[next] == TriangleClass::Terminal) break;
+            if (m_branchOf[next] >= 0 || m_tri.classes[next] == TriangleClass::Terminal)
+                break;
             if (m_tri.classes[next] == TriangleClass::Junction) {
-                if (m_mergedInto[next] < 2 && fanValid(path, m_axis.nodes[m_axis.centroidNode[next]].position))
+                if (m_mergedInto[next] < 2 &&
+                    fanValid(path, m_axis.nodes[m_axis.centroidNode[next]].position))
                     junction = next;
                 break;
             }
             const int back = edgeToward(m_tri, next, f.triangle);
             int onward = -1;
             for (int k = 0; k < 3; ++k)
-                if (k != back && m_tri.neighbors[next][k] >= 0) onward = k;
+                if (k != back && m_tri.neighbors[next][k] >= 0)
+                    onward = k;
             path.push_back({next, onward});
         }
         if (junction < 0) {
             // Shorten until the fan from the frontier edge's midpoint is valid; a lone terminal
             // triangle always is.
-            while (path.size() > 1 && !fanValid(path, midpoint(path.back()))) path.pop_back();
+            while (path.size() > 1 && !fanValid(path, midpoint(path.back())))
+                path.pop_back();
         }
         Branch branch;
         branch.junction = junction;
@@ -109,19 +117,24 @@ private:
         size_t triangles = 0;    // path entries the test covered
     };
 
-    bool regionInsideCircle(const std::vector<Frontier>& path, const Frontier& f, CircleBound& bound) const {
+    bool regionInsideCircle(const std::vector<Frontier>& path, const Frontier& f,
+                            CircleBound& bound) const {
         const Vec2 center = midpoint(f);
-        const double radius = 0.5 * (corner(f.triangle, f.edge + 1) - corner(f.triangle, f.edge + 2)).norm();
+        const double radius =
+            0.5 * (corner(f.triangle, f.edge + 1) - corner(f.triangle, f.edge + 2)).norm();
         const double limit = radius * (1.0 + kCircleTolerance);
         if (bound.farthest >= 0.0) {
             double farthest = bound.farthest + (center - bound.center).norm();
             for (size_t i = bound.triangles; i < path.size(); ++i)
-                for (int k = 0; k < 3; ++k) farthest = std::max(farthest, (corner(path[i].triangle, k) - center).norm());
-            if (farthest <= limit) return true;
+                for (int k = 0; k < 3; ++k)
+                    farthest = std::max(farthest, (corner(path[i].triangle, k) - center).norm());
+            if (farthest <= limit)
+                return true;
         }
         double farthest = 0.0;
         for (const Frontier& step : path)
-            for (int k = 0; k < 3; ++k) farthest = std::max(farthest, (corner(step.triangle, k) - center).norm());
+            for (int k = 0; k < 3; ++k)
+                farthest = std::max(farthest, (corner(step.triangle, k) - center).norm());
         bound = {center, farthest, path.size()};
         return farthest <= limit;
     }
@@ -129,8 +142,10 @@ private:
     bool fanValid(const std::vector<Frontier>& path, const Vec2& center) const {
         for (const Frontier& step : path) {
             for (int k = 0; k < 3; ++k) {
-                if (m_tri.neighbors[step.triangle][k] >= 0) continue;
-                if (orient(center, corner(step.triangle, k + 1), corner(step.triangle, k + 2)) <= m_minArea2)
+                if (m_tri.neighbors[step.triangle][k] >= 0)
+                    continue;
+                if (orient(center, corner(step.triangle, k + 1), corner(step.triangle, k + 2)) <=
+                    m_minArea2)
                     return false;
             }
         }
@@ -158,14 +173,17 @@ PrunedAxis Pruner::finish() const {
     for (int t = 0; t < T; ++t) {
         for (int k = 0; k < 3; ++k) {
             const int n = tri.neighbors[t][k];
-            if (n < 0) continue;
+            if (n < 0)
+                continue;
             const bool sameRegion = m_branchOf[t] >= 0 && m_branchOf[t] == m_branchOf[n];
-            if (sameRegion || m_consumed[t][k]) alive[m_axis.edgeNode[t][k]] = false;
+            if (sameRegion || m_consumed[t][k])
+                alive[m_axis.edgeNode[t][k]] = false;
         }
     }
     std::vector<int> remap(m_axis.nodes.size(), -1);
     for (size_t i = 0; i < m_axis.nodes.size(); ++i) {
-        if (!alive[i]) continue;
+        if (!alive[i])
+            continue;
         remap[i] = static_cast<int>(result.nodes.size());
         result.nodes.push_back(m_axis.nodes[i]);
         result.chordalNode.push_back(static_cast<int>(i));
@@ -180,7 +198,8 @@ PrunedAxis Pruner::finish() const {
         for (int t : branch.triangles)
             for (int k = 0; k < 3; ++k)
                 if (tri.neighbors[t][k] < 0)
-                    addTriangle(center, tri.triangles[t][(k + 1) % 3], tri.triangles[t][(k + 2) % 3], t);
+                    addTriangle(center, tri.triangles[t][(k + 1) % 3],
+                                tri.triangles[t][(k + 2) % 3], t);
     };
 
     for (const Branch& branch : m_branches) {
@@ -202,7 +221,8 @@ PrunedAxis Pruner::finish() const {
         if (tri.classes[t] == TriangleClass::Junction) {
             const int g = P + remap[m_axis.centroidNode[t]];
             for (int k = 0; k < 3; ++k) {
-                if (m_consumed[t][k]) continue;
+                if (m_consumed[t][k])
+                    continue;
                 const int mid = vertexOfEdge(t, k);
                 result.edges.push_back({g - P, mid - P});
                 addTriangle(g, c[(k + 1) % 3], mid, t);
@@ -210,14 +230,17 @@ PrunedAxis Pruner::finish() const {
             }
         } else if (tri.classes[t] == TriangleClass::Sleeve && m_branchOf[t] < 0) {
             int k = 0;  // the contour edge, opposite the apex
-            while (tri.neighbors[t][k] >= 0) ++k;
+            while (tri.neighbors[t][k] >= 0)
+                ++k;
             const int apex = c[k], p = c[(k + 1) % 3], q = c[(k + 2) % 3];
             const int m1 = vertexOfEdge(t, (k + 2) % 3);  // on apex–p
             const int m2 = vertexOfEdge(t, (k + 1) % 3);  // on q–apex
             result.edges.push_back({m1 - P, m2 - P});
             addTriangle(m1, m2, apex, t);
             // The quad p, q, m2, m1 is split along its shorter diagonal.
-            const auto at = [&](int v) { return v < P ? tri.points[v] : result.nodes[v - P].position; };
+            const auto at = [&](int v) {
+                return v < P ? tri.points[v] : result.nodes[v - P].position;
+            };
             if ((at(p) - at(m2)).squaredNorm() <= (at(q) - at(m1)).squaredNorm()) {
                 addTriangle(p, q, m2, t);
                 addTriangle(p, m2, m1, t);
@@ -233,7 +256,8 @@ PrunedAxis Pruner::finish() const {
     result.radius.reserve(result.nodes.size());
     for (const AxisNode& node : result.nodes) {
         double nearCorner = std::numeric_limits<double>::infinity();  // the node's own triangle
-        for (int v : tri.triangles[node.triangle]) nearCorner = std::min(nearCorner, (tri.points[v] - node.position).norm());
+        for (int v : tri.triangles[node.triangle])
+            nearCorner = std::min(nearCorner, (tri.points[v] - node.position).norm());
         result.radius.push_back(samples.distance(node.position, nearCorner));
     }
     return result;
@@ -250,10 +274,12 @@ std::vector<int> PrunedAxis::degrees() const {
     return degree;
 }
 
-PrunedAxis pruneChordalAxis(const Triangulation& triangulation, const ChordalAxis& axis, bool prune) {
+PrunedAxis pruneChordalAxis(const Triangulation& triangulation, const ChordalAxis& axis,
+                            bool prune) {
     Pruner pruner(triangulation, axis);
     for (int t = 0; t < static_cast<int>(triangulation.triangles.size()); ++t)
-        if (triangulation.classes[t] == TriangleClass::Terminal) pruner.growBranch(t, prune);
+        if (triangulation.classes[t] == TriangleClass::Terminal)
+            pruner.growBranch(t, prune);
     return pruner.finish();
 }
 

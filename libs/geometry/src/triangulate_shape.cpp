@@ -26,12 +26,14 @@ using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kerne
 using FaceBase = CGAL::Constrained_triangulation_face_base_2<
     Kernel, CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+using Cdt =
+    CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
 using Point = Cdt::Point;
 
 // Inside faces are those separated from the infinite face by an odd number of contour loops.
 void markDomain(Cdt& cdt) {
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+        f->info().nesting = -1;
     std::queue<Cdt::Face_handle> border;
     border.push(cdt.infinite_face());
     cdt.infinite_face()->info().nesting = 0;
@@ -45,7 +47,8 @@ void markDomain(Cdt& cdt) {
             region.pop();
             for (int k = 0; k < 3; ++k) {
                 const Cdt::Face_handle n = f->neighbor(k);
-                if (n->info().nesting != -1) continue;
+                if (n->info().nesting != -1)
+                    continue;
                 if (cdt.is_constrained({f, k})) {
                     n->info().nesting = f->info().nesting + 1;
                     border.push(n);
@@ -59,7 +62,8 @@ void markDomain(Cdt& cdt) {
 }
 
 // Builds the CDT of the triangulation's contour loops, checking every sample became a vertex.
-Result<void> buildCdt(const std::vector<Vec2>& points, const std::vector<int>& loopStart, Cdt& cdt) {
+Result<void> buildCdt(const std::vector<Vec2>& points, const std::vector<int>& loopStart,
+                      Cdt& cdt) {
     std::vector<std::pair<Point, VertexInfo>> input;
     input.reserve(points.size());
     for (int i = 0; i < static_cast<int>(points.size()); ++i)
@@ -95,7 +99,8 @@ Result<void> guarded(F&& work) {
 
 int Triangulation::loopOf(int point) const {
     int l = 0;
-    while (loopStart[l + 1] <= point) ++l;
+    while (loopStart[l + 1] <= point)
+        ++l;
     return l;
 }
 
@@ -122,7 +127,8 @@ Result<Triangulation> triangulateShape(const Shape& shape) {
     }
     auto built = guarded([&]() -> Result<void> {
         Cdt cdt;
-        if (auto ok = buildCdt(result.points, result.loopStart, cdt); !ok) return ok;
+        if (auto ok = buildCdt(result.points, result.loopStart, cdt); !ok)
+            return ok;
         int count = 0;
         for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
             f->info().index = f->info().inDomain() ? count++ : -1;
@@ -131,23 +137,27 @@ Result<Triangulation> triangulateShape(const Shape& shape) {
         result.classes.resize(count);
         for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
             const int t = f->info().index;
-            if (t < 0) continue;
+            if (t < 0)
+                continue;
             int contourEdges = 0;
             for (int k = 0; k < 3; ++k) {
                 result.triangles[t][k] = f->vertex(k)->info().index;
                 const auto n = f->neighbor(k);
-                result.neighbors[t][k] = n->info().inDomain() && !cdt.is_infinite(n) ? n->info().index : -1;
+                result.neighbors[t][k] =
+                    n->info().inDomain() && !cdt.is_infinite(n) ? n->info().index : -1;
                 contourEdges += result.neighbors[t][k] < 0;
             }
             if (contourEdges == 3)
-                return fail(ErrorCode::TriangulationFailed, "a contour loop has only three samples");
+                return fail(ErrorCode::TriangulationFailed,
+                            "a contour loop has only three samples");
             result.classes[t] = contourEdges == 2   ? TriangleClass::Terminal
                                 : contourEdges == 1 ? TriangleClass::Sleeve
                                                     : TriangleClass::Junction;
         }
         return {};
     });
-    if (!built) return std::unexpected(built.error());
+    if (!built)
+        return std::unexpected(built.error());
     if (result.triangles.empty())
         return fail(ErrorCode::TriangulationFailed, "the contour encloses no triangle");
     return result;

@@ -8,23 +8,30 @@ namespace {
 
 const Vec3 kSketchNormal = Vec3::UnitZ();
 
-Vec3 lift(const Vec2& p) { return Vec3(p.x(), p.y(), 0.0); }
+Vec3 lift(const Vec2& p) {
+    return Vec3(p.x(), p.y(), 0.0);
+}
 
 // Frames along a path of axis nodes. The chordal axis zig-zags at the scale of the contour
 // sampling, so each tangent spans about the part's radius on either side of its node.
-std::vector<BoneFrame> framesAlong(const geometry::PrunedAxis& axis, const std::vector<int>& nodes) {
+std::vector<BoneFrame> framesAlong(const geometry::PrunedAxis& axis,
+                                   const std::vector<int>& nodes) {
     const size_t count = nodes.size();
     std::vector<double> arc(count, 0.0);
     for (size_t i = 1; i < count; ++i)
-        arc[i] = arc[i - 1] + (axis.nodes[nodes[i]].position - axis.nodes[nodes[i - 1]].position).norm();
+        arc[i] =
+            arc[i - 1] + (axis.nodes[nodes[i]].position - axis.nodes[nodes[i - 1]].position).norm();
     std::vector<BoneFrame> frames(count);
     for (size_t i = 0; i < count; ++i) {
         const double window = axis.radius[nodes[i]];
         size_t behind = i, ahead = i;
-        while (behind > 0 && arc[i] - arc[behind] < window) --behind;
-        while (ahead + 1 < count && arc[ahead] - arc[i] < window) ++ahead;
+        while (behind > 0 && arc[i] - arc[behind] < window)
+            --behind;
+        while (ahead + 1 < count && arc[ahead] - arc[i] < window)
+            ++ahead;
         Vec2 direction = axis.nodes[nodes[ahead]].position - axis.nodes[nodes[behind]].position;
-        if (!(direction.squaredNorm() > 0.0)) direction = Vec2(1, 0);  // a bone of one node
+        if (!(direction.squaredNorm() > 0.0))
+            direction = Vec2(1, 0);  // a bone of one node
         BoneFrame& f = frames[i];
         f.position = lift(axis.nodes[nodes[i]].position);
         f.tangent = lift(direction.normalized());
@@ -53,7 +60,8 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
     // Parents: the nearest joint up the tree. Sites come in pre-order, so parents come first.
     for (Joint& joint : skeleton.joints) {
         int up = tree.parent[joint.node];
-        while (up >= 0 && jointAt[up] < 0) up = tree.parent[up];
+        while (up >= 0 && jointAt[up] < 0)
+            up = tree.parent[up];
         joint.parent = up >= 0 ? jointAt[up] : -1;
     }
 
@@ -89,7 +97,8 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
     std::vector<double> longest(skeleton.joints.size(), -1.0);
     for (const Bone& bone : skeleton.bones) {
         Joint& joint = skeleton.joints[bone.joint];
-        if (joint.parent < 0 || bone.length <= longest[bone.joint] || bone.frames.size() < 2) continue;
+        if (joint.parent < 0 || bone.length <= longest[bone.joint] || bone.frames.size() < 2)
+            continue;
         longest[bone.joint] = bone.length;
         const Vec3 x = bone.frames.front().tangent;
         Eigen::Matrix3d basis;
@@ -113,10 +122,12 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
             int bones = 0, nodes = 0;
             double length = 0.0, width = 0.0;
             for (const Bone& bone : skeleton.bones) {
-                if (bone.joint != j) continue;
+                if (bone.joint != j)
+                    continue;
                 ++bones;
                 length = std::max(length, bone.length);
-                for (int n : bone.nodes) width += 2.0 * axis.radius[n];
+                for (int n : bone.nodes)
+                    width += 2.0 * axis.radius[n];
                 nodes += static_cast<int>(bone.nodes.size());
             }
             width /= std::max(nodes, 1);
@@ -124,7 +135,8 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
             joint.type = longAndThin ? JointType::Hinge : JointType::Ball;
         }
         if (joint.type == JointType::Hinge) {
-            const double range = joint.origin == JointOrigin::Chain ? params.chainLimit : params.hingeLimit;
+            const double range =
+                joint.origin == JointOrigin::Chain ? params.chainLimit : params.hingeLimit;
             joint.limits = {-range, range, 0.0, 0.0};
         } else {
             joint.limits = {0.0, 0.0, params.ballSwing, params.ballTwist};
@@ -157,27 +169,39 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
 }
 
 std::string Skeleton::validate() const {
-    if (joints.empty()) return "the skeleton has no joint";
+    if (joints.empty())
+        return "the skeleton has no joint";
     std::set<std::string> names;
     for (int j = 0; j < static_cast<int>(joints.size()); ++j) {
         const Joint& joint = joints[j];
-        if ((j == 0) != (joint.parent < 0)) return "joint " + std::to_string(j) + ": only the first joint may be the root";
-        if (joint.parent >= j) return "joint " + std::to_string(j) + " comes before its parent";
-        if (joint.name.empty() || !names.insert(joint.name).second) return "joint name '" + joint.name + "' is empty or repeated";
-        if (joint.type == JointType::Hinge && !(joint.limits.minAngle <= 0.0 && 0.0 <= joint.limits.maxAngle))
+        if ((j == 0) != (joint.parent < 0))
+            return "joint " + std::to_string(j) + ": only the first joint may be the root";
+        if (joint.parent >= j)
+            return "joint " + std::to_string(j) + " comes before its parent";
+        if (joint.name.empty() || !names.insert(joint.name).second)
+            return "joint name '" + joint.name + "' is empty or repeated";
+        if (joint.type == JointType::Hinge &&
+            !(joint.limits.minAngle <= 0.0 && 0.0 <= joint.limits.maxAngle))
             return "joint " + joint.name + ": hinge limits do not contain 0";
-        if (joint.type == JointType::Ball && !(joint.limits.swing >= 0.0 && joint.limits.twist >= 0.0))
+        if (joint.type == JointType::Ball &&
+            !(joint.limits.swing >= 0.0 && joint.limits.twist >= 0.0))
             return "joint " + joint.name + ": negative ball limits";
     }
     for (const Bone& bone : bones) {
-        if (bone.joint < 0 || bone.joint >= static_cast<int>(joints.size())) return "a bone has no valid joint";
-        if (bone.endJoint >= 0 && joints[bone.endJoint].parent != bone.joint) return "a bone ends at a joint that is not a child of its own";
-        if (bone.frames.size() != bone.nodes.size()) return "a bone's frames do not match its nodes";
+        if (bone.joint < 0 || bone.joint >= static_cast<int>(joints.size()))
+            return "a bone has no valid joint";
+        if (bone.endJoint >= 0 && joints[bone.endJoint].parent != bone.joint)
+            return "a bone ends at a joint that is not a child of its own";
+        if (bone.frames.size() != bone.nodes.size())
+            return "a bone's frames do not match its nodes";
         for (const BoneFrame& f : bone.frames) {
-            const bool unit = std::abs(f.tangent.norm() - 1) < 1e-9 && std::abs(f.normal.norm() - 1) < 1e-9 &&
+            const bool unit = std::abs(f.tangent.norm() - 1) < 1e-9 &&
+                              std::abs(f.normal.norm() - 1) < 1e-9 &&
                               std::abs(f.binormal.norm() - 1) < 1e-9;
-            const bool orthogonal = std::abs(f.tangent.dot(f.normal)) < 1e-9 && std::abs(f.tangent.dot(f.binormal)) < 1e-9;
-            if (!unit || !orthogonal) return "a bone frame is not orthonormal";
+            const bool orthogonal = std::abs(f.tangent.dot(f.normal)) < 1e-9 &&
+                                    std::abs(f.tangent.dot(f.binormal)) < 1e-9;
+            if (!unit || !orthogonal)
+                return "a bone frame is not orthonormal";
         }
     }
     return {};

@@ -19,7 +19,8 @@ SpineTree buildSpineTree(const geometry::ShapeModel& shape) {
     // the node deepest inside the shape.
     double largest = -1.0;
     for (const auto& junction : shape.chordalAxis.junctions) {
-        if (junction.area <= largest) continue;
+        if (junction.area <= largest)
+            continue;
         for (int n = 0; n < N; ++n)
             if (axis.chordalNode[n] == junction.node) {
                 largest = junction.area;
@@ -28,8 +29,10 @@ SpineTree buildSpineTree(const geometry::ShapeModel& shape) {
     }
     tree.rigid = tree.root < 0;
     if (tree.rigid)
-        tree.root = static_cast<int>(std::max_element(axis.radius.begin(), axis.radius.end()) - axis.radius.begin());
-    for (int n = 0; n < N; ++n) tree.branch[n] = axis.nodes[n].kind == geometry::AxisNodeKind::JunctionCentroid;
+        tree.root = static_cast<int>(std::max_element(axis.radius.begin(), axis.radius.end()) -
+                                     axis.radius.begin());
+    for (int n = 0; n < N; ++n)
+        tree.branch[n] = axis.nodes[n].kind == geometry::AxisNodeKind::JunctionCentroid;
 
     std::vector<std::vector<int>> adjacent(N);
     for (const auto& e : axis.edges) {
@@ -46,7 +49,8 @@ SpineTree buildSpineTree(const geometry::ShapeModel& shape) {
         stack.pop_back();
         tree.order.push_back(n);
         const Vec2& p = axis.nodes[n].position;
-        const Vec2 back = tree.parent[n] >= 0 ? Vec2(axis.nodes[tree.parent[n]].position - p) : Vec2(0, -1);
+        const Vec2 back =
+            tree.parent[n] >= 0 ? Vec2(axis.nodes[tree.parent[n]].position - p) : Vec2(0, -1);
         auto angle = [&](int m) {
             const Vec2 d = axis.nodes[m].position - p;
             double a = std::atan2(back.x() * d.y() - back.y() * d.x(), back.dot(d));
@@ -54,7 +58,8 @@ SpineTree buildSpineTree(const geometry::ShapeModel& shape) {
         };
         std::vector<int> next;
         for (int m : adjacent[n])
-            if (!seen[m]) next.push_back(m);
+            if (!seen[m])
+                next.push_back(m);
         std::sort(next.begin(), next.end(), [&](int a, int b) { return angle(a) < angle(b); });
         for (int m : next) {
             seen[m] = true;
@@ -62,9 +67,11 @@ SpineTree buildSpineTree(const geometry::ShapeModel& shape) {
             tree.distance[m] = tree.distance[n] + (axis.nodes[m].position - p).norm();
             tree.children[n].push_back(m);
         }
-        for (auto it = next.rbegin(); it != next.rend(); ++it) stack.push_back(*it);
+        for (auto it = next.rbegin(); it != next.rend(); ++it)
+            stack.push_back(*it);
     }
-    for (int n = 0; n < N; ++n) tree.leaf[n] = tree.children[n].empty() && n != tree.root;
+    for (int n = 0; n < N; ++n)
+        tree.leaf[n] = tree.children[n].empty() && n != tree.root;
     return tree;
 }
 

@@ -7,7 +7,9 @@
 namespace inkrig::rig {
 namespace {
 
-float quantize(double w) { return static_cast<float>(std::round(std::clamp(w, 0.0, 1.0) * 65536.0) / 65536.0); }
+float quantize(double w) {
+    return static_cast<float>(std::round(std::clamp(w, 0.0, 1.0) * 65536.0) / 65536.0);
+}
 
 double smoothstep(double x) {
     x = std::clamp(x, 0.0, 1.0);
@@ -18,15 +20,16 @@ double segmentDistance(const Vec2& a, const Vec2& b, const Vec2& p, double* t = 
     const Vec2 ab = b - a;
     const double l2 = ab.squaredNorm();
     const double s = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    if (t) *t = s;
+    if (t)
+        *t = s;
     return (a + s * ab - p).norm();
 }
 
 // Per-node facts about the joints around it.
 struct JointMap {
-    std::vector<int> jointAt;         // node → joint index or -1
-    std::vector<int> driving;         // node → nearest joint at or above it
-    std::vector<int> childJoint;      // node → nearest joint strictly below it, or -1
+    std::vector<int> jointAt;           // node → joint index or -1
+    std::vector<int> driving;           // node → nearest joint at or above it
+    std::vector<int> childJoint;        // node → nearest joint strictly below it, or -1
     std::vector<double> childDistance;  // arc length from the node down to childJoint
 };
 
@@ -37,7 +40,8 @@ JointMap mapJoints(const SpineTree& tree, const Skeleton& skeleton) {
     map.driving.assign(N, 0);
     map.childJoint.assign(N, -1);
     map.childDistance.assign(N, std::numeric_limits<double>::infinity());
-    for (int j = 0; j < static_cast<int>(skeleton.joints.size()); ++j) map.jointAt[skeleton.joints[j].node] = j;
+    for (int j = 0; j < static_cast<int>(skeleton.joints.size()); ++j)
+        map.jointAt[skeleton.joints[j].node] = j;
     for (int n : tree.order) {
         const int p = tree.parent[n];
         map.driving[n] = map.jointAt[n] >= 0 ? map.jointAt[n] : p >= 0 ? map.driving[p] : 0;
@@ -67,10 +71,12 @@ struct Placement {
     double toBelow = std::numeric_limits<double>::infinity();
 };
 
-Placement place(const Binding& b, const SpineTree& tree, const Skeleton& skeleton, const JointMap& map) {
+Placement place(const Binding& b, const SpineTree& tree, const Skeleton& skeleton,
+                const JointMap& map) {
     Placement p;
     const int d = b.node;
-    const bool aboveJointAtNode = map.jointAt[d] >= 0 && b.arc < tree.distance[d] && tree.parent[d] >= 0;
+    const bool aboveJointAtNode =
+        map.jointAt[d] >= 0 && b.arc < tree.distance[d] && tree.parent[d] >= 0;
     if (aboveJointAtNode) {
         p.joint = map.driving[tree.parent[d]];
         p.below = map.jointAt[d];
@@ -96,13 +102,16 @@ std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineT
     std::vector<int> contourNode(P, -1);
     for (const auto& t : axis.spineTriangles) {
         for (int a : t) {
-            if (a >= P) continue;
+            if (a >= P)
+                continue;
             for (int v : t) {
-                if (v < P) continue;
+                if (v < P)
+                    continue;
                 const int n = v - P;
                 const Vec2& c = shape.triangulation.points[a];
-                if (contourNode[a] < 0 || (axis.nodes[n].position - c).squaredNorm() <
-                                              (axis.nodes[contourNode[a]].position - c).squaredNorm())
+                if (contourNode[a] < 0 ||
+                    (axis.nodes[n].position - c).squaredNorm() <
+                        (axis.nodes[contourNode[a]].position - c).squaredNorm())
                     contourNode[a] = n;
             }
         }
@@ -112,22 +121,26 @@ std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineT
     for (size_t v = 0; v < bindings.size(); ++v) {
         const geometry::VertexOrigin& origin = surface.origins[v];
         int n = origin.axisNode >= 0 ? origin.axisNode : contourNode[origin.contourPoint];
-        if (n < 0) n = tree.root;
+        if (n < 0)
+            n = tree.root;
         const Vec2 p = surface.positions[v].head<2>();
         // The closest point on the tree edges at the node.
         Binding best{n, tree.distance[n], 0};
         double bestDistance = (axis.nodes[n].position - p).norm();
         auto tryEdge = [&](int upper, int lower) {
             double t = 0.0;
-            const double d = segmentDistance(axis.nodes[upper].position, axis.nodes[lower].position, p, &t);
+            const double d =
+                segmentDistance(axis.nodes[upper].position, axis.nodes[lower].position, p, &t);
             if (d < bestDistance) {
                 bestDistance = d;
                 best.node = lower;
                 best.arc = tree.distance[upper] + t * (tree.distance[lower] - tree.distance[upper]);
             }
         };
-        if (tree.parent[n] >= 0) tryEdge(tree.parent[n], n);
-        for (int c : tree.children[n]) tryEdge(n, c);
+        if (tree.parent[n] >= 0)
+            tryEdge(tree.parent[n], n);
+        for (int c : tree.children[n])
+            tryEdge(n, c);
         best.joint = place(best, tree, skeleton, map).joint;
         bindings[v] = best;
     }
@@ -146,7 +159,8 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
     std::vector<double> halfWidth(J, 0.0);
     for (int j = 1; j < J; ++j) {
         const Joint& joint = skeleton.joints[j];
-        const double up = tree.distance[joint.node] - tree.distance[skeleton.joints[joint.parent].node];
+        const double up =
+            tree.distance[joint.node] - tree.distance[skeleton.joints[joint.parent].node];
         const double down = map.childDistance[joint.node];
         halfWidth[j] = std::min({params.blend * axis.radius[joint.node], 0.5 * up, 0.5 * down});
     }
@@ -155,11 +169,13 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
     if (params.method == WeightMethod::Paper) {
         for (const Bone& bone : skeleton.bones)
             for (size_t i = 0; i + 1 < bone.nodes.size(); ++i)
-                boneSegments[bone.joint].push_back({axis.nodes[bone.nodes[i]].position, axis.nodes[bone.nodes[i + 1]].position});
+                boneSegments[bone.joint].push_back(
+                    {axis.nodes[bone.nodes[i]].position, axis.nodes[bone.nodes[i + 1]].position});
     }
     auto boneDistance = [&](int joint, const Vec2& p) {
         double best = (skeleton.joints[joint].position.head<2>() - p).norm();
-        for (const auto& [a, b] : boneSegments[joint]) best = std::min(best, segmentDistance(a, b, p));
+        for (const auto& [a, b] : boneSegments[joint])
+            best = std::min(best, segmentDistance(a, b, p));
         return best;
     };
 
@@ -172,8 +188,11 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
         const bool nearAbove = p.above >= 0 && p.fromJoint < halfWidth[p.joint];
         const bool nearBelow = p.below >= 0 && p.toBelow < halfWidth[p.below];
         if (params.method == WeightMethod::Smooth) {
-            if (nearAbove) wAbove = 1.0 - smoothstep((p.fromJoint + halfWidth[p.joint]) / (2.0 * halfWidth[p.joint]));
-            if (nearBelow) wBelow = smoothstep((halfWidth[p.below] - p.toBelow) / (2.0 * halfWidth[p.below]));
+            if (nearAbove)
+                wAbove = 1.0 - smoothstep((p.fromJoint + halfWidth[p.joint]) /
+                                          (2.0 * halfWidth[p.joint]));
+            if (nearBelow)
+                wBelow = smoothstep((halfWidth[p.below] - p.toBelow) / (2.0 * halfWidth[p.below]));
         } else if (nearAbove || nearBelow) {
             const Vec2 q = shape.surface.positions[v].head<2>();
             const int other = nearAbove ? p.above : p.below;
@@ -187,13 +206,15 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
                                                          {quantize(wAbove), std::max(p.above, 0)},
                                                          {quantize(wBelow), std::max(p.below, 0)}}};
         influences[0].first = 1.0f - influences[1].first - influences[2].first;
-        std::sort(influences.begin(), influences.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        std::sort(influences.begin(), influences.end(),
+                  [](const auto& a, const auto& b) { return a.first > b.first; });
         auto& joints = result.joints[v];
         auto& weights = result.weights[v];
         joints.fill(0);
         weights.fill(0.0f);
         for (int k = 0; k < 3; ++k) {
-            if (influences[k].first <= 0.0f) continue;
+            if (influences[k].first <= 0.0f)
+                continue;
             joints[k] = static_cast<std::uint16_t>(influences[k].second);
             weights[k] = influences[k].first;
         }
@@ -202,18 +223,24 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
 }
 
 std::string SkinWeights::validate(int jointCount) const {
-    if (joints.size() != weights.size()) return "joints and weights differ in length";
+    if (joints.size() != weights.size())
+        return "joints and weights differ in length";
     for (size_t v = 0; v < weights.size(); ++v) {
         float sum = 0.0f;
         for (int k = 0; k < kMaxInfluences; ++k) {
             const float w = weights[v][k];
-            if (!(w >= 0.0f)) return "vertex " + std::to_string(v) + " has a negative weight";
-            if (joints[v][k] >= jointCount) return "vertex " + std::to_string(v) + " names a joint that does not exist";
-            if (k > 0 && w > weights[v][k - 1]) return "vertex " + std::to_string(v) + " weights are not sorted";
-            if (w == 0.0f && joints[v][k] != 0) return "vertex " + std::to_string(v) + " has an unused slot with a joint";
+            if (!(w >= 0.0f))
+                return "vertex " + std::to_string(v) + " has a negative weight";
+            if (joints[v][k] >= jointCount)
+                return "vertex " + std::to_string(v) + " names a joint that does not exist";
+            if (k > 0 && w > weights[v][k - 1])
+                return "vertex " + std::to_string(v) + " weights are not sorted";
+            if (w == 0.0f && joints[v][k] != 0)
+                return "vertex " + std::to_string(v) + " has an unused slot with a joint";
             sum += w;
         }
-        if (sum != 1.0f) return "vertex " + std::to_string(v) + " weights sum to " + std::to_string(sum);
+        if (sum != 1.0f)
+            return "vertex " + std::to_string(v) + " weights sum to " + std::to_string(sum);
     }
     return {};
 }

@@ -9,11 +9,16 @@ namespace {
 
 int priority(JointOrigin origin) {
     switch (origin) {
-        case JointOrigin::Root: return 4;
-        case JointOrigin::Manual: return 3;
-        case JointOrigin::Connection: return 2;
-        case JointOrigin::Limb: return 1;
-        case JointOrigin::Chain: return 0;
+        case JointOrigin::Root:
+            return 4;
+        case JointOrigin::Manual:
+            return 3;
+        case JointOrigin::Connection:
+            return 2;
+        case JointOrigin::Limb:
+            return 1;
+        case JointOrigin::Chain:
+            return 0;
     }
     return 0;
 }
@@ -21,9 +26,13 @@ int priority(JointOrigin origin) {
 class JointFinder {
 public:
     JointFinder(const geometry::ShapeModel& shape, const SpineTree& tree, const JointParams& params)
-        : m_shape(shape), m_axis(shape.prunedAxis), m_tree(tree), m_params(params),
+        : m_shape(shape),
+          m_axis(shape.prunedAxis),
+          m_tree(tree),
+          m_params(params),
           m_site(m_axis.nodes.size(), -1) {
-        for (const auto& junction : shape.chordalAxis.junctions) m_circleOfChordalNode[junction.node] = junction.circumcircle;
+        for (const auto& junction : shape.chordalAxis.junctions)
+            m_circleOfChordalNode[junction.node] = junction.circumcircle;
     }
 
     std::vector<JointSite> run() {
@@ -32,7 +41,8 @@ public:
         limbJoints();
         connectionJoints();
         dropLimbJointsAboveConnections();
-        if (m_params.chains) chainJoints();
+        if (m_params.chains)
+            chainJoints();
         return pruneCrowded();
     }
 
@@ -43,7 +53,8 @@ private:
     void add(int node, JointOrigin origin) {
         if (m_site[node] >= 0) {
             JointOrigin& existing = m_sites[m_site[node]].origin;
-            if (priority(origin) > priority(existing)) existing = origin;
+            if (priority(origin) > priority(existing))
+                existing = origin;
             return;
         }
         m_site[node] = static_cast<int>(m_sites.size());
@@ -56,24 +67,30 @@ private:
     void markSignificant() {
         m_significant.assign(m_axis.nodes.size(), true);
         for (int a : m_tree.order) {
-            if (!m_tree.branch[a] || (m_tree.children[a].size() < 2 && a != m_tree.root)) continue;
+            if (!m_tree.branch[a] || (m_tree.children[a].size() < 2 && a != m_tree.root))
+                continue;
             const geometry::Circle circle = m_circleOfChordalNode.at(m_axis.chordalNode[a]);
             for (int c : m_tree.children[a])
-                m_significant[c] = m_params.minPartSize < 0.0 || protrusion(circle, c) >= m_params.minPartSize;
+                m_significant[c] =
+                    m_params.minPartSize < 0.0 || protrusion(circle, c) >= m_params.minPartSize;
         }
         m_kept.assign(m_axis.nodes.size(), {});
         for (int n : m_tree.order)
             for (int c : m_tree.children[n])
-                if (m_significant[c]) m_kept[n].push_back(c);
+                if (m_significant[c])
+                    m_kept[n].push_back(c);
     }
 
     // A branch node of the simplified tree: the root, or a junction with two parts below it.
-    bool branchPoint(int n) const { return n == m_tree.root || (m_tree.branch[n] && m_kept[n].size() >= 2); }
+    bool branchPoint(int n) const {
+        return n == m_tree.root || (m_tree.branch[n] && m_kept[n].size() >= 2);
+    }
 
     // The end of the branch starting at child c: the next branch point or a leaf.
     int branchEnd(int c) const {
         int m = c;
-        while (!branchPoint(m) && m_kept[m].size() == 1) m = m_kept[m][0];
+        while (!branchPoint(m) && m_kept[m].size() == 1)
+            m = m_kept[m][0];
         return m;
     }
 
@@ -87,24 +104,28 @@ private:
             stack.pop_back();
             reach = std::max(reach, (at(m) - body.center).norm() + radius(m));
             halfWidth = std::max(halfWidth, radius(m));
-            for (int k : m_tree.children[m]) stack.push_back(k);
+            for (int k : m_tree.children[m])
+                stack.push_back(k);
         }
         return halfWidth > 0.0 ? (reach - body.radius) / halfWidth : 0.0;
     }
 
     void limbJoints() {
         for (int a : m_tree.order) {
-            if (!branchPoint(a) || !m_tree.branch[a]) continue;
+            if (!branchPoint(a) || !m_tree.branch[a])
+                continue;
             const geometry::Circle circleA = m_circleOfChordalNode.at(m_axis.chordalNode[a]);
             for (int c : m_kept[a]) {
                 const int end = branchEnd(c);
                 bool joint = m_kept[end].empty();  // a leaf: always a joint
                 if (!joint) {
-                    const geometry::Circle circleB = m_circleOfChordalNode.at(m_axis.chordalNode[end]);
+                    const geometry::Circle circleB =
+                        m_circleOfChordalNode.at(m_axis.chordalNode[end]);
                     const double reach = (circleA.radius + circleB.radius) / m_params.sensitivity;
                     joint = (circleA.center - circleB.center).norm() > reach;
                 }
-                if (joint) add(c, JointOrigin::Limb);
+                if (joint)
+                    add(c, JointOrigin::Limb);
             }
         }
     }
@@ -112,19 +133,26 @@ private:
     // Where the spine crosses out of the outline it is in into another drawn outline.
     void connectionJoints() {
         const geometry::Shape& shape = m_shape.shape;
-        if (shape.sources.size() < 2) return;
-        auto area = [&](int s) { return std::abs(geometry::signedArea2(shape.sources[s].polygon)); };
+        if (shape.sources.size() < 2)
+            return;
+        auto area = [&](int s) {
+            return std::abs(geometry::signedArea2(shape.sources[s].polygon));
+        };
         std::vector<int> outline(m_axis.nodes.size(), -1);
         for (int n : m_tree.order) {
             const int p = m_tree.parent[n];
             const std::vector<int> containing = shape.sourcesContaining(at(n));
             if (p < 0) {
-                outline[n] = containing.empty() ? 0 : *std::max_element(containing.begin(), containing.end(),
-                                                                         [&](int a, int b) { return area(a) < area(b); });
+                outline[n] =
+                    containing.empty()
+                        ? 0
+                        : *std::max_element(containing.begin(), containing.end(),
+                                            [&](int a, int b) { return area(a) < area(b); });
                 continue;
             }
             outline[n] = outline[p];
-            if (containing.empty() || std::find(containing.begin(), containing.end(), outline[p]) != containing.end())
+            if (containing.empty() ||
+                std::find(containing.begin(), containing.end(), outline[p]) != containing.end())
                 continue;
             outline[n] = *std::min_element(containing.begin(), containing.end(),
                                            [&](int a, int b) { return area(a) < area(b); });
@@ -143,14 +171,17 @@ private:
     // the same branch, a little inside the body, would only duplicate it.
     void dropLimbJointsAboveConnections() {
         for (size_t i = 0; i < m_sites.size(); ++i) {
-            if (m_sites[i].origin != JointOrigin::Limb) continue;
+            if (m_sites[i].origin != JointOrigin::Limb)
+                continue;
             int m = m_sites[i].node;
             while (true) {
-                if (m != m_sites[i].node && m_site[m] >= 0 && m_sites[m_site[m]].origin == JointOrigin::Connection) {
+                if (m != m_sites[i].node && m_site[m] >= 0 &&
+                    m_sites[m_site[m]].origin == JointOrigin::Connection) {
                     m_site[m_sites[i].node] = -1;
                     break;
                 }
-                if ((m != m_sites[i].node && branchPoint(m)) || m_kept[m].size() != 1) break;
+                if ((m != m_sites[i].node && branchPoint(m)) || m_kept[m].size() != 1)
+                    break;
                 m = m_kept[m][0];
             }
         }
@@ -164,61 +195,76 @@ private:
         std::vector<bool> inLimb(m_axis.nodes.size(), onePart);
         for (int n : m_tree.order) {
             const int p = m_tree.parent[n];
-            if (p >= 0 && (inLimb[p] || (m_site[n] >= 0 && m_sites[m_site[n]].origin != JointOrigin::Root))) inLimb[n] = true;
+            if (p >= 0 &&
+                (inLimb[p] || (m_site[n] >= 0 && m_sites[m_site[n]].origin != JointOrigin::Root)))
+                inLimb[n] = true;
         }
         std::vector<bool> stop(m_axis.nodes.size(), false);
         for (size_t n = 0; n < stop.size(); ++n)
             stop[n] = m_site[n] >= 0 || branchPoint(static_cast<int>(n)) || m_kept[n].empty();
         std::vector<std::vector<int>> runs;
         for (int s : m_tree.order) {
-            if (!stop[s]) continue;
+            if (!stop[s])
+                continue;
             for (int c : m_kept[s]) {
-                if (!inLimb[c]) continue;
+                if (!inLimb[c])
+                    continue;
                 std::vector<int> run{s, c};
-                while (!stop[run.back()]) run.push_back(m_kept[run.back()][0]);
+                while (!stop[run.back()])
+                    run.push_back(m_kept[run.back()][0]);
                 runs.push_back(std::move(run));
             }
         }
-        for (const auto& run : runs) chainRun(run);
+        for (const auto& run : runs)
+            chainRun(run);
     }
 
     void chainRun(const std::vector<int>& run) {
         const double length = m_tree.distance[run.back()] - m_tree.distance[run.front()];
         double width = 0.0;
-        for (int n : run) width += 2.0 * radius(n);
+        for (int n : run)
+            width += 2.0 * radius(n);
         width /= run.size();
-        if (!(width > 0.0) || length < m_params.chainAspect * width) return;
+        if (!(width > 0.0) || length < m_params.chainAspect * width)
+            return;
         const double spacing = m_params.chainSpacing * width;
 
         auto arc = [&](size_t i) { return m_tree.distance[run[i]] - m_tree.distance[run.front()]; };
         auto nodeAtArc = [&](double s) {
             size_t best = 0;
             for (size_t i = 0; i < run.size(); ++i)
-                if (std::abs(arc(i) - s) < std::abs(arc(best) - s)) best = i;
+                if (std::abs(arc(i) - s) < std::abs(arc(best) - s))
+                    best = i;
             return best;
         };
         // Bends: the turn between the directions one width before and one width after.
         std::vector<size_t> cuts{0};
         std::vector<double> turn(run.size(), 0.0);
         for (size_t i = 1; i + 1 < run.size(); ++i) {
-            if (arc(i) < width || length - arc(i) < width) continue;
+            if (arc(i) < width || length - arc(i) < width)
+                continue;
             const Vec2 before = at(run[i]) - at(run[nodeAtArc(arc(i) - width)]);
             const Vec2 after = at(run[nodeAtArc(arc(i) + width)]) - at(run[i]);
             turn[i] = std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0));
         }
         for (size_t i = 1; i + 1 < run.size(); ++i) {
-            if (turn[i] < m_params.bendAngle) continue;
+            if (turn[i] < m_params.bendAngle)
+                continue;
             bool peak = true;  // the sharpest point within one width
             for (size_t j = 1; j + 1 < run.size(); ++j)
-                if (j != i && std::abs(arc(j) - arc(i)) < width && turn[j] > turn[i]) peak = false;
-            if (peak && arc(i) - arc(cuts.back()) >= width && length - arc(i) >= width) cuts.push_back(i);
+                if (j != i && std::abs(arc(j) - arc(i)) < width && turn[j] > turn[i])
+                    peak = false;
+            if (peak && arc(i) - arc(cuts.back()) >= width && length - arc(i) >= width)
+                cuts.push_back(i);
         }
         cuts.push_back(run.size() - 1);
         for (size_t k = 0; k + 1 < cuts.size(); ++k) {
-            if (k > 0) add(run[cuts[k]], JointOrigin::Chain);
+            if (k > 0)
+                add(run[cuts[k]], JointOrigin::Chain);
             const double from = arc(cuts[k]), to = arc(cuts[k + 1]);
             const int pieces = static_cast<int>(std::lround((to - from) / spacing));
-            for (int p = 1; p < pieces; ++p) add(run[nodeAtArc(from + (to - from) * p / pieces)], JointOrigin::Chain);
+            for (int p = 1; p < pieces; ++p)
+                add(run[nodeAtArc(from + (to - from) * p / pieces)], JointOrigin::Chain);
         }
     }
 
@@ -228,10 +274,12 @@ private:
         std::vector<int> kept(m_axis.nodes.size(), -1);  // node → index into result
         std::vector<JointSite> result;
         for (int n : m_tree.order) {
-            if (m_site[n] < 0) continue;
+            if (m_site[n] < 0)
+                continue;
             const JointSite site = m_sites[m_site[n]];
             int ancestor = m_tree.parent[n];
-            while (ancestor >= 0 && kept[ancestor] < 0) ancestor = m_tree.parent[ancestor];
+            while (ancestor >= 0 && kept[ancestor] < 0)
+                ancestor = m_tree.parent[ancestor];
             const bool crowded =
                 ancestor >= 0 && m_tree.distance[n] - m_tree.distance[ancestor] < 0.5 * radius(n);
             if (!crowded) {
@@ -240,7 +288,8 @@ private:
                 continue;
             }
             JointSite& other = result[kept[ancestor]];
-            if (priority(site.origin) > priority(other.origin) && other.origin != JointOrigin::Root) {
+            if (priority(site.origin) > priority(other.origin) &&
+                other.origin != JointOrigin::Root) {
                 kept[n] = kept[ancestor];
                 kept[ancestor] = -1;
                 other = site;
@@ -254,9 +303,9 @@ private:
     const SpineTree& m_tree;
     const JointParams& m_params;
     std::map<int, geometry::Circle> m_circleOfChordalNode;
-    std::vector<bool> m_significant;         // node → its subtree counts
-    std::vector<std::vector<int>> m_kept;    // node → its significant children
-    std::vector<int> m_site;  // node → index into m_sites, or -1
+    std::vector<bool> m_significant;       // node → its subtree counts
+    std::vector<std::vector<int>> m_kept;  // node → its significant children
+    std::vector<int> m_site;               // node → index into m_sites, or -1
     std::vector<JointSite> m_sites;
 };
 

@@ -6,7 +6,8 @@
 namespace inkrig::rig {
 Eigen::Quaterniond normalizedOrIdentity(const Eigen::Quaterniond& q) {
     const double n = q.norm();
-    if (!(n > 1e-12) || !std::isfinite(n)) return Eigen::Quaterniond::Identity();
+    if (!(n > 1e-12) || !std::isfinite(n))
+        return Eigen::Quaterniond::Identity();
     return Eigen::Quaterniond(q.coeffs() / n);
 }
 
@@ -31,12 +32,15 @@ std::vector<Eigen::Isometry3d> posedTransforms(const Skeleton& skeleton, const P
     std::vector<Eigen::Isometry3d> posed(rest.size());
     for (size_t j = 0; j < rest.size(); ++j) {
         const int parent = skeleton.joints[j].parent;
-        const Eigen::Quaterniond r = j < pose.rotations.size() ? normalizedOrIdentity(pose.rotations[j]) : Eigen::Quaterniond::Identity();
+        const Eigen::Quaterniond r = j < pose.rotations.size()
+                                         ? normalizedOrIdentity(pose.rotations[j])
+                                         : Eigen::Quaterniond::Identity();
         Eigen::Isometry3d rotation = Eigen::Isometry3d::Identity();
         rotation.linear() = r.toRotationMatrix();
         if (parent < 0) {
             posed[j] = rest[j] * rotation;
-            if (pose.rootTranslation.allFinite()) posed[j].pretranslate(pose.rootTranslation);
+            if (pose.rootTranslation.allFinite())
+                posed[j].pretranslate(pose.rootTranslation);
         } else {
             posed[j] = posed[parent] * (rest[parent].inverse() * rest[j]) * rotation;
         }
@@ -44,11 +48,13 @@ std::vector<Eigen::Isometry3d> posedTransforms(const Skeleton& skeleton, const P
     return posed;
 }
 
-std::vector<Eigen::Matrix<float, 3, 4>> skinningMatrices(const Skeleton& skeleton, const Pose& pose) {
+std::vector<Eigen::Matrix<float, 3, 4>> skinningMatrices(const Skeleton& skeleton,
+                                                         const Pose& pose) {
     const std::vector<Eigen::Isometry3d> rest = restTransforms(skeleton);
     const std::vector<Eigen::Isometry3d> posed = posedTransforms(skeleton, pose);
     std::vector<Eigen::Matrix<float, 3, 4>> matrices(rest.size());
-    for (size_t j = 0; j < rest.size(); ++j) matrices[j] = (posed[j] * rest[j].inverse()).matrix().topRows<3>().cast<float>();
+    for (size_t j = 0; j < rest.size(); ++j)
+        matrices[j] = (posed[j] * rest[j].inverse()).matrix().topRows<3>().cast<float>();
     return matrices;
 }
 
@@ -65,8 +71,10 @@ Pose clampToLimits(const Skeleton& skeleton, const Pose& pose) {
         if (joint.type == JointType::Hinge) {
             // The turn about z: the swing–twist decomposition's twist about the hinge axis.
             double angle = 2.0 * std::atan2(q.z(), q.w());
-            if (angle > M_PI) angle -= 2 * M_PI;
-            if (angle < -M_PI) angle += 2 * M_PI;
+            if (angle > M_PI)
+                angle -= 2 * M_PI;
+            if (angle < -M_PI)
+                angle += 2 * M_PI;
             angle = std::clamp(angle, joint.limits.minAngle, joint.limits.maxAngle);
             clamped.rotations[j] = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
             continue;
@@ -76,15 +84,19 @@ Pose clampToLimits(const Skeleton& skeleton, const Pose& pose) {
         twist = twist.norm() > 1e-12 ? twist.normalized() : Eigen::Quaterniond::Identity();
         Eigen::Quaterniond swing = q * twist.conjugate();
         double twistAngle = 2.0 * std::atan2(twist.x(), twist.w());
-        if (twistAngle > M_PI) twistAngle -= 2 * M_PI;
-        if (twistAngle < -M_PI) twistAngle += 2 * M_PI;
+        if (twistAngle > M_PI)
+            twistAngle -= 2 * M_PI;
+        if (twistAngle < -M_PI)
+            twistAngle += 2 * M_PI;
         twistAngle = std::clamp(twistAngle, -joint.limits.twist, joint.limits.twist);
         Eigen::AngleAxisd swingAxisAngle(swing);
         double swingAngle = swingAxisAngle.angle();
-        if (swingAngle > M_PI) swingAngle -= 2 * M_PI;
+        if (swingAngle > M_PI)
+            swingAngle -= 2 * M_PI;
         swingAngle = std::clamp(swingAngle, -joint.limits.swing, joint.limits.swing);
-        clamped.rotations[j] = Eigen::Quaterniond(Eigen::AngleAxisd(swingAngle, swingAxisAngle.axis())) *
-                               Eigen::Quaterniond(Eigen::AngleAxisd(twistAngle, Vec3::UnitX()));
+        clamped.rotations[j] =
+            Eigen::Quaterniond(Eigen::AngleAxisd(swingAngle, swingAxisAngle.axis())) *
+            Eigen::Quaterniond(Eigen::AngleAxisd(twistAngle, Vec3::UnitX()));
     }
     return clamped;
 }

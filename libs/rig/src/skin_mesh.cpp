@@ -18,7 +18,8 @@ std::vector<float> paddedColumns(std::span<const SkinMatrix> matrices) {
     std::vector<float> columns(matrices.size() * 16, 0.0f);
     for (size_t i = 0; i < matrices.size(); ++i)
         for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 3; ++r) columns[16 * i + 4 * c + r] = matrices[i](r, c);
+            for (int r = 0; r < 3; ++r)
+                columns[16 * i + 4 * c + r] = matrices[i](r, c);
     return columns;
 }
 
@@ -41,17 +42,20 @@ __attribute__((target("avx2,fma"))) inline void store3(float* out, __m128 value)
 
 // Vertex v moved by the blended matrix with columns c0 … c3 (x, y, z, 0 each); its normal
 // turned by the linear part and renormalised.
-__attribute__((target("avx2,fma"))) inline void transformVertex(__m128 c0, __m128 c1, __m128 c2, __m128 c3,
-                                                                const SkinningMesh& mesh, size_t v,
-                                                                float* positionsOut, float* normalsOut) {
+__attribute__((target("avx2,fma"))) inline void transformVertex(__m128 c0, __m128 c1, __m128 c2,
+                                                                __m128 c3, const SkinningMesh& mesh,
+                                                                size_t v, float* positionsOut,
+                                                                float* normalsOut) {
     const float* p = mesh.positions.data() + 3 * v;
-    const __m128 r = _mm_fmadd_ps(c0, _mm_broadcast_ss(p),
-                                  _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
+    const __m128 r = _mm_fmadd_ps(
+        c0, _mm_broadcast_ss(p),
+        _mm_fmadd_ps(c1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(c2, _mm_broadcast_ss(p + 2), c3)));
     store3(positionsOut + 3 * v, r);
     if (normalsOut) {
         const float* n = mesh.normals.data() + 3 * v;
-        const __m128 m = _mm_fmadd_ps(c0, _mm_broadcast_ss(n),
-                                      _mm_fmadd_ps(c1, _mm_broadcast_ss(n + 1), _mm_mul_ps(c2, _mm_broadcast_ss(n + 2))));
+        const __m128 m = _mm_fmadd_ps(
+            c0, _mm_broadcast_ss(n),
+            _mm_fmadd_ps(c1, _mm_broadcast_ss(n + 1), _mm_mul_ps(c2, _mm_broadcast_ss(n + 2))));
         const __m128 length = _mm_sqrt_ps(_mm_dp_ps(m, m, 0x7f));
         store3(normalsOut + 3 * v, _mm_div_ps(m, _mm_max_ps(length, _mm_set1_ps(1e-20f))));
     }
@@ -59,8 +63,9 @@ __attribute__((target("avx2,fma"))) inline void transformVertex(__m128 c0, __m12
 
 // Linear blend skinning with AVX2: columns 0|1 and 2|3 of the blended matrix each fill one
 // 8-float register, so blending one influence is two fused multiply-adds.
-__attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh, const float* columns,
-                                                        float* positionsOut, float* normalsOut) {
+__attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh,
+                                                        const float* columns, float* positionsOut,
+                                                        float* normalsOut) {
     const size_t count = mesh.vertexCount();
     for (size_t v = 0; v < count; ++v) {
         const auto& j = mesh.joints[v];
@@ -74,8 +79,9 @@ __attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh
             c01 = _mm256_fmadd_ps(wk, _mm256_loadu_ps(columns + 16 * j[k]), c01);
             c23 = _mm256_fmadd_ps(wk, _mm256_loadu_ps(columns + 16 * j[k] + 8), c23);
         }
-        transformVertex(_mm256_castps256_ps128(c01), _mm256_extractf128_ps(c01, 1), _mm256_castps256_ps128(c23),
-                        _mm256_extractf128_ps(c23, 1), mesh, v, positionsOut, normalsOut);
+        transformVertex(_mm256_castps256_ps128(c01), _mm256_extractf128_ps(c01, 1),
+                        _mm256_castps256_ps128(c23), _mm256_extractf128_ps(c23, 1), mesh, v,
+                        positionsOut, normalsOut);
     }
 }
 
@@ -83,20 +89,25 @@ __attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh
 // (GCC 12's own avx512fintrin.h trips -Wmaybe-uninitialized in _mm512_extractf32x4_ps.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-__attribute__((target("avx512f,avx2,fma"))) void skinLinearAvx512(const SkinningMesh& mesh, const float* columns,
-                                                                 float* positionsOut, float* normalsOut) {
+__attribute__((target("avx512f,avx2,fma"))) void skinLinearAvx512(const SkinningMesh& mesh,
+                                                                  const float* columns,
+                                                                  float* positionsOut,
+                                                                  float* normalsOut) {
     const size_t count = mesh.vertexCount();
     for (size_t v = 0; v < count; ++v) {
         const auto& j = mesh.joints[v];
         const auto& w = mesh.weights[v];
         // Two independent pairs, then their sum: a shorter dependency chain than four in a row.
-        const __m512 m01 = _mm512_fmadd_ps(_mm512_set1_ps(w[1]), _mm512_loadu_ps(columns + 16 * j[1]),
-                                           _mm512_mul_ps(_mm512_set1_ps(w[0]), _mm512_loadu_ps(columns + 16 * j[0])));
-        const __m512 m23 = _mm512_fmadd_ps(_mm512_set1_ps(w[3]), _mm512_loadu_ps(columns + 16 * j[3]),
-                                           _mm512_mul_ps(_mm512_set1_ps(w[2]), _mm512_loadu_ps(columns + 16 * j[2])));
+        const __m512 m01 = _mm512_fmadd_ps(
+            _mm512_set1_ps(w[1]), _mm512_loadu_ps(columns + 16 * j[1]),
+            _mm512_mul_ps(_mm512_set1_ps(w[0]), _mm512_loadu_ps(columns + 16 * j[0])));
+        const __m512 m23 = _mm512_fmadd_ps(
+            _mm512_set1_ps(w[3]), _mm512_loadu_ps(columns + 16 * j[3]),
+            _mm512_mul_ps(_mm512_set1_ps(w[2]), _mm512_loadu_ps(columns + 16 * j[2])));
         const __m512 m = _mm512_add_ps(m01, m23);
-        transformVertex(_mm512_castps512_ps128(m), _mm512_extractf32x4_ps(m, 1), _mm512_extractf32x4_ps(m, 2),
-                        _mm512_extractf32x4_ps(m, 3), mesh, v, positionsOut, normalsOut);
+        transformVertex(_mm512_castps512_ps128(m), _mm512_extractf32x4_ps(m, 1),
+                        _mm512_extractf32x4_ps(m, 2), _mm512_extractf32x4_ps(m, 3), mesh, v,
+                        positionsOut, normalsOut);
     }
 }
 
@@ -104,8 +115,10 @@ __attribute__((target("avx512f,avx2,fma"))) void skinLinearAvx512(const Skinning
 
 // Eight points (24 floats, x y z each) turned by the unit quaternions r (x, y, z, w: one
 // register per component) and moved by t: v + 2 r × (r × v + rw v) + t.
-__attribute__((target("avx2,fma"))) inline void applyDualQuaternions(const float* source, float* target,
-                                                                     const __m256 (&r)[4], const __m256 (&t)[3]) {
+__attribute__((target("avx2,fma"))) inline void applyDualQuaternions(const float* source,
+                                                                     float* target,
+                                                                     const __m256 (&r)[4],
+                                                                     const __m256 (&t)[3]) {
     const __m256i every3 = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
     const __m256 ax = _mm256_i32gather_ps(source, every3, 4);
     const __m256 ay = _mm256_i32gather_ps(source + 1, every3, 4);
@@ -115,9 +128,18 @@ __attribute__((target("avx2,fma"))) inline void applyDualQuaternions(const float
     const __m256 cz = _mm256_fmadd_ps(r[3], az, _mm256_fmsub_ps(r[0], ay, _mm256_mul_ps(r[1], ax)));
     const __m256 two = _mm256_set1_ps(2.0f);
     alignas(32) float lanes[3][8];
-    _mm256_store_ps(lanes[0], _mm256_add_ps(_mm256_fmadd_ps(two, _mm256_fmsub_ps(r[1], cz, _mm256_mul_ps(r[2], cy)), ax), t[0]));
-    _mm256_store_ps(lanes[1], _mm256_add_ps(_mm256_fmadd_ps(two, _mm256_fmsub_ps(r[2], cx, _mm256_mul_ps(r[0], cz)), ay), t[1]));
-    _mm256_store_ps(lanes[2], _mm256_add_ps(_mm256_fmadd_ps(two, _mm256_fmsub_ps(r[0], cy, _mm256_mul_ps(r[1], cx)), az), t[2]));
+    _mm256_store_ps(
+        lanes[0],
+        _mm256_add_ps(_mm256_fmadd_ps(two, _mm256_fmsub_ps(r[1], cz, _mm256_mul_ps(r[2], cy)), ax),
+                      t[0]));
+    _mm256_store_ps(
+        lanes[1],
+        _mm256_add_ps(_mm256_fmadd_ps(two, _mm256_fmsub_ps(r[2], cx, _mm256_mul_ps(r[0], cz)), ay),
+                      t[1]));
+    _mm256_store_ps(
+        lanes[2],
+        _mm256_add_ps(_mm256_fmadd_ps(two, _mm256_fmsub_ps(r[0], cy, _mm256_mul_ps(r[1], cx)), az),
+                      t[2]));
     for (int i = 0; i < 8; ++i) {
         target[3 * i] = lanes[0][i];
         target[3 * i + 1] = lanes[1][i];
@@ -129,14 +151,17 @@ __attribute__((target("avx2,fma"))) inline void applyDualQuaternions(const float
 // The sign of each blended joint follows the first, so all take the shorter arc. Blending and
 // applying are two passes over the vertices: each pass is a short chain of dependent
 // instructions, so the processor overlaps many vertices (one pass would stall on latency).
-__attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMesh& mesh, const float* quaternions,
-                                                                float* positionsOut, float* normalsOut) {
+__attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMesh& mesh,
+                                                                const float* quaternions,
+                                                                float* positionsOut,
+                                                                float* normalsOut) {
     const size_t count = mesh.vertexCount();
     const float* positions = mesh.positions.data();
     const float* normals = mesh.normals.data();
     // Reused between calls: a fresh 32-byte-per-vertex buffer each frame costs page faults.
     thread_local std::vector<float> blended;
-    if (blended.size() < 8 * count) blended.resize(8 * count);
+    if (blended.size() < 8 * count)
+        blended.resize(8 * count);
     const __m128 signBit = _mm_set_ss(-0.0f);
     for (size_t v = 0; v < count; ++v) {
         const auto& j = mesh.joints[v];
@@ -163,12 +188,17 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
     for (size_t b = 0; b < batches; ++b) {
         const float* q = blended.data() + 64 * b;
         __m256 row[8];
-        for (int i = 0; i < 8; ++i) row[i] = _mm256_loadu_ps(q + 8 * i);
+        for (int i = 0; i < 8; ++i)
+            row[i] = _mm256_loadu_ps(q + 8 * i);
         // 8×8 transpose: column c of the rows is component c of the eight vertices.
-        const __m256 t0 = _mm256_unpacklo_ps(row[0], row[1]), t1 = _mm256_unpackhi_ps(row[0], row[1]);
-        const __m256 t2 = _mm256_unpacklo_ps(row[2], row[3]), t3 = _mm256_unpackhi_ps(row[2], row[3]);
-        const __m256 t4 = _mm256_unpacklo_ps(row[4], row[5]), t5 = _mm256_unpackhi_ps(row[4], row[5]);
-        const __m256 t6 = _mm256_unpacklo_ps(row[6], row[7]), t7 = _mm256_unpackhi_ps(row[6], row[7]);
+        const __m256 t0 = _mm256_unpacklo_ps(row[0], row[1]),
+                     t1 = _mm256_unpackhi_ps(row[0], row[1]);
+        const __m256 t2 = _mm256_unpacklo_ps(row[2], row[3]),
+                     t3 = _mm256_unpackhi_ps(row[2], row[3]);
+        const __m256 t4 = _mm256_unpacklo_ps(row[4], row[5]),
+                     t5 = _mm256_unpackhi_ps(row[4], row[5]);
+        const __m256 t6 = _mm256_unpacklo_ps(row[6], row[7]),
+                     t7 = _mm256_unpackhi_ps(row[6], row[7]);
         const __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xee);
         const __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xee);
         const __m256 u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xee);
@@ -184,17 +214,32 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
         c[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
         // Normalise by the real part's length (exact square root: skinning must not drift).
         __m256 norm2 = _mm256_mul_ps(c[0], c[0]);
-        for (int k = 1; k < 4; ++k) norm2 = _mm256_fmadd_ps(c[k], c[k], norm2);
+        for (int k = 1; k < 4; ++k)
+            norm2 = _mm256_fmadd_ps(c[k], c[k], norm2);
         const __m256 safe = _mm256_cmp_ps(norm2, _mm256_set1_ps(1e-24f), _CMP_GT_OQ);
-        const __m256 inverse = _mm256_blendv_ps(_mm256_set1_ps(1.0f), _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(norm2)), safe);
-        for (int k = 0; k < 8; ++k) c[k] = _mm256_mul_ps(c[k], inverse);
+        const __m256 inverse = _mm256_blendv_ps(
+            _mm256_set1_ps(1.0f), _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(norm2)), safe);
+        for (int k = 0; k < 8; ++k)
+            c[k] = _mm256_mul_ps(c[k], inverse);
         const __m256 r[4] = {c[0], c[1], c[2], c[3]};
         // Translation 2 (rw d − dw r + r × d).
         const __m256 two = _mm256_set1_ps(2.0f);
         const __m256 t[3] = {
-            _mm256_mul_ps(two, _mm256_fmadd_ps(c[3], c[4], _mm256_fnmadd_ps(c[7], c[0], _mm256_fmsub_ps(c[1], c[6], _mm256_mul_ps(c[2], c[5]))))),
-            _mm256_mul_ps(two, _mm256_fmadd_ps(c[3], c[5], _mm256_fnmadd_ps(c[7], c[1], _mm256_fmsub_ps(c[2], c[4], _mm256_mul_ps(c[0], c[6]))))),
-            _mm256_mul_ps(two, _mm256_fmadd_ps(c[3], c[6], _mm256_fnmadd_ps(c[7], c[2], _mm256_fmsub_ps(c[0], c[5], _mm256_mul_ps(c[1], c[4]))))),
+            _mm256_mul_ps(
+                two, _mm256_fmadd_ps(
+                         c[3], c[4],
+                         _mm256_fnmadd_ps(c[7], c[0],
+                                          _mm256_fmsub_ps(c[1], c[6], _mm256_mul_ps(c[2], c[5]))))),
+            _mm256_mul_ps(
+                two, _mm256_fmadd_ps(
+                         c[3], c[5],
+                         _mm256_fnmadd_ps(c[7], c[1],
+                                          _mm256_fmsub_ps(c[2], c[4], _mm256_mul_ps(c[0], c[6]))))),
+            _mm256_mul_ps(
+                two, _mm256_fmadd_ps(
+                         c[3], c[6],
+                         _mm256_fnmadd_ps(c[7], c[2],
+                                          _mm256_fmsub_ps(c[0], c[5], _mm256_mul_ps(c[1], c[4]))))),
         };
         applyDualQuaternions(positions + 24 * b, positionsOut + 24 * b, r, t);
         if (normalsOut) {
@@ -206,8 +251,10 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
         const float* q = blended.data() + 8 * v;
         const float norm2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
         const float inverse = norm2 > 1e-24f ? 1.0f / std::sqrt(norm2) : 1.0f;
-        const float rx = q[0] * inverse, ry = q[1] * inverse, rz = q[2] * inverse, rw = q[3] * inverse;
-        const float dx = q[4] * inverse, dy = q[5] * inverse, dz = q[6] * inverse, dw = q[7] * inverse;
+        const float rx = q[0] * inverse, ry = q[1] * inverse, rz = q[2] * inverse,
+                    rw = q[3] * inverse;
+        const float dx = q[4] * inverse, dy = q[5] * inverse, dz = q[6] * inverse,
+                    dw = q[7] * inverse;
         const float tx = 2.0f * (rw * dx - dw * rx + ry * dz - rz * dy);
         const float ty = 2.0f * (rw * dy - dw * ry + rz * dx - rx * dz);
         const float tz = 2.0f * (rw * dz - dw * rz + rx * dy - ry * dx);
@@ -220,7 +267,8 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
             out[2] = a[2] + 2.0f * (rx * cy - ry * cx) + oz;
         };
         rotate(positions + 3 * v, positionsOut + 3 * v, tx, ty, tz);
-        if (normalsOut) rotate(normals + 3 * v, normalsOut + 3 * v, 0.0f, 0.0f, 0.0f);
+        if (normalsOut)
+            rotate(normals + 3 * v, normalsOut + 3 * v, 0.0f, 0.0f, 0.0f);
     }
 }
 #endif
@@ -229,17 +277,19 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
 std::vector<float> dualQuaternions(std::span<const SkinMatrix> matrices) {
     std::vector<float> result(matrices.size() * 8);
     for (size_t i = 0; i < matrices.size(); ++i) {
-        const Eigen::Quaternionf r = Eigen::Quaternionf(Eigen::Matrix3f(matrices[i].leftCols<3>())).normalized();
+        const Eigen::Quaternionf r =
+            Eigen::Quaternionf(Eigen::Matrix3f(matrices[i].leftCols<3>())).normalized();
         const Eigen::Vector3f t = matrices[i].col(3);
-        const Eigen::Quaternionf d = Eigen::Quaternionf(0.0f, 0.5f * t.x(), 0.5f * t.y(), 0.5f * t.z()) * r;
+        const Eigen::Quaternionf d =
+            Eigen::Quaternionf(0.0f, 0.5f * t.x(), 0.5f * t.y(), 0.5f * t.z()) * r;
         const float values[8] = {r.x(), r.y(), r.z(), r.w(), d.x(), d.y(), d.z(), d.w()};
         std::copy(values, values + 8, result.begin() + 8 * i);
     }
     return result;
 }
 
-void skinLinearGeneric(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices, float* positionsOut,
-                       float* normalsOut) {
+void skinLinearGeneric(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices,
+                       float* positionsOut, float* normalsOut) {
     const size_t count = mesh.vertexCount();
     const float* positions = mesh.positions.data();
     const float* normals = mesh.normals.data();
@@ -248,7 +298,8 @@ void skinLinearGeneric(const SkinningMesh& mesh, std::span<const SkinMatrix> mat
         const auto& w = mesh.weights[v];
         // Weights are sorted: a vertex on one bone (most of them) needs one matrix.
         SkinMatrix m = w[0] * matrices[j[0]];
-        for (int k = 1; k < kMaxInfluences && w[k] > 0.0f; ++k) m.noalias() += w[k] * matrices[j[k]];
+        for (int k = 1; k < kMaxInfluences && w[k] > 0.0f; ++k)
+            m.noalias() += w[k] * matrices[j[k]];
         const Eigen::Map<const Eigen::Vector3f> p(positions + 3 * v);
         Eigen::Map<Eigen::Vector3f>(positionsOut + 3 * v) = m.leftCols<3>() * p + m.col(3);
         if (normalsOut) {
@@ -265,9 +316,11 @@ SkinningMesh SkinningMesh::from(const geometry::Surface& surface, const SkinWeig
     mesh.positions.reserve(surface.positions.size() * 3);
     mesh.normals.reserve(surface.normals.size() * 3);
     for (const auto& p : surface.positions)
-        for (int k = 0; k < 3; ++k) mesh.positions.push_back(static_cast<float>(p[k]));
+        for (int k = 0; k < 3; ++k)
+            mesh.positions.push_back(static_cast<float>(p[k]));
     for (const auto& n : surface.normals)
-        for (int k = 0; k < 3; ++k) mesh.normals.push_back(static_cast<float>(n[k]));
+        for (int k = 0; k < 3; ++k)
+            mesh.normals.push_back(static_cast<float>(n[k]));
     mesh.joints = weights.joints;
     mesh.weights = weights.weights;
     return mesh;
@@ -278,8 +331,10 @@ void skinLinear(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices, 
 #if INKRIG_SKIN_AVX2
     if (hasAvx2()) {
         const std::vector<float> columns = paddedColumns(matrices);
-        if (hasAvx512()) skinLinearAvx512(mesh, columns.data(), positionsOut, normalsOut);
-        else skinLinearAvx2(mesh, columns.data(), positionsOut, normalsOut);
+        if (hasAvx512())
+            skinLinearAvx512(mesh, columns.data(), positionsOut, normalsOut);
+        else
+            skinLinearAvx2(mesh, columns.data(), positionsOut, normalsOut);
         return;
     }
 #endif
@@ -296,7 +351,9 @@ void skinDualQuaternion(const SkinningMesh& mesh, std::span<const SkinMatrix> ma
     }
 #endif
     const size_t count = mesh.vertexCount();
-    auto part = [&](int joint, int offset) { return Eigen::Map<const Eigen::Vector4f>(quaternions.data() + 8 * joint + offset); };
+    auto part = [&](int joint, int offset) {
+        return Eigen::Map<const Eigen::Vector4f>(quaternions.data() + 8 * joint + offset);
+    };
     for (size_t v = 0; v < count; ++v) {
         const auto& j = mesh.joints[v];
         const auto& w = mesh.weights[v];

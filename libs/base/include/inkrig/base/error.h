@@ -32,20 +32,34 @@ enum class ErrorCode {
 /// Stable, lower-case name of a code ("self-intersection"), for logs and the command line.
 constexpr std::string_view errorCodeName(ErrorCode code) {
     switch (code) {
-        case ErrorCode::EmptyInput: return "empty-input";
-        case ErrorCode::TooFewPoints: return "too-few-points";
-        case ErrorCode::ZeroArea: return "zero-area";
-        case ErrorCode::SelfIntersection: return "self-intersection";
-        case ErrorCode::OutlineTooThin: return "outline-too-thin";
-        case ErrorCode::FileNotFound: return "file-not-found";
-        case ErrorCode::FileUnreadable: return "file-unreadable";
-        case ErrorCode::UnsupportedFormat: return "unsupported-format";
-        case ErrorCode::ParseError: return "parse-error";
-        case ErrorCode::NoForeground: return "no-foreground";
-        case ErrorCode::WriteFailed: return "write-failed";
-        case ErrorCode::InvalidParameter: return "invalid-parameter";
-        case ErrorCode::TriangulationFailed: return "triangulation-failed";
-        case ErrorCode::SurfaceFailed: return "surface-failed";
+        case ErrorCode::EmptyInput:
+            return "empty-input";
+        case ErrorCode::TooFewPoints:
+            return "too-few-points";
+        case ErrorCode::ZeroArea:
+            return "zero-area";
+        case ErrorCode::SelfIntersection:
+            return "self-intersection";
+        case ErrorCode::OutlineTooThin:
+            return "outline-too-thin";
+        case ErrorCode::FileNotFound:
+            return "file-not-found";
+        case ErrorCode::FileUnreadable:
+            return "file-unreadable";
+        case ErrorCode::UnsupportedFormat:
+            return "unsupported-format";
+        case ErrorCode::ParseError:
+            return "parse-error";
+        case ErrorCode::NoForeground:
+            return "no-foreground";
+        case ErrorCode::WriteFailed:
+            return "write-failed";
+        case ErrorCode::InvalidParameter:
+            return "invalid-parameter";
+        case ErrorCode::TriangulationFailed:
+            return "triangulation-failed";
+        case ErrorCode::SurfaceFailed:
+            return "surface-failed";
     }
     return "unknown";
 }
@@ -68,11 +82,11 @@ inline std::unexpected<Error> fail(ErrorCode code, std::string message) {
 
 /// Something the user should know that did not stop the work.
 enum class WarningCode {
-    HolesFilled,        ///< inner outlines were filled in
-    SpecksDropped,      ///< tiny separate pieces of an image were ignored
-    OutlinesMerged,     ///< overlapping outlines were united into one shape
-    SpacingReduced,     ///< the automatic sample spacing was refined for a thin part
-    DuplicatePoints,    ///< repeated points were removed from an outline
+    HolesFilled,      ///< inner outlines were filled in
+    SpecksDropped,    ///< tiny separate pieces of an image were ignored
+    OutlinesMerged,   ///< overlapping outlines were united into one shape
+    SpacingReduced,   ///< the automatic sample spacing was refined for a thin part
+    DuplicatePoints,  ///< repeated points were removed from an outline
 };
 
 struct Warning {

@@ -20,13 +20,13 @@ namespace inkrig::geometry {
 /// 5. sources is not empty and lists each input outline at most once.
 struct Shape {
     struct Source {
-        int outline = 0;               ///< index of the input outline
-        std::vector<Vec2> polygon;     ///< that outline cleaned: no repeats, its own orientation
+        int outline = 0;            ///< index of the input outline
+        std::vector<Vec2> polygon;  ///< that outline cleaned: no repeats, its own orientation
     };
-    std::vector<std::vector<Vec2>> loops;   ///< resampled boundary loops, sketch plane
+    std::vector<std::vector<Vec2>> loops;        ///< resampled boundary loops, sketch plane
     std::vector<std::vector<int>> sampleSource;  ///< per loop, per sample: index into sources
-    std::vector<Source> sources;  ///< the input outlines united into this shape
-    double spacing = 0.0;         ///< sample spacing used, sketch units
+    std::vector<Source> sources;                 ///< the input outlines united into this shape
+    double spacing = 0.0;                        ///< sample spacing used, sketch units
 
     /// Indices into sources of the outlines containing p (on the boundary counts as inside).
     std::vector<int> sourcesContaining(const Vec2& p) const;

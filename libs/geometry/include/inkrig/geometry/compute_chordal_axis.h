@@ -14,10 +14,10 @@ enum class AxisNodeKind : std::uint8_t {
 };
 
 struct AxisNode {
-    Vec2 position;       ///< sketch plane
+    Vec2 position;  ///< sketch plane
     AxisNodeKind kind = AxisNodeKind::EdgeMidpoint;
-    int triangle = -1;   ///< the junction triangle, or a triangle the midpoint's edge bounds
-    int edge = -1;       ///< for a midpoint: the edge index k in `triangle`; -1 for a centroid
+    int triangle = -1;  ///< the junction triangle, or a triangle the midpoint's edge bounds
+    int edge = -1;      ///< for a midpoint: the edge index k in `triangle`; -1 for a centroid
 };
 
 struct Circle {
@@ -27,8 +27,8 @@ struct Circle {
 
 /// A junction triangle with what the joint rule needs.
 struct JunctionTriangle {
-    int triangle = -1;   ///< index in the Triangulation
-    int node = -1;       ///< its centroid node
+    int triangle = -1;  ///< index in the Triangulation
+    int node = -1;      ///< its centroid node
     Circle circumcircle;
     double area = 0.0;
 };

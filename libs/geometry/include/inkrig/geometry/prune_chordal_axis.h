@@ -46,6 +46,7 @@ struct PrunedAxis {
 /// centroid (at most two branches per junction, so a junction is never removed). A fan that
 /// would fold over is shortened until it is valid. With prune = false, every terminal triangle
 /// is its own branch. Cannot fail.
-PrunedAxis pruneChordalAxis(const Triangulation& triangulation, const ChordalAxis& axis, bool prune);
+PrunedAxis pruneChordalAxis(const Triangulation& triangulation, const ChordalAxis& axis,
+                            bool prune);
 
 }  // namespace inkrig::geometry

@@ -42,14 +42,14 @@ struct Surface {
 
 /// What checkSurface() found.
 struct SurfaceCheck {
-    bool closed = false;       ///< every edge has two triangles
-    bool manifold = false;     ///< edges and vertices are 2-manifold
-    bool oriented = false;     ///< neighbours agree on orientation and the volume is positive
+    bool closed = false;    ///< every edge has two triangles
+    bool manifold = false;  ///< edges and vertices are 2-manifold
+    bool oriented = false;  ///< neighbours agree on orientation and the volume is positive
     int degenerateTriangles = 0;
     int duplicateTriangles = 0;
-    int components = 0;        ///< connected pieces
+    int components = 0;  ///< connected pieces
     double volume = 0.0;
-    std::string problem;       ///< the first problem found, empty when all is well
+    std::string problem;  ///< the first problem found, empty when all is well
 
     bool ok() const { return problem.empty(); }
 };

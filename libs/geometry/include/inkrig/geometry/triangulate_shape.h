@@ -27,9 +27,9 @@ enum class TriangleClass : std::uint8_t {
 ///    across it, or -1 when it is a contour edge.
 /// 4. classes[t] matches the count of -1 entries in neighbors[t] (2, 1, 0).
 struct Triangulation {
-    std::vector<Vec2> points;   ///< #P contour samples, sketch plane
-    std::vector<int> loopStart; ///< #L+1 offsets into points
-    std::vector<Tri> triangles; ///< #T
+    std::vector<Vec2> points;                   ///< #P contour samples, sketch plane
+    std::vector<int> loopStart;                 ///< #L+1 offsets into points
+    std::vector<Tri> triangles;                 ///< #T
     std::vector<std::array<int, 3>> neighbors;  ///< #T
     std::vector<TriangleClass> classes;         ///< #T
 

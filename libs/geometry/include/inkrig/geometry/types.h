@@ -19,9 +19,9 @@ using Tri = std::array<int, 3>;
 /// from a file. The last point connects back to the first; repeating the first point at the
 /// end is allowed.
 struct Outline {
-    std::vector<Vec2> points;     ///< #P positions on the sketch plane
-    std::vector<double> pressure; ///< empty, or #P pen pressures in [0, 1]
-    bool hole = false;            ///< true for an inner outline (a hole in an image or SVG)
+    std::vector<Vec2> points;      ///< #P positions on the sketch plane
+    std::vector<double> pressure;  ///< empty, or #P pen pressures in [0, 1]
+    bool hole = false;             ///< true for an inner outline (a hole in an image or SVG)
 };
 
 /// Twice the signed area of a closed polygon: positive when counter-clockwise.

@@ -28,7 +28,9 @@ struct SpineTree {
     std::vector<bool> branch;  ///< junction centroid (the paper's branch node)
     std::vector<bool> leaf;    ///< end of a branch: no children
 
-    const Vec2& position(const geometry::PrunedAxis& axis, int node) const { return axis.nodes[node].position; }
+    const Vec2& position(const geometry::PrunedAxis& axis, int node) const {
+        return axis.nodes[node].position;
+    }
 };
 
 /// Roots the pruned axis at the centroid of the largest junction triangle and orders it in

@@ -32,7 +32,8 @@ std::vector<Eigen::Isometry3d> restTransforms(const Skeleton& skeleton);
 std::vector<Eigen::Isometry3d> posedTransforms(const Skeleton& skeleton, const Pose& pose);
 
 /// The paper's Mᵢ Lᵢ⁻¹ for every joint: posed ∘ rest⁻¹, as 3×4 float matrices for skinning.
-std::vector<Eigen::Matrix<float, 3, 4>> skinningMatrices(const Skeleton& skeleton, const Pose& pose);
+std::vector<Eigen::Matrix<float, 3, 4>> skinningMatrices(const Skeleton& skeleton,
+                                                         const Pose& pose);
 
 /// The pose with every rotation inside its joint's limits: a hinge keeps only its turn about
 /// the local z axis, clamped to [minAngle, maxAngle]; a ball's swing is clamped to the cone

@@ -16,11 +16,11 @@ using geometry::Vec3;
 
 /// Why a joint is where it is.
 enum class JointOrigin : std::uint8_t {
-    Root,       ///< the centroid of the largest junction triangle
-    Limb,       ///< the paper's rule: a branch to a leaf, or disjoint circumcircles
-    Connection, ///< where a separately drawn outline joins its parent outline
-    Chain,      ///< along a long unbranched part, or at a strong bend in it
-    Manual,     ///< added by the user
+    Root,        ///< the centroid of the largest junction triangle
+    Limb,        ///< the paper's rule: a branch to a leaf, or disjoint circumcircles
+    Connection,  ///< where a separately drawn outline joins its parent outline
+    Chain,       ///< along a long unbranched part, or at a strong bend in it
+    Manual,      ///< added by the user
 };
 
 /// Degrees of freedom of a joint.
@@ -41,9 +41,9 @@ struct JointLimits {
 
 /// A joint of the skeleton, in model space (the sketch plane is z = 0).
 struct Joint {
-    std::string name;     ///< "root", "limb_2_joint_1", …; unique in the skeleton
-    int parent = -1;      ///< index of the parent joint; -1 for the root
-    int node = -1;        ///< PrunedAxis node the joint sits on
+    std::string name;  ///< "root", "limb_2_joint_1", …; unique in the skeleton
+    int parent = -1;   ///< index of the parent joint; -1 for the root
+    int node = -1;     ///< PrunedAxis node the joint sits on
     JointOrigin origin = JointOrigin::Root;
     JointType type = JointType::Ball;
     JointLimits limits;
@@ -64,9 +64,9 @@ struct BoneFrame {
 /// A section of the spine tree between a joint and the next joint or a leaf: the paper's
 /// curved bone. It moves with its start joint.
 struct Bone {
-    int joint = -1;           ///< the joint it starts at and moves with
-    int endJoint = -1;        ///< the joint it ends at, or -1 at a leaf
-    std::vector<int> nodes;   ///< PrunedAxis nodes from start to end
+    int joint = -1;                 ///< the joint it starts at and moves with
+    int endJoint = -1;              ///< the joint it ends at, or -1 at a leaf
+    std::vector<int> nodes;         ///< PrunedAxis nodes from start to end
     std::vector<BoneFrame> frames;  ///< one per node
     double length = 0.0;
 };
