@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
 #include "bench_support.h"
 #include "inkrig/geometry/build_model.h"
 #include "inkrig/geometry/inflate_smooth.h"
@@ -110,8 +112,33 @@ void BM_StageInflateTeddy(benchmark::State& state) {
     runInflate(state, InflationMode::Teddy);
 }
 
+// Why the pipeline builds plain arrays: building the same finished surface as an OpenMesh mesh
+// (faces and normals) costs more than the whole pipeline.
+void BM_OpenMeshBuildOfTheSurface(benchmark::State& state) {
+    InflationParams params;
+    params.spacing = lobsterSpacingFor(243);
+    const Model model = *buildModel(lobsterOutlines(), params);
+    const Surface& surface = model.shapes[0].surface;
+    struct Traits : OpenMesh::DefaultTraits {
+        using Point = OpenMesh::Vec3d;
+        using Normal = OpenMesh::Vec3d;
+    };
+    for (auto _ : state) {
+        OpenMesh::TriMesh_ArrayKernelT<Traits> mesh;
+        std::vector<OpenMesh::VertexHandle> handles;
+        for (const Vec3& p : surface.positions) handles.push_back(mesh.add_vertex({p.x(), p.y(), p.z()}));
+        for (const Tri& t : surface.triangles) mesh.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
+        mesh.request_face_normals();
+        mesh.request_vertex_normals();
+        mesh.update_normals();
+        benchmark::DoNotOptimize(mesh.n_faces());
+    }
+    state.counters["vertices"] = static_cast<double>(surface.positions.size());
+}
+
 }  // namespace
 
+BENCHMARK(BM_OpenMeshBuildOfTheSurface)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BareCgalCdt)
     ->Arg(243)
     ->Arg(250)
