@@ -139,30 +139,14 @@ void BM_OpenMeshBuildOfTheSurface(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_OpenMeshBuildOfTheSurface)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BareCgalCdt)
-    ->Arg(243)
-    ->Arg(250)
-    ->Arg(1000)
-    ->Arg(4000)
-    ->Arg(16000)
-    ->Unit(benchmark::kMicrosecond)
-    ->Complexity(benchmark::oNLogN);
-BENCHMARK(BM_PipelineSmooth)
-    ->Arg(243)
-    ->Arg(250)
-    ->Arg(1000)
-    ->Arg(4000)
-    ->Arg(16000)
-    ->Unit(benchmark::kMicrosecond)
-    ->Complexity(benchmark::oNLogN);
-BENCHMARK(BM_PipelineTeddy)
-    ->Arg(243)
-    ->Arg(250)
-    ->Arg(1000)
-    ->Arg(4000)
-    ->Arg(16000)
-    ->Unit(benchmark::kMicrosecond)
-    ->Complexity(benchmark::oNLogN);
+// The sizes: the paper's lobster (243 samples) and the scaling series.
+void contourSizes(benchmark::internal::Benchmark* b) {
+    for (int samples : {243, 250, 1000, 4000, 16000}) b->Arg(samples);
+    b->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
+}
+BENCHMARK(BM_BareCgalCdt)->Apply(contourSizes);
+BENCHMARK(BM_PipelineSmooth)->Apply(contourSizes);
+BENCHMARK(BM_PipelineTeddy)->Apply(contourSizes);
 BENCHMARK(BM_StageContours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StageTriangulate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StageAxisAndPruning)->Unit(benchmark::kMicrosecond);
