@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
@@ -126,8 +127,10 @@ void BM_OpenMeshBuildOfTheSurface(benchmark::State& state) {
     for (auto _ : state) {
         OpenMesh::TriMesh_ArrayKernelT<Traits> mesh;
         std::vector<OpenMesh::VertexHandle> handles;
-        for (const Vec3& p : surface.positions) handles.push_back(mesh.add_vertex({p.x(), p.y(), p.z()}));
-        for (const Tri& t : surface.triangles) mesh.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
+        for (const Vec3& p : surface.positions)
+            handles.push_back(mesh.add_vertex({p.x(), p.y(), p.z()}));
+        for (const Tri& t : surface.triangles)
+            mesh.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
         mesh.request_face_normals();
         mesh.request_vertex_normals();
         mesh.update_normals();
@@ -141,7 +144,8 @@ void BM_OpenMeshBuildOfTheSurface(benchmark::State& state) {
 BENCHMARK(BM_OpenMeshBuildOfTheSurface)->Unit(benchmark::kMicrosecond);
 // The sizes: the paper's lobster (243 samples) and the scaling series.
 void contourSizes(benchmark::internal::Benchmark* b) {
-    for (int samples : {243, 250, 1000, 4000, 16000}) b->Arg(samples);
+    for (int samples : {243, 250, 1000, 4000, 16000})
+        b->Arg(samples);
     b->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oNLogN);
 }
 BENCHMARK(BM_BareCgalCdt)->Apply(contourSizes);
@@ -168,6 +172,10 @@ const std::vector<geometry::Outline>& lobsterOutlines() {
 }
 
 double lobsterSpacingFor(int samples) {
+    // Each search runs the contour stage 60 times; several benchmarks ask for the same size.
+    static std::map<int, double> found;
+    if (const auto it = found.find(samples); it != found.end())
+        return it->second;
     // Samples fall as spacing grows: bisect on the log of the spacing.
     double lo = 1e-3, hi = 1e3;
     for (int i = 0; i < 60; ++i) {
@@ -177,7 +185,7 @@ double lobsterSpacingFor(int samples) {
         else
             hi = mid;
     }
-    return hi;
+    return found[samples] = hi;
 }
 
 }  // namespace inkrig::bench

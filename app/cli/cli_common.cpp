@@ -73,11 +73,39 @@ std::optional<int> parseCommandLine(QCommandLineParser& parser, const QString& c
     return std::nullopt;
 }
 
-Result<io::OutlineFile> readInput(const QString& path) {
+std::expected<InputOutput, int> inputAndOutput(const QCommandLineParser& parser,
+                                               const QString& command,
+                                               const QCommandLineOption& output,
+                                               const QString& example) {
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() != 1)
+        return std::unexpected(usageError(command, "expected one input file"));
+    if (!parser.isSet(output))
+        return std::unexpected(usageError(command, "missing the output file (-o " + example + ")"));
+    return InputOutput{positional.front(), parser.value(output)};
+}
+
+std::expected<LoadedModel, int> loadModel(const QString& path,
+                                          const geometry::InflationParams& params) {
     auto file = io::readOutlines(path);
-    if (file)
-        printWarnings(file->warnings);
-    return file;
+    if (!file) {
+        printError(file.error());
+        return std::unexpected(kExitBadInput);
+    }
+    printWarnings(file->warnings);
+    const auto start = std::chrono::steady_clock::now();
+    auto model = geometry::buildModel(file->outlines, params);
+    if (!model) {
+        printError(model.error());
+        return std::unexpected(kExitBadInput);
+    }
+    printWarnings(model->warnings);
+    return LoadedModel{std::move(*file), std::move(*model), start};
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
 }
 
 }  // namespace inkrig::cli

@@ -3,7 +3,10 @@
 #include <QCommandLineParser>
 #include <QString>
 
+#include <chrono>
+
 #include "inkrig/base/error.h"
+#include "inkrig/geometry/build_model.h"
 #include "inkrig/geometry/inflation_params.h"
 #include "inkrig/io/outline_file.h"
 
@@ -40,7 +43,30 @@ int usageError(const QString& command, const QString& message);
 std::optional<int> parseCommandLine(QCommandLineParser& parser, const QString& command,
                                     const QString& synopsis, const QStringList& arguments);
 
-/// Reads an outline file, SVG or image, printing its warnings.
-Result<io::OutlineFile> readInput(const QString& path);
+/// The one positional input and the -o output of a command, or the exit code of a usage
+/// error already printed. `example` names the output in the message ("out.obj").
+struct InputOutput {
+    QString input;
+    QString output;
+};
+std::expected<InputOutput, int> inputAndOutput(const QCommandLineParser& parser,
+                                               const QString& command,
+                                               const QCommandLineOption& output,
+                                               const QString& example);
+
+/// An outline file, SVG or image read and inflated, with the time the inflation took.
+struct LoadedModel {
+    io::OutlineFile file;
+    geometry::Model model;
+    std::chrono::steady_clock::time_point start;  ///< when inflating began
+};
+
+/// Reads and inflates `path`, printing warnings; on failure prints the error and returns
+/// kExitBadInput.
+std::expected<LoadedModel, int> loadModel(const QString& path,
+                                          const geometry::InflationParams& params);
+
+/// Milliseconds since `start`.
+double millisecondsSince(std::chrono::steady_clock::time_point start);
 
 }  // namespace inkrig::cli

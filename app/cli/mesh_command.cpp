@@ -1,6 +1,5 @@
 #include "mesh_command.h"
 
-#include <chrono>
 #include <cstdio>
 
 #include <QCommandLineParser>
@@ -23,13 +22,11 @@ int runMeshCommand(const QStringList& arguments) {
     const InflationOptions inflation(parser);
     if (auto done = parseCommandLine(parser, "mesh", "<input> -o <out>", arguments))
         return *done;
-    const QStringList positional = parser.positionalArguments();
-    if (positional.size() != 1)
-        return usageError("mesh", "expected one input file");
-    if (!parser.isSet(output))
-        return usageError("mesh", "missing the output file (-o out.obj)");
-    const QString inputPath = positional.front();
-    const QString outputPath = parser.value(output);
+    const auto paths = inputAndOutput(parser, "mesh", output, "out.obj");
+    if (!paths)
+        return paths.error();
+    const QString& inputPath = paths->input;
+    const QString& outputPath = paths->output;
     if (!document::meshFileFormatForPath(outputPath))
         return usageError(
             "mesh", "cannot write '" + outputPath + "': use a .obj, .ply, .stl or .glb file name");
@@ -37,36 +34,28 @@ int runMeshCommand(const QStringList& arguments) {
     if (!params)
         return usageError("mesh", params.error());
 
-    auto file = readInput(inputPath);
-    if (!file) {
-        printError(file.error());
-        return kExitBadInput;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    auto model = geometry::buildModel(file->outlines, *params);
-    const double milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (!model) {
-        printError(model.error());
-        return kExitBadInput;
-    }
-    printWarnings(model->warnings);
+    auto loaded = loadModel(inputPath, *params);
+    if (!loaded)
+        return loaded.error();
+    const double milliseconds = millisecondsSince(loaded->start);
+    const geometry::Model& model = loaded->model;
+    const io::OutlineFile& file = loaded->file;
 
-    if (auto written = document::writeMeshFile(*model, outputPath); !written) {
+    if (auto written = document::writeMeshFile(model, outputPath); !written) {
         printError(written.error());
         return kExitFailure;
     }
     size_t samples = 0, vertices = 0, triangles = 0;
-    for (const auto& shape : model->shapes) {
+    for (const auto& shape : model.shapes) {
         samples += shape.triangulation.points.size();
         vertices += shape.surface.positions.size();
         triangles += shape.surface.triangles.size();
     }
     std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath),
-                file->outlines.size(), file->outlines.size() == 1 ? "" : "s");
-    std::printf("shapes           %zu\n", model->shapes.size());
+                file.outlines.size(), file.outlines.size() == 1 ? "" : "s");
+    std::printf("shapes           %zu\n", model.shapes.size());
     std::printf("contour samples  %zu (spacing %.3g)\n", samples,
-                model->shapes.front().shape.spacing);
+                model.shapes.front().shape.spacing);
     std::printf("vertices         %zu\n", vertices);
     std::printf("triangles        %zu\n", triangles);
     std::printf("mode             %s\n", qPrintable(inflation.modeName(parser)));

@@ -1,6 +1,5 @@
 #include "rig_command.h"
 
-#include <chrono>
 #include <cstdio>
 #include <numbers>
 
@@ -127,13 +126,11 @@ int runRigCommand(const QStringList& arguments) {
     if (auto done = parseCommandLine(parser, "rig", "<input> -o <out.glb>", arguments))
         return *done;
 
-    const QStringList positional = parser.positionalArguments();
-    if (positional.size() != 1)
-        return usageError("rig", "expected one input file");
-    if (!parser.isSet(output))
-        return usageError("rig", "missing the output file (-o out.glb)");
-    const QString inputPath = positional.front();
-    const QString outputPath = parser.value(output);
+    const auto paths = inputAndOutput(parser, "rig", output, "out.glb");
+    if (!paths)
+        return paths.error();
+    const QString& inputPath = paths->input;
+    const QString& outputPath = paths->output;
     if (QFileInfo(outputPath).suffix().toLower() != "glb")
         return usageError("rig",
                           "cannot write '" + outputPath + "': a rigged model is written as .glb");
@@ -154,31 +151,23 @@ int runRigCommand(const QStringList& arguments) {
     else
         return usageError("rig", "unknown --weights '" + method + "': use smooth or paper");
 
-    auto file = readInput(inputPath);
-    if (!file) {
-        printError(file.error());
-        return kExitBadInput;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    auto model = geometry::buildModel(file->outlines, *inflationParams);
-    if (!model) {
-        printError(model.error());
-        return kExitBadInput;
-    }
-    printWarnings(model->warnings);
-    auto rigs = rig::buildRig(*model, rigParams);
+    auto loaded = loadModel(inputPath, *inflationParams);
+    if (!loaded)
+        return loaded.error();
+    const geometry::Model& model = loaded->model;
+    const io::OutlineFile& file = loaded->file;
+    auto rigs = rig::buildRig(model, rigParams);
     if (!rigs) {
         printError(rigs.error());
         return kExitBadInput;
     }
-    const double milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double milliseconds = millisecondsSince(loaded->start);
 
     rig::SampledClip clip;
     if (parser.isSet(demoMotion))
         clip = rig::makeDemoMotion(rigs->front().skeleton);
     if (auto written = document::writeRiggedGltf(
-            *model, *rigs, parser.isSet(demoMotion) ? &clip : nullptr, outputPath);
+            model, *rigs, parser.isSet(demoMotion) ? &clip : nullptr, outputPath);
         !written) {
         printError(written.error());
         return kExitFailure;
@@ -197,11 +186,11 @@ int runRigCommand(const QStringList& arguments) {
         bones += skeleton.bones.size();
         for (const rig::Joint& j : skeleton.joints)
             hinges += j.type == rig::JointType::Hinge;
-        vertices += model->shapes[s].surface.positions.size();
+        vertices += model.shapes[s].surface.positions.size();
     }
     std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath),
-                file->outlines.size(), file->outlines.size() == 1 ? "" : "s");
-    std::printf("shapes           %zu\n", model->shapes.size());
+                file.outlines.size(), file.outlines.size() == 1 ? "" : "s");
+    std::printf("shapes           %zu\n", model.shapes.size());
     std::printf("vertices         %zu\n", vertices);
     std::printf("joints           %zu (%zu hinge, %zu ball)\n", joints, hinges, joints - hinges);
     std::printf("bones            %zu\n", bones);
