@@ -1,7 +1,15 @@
 inkrig_add_library(document SOURCES
+  include/inkrig/document/document.h
+  include/inkrig/document/autosave.h
   src/assimp_export.cpp
+  src/autosave.cpp
+  src/document.cpp
+  src/document_state.cpp
+  src/project_file.cpp
   src/write_mesh_file.cpp
   src/write_rigged_gltf.cpp)
+set_target_properties(inkrig_document PROPERTIES AUTOMOC ON)
 target_link_libraries(inkrig_document
-  PUBLIC inkrig::geometry inkrig::rig Qt6::Core
-  PRIVATE assimp::assimp)
+  PUBLIC inkrig::geometry inkrig::rig Qt6::Core Qt6::Gui
+  PRIVATE inkrig::io
+  assimp::assimp)

@@ -4,6 +4,7 @@ inkrig_add_library(rig SOURCES
   src/build_spine_tree.cpp
   src/compute_weights.cpp
   src/find_joints.cpp
+  src/joint_edits.cpp
   src/make_demo_motion.cpp
   src/pose.cpp
   src/skin_mesh.cpp)

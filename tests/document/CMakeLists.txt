@@ -7,3 +7,5 @@ inkrig_add_test(document gltf_validator SOURCES tst_gltf_validator.cpp
   LIBS inkrig::document inkrig::io inkrig::test_support)
 target_compile_definitions(tst_document_gltf_validator PRIVATE
   INKRIG_GLTF_VALIDATOR="${INKRIG_SOURCE_DIR}/tools/gltf-validator/validate.js")
+inkrig_add_test(document commands SOURCES tst_document_commands.cpp
+  LIBS inkrig::document inkrig::test_support)

@@ -37,23 +37,22 @@ struct IntegerFrame {
     }
 };
 
-Result<std::vector<Vec2>> cleanOutline(const Outline& outline, int index, double tolerance) {
+Result<std::vector<Vec2>> cleanOutline(const Outline& outline, const std::string& name,
+                                       double tolerance) {
     std::vector<Vec2> points;
     points.reserve(outline.points.size());
     for (size_t i = 0; i < outline.points.size(); ++i) {
         const Vec2& p = outline.points[i];
         if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-            return fail(ErrorCode::InvalidParameter, outlineName(index) + ", point " +
-                                                         std::to_string(i + 1) +
-                                                         " is not a finite number");
+            return fail(ErrorCode::InvalidParameter,
+                        name + ", point " + std::to_string(i + 1) + " is not a finite number");
         if (points.empty() || (p - points.back()).norm() > tolerance)
             points.push_back(p);
     }
     while (points.size() > 1 && (points.front() - points.back()).norm() <= tolerance)
         points.pop_back();
     if (points.size() < 3)
-        return fail(ErrorCode::TooFewPoints, outlineName(index) + " has " +
-                                                 std::to_string(points.size()) +
+        return fail(ErrorCode::TooFewPoints, name + " has " + std::to_string(points.size()) +
                                                  " distinct point(s); an outline needs at least 3");
     // All points on (or within rounding of) one line: nothing to inflate. Tested before the
     // crossing test, which would call the doubled-back line a crossing.
@@ -68,12 +67,11 @@ Result<std::vector<Vec2>> cleanOutline(const Outline& outline, int index, double
                          std::abs(axis.x() * (p - points[0]).y() - axis.y() * (p - points[0]).x()));
     const double length = (points[far] - points[0]).norm();
     if (width <= 1e-6 * length)
-        return fail(ErrorCode::ZeroArea,
-                    outlineName(index) + " encloses no area: its points lie on a line");
+        return fail(ErrorCode::ZeroArea, name + " encloses no area: its points lie on a line");
     const std::vector<Vec2> single[] = {points};
     if (auto crossing = findSelfIntersection(single))
         return fail(ErrorCode::SelfIntersection,
-                    outlineName(index) + " crosses itself near " + pointText(crossing->position) +
+                    name + " crosses itself near " + pointText(crossing->position) +
                         "; draw it as one loop that does not cross itself");
     return points;
 }
@@ -197,7 +195,9 @@ Shape resampleRegion(const UnitedRegion& region, const std::vector<std::vector<V
     return shape;
 }
 
-Result<void> validateParams(const InflationParams& params) {
+}  // namespace
+
+Result<void> validateInflationParams(const InflationParams& params) {
     auto bad = [](std::string what) { return fail(ErrorCode::InvalidParameter, std::move(what)); };
     if (!(params.spacing >= 0.0) || !std::isfinite(params.spacing))
         return bad("spacing must be a positive number (or 0 for automatic), got " +
@@ -216,8 +216,6 @@ Result<void> validateParams(const InflationParams& params) {
     return {};
 }
 
-}  // namespace
-
 std::vector<int> Shape::sourcesContaining(const Vec2& p) const {
     std::vector<int> result;
     for (size_t s = 0; s < sources.size(); ++s)
@@ -226,8 +224,19 @@ std::vector<int> Shape::sourcesContaining(const Vec2& p) const {
     return result;
 }
 
+Result<void> checkOutline(const Outline& outline, const std::string& name) {
+    Eigen::AlignedBox2d box;
+    for (const Vec2& p : outline.points)
+        if (p.allFinite())
+            box.extend(p);
+    const double diagonal = box.isEmpty() ? 0.0 : box.diagonal().norm();
+    if (auto polygon = cleanOutline(outline, name, 1e-9 * diagonal); !polygon)
+        return std::unexpected(polygon.error());
+    return {};
+}
+
 Result<ContourSet> buildContours(std::span<const Outline> outlines, const InflationParams& params) {
-    if (auto valid = validateParams(params); !valid)
+    if (auto valid = validateInflationParams(params); !valid)
         return std::unexpected(valid.error());
     if (outlines.empty())
         return fail(ErrorCode::EmptyInput, "there is no outline to inflate");
@@ -245,7 +254,7 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
     std::vector<bool> isHole;
     size_t removedPoints = 0;
     for (int i = 0; i < static_cast<int>(outlines.size()); ++i) {
-        auto polygon = cleanOutline(outlines[i], i, tolerance);
+        auto polygon = cleanOutline(outlines[i], outlineName(i), tolerance);
         if (!polygon)
             return std::unexpected(polygon.error());
         removedPoints += outlines[i].points.size() - polygon->size();

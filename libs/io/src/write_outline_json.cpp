@@ -1,23 +1,10 @@
 #include "inkrig/io/write_outline_json.h"
 
-#include <charconv>
-#include <cmath>
-
+#include "inkrig/io/json_values.h"
 #include "inkrig/io/read_outline_json.h"
 
 namespace inkrig::io {
 namespace {
-
-// std::to_chars gives the shortest text that parses back to the same double.
-void appendNumber(QByteArray& out, double value) {
-    if (!std::isfinite(value)) {
-        out += "null";
-        return;
-    }
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out.append(buffer, result.ptr - buffer);
-}
 
 void appendPoints(QByteArray& out, const geometry::Outline& outline) {
     const bool withPressure =
@@ -27,12 +14,12 @@ void appendPoints(QByteArray& out, const geometry::Outline& outline) {
         if (i > 0)
             out += ", ";
         out += '[';
-        appendNumber(out, outline.points[i].x());
+        appendJsonNumber(out, outline.points[i].x());
         out += ", ";
-        appendNumber(out, outline.points[i].y());
+        appendJsonNumber(out, outline.points[i].y());
         if (withPressure) {
             out += ", ";
-            appendNumber(out, outline.pressure[i]);
+            appendJsonNumber(out, outline.pressure[i]);
         }
         out += ']';
     }

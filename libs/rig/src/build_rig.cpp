@@ -1,45 +1,72 @@
 #include "inkrig/rig/build_rig.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace inkrig::rig {
-namespace {
 
-Result<void> validateParams(const RigParams& params) {
-    auto bad = [](const std::string& what) { return fail(ErrorCode::InvalidParameter, what); };
+std::string validateRigParams(const RigParams& params) {
     const JointParams& j = params.joints;
     if (!(j.sensitivity > 0.0 && j.sensitivity <= 10.0))
-        return bad("joint sensitivity must be in (0, 10], got " + std::to_string(j.sensitivity));
+        return "joint sensitivity must be in (0, 10], got " + std::to_string(j.sensitivity);
     if (!(j.minPartSize >= -1.0 && j.minPartSize <= 10.0))
-        return bad("minimum part size must be in [-1, 10], got " + std::to_string(j.minPartSize));
+        return "minimum part size must be in [-1, 10], got " + std::to_string(j.minPartSize);
     if (!(j.chainAspect >= 1.0 && j.chainSpacing > 0.0 && std::isfinite(j.chainAspect) &&
           std::isfinite(j.chainSpacing)))
-        return bad("chain aspect must be ≥ 1 and chain spacing > 0");
+        return "chain aspect must be ≥ 1 and chain spacing > 0";
     if (!(params.weights.blend > 0.0 && params.weights.blend <= 4.0))
-        return bad("weight blend must be in (0, 4], got " + std::to_string(params.weights.blend));
+        return "weight blend must be in (0, 4], got " + std::to_string(params.weights.blend);
     return {};
 }
 
-}  // namespace
+void bindSkin(const geometry::ShapeModel& shape, const WeightParams& params, ShapeRig& rig) {
+    rig.bindings = bindToSpine(shape, rig.tree, rig.skeleton);
+    rig.weights = computeWeights(shape, rig.tree, rig.skeleton, rig.bindings, params);
+}
 
-ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& params) {
+ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& params,
+                       std::span<const std::pair<int, JointEdit>> edits,
+                       std::vector<DroppedJointEdit>* dropped) {
     ShapeRig rig;
     rig.tree = buildSpineTree(shape);
-    rig.skeleton =
-        buildSkeleton(shape, rig.tree, findJoints(shape, rig.tree, params.joints), params.types);
-    rig.bindings = bindToSpine(shape, rig.tree, rig.skeleton);
-    rig.weights = computeWeights(shape, rig.tree, rig.skeleton, rig.bindings, params.weights);
+    std::vector<JointSite> sites = findJoints(shape, rig.tree, params.joints);
+    std::vector<DroppedJointEdit> ignored;
+    std::vector<DroppedJointEdit>& report = dropped ? *dropped : ignored;
+    if (!edits.empty())
+        sites = applySiteEdits(shape, rig.tree, std::move(sites), edits, report);
+    rig.skeleton = buildSkeleton(shape, rig.tree, sites, params.types);
+    if (!edits.empty())
+        applyTypeEdits(shape, rig.skeleton, edits, report);
+    bindSkin(shape, params.weights, rig);
     return rig;
 }
 
+Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
+                          std::span<const JointEdit> edits) {
+    if (const std::string problem = validateRigParams(params); !problem.empty())
+        return fail(ErrorCode::InvalidParameter, problem);
+    const std::vector<int> shapeOf = shapeOfEdits(model, edits);
+    RigBuild build;
+    build.rigs.reserve(model.shapes.size());
+    for (int s = 0; s < static_cast<int>(model.shapes.size()); ++s) {
+        std::vector<std::pair<int, JointEdit>> mine;
+        for (int e = 0; e < static_cast<int>(edits.size()); ++e)
+            if (shapeOf[e] == s)
+                mine.emplace_back(e, edits[e]);
+        build.rigs.push_back(buildShapeRig(model.shapes[s], params, mine, &build.dropped));
+    }
+    for (int e = 0; e < static_cast<int>(edits.size()); ++e)
+        if (shapeOf[e] < 0)
+            build.dropped.push_back({e, "there is no drawing for the joint edit to apply to"});
+    std::ranges::sort(build.dropped, {}, &DroppedJointEdit::edit);
+    return build;
+}
+
 Result<std::vector<ShapeRig>> buildRig(const geometry::Model& model, const RigParams& params) {
-    if (auto valid = validateParams(params); !valid)
-        return std::unexpected(valid.error());
-    std::vector<ShapeRig> rigs;
-    rigs.reserve(model.shapes.size());
-    for (const auto& shape : model.shapes)
-        rigs.push_back(buildShapeRig(shape, params));
-    return rigs;
+    auto build = buildRig(model, params, std::span<const JointEdit>{});
+    if (!build)
+        return std::unexpected(build.error());
+    return std::move(build->rigs);
 }
 
 }  // namespace inkrig::rig

@@ -21,12 +21,15 @@ enum class ErrorCode {
     FileUnreadable,     ///< exists but cannot be read (permissions, I/O error)
     UnsupportedFormat,  ///< the file type is not one we read or write
     ParseError,         ///< the file's content is malformed
+    NewerVersion,       ///< the file was written by a newer version of Inkrig
     NoForeground,       ///< an image or drawing has no figure in it
     WriteFailed,        ///< an output file could not be written
     // Pipeline
     InvalidParameter,     ///< a parameter is out of its documented range
     TriangulationFailed,  ///< the constrained triangulation could not be built
     SurfaceFailed,        ///< the surface could not be built (a bug if it ever happens)
+    // Editing
+    InvalidEdit,  ///< an edit does not apply: no joint there, the root cannot be removed, …
 };
 
 /// Stable, lower-case name of a code ("self-intersection"), for logs and the command line.
@@ -50,6 +53,8 @@ constexpr std::string_view errorCodeName(ErrorCode code) {
             return "unsupported-format";
         case ErrorCode::ParseError:
             return "parse-error";
+        case ErrorCode::NewerVersion:
+            return "newer-version";
         case ErrorCode::NoForeground:
             return "no-foreground";
         case ErrorCode::WriteFailed:
@@ -60,6 +65,8 @@ constexpr std::string_view errorCodeName(ErrorCode code) {
             return "triangulation-failed";
         case ErrorCode::SurfaceFailed:
             return "surface-failed";
+        case ErrorCode::InvalidEdit:
+            return "invalid-edit";
     }
     return "unknown";
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "inkrig/base/error.h"
@@ -35,6 +36,13 @@ struct Shape {
 constexpr int kMinLoopSamples = 8;
 /// Samples allowed over all loops; a spacing that would need more is rejected.
 constexpr int kMaxContourSamples = 200000;
+
+/// Fails with InvalidParameter, naming the parameter, when one is outside its documented range.
+Result<void> validateInflationParams(const InflationParams& params);
+
+/// The checks buildContours() makes on each outline alone, with `name` ("the stroke") in the
+/// message: at least 3 distinct finite points, some area, no self-crossing.
+Result<void> checkOutline(const Outline& outline, const std::string& name);
 
 /// The outlines of a sketch, cleaned, united and resampled.
 struct ContourSet {

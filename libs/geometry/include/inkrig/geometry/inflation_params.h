@@ -33,6 +33,8 @@ struct InflationParams {
     /// Fill holes (inner outlines, and areas enclosed by overlapping strokes) and warn.
     /// When false, holes are kept and the surface gets a tunnel through each of them.
     bool fillHoles = true;
+
+    bool operator==(const InflationParams&) const = default;
 };
 
 }  // namespace inkrig::geometry

@@ -8,6 +8,7 @@
 #include "inkrig/rig/build_spine_tree.h"
 #include "inkrig/rig/compute_weights.h"
 #include "inkrig/rig/find_joints.h"
+#include "inkrig/rig/joint_edits.h"
 
 namespace inkrig::rig {
 
@@ -16,6 +17,8 @@ struct RigParams {
     JointParams joints;
     JointTypeParams types;
     WeightParams weights;
+
+    bool operator==(const RigParams&) const = default;
 };
 
 /// Every rig stage's result for one shape.
@@ -26,11 +29,32 @@ struct ShapeRig {
     SkinWeights weights;
 };
 
-/// The rig stages for one shape: spine tree, joints, skeleton, binding, weights.
-ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& params);
+/// The rig stages for one shape: spine tree, joints, skeleton, binding, weights. `edits` are
+/// the user's joint edits that belong to this shape, with their indices in the whole edit list
+/// (see applySiteEdits()); those that no longer apply are appended to `dropped`.
+ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& params,
+                       std::span<const std::pair<int, JointEdit>> edits = {},
+                       std::vector<DroppedJointEdit>* dropped = nullptr);
+
+/// The skin stage alone, for a rig whose skeleton stays: new bindings and weights.
+void bindSkin(const geometry::ShapeModel& shape, const WeightParams& params, ShapeRig& rig);
+
+/// Every shape's rig with the user's joint edits, and the edits that no longer apply.
+struct RigBuild {
+    std::vector<ShapeRig> rigs;
+    std::vector<DroppedJointEdit> dropped;  ///< in edit order
+};
 
 /// One rig per shape of the model, in the model's order. Fails with InvalidParameter when a
 /// parameter is outside its documented range.
 Result<std::vector<ShapeRig>> buildRig(const geometry::Model& model, const RigParams& params);
+
+/// buildRig() with the user's joint edits: each edit goes to the shape nearest its point
+/// (shapeOfEdits()) and is applied there.
+Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
+                          std::span<const JointEdit> edits);
+
+/// An empty string when every parameter is within its documented range, or what is not.
+std::string validateRigParams(const RigParams& params);
 
 }  // namespace inkrig::rig

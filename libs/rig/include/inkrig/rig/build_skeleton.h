@@ -16,6 +16,8 @@ struct JointTypeParams {
     double chainLimit = 45.0 * std::numbers::pi / 180.0;   ///< chain hinge range ±, radians
     double ballSwing = 75.0 * std::numbers::pi / 180.0;    ///< ball swing cone, radians
     double ballTwist = 45.0 * std::numbers::pi / 180.0;    ///< ball twist ±, radians
+
+    bool operator==(const JointTypeParams&) const = default;
 };
 
 /// Turns joint sites into a skeleton: the joint hierarchy in depth-first order with readable

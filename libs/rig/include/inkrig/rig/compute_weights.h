@@ -23,6 +23,8 @@ struct WeightParams {
     /// Half-width of the blend zone around a joint, as a multiple of the part's radius there.
     /// Never more than half the distance to the next joint. In (0, 4].
     double blend = 1.0;
+
+    bool operator==(const WeightParams&) const = default;
 };
 
 constexpr int kMaxInfluences = 4;  ///< glTF's limit

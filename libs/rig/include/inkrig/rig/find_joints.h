@@ -28,6 +28,8 @@ struct JointParams {
     double chainSpacing = 3.0;
     /// A turn sharper than this within one width of a part is a bend that gets a joint, radians.
     double bendAngle = 50.0 * std::numbers::pi / 180.0;
+
+    bool operator==(const JointParams&) const = default;
 };
 
 /// The paper's rule exactly: sensitivity 1, every branch kept, no chains.

@@ -1,0 +1,165 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QUndoStack>
+
+#include "inkrig/base/error.h"
+#include "inkrig/document/document_state.h"
+
+namespace inkrig::document {
+
+/// Merge ids of the commands (QUndoCommand::id()), one per kind of edit.
+enum class CommandId : int {
+    AddStroke = 1,
+    EraseStroke,
+    EditStroke,
+    SetInflation,
+    RebuildSurface,
+    ComputeSkeleton,
+    AddJoint,
+    RemoveJoint,
+    MoveJoint,
+    SetJointType,
+    SetJointParams,
+    BindSkin,
+    PoseJoint,
+    ResetPose,
+    SetAnimation,
+};
+
+/// Identifies one drag (of a joint, a stroke point, a posing handle): the steps of one drag
+/// merge into one undo step. 0 means "not part of a drag": never merged.
+using DragId = std::uint64_t;
+
+/// The document: the strokes, the parameters of every stage, every stage's result, the rig
+/// with the user's joint edits, the pose and the animation, with their undo history.
+///
+/// Every edit is a command: its function computes the new state first, with the pure pipeline
+/// (recompute()), and pushes a command only when that succeeded, so a failed edit changes
+/// nothing and returns why. An edit re-runs only the stages downstream of what it changed;
+/// undo and redo swap the stored states and never recompute. After each change `changed()`
+/// says which parts were touched.
+///
+/// With live update off, edits of strokes and parameters only mark the stages downstream as
+/// stale (their old results stay visible), and rebuildSurface() brings them up to date.
+class Document : public QObject {
+    Q_OBJECT
+
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    const DocumentState& state() const { return m_state; }
+    const std::vector<Stroke>& strokes() const { return *m_state.strokes; }
+    const geometry::InflationParams& inflationParams() const { return *m_state.inflation; }
+    const rig::RigParams& rigParams() const { return *m_state.rigParams; }
+    const std::vector<rig::JointEdit>& jointEdits() const { return *m_state.jointEdits; }
+    const geometry::Model& model() const { return *m_state.model; }
+    const std::vector<rig::ShapeRig>& rigs() const { return *m_state.rigs; }
+    const std::vector<rig::Pose>& poses() const { return *m_state.poses; }
+    const rig::SampledClip& animation() const { return *m_state.animation; }
+    Stage staleStage() const { return m_state.stale; }
+    Project project() const { return projectOf(m_state); }
+
+    QUndoStack& undoStack() { return m_undoStack; }
+    const QUndoStack& undoStack() const { return m_undoStack; }
+
+    bool liveUpdate() const { return m_liveUpdate; }
+    void setLiveUpdate(bool live) { m_liveUpdate = live; }
+
+    /// A new id for a drag.
+    DragId beginDrag() { return ++m_lastDrag; }
+
+    // Strokes
+    /// Adds a stroke and rebuilds the model; returns the new stroke's id.
+    Result<StrokeId> addStroke(geometry::Outline outline);
+    Result<void> eraseStroke(StrokeId id);
+    /// Replaces a stroke's points (and pressures); steps of one drag merge.
+    Result<void> editStroke(StrokeId id, geometry::Outline outline, DragId drag = 0);
+
+    // Surface
+    Result<void> setInflationParams(const geometry::InflationParams& params);
+    /// Brings every stale stage up to date (live update off). Pushes nothing when none is.
+    Result<void> rebuildSurface();
+
+    // Skeleton
+    /// Recomputes the automatic skeleton from the surface, discarding every joint edit.
+    /// Pushes nothing when there is no edit and nothing is stale.
+    Result<void> computeSkeleton();
+    Result<void> setJointParams(const rig::JointParams& params);
+    Result<void> setJointSensitivity(double sensitivity);
+    /// Adds a joint at the axis node nearest `at`, which must lie within the drawing.
+    Result<void> addJoint(const geometry::Vec2& at);
+    /// Removes joint `joint` of shape `shape` (not the root).
+    Result<void> removeJoint(int shape, int joint);
+    /// Moves a joint to the axis node nearest `to`; steps of one drag merge.
+    Result<void> moveJoint(int shape, int joint, const geometry::Vec2& to, DragId drag = 0);
+    Result<void> setJointType(int shape, int joint, rig::JointType type,
+                              const rig::JointLimits& limits);
+
+    // Skin
+    /// Binds the skin again with these weight parameters (the method, the blend width).
+    Result<void> bindSkin(const rig::WeightParams& params);
+
+    // Pose and animation
+    /// Sets a joint's rotation (clamped to its limits); steps of one drag merge.
+    Result<void> poseJoint(int shape, int joint, const Eigen::Quaterniond& rotation,
+                           DragId drag = 0);
+    Result<void> setRootTranslation(int shape, const geometry::Vec3& translation, DragId drag = 0);
+    Result<void> resetPose();
+    /// Replaces the animation of the first shape (an empty clip removes it).
+    Result<void> setAnimation(rig::SampledClip clip);
+
+    // Whole document
+    /// Replaces the document with a project: clears the history and marks it clean. On failure
+    /// the document is untouched. Warnings (dropped edits, unknown joints) are returned.
+    Result<std::vector<std::string>> resetTo(const Project& project);
+    /// The project file the document was opened from or last saved to (empty: never saved).
+    QString filePath() const { return m_filePath; }
+    void setFilePath(const QString& path);
+
+    /// Saves the project to `path` (saveProjectFile(): atomic, the previous version kept as
+    /// a backup), then marks the document clean and remembers the path.
+    Result<void> save(const QString& path);
+    /// Opens a project file, replacing the document and clearing its history. A file that
+    /// cannot be read or loaded leaves the document untouched. Returns the load's warnings.
+    Result<std::vector<std::string>> open(const QString& path);
+    /// Opens an autosaved recovery file: the document gets its content, the path of the
+    /// project it recovers and is marked modified (it holds changes that were never saved).
+    Result<std::vector<std::string>> restoreRecovery(const QString& path);
+
+    /// Installs a state as one undoable step (used by the commands and by resetTo()).
+    void applyState(const DocumentState& state, Changes changes);
+
+signals:
+    /// After every change: which parts were touched.
+    void changed(inkrig::document::Changes what);
+    /// When an edit made joint edits inapplicable and they were dropped: why, one per edit.
+    void editsDropped(const QStringList& reasons);
+    void filePathChanged(const QString& path);
+
+private:
+    Result<void> push(CommandId id, const QString& text, Result<DocumentState> after,
+                      DragId drag = 0, const std::vector<rig::DroppedJointEdit>& dropped = {});
+    Result<DocumentState> withStrokes(std::vector<Stroke> strokes, Stage from,
+                                      std::vector<rig::DroppedJointEdit>& dropped) const;
+    Result<DocumentState> withSkeletonInputs(DocumentState state,
+                                             std::vector<rig::DroppedJointEdit>& dropped) const;
+    Result<void> checkJoint(int shape, int joint) const;
+    Result<void> checkSkeletonCurrent() const;
+    Result<void> checkEditableJoint(int shape, int joint) const;
+    QString jointName(int shape, int joint) const;
+
+    DocumentState m_state;
+    QUndoStack m_undoStack;
+    QString m_filePath;
+    bool m_liveUpdate = true;
+    DragId m_lastDrag = 0;
+};
+
+}  // namespace inkrig::document

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "inkrig/geometry/inflation_params.h"
+#include "inkrig/geometry/types.h"
+#include "inkrig/rig/build_rig.h"
+#include "inkrig/rig/make_demo_motion.h"
+#include "inkrig/rig/pose.h"
+
+namespace inkrig::document {
+
+/// A stroke's identity: stable while the stroke exists, never reused within a document.
+using StrokeId = std::uint32_t;
+
+/// One outline the user drew (or imported), with its identity.
+struct Stroke {
+    StrokeId id = 0;
+    geometry::Outline outline;
+};
+
+/// What the user made: everything a project file holds. The document derives the surface, the
+/// skeleton and the weights from it, deterministically.
+///
+/// Invariants (stateOfProject() checks them): stroke ids are unique and not 0; the parameters
+/// are within their documented ranges; poses and animation frames have one rotation per name
+/// in jointNames (or per joint of the skeleton, when there are no names).
+struct Project {
+    std::vector<Stroke> strokes;
+    geometry::InflationParams inflation;
+    rig::RigParams rig;
+    std::vector<rig::JointEdit> jointEdits;  ///< in the order they were made
+    std::vector<rig::Pose> poses;            ///< one per shape, or empty for the rest pose
+    /// Keys of the first shape's joints, one pose per frame; no frames means no animation.
+    rig::SampledClip animation;
+    /// Per shape, the names of the joints the rotations of its pose (and, for the first shape,
+    /// of the animation frames) belong to, in their order. Empty: the skeleton's own order.
+    /// A file keeps them so that poses survive a skeleton whose joints come out in another
+    /// order (a later version of the joint rule).
+    std::vector<std::vector<std::string>> jointNames;
+};
+
+}  // namespace inkrig::document

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+
+#include "inkrig/base/error.h"
+#include "inkrig/document/project.h"
+
+namespace inkrig::document {
+
+/// The newest project format version this Inkrig reads and the one it writes. Every older
+/// version keeps loading (the tests hold a file of each).
+constexpr int kProjectFormatVersion = 1;
+
+/// A project file's content.
+struct ProjectFile {
+    Project project;
+    int version = kProjectFormatVersion;  ///< the format version the file was written in
+    /// Set in a recovery file (autosave): the project file it is a recovery of, or empty for a
+    /// document that was never saved.
+    QString recoveryOf;
+};
+
+/// The project as a `.inkrig` file (JSON, UTF-8; the README documents the format). Writing
+/// the same project gives the same bytes, and readProject() reads back the same values, bit
+/// for bit.
+QByteArray writeProject(const Project& project, const QString& recoveryOf = {});
+
+/// Reads a project file. Fails with EmptyInput (no data), ParseError (malformed or truncated
+/// JSON with line and column; not an Inkrig project; a value of the wrong type, with its place
+/// "strokes[2].points[5]") or NewerVersion (a format newer than kProjectFormatVersion).
+/// Parameter ranges, stroke geometry and joint names are checked when the project is loaded
+/// into a document (stateOfProject()).
+Result<ProjectFile> readProject(const QByteArray& data);
+
+/// Where saveProjectFile() keeps the previous version: `<path>.bak`.
+QString projectBackupPath(const QString& path);
+
+/// Writes the project atomically: to a temporary file in the same folder that then replaces
+/// `path`, so a crash leaves the old file or the new one, never a mix. With `keepBackup`, an
+/// existing file is first copied to projectBackupPath(). Fails with WriteFailed, naming the
+/// file and the reason; the old file is then untouched.
+Result<void> saveProjectFile(const Project& project, const QString& path, bool keepBackup = true,
+                             const QString& recoveryOf = {});
+
+/// Reads a project file from disk: FileNotFound, FileUnreadable, or readProject()'s errors,
+/// each message starting with the file's name.
+Result<ProjectFile> loadProjectFile(const QString& path);
+
+}  // namespace inkrig::document

@@ -1,0 +1,560 @@
+#include "inkrig/document/document.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <QFileInfo>
+#include <QUndoCommand>
+
+#include "inkrig/document/project_file.h"
+#include "inkrig/geometry/build_contours.h"
+
+namespace inkrig::document {
+namespace {
+
+QString pointText(const geometry::Vec2& p) {
+    return QStringLiteral("(%1, %2)").arg(p.x(), 0, 'f', 1).arg(p.y(), 0, 'f', 1);
+}
+
+bool samePose(const rig::Pose& a, const rig::Pose& b) {
+    if (a.rotations.size() != b.rotations.size() || a.rootTranslation != b.rootTranslation)
+        return false;
+    for (size_t j = 0; j < a.rotations.size(); ++j)
+        if (a.rotations[j].coeffs() != b.rotations[j].coeffs())
+            return false;
+    return true;
+}
+
+bool samePoses(const std::vector<rig::Pose>& a, const std::vector<rig::Pose>& b) {
+    return std::ranges::equal(a, b, samePose);
+}
+
+bool sameStrokes(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
+    return std::ranges::equal(a, b, [](const Stroke& x, const Stroke& y) {
+        return x.id == y.id && x.outline.points == y.outline.points &&
+               x.outline.pressure == y.outline.pressure && x.outline.hole == y.outline.hole;
+    });
+}
+
+// True when two states hold the same user data by value (the derived parts follow from it).
+bool sameUserData(const DocumentState& a, const DocumentState& b) {
+    return sameStrokes(*a.strokes, *b.strokes) && *a.inflation == *b.inflation &&
+           *a.rigParams == *b.rigParams && *a.jointEdits == *b.jointEdits &&
+           samePoses(*a.poses, *b.poses) &&
+           a.animation->framesPerSecond == b.animation->framesPerSecond &&
+           samePoses(a.animation->frames, b.animation->frames) && a.stale == b.stale;
+}
+
+// One undo step: the document's state before and after. Undo and redo install one or the
+// other; the removed stroke, the old skeleton, the previous pose live in `m_before`.
+class DocumentCommand final : public QUndoCommand {
+public:
+    DocumentCommand(Document& document, CommandId id, const QString& text, DocumentState before,
+                    DocumentState after, DragId drag)
+        : QUndoCommand(text),
+          m_document(document),
+          m_id(id),
+          m_drag(drag),
+          m_before(std::move(before)),
+          m_after(std::move(after)) {}
+
+    // Only the steps of a drag merge, so each command kind has its id only then.
+    int id() const override { return m_drag != 0 ? static_cast<int>(m_id) : -1; }
+
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* next = static_cast<const DocumentCommand*>(other);
+        if (next->m_drag != m_drag)
+            return false;
+        m_after = next->m_after;
+        setObsolete(sameUserData(m_before, m_after));
+        return true;
+    }
+
+    void redo() override { m_document.applyState(m_after, changesBetween(m_before, m_after)); }
+    void undo() override { m_document.applyState(m_before, changesBetween(m_after, m_before)); }
+
+private:
+    Document& m_document;
+    CommandId m_id;
+    DragId m_drag;
+    DocumentState m_before;
+    DocumentState m_after;
+};
+
+Result<void> invalidEdit(const QString& message) {
+    return fail(ErrorCode::InvalidEdit, message.toStdString());
+}
+
+template <class T>
+Shared<T> share(T value) {
+    return std::make_shared<const T>(std::move(value));
+}
+
+}  // namespace
+
+Document::Document(QObject* parent) : QObject(parent), m_state(DocumentState::empty()) {}
+
+Document::~Document() {
+    // The commands refer to the document: delete them while it is still whole.
+    m_undoStack.clear();
+}
+
+void Document::applyState(const DocumentState& state, Changes changes) {
+    m_state = state;
+    if (changes)
+        emit changed(changes);
+}
+
+void Document::setFilePath(const QString& path) {
+    if (path == m_filePath)
+        return;
+    m_filePath = path;
+    emit filePathChanged(path);
+}
+
+Result<void> Document::push(CommandId id, const QString& text, Result<DocumentState> after,
+                            DragId drag, const std::vector<rig::DroppedJointEdit>& dropped) {
+    if (!after)
+        return std::unexpected(after.error());
+    if (sameUserData(m_state, *after) && after->model == m_state.model &&
+        after->rigs == m_state.rigs)
+        return {};
+    m_undoStack.push(new DocumentCommand(*this, id, text, m_state, std::move(*after), drag));
+    if (!dropped.empty()) {
+        QStringList reasons;
+        for (const auto& edit : dropped)
+            reasons << QString::fromStdString(edit.reason);
+        emit editsDropped(reasons);
+    }
+    return {};
+}
+
+QString Document::jointName(int shape, int joint) const {
+    return QString::fromStdString((*m_state.rigs)[shape].skeleton.joints[joint].name);
+}
+
+Result<void> Document::checkSkeletonCurrent() const {
+    if (m_state.stale <= Stage::Skeleton)
+        return invalidEdit("the skeleton is out of date; rebuild the surface first");
+    return {};
+}
+
+Result<void> Document::checkJoint(int shape, int joint) const {
+    if (shape < 0 || shape >= static_cast<int>(m_state.rigs->size()) || joint < 0 ||
+        joint >= static_cast<int>((*m_state.rigs)[shape].skeleton.joints.size()))
+        return invalidEdit(
+            QStringLiteral("there is no joint %1 in shape %2").arg(joint).arg(shape));
+    return {};
+}
+
+Result<void> Document::checkEditableJoint(int shape, int joint) const {
+    if (auto current = checkSkeletonCurrent(); !current)
+        return current;
+    return checkJoint(shape, joint);
+}
+
+Result<DocumentState> Document::withStrokes(std::vector<Stroke> strokes, Stage from,
+                                            std::vector<rig::DroppedJointEdit>& dropped) const {
+    DocumentState state = m_state;
+    state.strokes = share(std::move(strokes));
+    if (!m_liveUpdate) {
+        state.stale = std::min(state.stale, from);
+        return state;
+    }
+    return recompute(std::move(state), from, &dropped);
+}
+
+Result<DocumentState> Document::withSkeletonInputs(
+    DocumentState state, std::vector<rig::DroppedJointEdit>& dropped) const {
+    if (!m_liveUpdate) {
+        state.stale = std::min(state.stale, Stage::Skeleton);
+        return state;
+    }
+    return recompute(std::move(state), Stage::Skeleton, &dropped);
+}
+
+// Strokes
+
+Result<StrokeId> Document::addStroke(geometry::Outline outline) {
+    if (auto valid = geometry::checkOutline(outline, "the stroke"); !valid)
+        return std::unexpected(valid.error());
+    StrokeId id = 1;
+    for (const Stroke& stroke : *m_state.strokes)
+        id = std::max(id, stroke.id + 1);
+    std::vector<Stroke> strokes = *m_state.strokes;
+    strokes.push_back({id, std::move(outline)});
+    std::vector<rig::DroppedJointEdit> dropped;
+    if (auto pushed = push(CommandId::AddStroke, tr("Add Stroke"),
+                           withStrokes(std::move(strokes), Stage::Surface, dropped), 0, dropped);
+        !pushed)
+        return std::unexpected(pushed.error());
+    return id;
+}
+
+Result<void> Document::eraseStroke(StrokeId id) {
+    std::vector<Stroke> strokes = *m_state.strokes;
+    const auto found = std::ranges::find(strokes, id, &Stroke::id);
+    if (found == strokes.end())
+        return invalidEdit(QStringLiteral("there is no stroke %1 to erase").arg(id));
+    strokes.erase(found);
+    std::vector<rig::DroppedJointEdit> dropped;
+    return push(CommandId::EraseStroke, tr("Erase Stroke"),
+                withStrokes(std::move(strokes), Stage::Surface, dropped), 0, dropped);
+}
+
+Result<void> Document::editStroke(StrokeId id, geometry::Outline outline, DragId drag) {
+    if (auto valid = geometry::checkOutline(outline, "the stroke"); !valid)
+        return valid;
+    std::vector<Stroke> strokes = *m_state.strokes;
+    const auto found = std::ranges::find(strokes, id, &Stroke::id);
+    if (found == strokes.end())
+        return invalidEdit(QStringLiteral("there is no stroke %1 to edit").arg(id));
+    found->outline = std::move(outline);
+    std::vector<rig::DroppedJointEdit> dropped;
+    return push(CommandId::EditStroke, tr("Edit Stroke"),
+                withStrokes(std::move(strokes), Stage::Surface, dropped), drag, dropped);
+}
+
+// Surface
+
+Result<void> Document::setInflationParams(const geometry::InflationParams& params) {
+    if (auto valid = geometry::validateInflationParams(params); !valid)
+        return valid;
+    if (params == *m_state.inflation)
+        return {};
+    DocumentState state = m_state;
+    state.inflation = share(params);
+    std::vector<rig::DroppedJointEdit> dropped;
+    Result<DocumentState> after = state;
+    if (m_liveUpdate)
+        after = recompute(std::move(state), Stage::Surface, &dropped);
+    else
+        after->stale = Stage::Surface;
+    return push(CommandId::SetInflation, tr("Change Inflation"), std::move(after), 0, dropped);
+}
+
+Result<void> Document::rebuildSurface() {
+    if (m_state.stale == Stage::Current)
+        return {};
+    std::vector<rig::DroppedJointEdit> dropped;
+    return push(CommandId::RebuildSurface, tr("Rebuild Surface"),
+                recompute(m_state, m_state.stale, &dropped), 0, dropped);
+}
+
+// Skeleton
+
+Result<void> Document::computeSkeleton() {
+    if (m_state.jointEdits->empty() && m_state.stale == Stage::Current)
+        return {};
+    DocumentState state = m_state;
+    state.jointEdits = share(std::vector<rig::JointEdit>{});
+    return push(CommandId::ComputeSkeleton, tr("Compute Skeleton"),
+                recompute(std::move(state), Stage::Skeleton));
+}
+
+Result<void> Document::setJointParams(const rig::JointParams& params) {
+    rig::RigParams rigParams = *m_state.rigParams;
+    const bool sensitivityOnly = [&] {
+        rig::JointParams other = params;
+        other.sensitivity = rigParams.joints.sensitivity;
+        return other == rigParams.joints;
+    }();
+    rigParams.joints = params;
+    if (const std::string problem = rig::validateRigParams(rigParams); !problem.empty())
+        return fail(ErrorCode::InvalidParameter, problem);
+    if (rigParams == *m_state.rigParams)
+        return {};
+    DocumentState state = m_state;
+    state.rigParams = share(rigParams);
+    std::vector<rig::DroppedJointEdit> dropped;
+    return push(CommandId::SetJointParams,
+                sensitivityOnly ? tr("Set Joint Sensitivity") : tr("Change Joint Parameters"),
+                withSkeletonInputs(std::move(state), dropped), 0, dropped);
+}
+
+Result<void> Document::setJointSensitivity(double sensitivity) {
+    rig::JointParams params = m_state.rigParams->joints;
+    params.sensitivity = sensitivity;
+    return setJointParams(params);
+}
+
+Result<void> Document::addJoint(const geometry::Vec2& at) {
+    if (auto current = checkSkeletonCurrent(); !current)
+        return current;
+    const auto place = rig::nearestAxisNode(*m_state.model, at);
+    if (!place)
+        return invalidEdit(tr("there is no drawing to add a joint to"));
+    const geometry::ShapeModel& shape = m_state.model->shapes[place->shape];
+    if (place->distance > shape.prunedAxis.radius[place->node])
+        return invalidEdit(
+            tr("%1 is outside the drawing; click inside a part to add a joint").arg(pointText(at)));
+    const rig::Skeleton& skeleton = (*m_state.rigs)[place->shape].skeleton;
+    if (const int near = rig::jointNear(shape, skeleton, at);
+        near >= 0 && (skeleton.joints[near].position.head<2>() - at).norm() <=
+                         0.5 * shape.prunedAxis.radius[skeleton.joints[near].node])
+        return invalidEdit(tr("joint %1 is already there").arg(jointName(place->shape, near)));
+    DocumentState state = m_state;
+    std::vector<rig::JointEdit> edits = *state.jointEdits;
+    edits.push_back(rig::JointEdit::add(at));
+    state.jointEdits = share(std::move(edits));
+    std::vector<rig::DroppedJointEdit> dropped;
+    auto after = recompute(std::move(state), Stage::Skeleton, &dropped);
+    if (!after)
+        return std::unexpected(after.error());
+    if (!dropped.empty())
+        return invalidEdit(QString::fromStdString(dropped.front().reason));
+    return push(CommandId::AddJoint, tr("Add Joint"), std::move(after));
+}
+
+namespace {
+
+// The joint edits with joint `joint` taken away: the Add edit that made it goes, or a Remove
+// edit comes; the SetType edit on it goes and is returned.
+std::vector<rig::JointEdit> editsWithoutJoint(const geometry::ShapeModel& shape,
+                                              const rig::Joint& joint,
+                                              const std::vector<rig::JointEdit>& edits,
+                                              std::optional<rig::JointEdit>* typeEdit) {
+    const geometry::Vec2 at = joint.position.head<2>();
+    const double radius = shape.prunedAxis.radius[joint.node];
+    auto onJoint = [&](const rig::JointEdit& edit) { return (edit.at - at).norm() <= radius; };
+    // The Add edit that made a manual joint: the one nearest it.
+    int madeBy = -1;
+    if (joint.origin == rig::JointOrigin::Manual)
+        for (int e = 0; e < static_cast<int>(edits.size()); ++e)
+            if (edits[e].kind == rig::JointEditKind::Add && onJoint(edits[e]) &&
+                (madeBy < 0 || (edits[e].at - at).norm() < (edits[madeBy].at - at).norm()))
+                madeBy = e;
+    std::vector<rig::JointEdit> result;
+    for (int e = 0; e < static_cast<int>(edits.size()); ++e) {
+        if (edits[e].kind == rig::JointEditKind::SetType && onJoint(edits[e])) {
+            if (typeEdit)
+                *typeEdit = edits[e];
+        } else if (e != madeBy) {
+            result.push_back(edits[e]);
+        }
+    }
+    const bool removedAdd = madeBy >= 0;
+    if (!removedAdd)
+        result.push_back(rig::JointEdit::remove(at));
+    return result;
+}
+
+}  // namespace
+
+Result<void> Document::removeJoint(int shape, int joint) {
+    if (auto valid = checkEditableJoint(shape, joint); !valid)
+        return valid;
+    const rig::Joint& target = (*m_state.rigs)[shape].skeleton.joints[joint];
+    if (target.parent < 0)
+        return invalidEdit(tr("the root joint cannot be removed"));
+    const geometry::ShapeModel& shapeModel = m_state.model->shapes[shape];
+    DocumentState state = m_state;
+    state.jointEdits = share(editsWithoutJoint(shapeModel, target, *m_state.jointEdits, nullptr));
+    auto after = recompute(state, Stage::Skeleton);
+    if (!after)
+        return std::unexpected(after.error());
+    // A manual joint that took over an automatic one leaves the automatic one behind.
+    const rig::Skeleton& rebuilt = (*after->rigs)[shape].skeleton;
+    if (std::ranges::any_of(rebuilt.joints,
+                            [&](const rig::Joint& j) { return j.node == target.node; })) {
+        std::vector<rig::JointEdit> edits = *state.jointEdits;
+        edits.push_back(rig::JointEdit::remove(target.position.head<2>()));
+        state.jointEdits = share(std::move(edits));
+        after = recompute(std::move(state), Stage::Skeleton);
+    }
+    return push(CommandId::RemoveJoint, tr("Remove Joint %1").arg(jointName(shape, joint)),
+                std::move(after));
+}
+
+Result<void> Document::moveJoint(int shape, int joint, const geometry::Vec2& to, DragId drag) {
+    if (auto valid = checkEditableJoint(shape, joint); !valid)
+        return valid;
+    const rig::Joint& target = (*m_state.rigs)[shape].skeleton.joints[joint];
+    if (target.parent < 0)
+        return invalidEdit(tr("the root joint stays at the centre of the body"));
+    const geometry::ShapeModel& shapeModel = m_state.model->shapes[shape];
+    const geometry::PrunedAxis& axis = shapeModel.prunedAxis;
+    const auto place = rig::nearestAxisNode(*m_state.model, to);
+    if (!place || place->shape != shape || place->distance > axis.radius[place->node])
+        return invalidEdit(
+            tr("%1 is outside the part; a joint moves along its part's spine").arg(pointText(to)));
+    if (place->node == target.node)
+        return {};
+    std::optional<rig::JointEdit> typeEdit;
+    std::vector<rig::JointEdit> edits =
+        editsWithoutJoint(shapeModel, target, *m_state.jointEdits, &typeEdit);
+    edits.push_back(rig::JointEdit::add(to));
+    if (typeEdit) {
+        typeEdit->at = to;
+        edits.push_back(*typeEdit);
+    }
+    DocumentState state = m_state;
+    state.jointEdits = share(std::move(edits));
+    std::vector<rig::DroppedJointEdit> dropped;
+    auto after = recompute(std::move(state), Stage::Skeleton, &dropped);
+    if (!after)
+        return std::unexpected(after.error());
+    if (!dropped.empty())
+        return invalidEdit(QString::fromStdString(dropped.front().reason));
+    return push(CommandId::MoveJoint, tr("Move Joint %1").arg(jointName(shape, joint)),
+                std::move(after), drag);
+}
+
+Result<void> Document::setJointType(int shape, int joint, rig::JointType type,
+                                    const rig::JointLimits& limits) {
+    if (auto valid = checkEditableJoint(shape, joint); !valid)
+        return valid;
+    if (const std::string problem = rig::validJointLimits(type, limits); !problem.empty())
+        return fail(ErrorCode::InvalidParameter, problem);
+    const rig::Joint& target = (*m_state.rigs)[shape].skeleton.joints[joint];
+    const geometry::Vec2 at = target.position.head<2>();
+    const double radius = m_state.model->shapes[shape].prunedAxis.radius[target.node];
+    std::vector<rig::JointEdit> edits;
+    for (const rig::JointEdit& edit : *m_state.jointEdits)
+        if (edit.kind != rig::JointEditKind::SetType || (edit.at - at).norm() > radius)
+            edits.push_back(edit);
+    edits.push_back(rig::JointEdit::setType(at, type, limits));
+    DocumentState state = m_state;
+    state.jointEdits = share(std::move(edits));
+    auto after = recompute(std::move(state), Stage::Skeleton);
+    if (!after)
+        return std::unexpected(after.error());
+    // The pose stays within the new limits.
+    std::vector<rig::Pose> poses = *after->poses;
+    poses[shape] = rig::clampToLimits((*after->rigs)[shape].skeleton, poses[shape]);
+    after->poses = share(std::move(poses));
+    return push(CommandId::SetJointType,
+                (type == rig::JointType::Hinge ? tr("Make %1 a Hinge") : tr("Make %1 a Ball Joint"))
+                    .arg(jointName(shape, joint)),
+                std::move(after));
+}
+
+// Skin
+
+Result<void> Document::bindSkin(const rig::WeightParams& params) {
+    rig::RigParams rigParams = *m_state.rigParams;
+    rigParams.weights = params;
+    if (const std::string problem = rig::validateRigParams(rigParams); !problem.empty())
+        return fail(ErrorCode::InvalidParameter, problem);
+    if (rigParams == *m_state.rigParams && m_state.stale == Stage::Current)
+        return {};
+    DocumentState state = m_state;
+    state.rigParams = share(rigParams);
+    Result<DocumentState> after = state;
+    if (m_liveUpdate)
+        after = recompute(std::move(state), Stage::Skin);
+    else
+        after->stale = std::min(after->stale, Stage::Skin);
+    return push(CommandId::BindSkin,
+                params.method == rig::WeightMethod::Smooth ? tr("Bind Skin (Smooth Weights)")
+                                                           : tr("Bind Skin (Paper Weights)"),
+                std::move(after));
+}
+
+// Pose and animation
+
+Result<void> Document::poseJoint(int shape, int joint, const Eigen::Quaterniond& rotation,
+                                 DragId drag) {
+    if (auto valid = checkJoint(shape, joint); !valid)
+        return valid;
+    std::vector<rig::Pose> poses = *m_state.poses;
+    rig::Pose& pose = poses[shape];
+    pose.rotations[joint] = rig::normalizedOrIdentity(rotation);
+    pose = rig::clampToLimits((*m_state.rigs)[shape].skeleton, pose);
+    DocumentState state = m_state;
+    state.poses = share(std::move(poses));
+    return push(CommandId::PoseJoint, tr("Pose Joint %1").arg(jointName(shape, joint)),
+                std::move(state), drag);
+}
+
+Result<void> Document::setRootTranslation(int shape, const geometry::Vec3& translation,
+                                          DragId drag) {
+    if (auto valid = checkJoint(shape, 0); !valid)
+        return valid;
+    if (!translation.allFinite())
+        return fail(ErrorCode::InvalidParameter, "the root translation must be finite");
+    std::vector<rig::Pose> poses = *m_state.poses;
+    poses[shape].rootTranslation = translation;
+    DocumentState state = m_state;
+    state.poses = share(std::move(poses));
+    return push(CommandId::PoseJoint, tr("Move Root"), std::move(state), drag);
+}
+
+Result<void> Document::resetPose() {
+    std::vector<rig::Pose> poses;
+    for (const rig::ShapeRig& rig : *m_state.rigs)
+        poses.push_back(rig::Pose::rest(rig.skeleton));
+    if (samePoses(poses, *m_state.poses))
+        return {};
+    DocumentState state = m_state;
+    state.poses = share(std::move(poses));
+    return push(CommandId::ResetPose, tr("Reset Pose"), std::move(state));
+}
+
+Result<void> Document::setAnimation(rig::SampledClip clip) {
+    if (!clip.frames.empty()) {
+        if (m_state.rigs->empty())
+            return invalidEdit(tr("there is no skeleton to animate"));
+        if (!(clip.framesPerSecond > 0.0) || !std::isfinite(clip.framesPerSecond))
+            return fail(ErrorCode::InvalidParameter, "the frame rate must be above 0");
+        const size_t joints = m_state.rigs->front().skeleton.joints.size();
+        for (size_t f = 0; f < clip.frames.size(); ++f)
+            if (clip.frames[f].rotations.size() != joints)
+                return fail(ErrorCode::InvalidParameter,
+                            "frame " + std::to_string(f + 1) + " has " +
+                                std::to_string(clip.frames[f].rotations.size()) +
+                                " rotations for " + std::to_string(joints) + " joints");
+    }
+    const QString text = clip.frames.empty() ? tr("Remove Animation") : tr("Set Animation");
+    DocumentState state = m_state;
+    state.animation = share(std::move(clip));
+    return push(CommandId::SetAnimation, text, std::move(state));
+}
+
+Result<std::vector<std::string>> Document::resetTo(const Project& project) {
+    std::vector<std::string> warnings;
+    auto state = stateOfProject(project, &warnings);
+    if (!state)
+        return std::unexpected(state.error());
+    m_undoStack.clear();
+    const Changes changes = changesBetween(m_state, *state) | Change::Stale;
+    applyState(*state, changes);
+    m_undoStack.setClean();
+    return warnings;
+}
+
+Result<void> Document::save(const QString& path) {
+    if (auto saved = saveProjectFile(project(), path); !saved)
+        return saved;
+    m_undoStack.setClean();
+    setFilePath(path);
+    return {};
+}
+
+Result<std::vector<std::string>> Document::open(const QString& path) {
+    auto file = loadProjectFile(path);
+    if (!file)
+        return std::unexpected(file.error());
+    auto warnings = resetTo(file->project);
+    if (!warnings)
+        return fail(warnings.error().code,
+                    QFileInfo(path).fileName().toStdString() + ": " + warnings.error().message);
+    setFilePath(path);
+    return warnings;
+}
+
+Result<std::vector<std::string>> Document::restoreRecovery(const QString& path) {
+    auto file = loadProjectFile(path);
+    if (!file)
+        return std::unexpected(file.error());
+    auto warnings = resetTo(file->project);
+    if (!warnings)
+        return std::unexpected(warnings.error());
+    // A clean index that no step reaches: the document counts as modified until saved.
+    m_undoStack.resetClean();
+    setFilePath(file->recoveryOf);
+    return warnings;
+}
+
+}  // namespace inkrig::document

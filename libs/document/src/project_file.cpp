@@ -1,0 +1,675 @@
+#include "inkrig/document/project_file.h"
+
+#include <cmath>
+#include <optional>
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include "inkrig/io/json_values.h"
+
+namespace inkrig::document {
+namespace {
+
+constexpr const char* kFormatName = "inkrig-project";
+
+// ---- Writing: our own output, so that the layout is fixed (one stroke a line) and every
+// number is the shortest text that reads back to the same double.
+
+class Writer {
+public:
+    QByteArray take() { return std::move(m_out); }
+
+    void raw(const char* text) { m_out += text; }
+    void number(double value) { io::appendJsonNumber(m_out, value); }
+    void integer(long long value) { m_out += QByteArray::number(value); }
+    void boolean(bool value) { m_out += value ? "true" : "false"; }
+    void string(const QString& text) {
+        // QJsonDocument does the escaping; strip the brackets of the one-element array.
+        const QByteArray json = QJsonDocument(QJsonArray{text}).toJson(QJsonDocument::Compact);
+        m_out += json.mid(1, json.size() - 2);
+    }
+    // A fixed name of ours, which needs no escaping.
+    void name(const char* text) {
+        m_out += '"';
+        m_out += text;
+        m_out += '"';
+    }
+    void key(const char* name) {
+        m_out += '"';
+        m_out += name;
+        m_out += "\": ";
+    }
+    void numbers(std::initializer_list<double> values) {
+        m_out += '[';
+        bool first = true;
+        for (double value : values) {
+            if (!first)
+                m_out += ", ";
+            first = false;
+            number(value);
+        }
+        m_out += ']';
+    }
+    void quaternion(const Eigen::Quaterniond& q) { numbers({q.x(), q.y(), q.z(), q.w()}); }
+
+    // An object on one line: {"a": 1, "b": 2}.
+    template <class Fields>
+    void inlineObject(Fields&& fields) {
+        m_out += '{';
+        m_first = true;
+        fields();
+        m_out += '}';
+    }
+    void field(const char* name) {
+        if (!m_first)
+            m_out += ", ";
+        m_first = false;
+        key(name);
+    }
+
+private:
+    QByteArray m_out;
+    bool m_first = true;
+};
+
+const char* modeName(geometry::InflationMode mode) {
+    return mode == geometry::InflationMode::Teddy ? "teddy" : "smooth";
+}
+
+const char* methodName(rig::WeightMethod method) {
+    return method == rig::WeightMethod::Paper ? "paper" : "smooth";
+}
+
+const char* kindName(rig::JointEditKind kind) {
+    switch (kind) {
+        case rig::JointEditKind::Add:
+            return "add";
+        case rig::JointEditKind::Remove:
+            return "remove";
+        case rig::JointEditKind::SetType:
+            return "setType";
+    }
+    return "add";
+}
+
+void writeStroke(Writer& w, const Stroke& stroke) {
+    w.inlineObject([&] {
+        w.field("id");
+        w.integer(stroke.id);
+        w.field("hole");
+        w.boolean(stroke.outline.hole);
+        w.field("points");
+        w.raw("[");
+        for (size_t i = 0; i < stroke.outline.points.size(); ++i) {
+            if (i > 0)
+                w.raw(", ");
+            w.numbers({stroke.outline.points[i].x(), stroke.outline.points[i].y()});
+        }
+        w.raw("]");
+        if (!stroke.outline.pressure.empty()) {
+            w.field("pressure");
+            w.raw("[");
+            for (size_t i = 0; i < stroke.outline.pressure.size(); ++i) {
+                if (i > 0)
+                    w.raw(", ");
+                w.number(stroke.outline.pressure[i]);
+            }
+            w.raw("]");
+        }
+    });
+}
+
+void writePose(Writer& w, const rig::Pose& pose) {
+    w.inlineObject([&] {
+        w.field("rootTranslation");
+        w.numbers({pose.rootTranslation.x(), pose.rootTranslation.y(), pose.rootTranslation.z()});
+        w.field("rotations");
+        w.raw("[");
+        for (size_t j = 0; j < pose.rotations.size(); ++j) {
+            if (j > 0)
+                w.raw(", ");
+            w.quaternion(pose.rotations[j]);
+        }
+        w.raw("]");
+    });
+}
+
+template <class Item, class Write>
+void writeList(Writer& w, const std::vector<Item>& items, Write write) {
+    if (items.empty()) {
+        w.raw("[]");
+        return;
+    }
+    w.raw("[\n");
+    for (size_t i = 0; i < items.size(); ++i) {
+        w.raw("    ");
+        write(items[i]);
+        w.raw(i + 1 < items.size() ? ",\n" : "\n");
+    }
+    w.raw("  ]");
+}
+
+// ---- Reading
+
+using io::jsonIndexPath;
+using io::jsonTypeError;
+
+// The fields of one JSON object, read with their place in the file for messages.
+class Fields {
+public:
+    Fields(QJsonObject object, std::string path)
+        : m_object(std::move(object)), m_path(std::move(path)) {}
+
+    std::string at(const char* key) const { return m_path.empty() ? key : m_path + "." + key; }
+    bool has(const char* key) const { return m_object.contains(key); }
+    QJsonValue value(const char* key) const { return m_object.value(key); }
+
+    Result<void> missing(const char* key) const {
+        return fail(ErrorCode::ParseError, (m_path.empty() ? std::string("the project") : m_path) +
+                                               " has no \"" + key + "\"");
+    }
+
+    // A number; `fallback` when the key is missing, or an error when there is none.
+    Result<void> number(const char* key, double& out) const {
+        if (!has(key))
+            return {};
+        const QJsonValue v = value(key);
+        if (!v.isDouble() || !std::isfinite(v.toDouble()))
+            return jsonTypeError(at(key), "a number", v);
+        out = v.toDouble();
+        return {};
+    }
+    Result<void> integer(const char* key, int& out) const {
+        if (!has(key))
+            return {};
+        const QJsonValue v = value(key);
+        const double d = v.toDouble(0.5);
+        if (!v.isDouble() || d != std::floor(d) || std::abs(d) > 1e9)
+            return jsonTypeError(at(key), "a whole number", v);
+        out = static_cast<int>(d);
+        return {};
+    }
+    Result<void> boolean(const char* key, bool& out) const {
+        if (!has(key))
+            return {};
+        const QJsonValue v = value(key);
+        if (!v.isBool())
+            return jsonTypeError(at(key), "true or false", v);
+        out = v.toBool();
+        return {};
+    }
+    // One of `names`, by index.
+    template <class Enum, size_t N>
+    Result<void> choice(const char* key, const std::array<const char*, N>& names, Enum& out) const {
+        if (!has(key))
+            return {};
+        const QJsonValue v = value(key);
+        const QString text = v.toString();
+        for (size_t i = 0; i < N; ++i)
+            if (v.isString() && text == QLatin1String(names[i])) {
+                out = static_cast<Enum>(i);
+                return {};
+            }
+        std::string expected = "one of";
+        for (size_t i = 0; i < N; ++i)
+            expected += std::string(i == 0 ? " \"" : ", \"") + names[i] + "\"";
+        return jsonTypeError(at(key), expected.c_str(), v);
+    }
+    Result<QJsonArray> array(const char* key, bool required) const {
+        if (!has(key)) {
+            if (required)
+                return std::unexpected(missing(key).error());
+            return QJsonArray{};
+        }
+        const QJsonValue v = value(key);
+        if (!v.isArray())
+            return jsonTypeError(at(key), "an array", v);
+        return v.toArray();
+    }
+    Result<Fields> object(const char* key) const {
+        if (!has(key))
+            return Fields({}, at(key));
+        const QJsonValue v = value(key);
+        if (!v.isObject())
+            return jsonTypeError(at(key), "an object", v);
+        return Fields(v.toObject(), at(key));
+    }
+
+private:
+    QJsonObject m_object;
+    std::string m_path;
+};
+
+#define INKRIG_TRY(expression)                                      \
+    do {                                                            \
+        if (auto inkrigTried = (expression); !inkrigTried)          \
+            return std::unexpected(std::move(inkrigTried.error())); \
+    } while (false)
+
+// A fixed-size array of numbers: [x, y], [x, y, z], [x, y, z, w].
+template <int N>
+Result<std::array<double, N>> readNumbers(const QJsonValue& value, const std::string& path,
+                                          const char* expected) {
+    if (!value.isArray() || value.toArray().size() != N)
+        return jsonTypeError(path, expected, value);
+    const QJsonArray array = value.toArray();
+    std::array<double, N> numbers{};
+    for (int i = 0; i < N; ++i) {
+        if (!array[i].isDouble() || !std::isfinite(array[i].toDouble()))
+            return jsonTypeError(jsonIndexPath(path, i), "a number", array[i]);
+        numbers[i] = array[i].toDouble();
+    }
+    return numbers;
+}
+
+Result<Stroke> readStroke(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject())
+        return jsonTypeError(path, "a stroke {\"id\": …, \"points\": […]}", value);
+    const Fields fields(value.toObject(), path);
+    if (!fields.has("id"))
+        return std::unexpected(fields.missing("id").error());
+    int id = 0;
+    INKRIG_TRY(fields.integer("id", id));
+    if (id < 1)
+        return fail(ErrorCode::ParseError, fields.at("id") + ": must be 1 or more");
+    auto outline = io::readOutlineValue(value, path);
+    if (!outline)
+        return std::unexpected(outline.error());
+    return Stroke{static_cast<StrokeId>(id), std::move(*outline)};
+}
+
+Result<rig::Pose> readPose(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject())
+        return jsonTypeError(path, "a pose {\"rotations\": […], \"rootTranslation\": […]}", value);
+    const Fields fields(value.toObject(), path);
+    rig::Pose pose;
+    if (fields.has("rootTranslation")) {
+        auto t = readNumbers<3>(fields.value("rootTranslation"), fields.at("rootTranslation"),
+                                "[x, y, z]");
+        if (!t)
+            return std::unexpected(t.error());
+        pose.rootTranslation = geometry::Vec3((*t)[0], (*t)[1], (*t)[2]);
+    }
+    auto rotations = fields.array("rotations", true);
+    if (!rotations)
+        return std::unexpected(rotations.error());
+    for (qsizetype j = 0; j < rotations->size(); ++j) {
+        auto q = readNumbers<4>((*rotations)[j], jsonIndexPath(fields.at("rotations"), j),
+                                "a quaternion [x, y, z, w]");
+        if (!q)
+            return std::unexpected(q.error());
+        pose.rotations.emplace_back((*q)[3], (*q)[0], (*q)[1], (*q)[2]);
+    }
+    return pose;
+}
+
+Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject())
+        return jsonTypeError(path, "a joint edit {\"kind\": …, \"at\": [x, y]}", value);
+    const Fields fields(value.toObject(), path);
+    if (!fields.has("kind"))
+        return std::unexpected(fields.missing("kind").error());
+    if (!fields.has("at"))
+        return std::unexpected(fields.missing("at").error());
+    rig::JointEdit edit;
+    INKRIG_TRY(fields.choice("kind", std::array{"add", "remove", "setType"}, edit.kind));
+    auto at = readNumbers<2>(fields.value("at"), fields.at("at"), "[x, y]");
+    if (!at)
+        return std::unexpected(at.error());
+    edit.at = geometry::Vec2((*at)[0], (*at)[1]);
+    if (edit.kind == rig::JointEditKind::SetType) {
+        if (!fields.has("type"))
+            return std::unexpected(fields.missing("type").error());
+        INKRIG_TRY(fields.choice("type", std::array{"hinge", "ball"}, edit.type));
+        auto limits = fields.object("limits");
+        if (!limits)
+            return std::unexpected(limits.error());
+        INKRIG_TRY(limits->number("min", edit.limits.minAngle));
+        INKRIG_TRY(limits->number("max", edit.limits.maxAngle));
+        INKRIG_TRY(limits->number("swing", edit.limits.swing));
+        INKRIG_TRY(limits->number("twist", edit.limits.twist));
+    }
+    return edit;
+}
+
+template <class Item, class Read>
+Result<std::vector<Item>> readList(const Fields& fields, const char* key, bool required,
+                                   Read read) {
+    auto array = fields.array(key, required);
+    if (!array)
+        return std::unexpected(array.error());
+    std::vector<Item> items;
+    items.reserve(array->size());
+    for (qsizetype i = 0; i < array->size(); ++i) {
+        auto item = read((*array)[i], jsonIndexPath(fields.at(key), i));
+        if (!item)
+            return std::unexpected(item.error());
+        items.push_back(std::move(*item));
+    }
+    return items;
+}
+
+Result<std::vector<std::string>> readNames(const QJsonValue& value, const std::string& path) {
+    if (!value.isArray())
+        return jsonTypeError(path, "an array of joint names", value);
+    std::vector<std::string> names;
+    const QJsonArray array = value.toArray();
+    for (qsizetype i = 0; i < array.size(); ++i) {
+        if (!array[i].isString())
+            return jsonTypeError(jsonIndexPath(path, i), "a joint name", array[i]);
+        names.push_back(array[i].toString().toStdString());
+    }
+    return names;
+}
+
+Result<void> readParameters(const Fields& root, Project& project) {
+    auto inflation = root.object("inflation");
+    if (!inflation)
+        return std::unexpected(inflation.error());
+    geometry::InflationParams& i = project.inflation;
+    INKRIG_TRY(inflation->choice("mode", std::array{"smooth", "teddy"}, i.mode));
+    INKRIG_TRY(inflation->number("spacing", i.spacing));
+    INKRIG_TRY(inflation->number("relativeSpacing", i.relativeSpacing));
+    INKRIG_TRY(inflation->integer("smoothingPasses", i.smoothingPasses));
+    INKRIG_TRY(inflation->integer("rings", i.rings));
+    INKRIG_TRY(inflation->number("amount", i.amount));
+    INKRIG_TRY(inflation->boolean("prune", i.prune));
+    INKRIG_TRY(inflation->boolean("fillHoles", i.fillHoles));
+
+    auto joints = root.object("joints");
+    if (!joints)
+        return std::unexpected(joints.error());
+    rig::JointParams& j = project.rig.joints;
+    INKRIG_TRY(joints->number("sensitivity", j.sensitivity));
+    INKRIG_TRY(joints->number("minPartSize", j.minPartSize));
+    INKRIG_TRY(joints->boolean("chains", j.chains));
+    INKRIG_TRY(joints->number("chainAspect", j.chainAspect));
+    INKRIG_TRY(joints->number("chainSpacing", j.chainSpacing));
+    INKRIG_TRY(joints->number("bendAngle", j.bendAngle));
+
+    auto types = root.object("jointTypes");
+    if (!types)
+        return std::unexpected(types.error());
+    rig::JointTypeParams& t = project.rig.types;
+    INKRIG_TRY(types->number("hingeAspect", t.hingeAspect));
+    INKRIG_TRY(types->number("hingeLimit", t.hingeLimit));
+    INKRIG_TRY(types->number("chainLimit", t.chainLimit));
+    INKRIG_TRY(types->number("ballSwing", t.ballSwing));
+    INKRIG_TRY(types->number("ballTwist", t.ballTwist));
+
+    auto weights = root.object("weights");
+    if (!weights)
+        return std::unexpected(weights.error());
+    INKRIG_TRY(
+        weights->choice("method", std::array{"smooth", "paper"}, project.rig.weights.method));
+    INKRIG_TRY(weights->number("blend", project.rig.weights.blend));
+    return {};
+}
+
+Result<int> readVersion(const Fields& root) {
+    const QJsonValue format = root.value("format");
+    if (!format.isString() || format.toString() != QLatin1String(kFormatName))
+        return fail(ErrorCode::ParseError,
+                    "this is not an Inkrig project (it has no \"format\": \"inkrig-project\")");
+    if (!root.has("version"))
+        return std::unexpected(root.missing("version").error());
+    int version = 0;
+    INKRIG_TRY(root.integer("version", version));
+    if (version < 1)
+        return fail(ErrorCode::ParseError,
+                    "version: must be 1 or more, found " + std::to_string(version));
+    if (version > kProjectFormatVersion)
+        return fail(ErrorCode::NewerVersion,
+                    "the project was saved by a newer Inkrig (project format " +
+                        std::to_string(version) + "); this one reads formats up to " +
+                        std::to_string(kProjectFormatVersion) + ". Update Inkrig to open it");
+    return version;
+}
+
+QString fileName(const QString& path) {
+    return QFileInfo(path).fileName();
+}
+
+}  // namespace
+
+QByteArray writeProject(const Project& project, const QString& recoveryOf) {
+    Writer w;
+    w.raw("{\n  \"format\": \"inkrig-project\",\n  \"version\": ");
+    w.integer(kProjectFormatVersion);
+    if (!recoveryOf.isNull()) {
+        w.raw(",\n  ");
+        w.key("recoveryOf");
+        w.string(recoveryOf);
+    }
+    w.raw(",\n  ");
+    w.key("strokes");
+    writeList(w, project.strokes, [&](const Stroke& stroke) { writeStroke(w, stroke); });
+
+    const geometry::InflationParams& i = project.inflation;
+    w.raw(",\n  ");
+    w.key("inflation");
+    w.inlineObject([&] {
+        w.field("mode");
+        w.name(modeName(i.mode));
+        w.field("spacing");
+        w.number(i.spacing);
+        w.field("relativeSpacing");
+        w.number(i.relativeSpacing);
+        w.field("smoothingPasses");
+        w.integer(i.smoothingPasses);
+        w.field("rings");
+        w.integer(i.rings);
+        w.field("amount");
+        w.number(i.amount);
+        w.field("prune");
+        w.boolean(i.prune);
+        w.field("fillHoles");
+        w.boolean(i.fillHoles);
+    });
+    const rig::JointParams& j = project.rig.joints;
+    w.raw(",\n  ");
+    w.key("joints");
+    w.inlineObject([&] {
+        w.field("sensitivity");
+        w.number(j.sensitivity);
+        w.field("minPartSize");
+        w.number(j.minPartSize);
+        w.field("chains");
+        w.boolean(j.chains);
+        w.field("chainAspect");
+        w.number(j.chainAspect);
+        w.field("chainSpacing");
+        w.number(j.chainSpacing);
+        w.field("bendAngle");
+        w.number(j.bendAngle);
+    });
+    const rig::JointTypeParams& t = project.rig.types;
+    w.raw(",\n  ");
+    w.key("jointTypes");
+    w.inlineObject([&] {
+        w.field("hingeAspect");
+        w.number(t.hingeAspect);
+        w.field("hingeLimit");
+        w.number(t.hingeLimit);
+        w.field("chainLimit");
+        w.number(t.chainLimit);
+        w.field("ballSwing");
+        w.number(t.ballSwing);
+        w.field("ballTwist");
+        w.number(t.ballTwist);
+    });
+    w.raw(",\n  ");
+    w.key("weights");
+    w.inlineObject([&] {
+        w.field("method");
+        w.name(methodName(project.rig.weights.method));
+        w.field("blend");
+        w.number(project.rig.weights.blend);
+    });
+    w.raw(",\n  ");
+    w.key("jointEdits");
+    writeList(w, project.jointEdits, [&](const rig::JointEdit& edit) {
+        w.inlineObject([&] {
+            w.field("kind");
+            w.name(kindName(edit.kind));
+            w.field("at");
+            w.numbers({edit.at.x(), edit.at.y()});
+            if (edit.kind == rig::JointEditKind::SetType) {
+                w.field("type");
+                w.name(edit.type == rig::JointType::Hinge ? "hinge" : "ball");
+                w.field("limits");
+                w.inlineObject([&] {
+                    w.field("min");
+                    w.number(edit.limits.minAngle);
+                    w.field("max");
+                    w.number(edit.limits.maxAngle);
+                    w.field("swing");
+                    w.number(edit.limits.swing);
+                    w.field("twist");
+                    w.number(edit.limits.twist);
+                });
+            }
+        });
+    });
+    w.raw(",\n  ");
+    w.key("jointNames");
+    writeList(w, project.jointNames, [&](const std::vector<std::string>& names) {
+        w.raw("[");
+        for (size_t k = 0; k < names.size(); ++k) {
+            if (k > 0)
+                w.raw(", ");
+            w.string(QString::fromStdString(names[k]));
+        }
+        w.raw("]");
+    });
+    w.raw(",\n  ");
+    w.key("poses");
+    writeList(w, project.poses, [&](const rig::Pose& pose) { writePose(w, pose); });
+    w.raw(",\n  ");
+    w.key("animation");
+    if (project.animation.frames.empty()) {
+        w.raw("null");
+    } else {
+        w.raw("{\n    \"framesPerSecond\": ");
+        w.number(project.animation.framesPerSecond);
+        w.raw(",\n    \"frames\": [\n");
+        const auto& frames = project.animation.frames;
+        for (size_t f = 0; f < frames.size(); ++f) {
+            w.raw("      ");
+            writePose(w, frames[f]);
+            w.raw(f + 1 < frames.size() ? ",\n" : "\n");
+        }
+        w.raw("    ]\n  }");
+    }
+    w.raw("\n}\n");
+    return w.take();
+}
+
+Result<ProjectFile> readProject(const QByteArray& data) {
+    if (data.trimmed().isEmpty())
+        return fail(ErrorCode::EmptyInput, "the project file is empty");
+    auto parsed = io::parseJson(data);
+    if (!parsed)
+        return std::unexpected(parsed.error());
+    if (!parsed->isObject())
+        return fail(ErrorCode::ParseError,
+                    "this is not an Inkrig project (expected a JSON object at the top level)");
+    const Fields root(parsed->object(), "");
+    ProjectFile file;
+    auto version = readVersion(root);
+    if (!version)
+        return std::unexpected(version.error());
+    file.version = *version;
+    if (root.has("recoveryOf")) {
+        if (!root.value("recoveryOf").isString())
+            return jsonTypeError("recoveryOf", "a file path", root.value("recoveryOf"));
+        file.recoveryOf = root.value("recoveryOf").toString();
+    }
+    Project& project = file.project;
+    auto strokes = readList<Stroke>(root, "strokes", true, readStroke);
+    if (!strokes)
+        return std::unexpected(strokes.error());
+    project.strokes = std::move(*strokes);
+    INKRIG_TRY(readParameters(root, project));
+    auto edits = readList<rig::JointEdit>(root, "jointEdits", false, readJointEdit);
+    if (!edits)
+        return std::unexpected(edits.error());
+    project.jointEdits = std::move(*edits);
+    auto names = readList<std::vector<std::string>>(root, "jointNames", false, readNames);
+    if (!names)
+        return std::unexpected(names.error());
+    project.jointNames = std::move(*names);
+    auto poses = readList<rig::Pose>(root, "poses", false, readPose);
+    if (!poses)
+        return std::unexpected(poses.error());
+    project.poses = std::move(*poses);
+    const QJsonValue animation = root.value("animation");
+    if (!animation.isNull() && !animation.isUndefined()) {
+        if (!animation.isObject())
+            return jsonTypeError("animation", "an object or null", animation);
+        const Fields clip(animation.toObject(), "animation");
+        if (!clip.has("framesPerSecond"))
+            return std::unexpected(clip.missing("framesPerSecond").error());
+        INKRIG_TRY(clip.number("framesPerSecond", project.animation.framesPerSecond));
+        if (!(project.animation.framesPerSecond > 0.0))
+            return fail(ErrorCode::ParseError, "animation.framesPerSecond: must be above 0");
+        auto frames = readList<rig::Pose>(clip, "frames", true, readPose);
+        if (!frames)
+            return std::unexpected(frames.error());
+        project.animation.frames = std::move(*frames);
+    }
+    return file;
+}
+
+QString projectBackupPath(const QString& path) {
+    return path + QStringLiteral(".bak");
+}
+
+Result<void> saveProjectFile(const Project& project, const QString& path, bool keepBackup,
+                             const QString& recoveryOf) {
+    const QByteArray data = writeProject(project, recoveryOf);
+    QSaveFile file(path);
+    auto failed = [&](const QString& why) {
+        return fail(ErrorCode::WriteFailed,
+                    QStringLiteral("cannot save %1: %2").arg(path, why).toStdString());
+    };
+    if (!file.open(QIODevice::WriteOnly))
+        return failed(file.errorString());
+    if (file.write(data) != data.size())
+        return failed(file.errorString());
+    if (keepBackup && QFile::exists(path)) {
+        const QString backup = projectBackupPath(path);
+        QFile::remove(backup);
+        if (!QFile::copy(path, backup))
+            return failed(QStringLiteral("the previous version could not be kept as %1")
+                              .arg(fileName(backup)));
+    }
+    if (!file.commit())
+        return failed(file.errorString());
+    return {};
+}
+
+Result<ProjectFile> loadProjectFile(const QString& path) {
+    const std::string name = fileName(path).toStdString();
+    QFile file(path);
+    if (!file.exists())
+        return fail(ErrorCode::FileNotFound, name + ": no such file");
+    if (!file.open(QIODevice::ReadOnly))
+        return fail(ErrorCode::FileUnreadable,
+                    name + ": cannot be read (" + file.errorString().toStdString() + ")");
+    const QByteArray data = file.readAll();
+    if (file.error() != QFileDevice::NoError)
+        return fail(ErrorCode::FileUnreadable,
+                    name + ": reading failed (" + file.errorString().toStdString() + ")");
+    auto project = readProject(data);
+    if (!project)
+        return fail(project.error().code, name + ": " + project.error().message);
+    return project;
+}
+
+}  // namespace inkrig::document
