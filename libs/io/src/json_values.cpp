@@ -250,6 +250,8 @@ void appendJsonNumber(QByteArray& out, double value) {
         out += "null";
         return;
     }
+    if (value == 0.0)
+        value = 0.0;  // Qt keeps whole numbers as integers and loses the sign of -0 anyway
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
     out.append(buffer, result.ptr - buffer);

@@ -32,7 +32,8 @@ std::string jsonNumberText(double value);
 /// naming the place under `path`.
 Result<geometry::Outline> readOutlineValue(const QJsonValue& value, const std::string& path);
 
-/// Appends the shortest text that parses back to exactly `value` (null when not finite).
+/// Appends the shortest text that parses back to exactly `value` (null when not finite). -0 is
+/// written as 0: QJsonDocument reads whole numbers as integers, so the sign could not survive.
 void appendJsonNumber(QByteArray& out, double value);
 
 }  // namespace inkrig::io

@@ -1,0 +1,347 @@
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "document_fingerprint.h"
+#include "figure_strokes.h"
+#include "inkrig/document/document.h"
+#include "inkrig/document/project_file.h"
+
+using namespace inkrig;
+using document::Document;
+using geometry::Vec2;
+
+namespace {
+
+QString fixture(const QString& name) {
+    return QString(INKRIG_TEST_DATA_DIR) + "/" + name;
+}
+
+QByteArray readAll(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", qPrintable(path));
+    return file.readAll();
+}
+
+void writeAll(const QString& path, const QByteArray& data) {
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size())
+        qFatal("cannot write %s", qPrintable(path));
+}
+
+// A document with everything a project holds: strokes (one with pen pressure), changed
+// parameters, joint edits of every kind, a pose and an animation.
+void makeRichDocument(Document& doc) {
+    auto strokes = test::figureStrokes();
+    for (size_t i = 0; i < strokes[1].points.size(); ++i)
+        strokes[1].pressure.push_back(0.25 + 0.5 * i / strokes[1].points.size());
+    for (const auto& stroke : strokes)
+        if (!doc.addStroke(stroke))
+            qFatal("figure stroke refused");
+    geometry::InflationParams inflation;
+    inflation.amount = 0.8;
+    if (!doc.setInflationParams(inflation) || !doc.setJointSensitivity(1.5))
+        qFatal("parameters refused");
+    const auto& skeleton = doc.rigs()[0].skeleton;
+    int limb = 1;
+    while (skeleton.joints[limb].parent != 0)
+        ++limb;
+    const Vec2 along =
+        skeleton.bones[1].frames[skeleton.bones[1].frames.size() / 2].position.head<2>();
+    if (!doc.setJointType(0, limb, rig::JointType::Hinge, {-0.6, 0.9, 0, 0}))
+        qFatal("type edit refused");
+    if (!doc.addJoint(along))
+        qFatal("joint edit refused");
+    const int last = static_cast<int>(doc.rigs()[0].skeleton.joints.size()) - 1;
+    if (!doc.removeJoint(0, last))
+        qFatal("remove refused");
+    if (!doc.poseJoint(0, limb,
+                       Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))) ||
+        !doc.setRootTranslation(0, geometry::Vec3(1.5, -2, 0.25)))
+        qFatal("pose refused");
+    if (!doc.setAnimation(rig::makeDemoMotion(doc.rigs()[0].skeleton, 0.5, 12.0)))
+        qFatal("animation refused");
+}
+
+// The first line where two files differ, for a readable failure.
+QByteArray firstDifference(const QByteArray& a, const QByteArray& b) {
+    const QList<QByteArray> left = a.split('\n'), right = b.split('\n');
+    for (qsizetype i = 0; i < std::min(left.size(), right.size()); ++i)
+        if (left[i] != right[i])
+            return "line " + QByteArray::number(i + 1) + ":\n  " + left[i].left(300) + "\n  " +
+                   right[i].left(300);
+    return left.size() == right.size() ? QByteArray() : "different line counts";
+}
+
+#define COMPARE_FILES(actual, expected)                      \
+    do {                                                     \
+        const QByteArray a = (actual), e = (expected);       \
+        QVERIFY2(a == e, firstDifference(a, e).constData()); \
+    } while (false)
+
+}  // namespace
+
+class ProjectFileTest : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QString path(const QString& name) const { return m_dir.filePath(name); }
+
+    // Opening `data` must fail with `code` and a message containing `words`, and leave the
+    // open document exactly as it was.
+    void checkRefused(const QByteArray& data, ErrorCode code, const QString& words) {
+        writeAll(path("bad.inkrig"), data);
+        checkRefusedPath(path("bad.inkrig"), code, words);
+    }
+    void checkRefusedPath(const QString& file, ErrorCode code, const QString& words) {
+        Document doc;
+        makeRichDocument(doc);
+        QVERIFY(doc.save(path("open.inkrig")));
+        const QByteArray before = test::fingerprint(doc.state());
+        const int steps = doc.undoStack().count();
+        QVERIFY(doc.poseJoint(
+            0, 0, Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))));
+        const QByteArray modified = test::fingerprint(doc.state());
+        QVERIFY(modified != before);
+        const auto opened = doc.open(file);
+        QVERIFY(!opened);
+        QCOMPARE(int(opened.error().code), int(code));
+        const QString text = QString::fromStdString(opened.error().message);
+        QVERIFY2(text.contains(words), qPrintable(text));
+        QVERIFY2(text.startsWith(QFileInfo(file).fileName()), qPrintable(text));
+        QCOMPARE(test::fingerprint(doc.state()), modified);
+        QCOMPARE(doc.undoStack().count(), steps + 1);
+        QVERIFY(!doc.undoStack().isClean());
+        QCOMPARE(doc.filePath(), path("open.inkrig"));
+    }
+
+    QByteArray validProject() {
+        Document doc;
+        makeRichDocument(doc);
+        return document::writeProject(doc.project());
+    }
+
+private slots:
+    void initTestCase() {
+        QVERIFY(m_dir.isValid());
+        if (qEnvironmentVariableIsSet("INKRIG_REGENERATE_FIXTURES")) {
+            Document doc;
+            makeRichDocument(doc);
+            writeAll(fixture("project-v1.inkrig"), document::writeProject(doc.project()));
+        }
+    }
+
+    void saveLoadSaveIsByteIdentical() {
+        Document doc;
+        makeRichDocument(doc);
+        QVERIFY(doc.save(path("a.inkrig")));
+        QVERIFY(doc.undoStack().isClean());
+        Document loaded;
+        const auto opened = loaded.open(path("a.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(opened->empty());  // no warnings
+        QCOMPARE(loaded.filePath(), path("a.inkrig"));
+        QVERIFY(loaded.save(path("b.inkrig")));
+        COMPARE_FILES(readAll(path("b.inkrig")), readAll(path("a.inkrig")));
+        // Derived data recomputed on load is the same to the bit.
+        QCOMPARE(test::fingerprint(loaded.state()), test::fingerprint(doc.state()));
+        QCOMPARE(loaded.undoStack().count(), 0);
+    }
+
+    void numbersSurviveExactly() {
+        Document doc;
+        geometry::Outline outline = test::circle(1.0 / 3.0, 40);
+        outline.points[3] = Vec2(0.1 + 0.2, -1e-300);
+        outline.points[3] = Vec2(0.30000000000000004, std::nextafter(0.3, 1.0));
+        QVERIFY(doc.addStroke(outline));
+        const auto file = document::readProject(document::writeProject(doc.project()));
+        QVERIFY(file);
+        QCOMPARE(file->project.strokes[0].outline.points, outline.points);
+    }
+
+    void savingKeepsThePreviousVersionAsABackup() {
+        Document doc;
+        QVERIFY(doc.addStroke(test::circle(40)));
+        QVERIFY(doc.save(path("backup.inkrig")));
+        const QByteArray first = readAll(path("backup.inkrig"));
+        QVERIFY(!QFile::exists(document::projectBackupPath(path("backup.inkrig"))));
+        QVERIFY(doc.addStroke(test::circle(20, 60, Vec2(200, 0))));
+        QVERIFY(doc.save(path("backup.inkrig")));
+        QCOMPARE(readAll(document::projectBackupPath(path("backup.inkrig"))), first);
+        QVERIFY(readAll(path("backup.inkrig")) != first);
+    }
+
+    void aFailedSaveLeavesTheOldFile() {
+        Document doc;
+        QVERIFY(doc.addStroke(test::circle(40)));
+        QVERIFY(doc.save(path("kept.inkrig")));
+        const QByteArray old = readAll(path("kept.inkrig"));
+        QVERIFY(doc.addStroke(test::circle(20, 60, Vec2(200, 0))));
+        const auto saved = doc.save(path("no such folder/kept.inkrig"));
+        QVERIFY(!saved);
+        QCOMPARE(saved.error().code, ErrorCode::WriteFailed);
+        QVERIFY(!doc.undoStack().isClean());
+        QCOMPARE(doc.filePath(), path("kept.inkrig"));
+        QCOMPARE(readAll(path("kept.inkrig")), old);
+        // No temporary file is left next to it.
+        QCOMPARE(QDir(m_dir.path()).entryList({"kept.inkrig*"}, QDir::Files).size(), 1);
+    }
+
+    void versionOneFileKeepsLoading() {
+        Document doc;
+        const auto opened = doc.open(fixture("project-v1.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(opened->empty());
+        QCOMPARE(doc.strokes().size(), size_t(6));
+        QVERIFY(!doc.strokes()[1].outline.pressure.empty());
+        QCOMPARE(doc.inflationParams().amount, 0.8);
+        QCOMPARE(doc.rigParams().joints.sensitivity, 1.5);
+        QCOMPARE(doc.jointEdits().size(), size_t(3));
+        QVERIFY(!doc.animation().frames.empty());
+        QCOMPARE(doc.poses()[0].rootTranslation, geometry::Vec3(1.5, -2, 0.25));
+        // While version 1 is the current format, re-saving gives the same file.
+        if (document::kProjectFormatVersion == 1) {
+            QVERIFY(doc.save(path("again.inkrig")));
+            COMPARE_FILES(readAll(path("again.inkrig")), readAll(fixture("project-v1.inkrig")));
+        }
+    }
+
+    void posesGoToJointsByName() {
+        Document doc;
+        makeRichDocument(doc);
+        document::Project project = doc.project();
+        // The file lists the joints in another order, and one the skeleton does not have.
+        auto& names = project.jointNames[0];
+        auto& pose = project.poses[0];
+        std::swap(names[1], names[2]);
+        std::swap(pose.rotations[1], pose.rotations[2]);
+        names.back() = "limb_99_joint_9";
+        Document loaded;
+        const auto warnings = loaded.resetTo(project);
+        QVERIFY(warnings);
+        QCOMPARE(warnings->size(), size_t(2));  // the pose and the animation's first frame
+        QVERIFY(QString::fromStdString(warnings->front()).contains("limb_99_joint_9"));
+        QVERIFY(loaded.poses()[0].rotations[1].isApprox(doc.poses()[0].rotations[1]));
+        QVERIFY(loaded.poses()[0].rotations[2].isApprox(doc.poses()[0].rotations[2]));
+        QVERIFY(loaded.poses()[0].rotations.back().isApprox(Eigen::Quaterniond::Identity()));
+    }
+
+    // Every bad file in its own block.
+
+    void emptyFile() { checkRefused("", ErrorCode::EmptyInput, "empty"); }
+
+    void truncatedFile() {
+        const QByteArray valid = validProject();
+        checkRefused(valid.left(valid.size() / 2), ErrorCode::ParseError, "line ");
+    }
+
+    void notJson() {
+        checkRefused(QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), ErrorCode::ParseError,
+                     "line 1, column 1");
+    }
+
+    void outlineFileInsteadOfProject() {
+        checkRefused(R"({"version": 1, "outlines": [[[0, 0], [1, 0], [0, 1]]]})",
+                     ErrorCode::ParseError, "not an Inkrig project");
+    }
+
+    void topLevelArray() {
+        checkRefused("[1, 2, 3]", ErrorCode::ParseError, "not an Inkrig project");
+    }
+
+    void newerVersion() {
+        QByteArray data = validProject();
+        data.replace("\"version\": 1,", "\"version\": 7,");
+        checkRefused(data, ErrorCode::NewerVersion, "newer Inkrig (project format 7)");
+    }
+
+    void versionIsNotANumber() {
+        QByteArray data = validProject();
+        data.replace("\"version\": 1,", "\"version\": \"one\",");
+        checkRefused(data, ErrorCode::ParseError, "version: expected a whole number");
+    }
+
+    void missingStrokes() {
+        checkRefused(R"({"format": "inkrig-project", "version": 1})", ErrorCode::ParseError,
+                     "has no \"strokes\"");
+    }
+
+    void pointOfTheWrongType() {
+        QByteArray data = validProject();
+        const qsizetype at = data.indexOf("\"points\": [[") + 11;
+        data.insert(at, "\"x\", ");
+        checkRefused(data, ErrorCode::ParseError, "strokes[0].points[0]: expected [x, y]");
+    }
+
+    void strokeWithoutId() {
+        QByteArray data = validProject();
+        data.replace("{\"id\": 2, ", "{");
+        checkRefused(data, ErrorCode::ParseError, "strokes[1] has no \"id\"");
+    }
+
+    void repeatedStrokeId() {
+        QByteArray data = validProject();
+        data.replace("{\"id\": 2, ", "{\"id\": 1, ");
+        checkRefused(data, ErrorCode::ParseError, "stroke id 1 is 0 or repeated");
+    }
+
+    void selfCrossingStroke() {
+        checkRefused(R"({"format": "inkrig-project", "version": 1, "strokes": [
+            {"id": 1, "points": [[0, 0], [100, 100], [100, 0], [0, 100]]}]})",
+                     ErrorCode::SelfIntersection, "crosses itself");
+    }
+
+    void parameterOutOfRange() {
+        QByteArray data = validProject();
+        data.replace("\"amount\": 0.8", "\"amount\": -3");
+        checkRefused(data, ErrorCode::InvalidParameter, "inflation amount");
+    }
+
+    void unknownInflationMode() {
+        QByteArray data = validProject();
+        data.replace("\"mode\": \"smooth\"", "\"mode\": \"puffy\"");
+        checkRefused(data, ErrorCode::ParseError, "inflation.mode: expected one of \"smooth\"");
+    }
+
+    void quaternionOfThreeNumbers() {
+        QByteArray data = validProject();
+        const qsizetype at = data.indexOf("\"rotations\": [[") + 15;
+        const qsizetype end = data.indexOf("]", at);
+        data.replace(at, end - at, "1, 0, 0");
+        checkRefused(data, ErrorCode::ParseError, "poses[0].rotations[0]: expected a quaternion");
+    }
+
+    void poseWithTooFewRotations() {
+        QByteArray data = validProject();
+        const qsizetype at = data.indexOf("\"rotations\": [[") + 14;
+        const qsizetype end = data.indexOf("], ", at) + 3;
+        data.remove(at, end - at);
+        checkRefused(data, ErrorCode::ParseError, "the pose of shape 1 has");
+    }
+
+    void animationWithoutFrameRate() {
+        QByteArray data = validProject();
+        data.replace("\"framesPerSecond\": 12,", "");
+        checkRefused(data, ErrorCode::ParseError, "animation has no \"framesPerSecond\"");
+    }
+
+    void jointEditOfUnknownKind() {
+        QByteArray data = validProject();
+        data.replace("\"kind\": \"add\"", "\"kind\": \"explode\"");
+        checkRefused(data, ErrorCode::ParseError, "jointEdits[1].kind: expected one of");
+    }
+
+    void missingFile() {
+        checkRefusedPath(path("nowhere.inkrig"), ErrorCode::FileNotFound, "no such file");
+    }
+
+    void folderInsteadOfFile() {
+        QDir(m_dir.path()).mkpath("folder.inkrig");
+        checkRefusedPath(path("folder.inkrig"), ErrorCode::FileUnreadable, "cannot be read");
+    }
+};
+
+QTEST_GUILESS_MAIN(ProjectFileTest)
+#include "tst_project_file.moc"
