@@ -42,6 +42,32 @@ std::expected<geometry::InflationParams, QString> InflationOptions::read(
     return params;
 }
 
+RigOptions::RigOptions(QCommandLineParser& parser)
+    : m_sensitivity("sensitivity",
+                    "Joint sensitivity: above 1 finds more joints, below 1 fewer (default 1, the "
+                    "paper's rule).",
+                    "S"),
+      m_weights("weights", "Skin weights: smooth (default) or paper.", "method", "smooth") {
+    parser.addOptions({m_sensitivity, m_weights});
+}
+
+std::expected<rig::RigParams, QString> RigOptions::read(const QCommandLineParser& parser) const {
+    rig::RigParams params;
+    bool ok = true;
+    if (parser.isSet(m_sensitivity) &&
+        !((params.joints.sensitivity = parser.value(m_sensitivity).toDouble(&ok)), ok))
+        return std::unexpected("--sensitivity needs a number, got '" +
+                               parser.value(m_sensitivity) + "'");
+    const QString method = parser.value(m_weights);
+    if (method == "smooth")
+        params.weights.method = rig::WeightMethod::Smooth;
+    else if (method == "paper")
+        params.weights.method = rig::WeightMethod::Paper;
+    else
+        return std::unexpected("unknown --weights '" + method + "': use smooth or paper");
+    return params;
+}
+
 void printError(const Error& error) {
     std::fprintf(stderr, "inkrig: error: %s (%s)\n", error.message.c_str(),
                  std::string(errorCodeName(error.code)).c_str());

@@ -9,6 +9,7 @@
 #include "inkrig/geometry/build_model.h"
 #include "inkrig/geometry/inflation_params.h"
 #include "inkrig/io/outline_file.h"
+#include "inkrig/rig/build_rig.h"
 
 // What the commands share: inflation options, reading the input, messages.
 namespace inkrig::cli {
@@ -31,6 +32,17 @@ public:
 
 private:
     QCommandLineOption m_mode, m_spacing, m_rings, m_amount, m_noPrune, m_keepHoles;
+};
+
+/// The options of the rig stages (--sensitivity, --weights), added to a parser.
+class RigOptions {
+public:
+    explicit RigOptions(QCommandLineParser& parser);
+    /// The parameters, or a message for a usage error.
+    std::expected<rig::RigParams, QString> read(const QCommandLineParser& parser) const;
+
+private:
+    QCommandLineOption m_sensitivity, m_weights;
 };
 
 void printError(const Error& error);

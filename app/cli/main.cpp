@@ -8,6 +8,7 @@
 #include "cli_common.h"
 #include "inkrig/base/tune_allocator.h"
 #include "mesh_command.h"
+#include "project_commands.h"
 #include "rig_command.h"
 
 namespace {
@@ -52,6 +53,12 @@ int main(int argc, char** argv) {
             return inkrig::cli::runMeshCommand(arguments);
         if (command == "rig")
             return inkrig::cli::runRigCommand(arguments);
+        if (command == "new")
+            return inkrig::cli::runNewCommand(arguments);
+        if (command == "export")
+            return inkrig::cli::runExportCommand(arguments);
+        if (command == "info")
+            return inkrig::cli::runInfoCommand(arguments);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return inkrig::cli::kExitOk;

@@ -112,16 +112,11 @@ int runRigCommand(const QStringList& arguments) {
         "rigged binary glTF (.glb) for Blender, Godot, three.js and game engines.");
     parser.addPositionalArgument("input", "Outline file, SVG or image.");
     const QCommandLineOption output({"o", "output"}, "The .glb file to write.", "file");
-    const QCommandLineOption sensitivity("sensitivity",
-                                         "Joint sensitivity: above 1 finds more joints, below 1 "
-                                         "fewer (default 1, the paper's rule).",
-                                         "S");
-    const QCommandLineOption weights("weights", "Skin weights: smooth (default) or paper.",
-                                     "method", "smooth");
     const QCommandLineOption demoMotion(
         "demo-motion", "Add a short clip that swings every joint within its limits.");
     const QCommandLineOption report("report", "Also write the skeleton as JSON.", "rig.json");
-    parser.addOptions({output, sensitivity, weights, demoMotion, report});
+    parser.addOptions({output, demoMotion, report});
+    const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
     if (auto done = parseCommandLine(parser, "rig", "<input> -o <out.glb>", arguments))
         return *done;
@@ -137,26 +132,16 @@ int runRigCommand(const QStringList& arguments) {
     const auto inflationParams = inflation.read(parser);
     if (!inflationParams)
         return usageError("rig", inflationParams.error());
-    rig::RigParams rigParams;
-    bool ok = true;
-    if (parser.isSet(sensitivity) &&
-        !((rigParams.joints.sensitivity = parser.value(sensitivity).toDouble(&ok)), ok))
-        return usageError("rig",
-                          "--sensitivity needs a number, got '" + parser.value(sensitivity) + "'");
-    const QString method = parser.value(weights);
-    if (method == "smooth")
-        rigParams.weights.method = rig::WeightMethod::Smooth;
-    else if (method == "paper")
-        rigParams.weights.method = rig::WeightMethod::Paper;
-    else
-        return usageError("rig", "unknown --weights '" + method + "': use smooth or paper");
+    const auto rigParams = rigOptions.read(parser);
+    if (!rigParams)
+        return usageError("rig", rigParams.error());
 
     auto loaded = loadModel(inputPath, *inflationParams);
     if (!loaded)
         return loaded.error();
     const geometry::Model& model = loaded->model;
     const io::OutlineFile& file = loaded->file;
-    auto rigs = rig::buildRig(model, rigParams);
+    auto rigs = rig::buildRig(model, *rigParams);
     if (!rigs) {
         printError(rigs.error());
         return kExitBadInput;

@@ -188,6 +188,62 @@ private slots:
         QVERIFY(!QFile::exists("x.glb"));
     }
 
+    void projectNewInfoExport() {
+        const QString project = m_dir.filePath("doll.inkrig");
+        const Run made = inkrig({"new", sample("doll.json"), "-o", project, "--demo-motion",
+                                 "--sensitivity", "1.5"});
+        QVERIFY2(made.exitCode == 0, qPrintable(made.err));
+        QVERIFY(made.out.contains("joints"));
+        QVERIFY(QFileInfo(project).size() > 1000);
+
+        const Run info = inkrig({"info", project, "--json"});
+        QVERIFY2(info.exitCode == 0, qPrintable(info.err));
+        const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
+        QCOMPARE(facts["formatVersion"].toInt(), 1);
+        QCOMPARE(facts["strokes"].toInt(), 1);
+        QVERIFY(facts["vertices"].toInt() > 1000);
+        QVERIFY(facts["joints"].toInt() >= 6);  // head, arms, legs and the root
+        QVERIFY(facts["animationSeconds"].toDouble() > 3.9);
+        const Run text = inkrig({"info", project});
+        QVERIFY(text.out.contains("format version 1"));
+
+        const QString glb = m_dir.filePath("doll-export.glb");
+        const Run exported = inkrig({"export", project, "-o", glb});
+        QVERIFY2(exported.exitCode == 0, qPrintable(exported.err));
+        QVERIFY(QFileInfo(glb).size() > 10000);
+        const QString obj = m_dir.filePath("doll-export.obj");
+        QCOMPARE(inkrig({"export", project, "-o", obj}).exitCode, 0);
+        QVERIFY(QFileInfo(obj).size() > 10000);
+    }
+
+    void projectCommandsRefuseBadInput_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("words");
+        const QString corrupt = write("corrupt.inkrig", "{\"format\": \"inkrig-project\", \"vers");
+        const QString newer = write("newer.inkrig", "{\"format\": \"inkrig-project\", \"version\": 9, \"strokes\": []}");
+        const QString crossing = write("crossing.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
+        QTest::newRow("new: self-crossing outline")
+            << QStringList{"new", crossing, "-o", m_dir.filePath("x.inkrig")} << "crosses itself";
+        QTest::newRow("new: not .inkrig")
+            << QStringList{"new", sample("doll.json"), "-o", m_dir.filePath("x.glb")} << ".inkrig";
+        QTest::newRow("info: truncated file") << QStringList{"info", corrupt} << "corrupt.inkrig: line 1";
+        QTest::newRow("info: newer format") << QStringList{"info", newer} << "newer Inkrig";
+        QTest::newRow("info: no file") << QStringList{"info", m_dir.filePath("none.inkrig")} << "no such file";
+        QTest::newRow("export: truncated file")
+            << QStringList{"export", corrupt, "-o", m_dir.filePath("x.glb")} << "corrupt.inkrig";
+        QTest::newRow("export: unknown format")
+            << QStringList{"export", corrupt, "-o", m_dir.filePath("x.fbx")} << ".glb, .obj";
+    }
+    void projectCommandsRefuseBadInput() {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, words);
+        const Run run = inkrig(arguments);
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains(words), qPrintable(run.err));
+        QVERIFY(!QFile::exists(m_dir.filePath("x.inkrig")));
+        QVERIFY(!QFile::exists(m_dir.filePath("x.glb")));
+    }
+
     void helpExitsWithZero() {
         const Run run = inkrig({"mesh", "--help"});
         QCOMPARE(run.exitCode, 0);
