@@ -56,8 +56,8 @@ std::expected<rig::RigParams, QString> RigOptions::read(const QCommandLineParser
     bool ok = true;
     if (parser.isSet(m_sensitivity) &&
         !((params.joints.sensitivity = parser.value(m_sensitivity).toDouble(&ok)), ok))
-        return std::unexpected("--sensitivity needs a number, got '" +
-                               parser.value(m_sensitivity) + "'");
+        return std::unexpected("--sensitivity needs a number, got '" + parser.value(m_sensitivity) +
+                               "'");
     const QString method = parser.value(m_weights);
     if (method == "smooth")
         params.weights.method = rig::WeightMethod::Smooth;

@@ -62,16 +62,11 @@ struct Summary {
     }
 
     QJsonObject json() const {
-        return {{"strokes", qint64(strokes)},
-                {"shapes", qint64(shapes)},
-                {"vertices", qint64(vertices)},
-                {"triangles", qint64(triangles)},
-                {"joints", qint64(joints)},
-                {"hingeJoints", qint64(hinges)},
-                {"jointEdits", qint64(jointEdits)},
-                {"animationSeconds", duration},
-                {"animationFrames", qint64(frames)},
-                {"framesPerSecond", framesPerSecond}};
+        return {{"strokes", qint64(strokes)},        {"shapes", qint64(shapes)},
+                {"vertices", qint64(vertices)},      {"triangles", qint64(triangles)},
+                {"joints", qint64(joints)},          {"hingeJoints", qint64(hinges)},
+                {"jointEdits", qint64(jointEdits)},  {"animationSeconds", duration},
+                {"animationFrames", qint64(frames)}, {"framesPerSecond", framesPerSecond}};
     }
 };
 
@@ -113,8 +108,8 @@ int runNewCommand(const QStringList& arguments) {
     if (!paths)
         return paths.error();
     if (QFileInfo(paths->output).suffix().toLower() != "inkrig")
-        return usageError("new", "cannot write '" + paths->output +
-                                     "': a project is written as .inkrig");
+        return usageError("new",
+                          "cannot write '" + paths->output + "': a project is written as .inkrig");
     const auto inflationParams = inflation.read(parser);
     if (!inflationParams)
         return usageError("new", inflationParams.error());
@@ -168,16 +163,15 @@ int runExportCommand(const QStringList& arguments) {
     parser.addPositionalArgument("project", "The .inkrig project.");
     const QCommandLineOption output({"o", "output"}, "The file to write.", "file");
     parser.addOption(output);
-    if (auto done =
-            parseCommandLine(parser, "export", "<project.inkrig> -o <out.glb>", arguments))
+    if (auto done = parseCommandLine(parser, "export", "<project.inkrig> -o <out.glb>", arguments))
         return *done;
     const auto paths = inputAndOutput(parser, "export", output, "out.glb");
     if (!paths)
         return paths.error();
     const auto format = document::meshFileFormatForPath(paths->output);
     if (!format)
-        return usageError("export", "cannot write '" + paths->output +
-                                        "': use .glb, .obj, .ply or .stl");
+        return usageError("export",
+                          "cannot write '" + paths->output + "': use .glb, .obj, .ply or .stl");
     document::Document doc;
     if (auto opened = openProject(doc, paths->input); !opened)
         return opened.error();

@@ -190,8 +190,8 @@ private slots:
 
     void projectNewInfoExport() {
         const QString project = m_dir.filePath("doll.inkrig");
-        const Run made = inkrig({"new", sample("doll.json"), "-o", project, "--demo-motion",
-                                 "--sensitivity", "1.5"});
+        const Run made = inkrig(
+            {"new", sample("doll.json"), "-o", project, "--demo-motion", "--sensitivity", "1.5"});
         QVERIFY2(made.exitCode == 0, qPrintable(made.err));
         QVERIFY(made.out.contains("joints"));
         QVERIFY(QFileInfo(project).size() > 1000);
@@ -220,15 +220,19 @@ private slots:
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("words");
         const QString corrupt = write("corrupt.inkrig", "{\"format\": \"inkrig-project\", \"vers");
-        const QString newer = write("newer.inkrig", "{\"format\": \"inkrig-project\", \"version\": 9, \"strokes\": []}");
-        const QString crossing = write("crossing.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
+        const QString newer = write(
+            "newer.inkrig", "{\"format\": \"inkrig-project\", \"version\": 9, \"strokes\": []}");
+        const QString crossing =
+            write("crossing.json", "{\"outlines\": [[[0,0],[100,100],[100,0],[0,100]]]}");
         QTest::newRow("new: self-crossing outline")
             << QStringList{"new", crossing, "-o", m_dir.filePath("x.inkrig")} << "crosses itself";
         QTest::newRow("new: not .inkrig")
             << QStringList{"new", sample("doll.json"), "-o", m_dir.filePath("x.glb")} << ".inkrig";
-        QTest::newRow("info: truncated file") << QStringList{"info", corrupt} << "corrupt.inkrig: line 1";
+        QTest::newRow("info: truncated file")
+            << QStringList{"info", corrupt} << "corrupt.inkrig: line 1";
         QTest::newRow("info: newer format") << QStringList{"info", newer} << "newer Inkrig";
-        QTest::newRow("info: no file") << QStringList{"info", m_dir.filePath("none.inkrig")} << "no such file";
+        QTest::newRow("info: no file")
+            << QStringList{"info", m_dir.filePath("none.inkrig")} << "no such file";
         QTest::newRow("export: truncated file")
             << QStringList{"export", corrupt, "-o", m_dir.filePath("x.glb")} << "corrupt.inkrig";
         QTest::newRow("export: unknown format")

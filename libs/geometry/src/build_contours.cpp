@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 #include <clipper.hpp>
 
 #include "format.h"
 #include "inkrig/geometry/find_self_intersection.h"
+#include "nearest_sample_tree.h"
 #include "polyline.h"
 
 namespace inkrig::geometry {
@@ -123,7 +125,8 @@ Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::ve
         paths.push_back(std::move(path));
     }
     cl::Clipper clipper;
-    clipper.StrictlySimple(true);
+    // Not StrictlySimple: it costs a millisecond on a lobster-size union, and a loop that
+    // touches itself is caught after resampling (findSelfIntersection) anyway.
     clipper.AddPaths(paths, cl::ptSubject, true);
     cl::PolyTree tree;
     clipper.Execute(cl::ctUnion, tree, cl::pftNonZero, cl::pftNonZero);
@@ -176,20 +179,33 @@ Shape resampleRegion(const UnitedRegion& region, const std::vector<std::vector<V
             std::reverse(loop.begin(), loop.end());
         shape.loops.push_back(std::move(loop));
     }
-    for (const auto& loop : shape.loops) {
-        std::vector<int> sources(loop.size(), 0);
-        if (shape.sources.size() > 1) {
-            for (size_t i = 0; i < loop.size(); ++i) {
-                double best = std::numeric_limits<double>::infinity();
-                for (size_t s = 0; s < shape.sources.size(); ++s) {
-                    const double d = distanceToClosedPolyline(shape.sources[s].polygon, loop[i]);
-                    if (d < best) {
-                        best = d;
-                        sources[i] = static_cast<int>(s);
-                    }
+    // Which outline each sample came from: the nearest point of the outlines, each outline
+    // densified to a quarter of the spacing so that its nearest point is as good as its
+    // nearest edge (a k-d tree: the samples × outline edges search took milliseconds).
+    std::unique_ptr<NearestSampleTree> nearestSource;
+    if (shape.sources.size() > 1) {
+        std::vector<Vec2> points;
+        std::vector<int> labels;
+        for (size_t s = 0; s < shape.sources.size(); ++s) {
+            const auto& polygon = shape.sources[s].polygon;
+            for (size_t i = 0; i < polygon.size(); ++i) {
+                const Vec2& a = polygon[i];
+                const Vec2& b = polygon[(i + 1) % polygon.size()];
+                const int pieces =
+                    std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * spacing))));
+                for (int k = 0; k < pieces; ++k) {
+                    points.push_back(a + (b - a) * (double(k) / pieces));
+                    labels.push_back(static_cast<int>(s));
                 }
             }
         }
+        nearestSource = std::make_unique<NearestSampleTree>(points, labels);
+    }
+    for (const auto& loop : shape.loops) {
+        std::vector<int> sources(loop.size(), 0);
+        if (nearestSource)
+            for (size_t i = 0; i < loop.size(); ++i)
+                sources[i] = nearestSource->nearestLabel(loop[i]);
         shape.sampleSource.push_back(std::move(sources));
     }
     return shape;

@@ -3,49 +3,71 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace inkrig::geometry {
 
-NearestSampleTree::NearestSampleTree(const std::vector<Vec2>& points) : m_points(points) {
-    build(0, static_cast<int>(m_points.size()), 0);
+NearestSampleTree::NearestSampleTree(const std::vector<Vec2>& points,
+                                     const std::vector<int>& labels)
+    : m_points(points) {
+    std::vector<int> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    build(order, 0, static_cast<int>(order.size()), 0);
+    m_labels.resize(order.size());
+    for (size_t i = 0; i < order.size(); ++i) {
+        m_points[i] = points[order[i]];
+        m_labels[i] = labels.empty() ? order[i] : labels[order[i]];
+    }
 }
 
-void NearestSampleTree::build(int begin, int end, int depth) {
+void NearestSampleTree::build(std::vector<int>& order, int begin, int end, int depth) const {
     if (end - begin <= 1)
         return;
     const int axis = depth % 2;
     const int middle = (begin + end) / 2;
-    std::nth_element(m_points.begin() + begin, m_points.begin() + middle, m_points.begin() + end,
-                     [axis](const Vec2& a, const Vec2& b) { return a[axis] < b[axis]; });
-    build(begin, middle, depth + 1);
-    build(middle + 1, end, depth + 1);
+    std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+                     [&](int a, int b) { return m_points[a][axis] < m_points[b][axis]; });
+    build(order, begin, middle, depth + 1);
+    build(order, middle + 1, end, depth + 1);
 }
 
-void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, double& best2) const {
+void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, double& best2,
+                               int& best) const {
     if (begin >= end)
         return;
     const int middle = (begin + end) / 2;
     const Vec2& q = m_points[middle];
-    best2 = std::min(best2, (q - p).squaredNorm());
+    if (const double d2 = (q - p).squaredNorm(); d2 < best2) {
+        best2 = d2;
+        best = middle;
+    }
     const int axis = depth % 2;
     const double offset = p[axis] - q[axis];
     // The side of the split the point is on first; the other only if the split is nearer
     // than the best so far.
     if (offset < 0.0) {
-        search(begin, middle, depth + 1, p, best2);
+        search(begin, middle, depth + 1, p, best2, best);
         if (offset * offset < best2)
-            search(middle + 1, end, depth + 1, p, best2);
+            search(middle + 1, end, depth + 1, p, best2, best);
     } else {
-        search(middle + 1, end, depth + 1, p, best2);
+        search(middle + 1, end, depth + 1, p, best2, best);
         if (offset * offset < best2)
-            search(begin, middle, depth + 1, p, best2);
+            search(begin, middle, depth + 1, p, best2, best);
     }
 }
 
 double NearestSampleTree::distance(const Vec2& p, double upperBound) const {
     double best2 = upperBound * upperBound;
-    search(0, static_cast<int>(m_points.size()), 0, p, best2);
+    int best = -1;
+    search(0, static_cast<int>(m_points.size()), 0, p, best2, best);
     return std::sqrt(best2);
+}
+
+int NearestSampleTree::nearestLabel(const Vec2& p) const {
+    double best2 = std::numeric_limits<double>::infinity();
+    int best = -1;
+    search(0, static_cast<int>(m_points.size()), 0, p, best2, best);
+    return best < 0 ? -1 : m_labels[best];
 }
 
 }  // namespace inkrig::geometry

@@ -11,16 +11,22 @@ namespace inkrig::geometry {
 // O(log n) per query wherever the query point is, deep inside a wide shape included.
 class NearestSampleTree {
 public:
-    explicit NearestSampleTree(const std::vector<Vec2>& points);
+    /// `labels`: one per point, what nearestLabel() returns; empty: the points' indices.
+    explicit NearestSampleTree(const std::vector<Vec2>& points,
+                               const std::vector<int>& labels = {});
     /// `upperBound`: a distance known not to be beaten by much (a sample near p), which lets
     /// the search skip most of the tree.
     double distance(const Vec2& p,
                     double upperBound = std::numeric_limits<double>::infinity()) const;
 
+    /// The label of the point nearest p; -1 when there are no points.
+    int nearestLabel(const Vec2& p) const;
+
 private:
-    void build(int begin, int end, int depth);
-    void search(int begin, int end, int depth, const Vec2& p, double& best2) const;
+    void build(std::vector<int>& order, int begin, int end, int depth) const;
+    void search(int begin, int end, int depth, const Vec2& p, double& best2, int& best) const;
     std::vector<Vec2> m_points;  // reordered into the tree: each range's median is its node
+    std::vector<int> m_labels;   // in the tree's order
 };
 
 }  // namespace inkrig::geometry

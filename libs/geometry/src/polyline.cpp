@@ -36,21 +36,6 @@ std::vector<Vec2> resampleClosedPolyline(const std::vector<Vec2>& polygon, doubl
     return samples;
 }
 
-double distanceToSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
-    const Vec2 ab = b - a;
-    const double lengthSquared = ab.squaredNorm();
-    const double t =
-        lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
-    return (a + t * ab - p).norm();
-}
-
-double distanceToClosedPolyline(const std::vector<Vec2>& polygon, const Vec2& p) {
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < polygon.size(); ++i)
-        best = std::min(best, distanceToSegment(polygon[i], polygon[(i + 1) % polygon.size()], p));
-    return best;
-}
-
 bool polygonContains(const std::vector<Vec2>& polygon, const Vec2& p) {
     bool inside = false;
     const size_t n = polygon.size();

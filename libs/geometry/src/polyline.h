@@ -13,7 +13,4 @@ double closedPolylineLength(const std::vector<Vec2>& polygon);
 std::vector<Vec2> resampleClosedPolyline(const std::vector<Vec2>& polygon, double spacing,
                                          int minSamples);
 
-double distanceToSegment(const Vec2& a, const Vec2& b, const Vec2& p);
-double distanceToClosedPolyline(const std::vector<Vec2>& polygon, const Vec2& p);
-
 }  // namespace inkrig::geometry
