@@ -46,6 +46,19 @@ bool sameUserData(const DocumentState& a, const DocumentState& b) {
            samePoses(a.animation->frames, b.animation->frames) && a.stale == b.stale;
 }
 
+Result<void> invalidEdit(const QString& message) {
+    return fail(ErrorCode::InvalidEdit, message.toStdString());
+}
+
+template <class T>
+Shared<T> share(T value) {
+    return std::make_shared<const T>(std::move(value));
+}
+
+}  // namespace
+
+namespace detail {
+
 // One undo step: the document's state before and after. Undo and redo install one or the
 // other; the removed stroke, the old skeleton, the previous pose live in `m_before`.
 class DocumentCommand final : public QUndoCommand {
@@ -82,16 +95,9 @@ private:
     DocumentState m_after;
 };
 
-Result<void> invalidEdit(const QString& message) {
-    return fail(ErrorCode::InvalidEdit, message.toStdString());
-}
+}  // namespace detail
 
-template <class T>
-Shared<T> share(T value) {
-    return std::make_shared<const T>(std::move(value));
-}
-
-}  // namespace
+using detail::DocumentCommand;
 
 Document::Document(QObject* parent) : QObject(parent), m_state(DocumentState::empty()) {}
 

@@ -32,6 +32,10 @@ enum class CommandId : int {
     SetAnimation,
 };
 
+namespace detail {
+class DocumentCommand;
+}
+
 /// Identifies one drag (of a joint, a stroke point, a posing handle): the steps of one drag
 /// merge into one undo step. 0 means "not part of a drag": never merged.
 using DragId = std::uint64_t;
@@ -133,9 +137,6 @@ public:
     /// project it recovers and is marked modified (it holds changes that were never saved).
     Result<std::vector<std::string>> restoreRecovery(const QString& path);
 
-    /// Installs a state as one undoable step (used by the commands and by resetTo()).
-    void applyState(const DocumentState& state, Changes changes);
-
 signals:
     /// After every change: which parts were touched.
     void changed(inkrig::document::Changes what);
@@ -144,6 +145,9 @@ signals:
     void filePathChanged(const QString& path);
 
 private:
+    friend class detail::DocumentCommand;
+    /// Installs a state, with no undo step: what the commands' undo and redo do.
+    void applyState(const DocumentState& state, Changes changes);
     Result<void> push(CommandId id, const QString& text, Result<DocumentState> after,
                       DragId drag = 0, const std::vector<rig::DroppedJointEdit>& dropped = {});
     Result<DocumentState> withStrokes(std::vector<Stroke> strokes, Stage from,
