@@ -180,6 +180,16 @@ Result<DocumentState> Document::withSkeletonInputs(
     return recompute(std::move(state), Stage::Skeleton, &dropped);
 }
 
+Result<DocumentState> Document::withJointEdits(std::vector<rig::JointEdit> edits) const {
+    DocumentState state = m_state;
+    state.jointEdits = share(std::move(edits));
+    std::vector<rig::DroppedJointEdit> dropped;
+    auto after = recompute(std::move(state), Stage::Skeleton, &dropped);
+    if (after && !dropped.empty())
+        return fail(ErrorCode::InvalidEdit, dropped.front().reason);
+    return after;
+}
+
 // Strokes
 
 Result<StrokeId> Document::addStroke(geometry::Outline outline) {
@@ -300,17 +310,9 @@ Result<void> Document::addJoint(const geometry::Vec2& at) {
         near >= 0 && (skeleton.joints[near].position.head<2>() - at).norm() <=
                          0.5 * shape.prunedAxis.radius[skeleton.joints[near].node])
         return invalidEdit(tr("joint %1 is already there").arg(jointName(place->shape, near)));
-    DocumentState state = m_state;
-    std::vector<rig::JointEdit> edits = *state.jointEdits;
+    std::vector<rig::JointEdit> edits = *m_state.jointEdits;
     edits.push_back(rig::JointEdit::add(at));
-    state.jointEdits = share(std::move(edits));
-    std::vector<rig::DroppedJointEdit> dropped;
-    auto after = recompute(std::move(state), Stage::Skeleton, &dropped);
-    if (!after)
-        return std::unexpected(after.error());
-    if (!dropped.empty())
-        return invalidEdit(QString::fromStdString(dropped.front().reason));
-    return push(CommandId::AddJoint, tr("Add Joint"), std::move(after));
+    return push(CommandId::AddJoint, tr("Add Joint"), withJointEdits(std::move(edits)));
 }
 
 namespace {
@@ -395,16 +397,8 @@ Result<void> Document::moveJoint(int shape, int joint, const geometry::Vec2& to,
         typeEdit->at = to;
         edits.push_back(*typeEdit);
     }
-    DocumentState state = m_state;
-    state.jointEdits = share(std::move(edits));
-    std::vector<rig::DroppedJointEdit> dropped;
-    auto after = recompute(std::move(state), Stage::Skeleton, &dropped);
-    if (!after)
-        return std::unexpected(after.error());
-    if (!dropped.empty())
-        return invalidEdit(QString::fromStdString(dropped.front().reason));
     return push(CommandId::MoveJoint, tr("Move Joint %1").arg(jointName(shape, joint)),
-                std::move(after), drag);
+                withJointEdits(std::move(edits)), drag);
 }
 
 Result<void> Document::setJointType(int shape, int joint, rig::JointType type,

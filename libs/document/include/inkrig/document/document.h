@@ -154,6 +154,8 @@ private:
                                       std::vector<rig::DroppedJointEdit>& dropped) const;
     Result<DocumentState> withSkeletonInputs(DocumentState state,
                                              std::vector<rig::DroppedJointEdit>& dropped) const;
+    /// The state with these joint edits, the skeleton rebuilt; fails when one does not apply.
+    Result<DocumentState> withJointEdits(std::vector<rig::JointEdit> edits) const;
     Result<void> checkJoint(int shape, int joint) const;
     Result<void> checkSkeletonCurrent() const;
     Result<void> checkEditableJoint(int shape, int joint) const;
