@@ -38,6 +38,7 @@ add_subdirectory(libs/geometry)
 add_subdirectory(libs/rig)
 add_subdirectory(libs/io)
 add_subdirectory(libs/document)
+add_subdirectory(libs/viewport)
 add_subdirectory(app)
 
 if(INKRIG_BUILD_TESTS)

@@ -1,6 +1,6 @@
 # Third-party packages, all from Debian 12 (scripts/setup-debian installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Widgets Test)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 # CGAL ships a FindOpenMesh.cmake that breaks the plain call: ask for the config file.

@@ -1,0 +1,1 @@
+inkrig_add_test(viewport orbit_camera SOURCES tst_orbit_camera.cpp LIBS inkrig::viewport)
