@@ -14,10 +14,14 @@ function(inkrig_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
-# inkrig_add_test(<lib> <unit> SOURCES ... LIBS ... [ENV ...]): one QtTest executable
-# tst_<unit>, registered as <lib>::<unit> with label <lib>.
+# inkrig_add_test(<lib> <unit> SOURCES ... LIBS ... [ENV ...] [XVFB]): one QtTest executable
+# tst_<lib>_<unit>, registered as <lib>::<unit> with label <lib>. XVFB: the test needs an X
+# display (rendering), so it runs under xvfb-run when that is installed (-a picks a free
+# server, so parallel tests do not collide); without it the test runs plainly and skips what
+# needs the display.
+find_program(INKRIG_XVFB_RUN xvfb-run)
 function(inkrig_add_test lib unit)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "XVFB" "" "SOURCES;LIBS;ENV" ${ARGN})
   set(target tst_${lib}_${unit})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE Qt6::Test ${ARG_LIBS})
@@ -27,7 +31,14 @@ function(inkrig_add_test lib unit)
     INKRIG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   set_target_properties(${target} PROPERTIES AUTOMOC ON)
   inkrig_set_warnings(${target})
-  add_test(NAME ${lib}::${unit} COMMAND ${target})
+  if(ARG_XVFB AND INKRIG_XVFB_RUN)
+    add_test(NAME ${lib}::${unit}
+      COMMAND ${INKRIG_XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${target}>)
+    # Two xvfb-run -a started at once can pick the same server number: one at a time.
+    set_tests_properties(${lib}::${unit} PROPERTIES RESOURCE_LOCK xvfb)
+  else()
+    add_test(NAME ${lib}::${unit} COMMAND ${target})
+  endif()
   set_tests_properties(${lib}::${unit} PROPERTIES LABELS ${lib}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${ARG_ENV}")
 endfunction()

@@ -517,11 +517,15 @@ Result<std::vector<std::string>> Document::resetTo(const Project& project) {
     auto state = stateOfProject(project, &warnings);
     if (!state)
         return std::unexpected(state.error());
-    m_undoStack.clear();
-    const Changes changes = changesBetween(m_state, *state) | Change::Stale;
-    applyState(*state, changes);
-    m_undoStack.setClean();
+    resetToState(std::move(*state));
     return warnings;
+}
+
+void Document::resetToState(DocumentState state) {
+    m_undoStack.clear();
+    const Changes changes = changesBetween(m_state, state) | Change::Stale;
+    applyState(state, changes);
+    m_undoStack.setClean();
 }
 
 Result<void> Document::save(const QString& path) {

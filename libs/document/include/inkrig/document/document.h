@@ -123,6 +123,9 @@ public:
     /// Replaces the document with a project: clears the history and marks it clean. On failure
     /// the document is untouched. Warnings (dropped edits, unknown joints) are returned.
     Result<std::vector<std::string>> resetTo(const Project& project);
+    /// The same with a state already built by stateOfProject() (on a worker thread: building
+    /// a big drawing takes a while, and the window must not freeze meanwhile).
+    void resetToState(DocumentState state);
     /// The project file the document was opened from or last saved to (empty: never saved).
     QString filePath() const { return m_filePath; }
     void setFilePath(const QString& path);

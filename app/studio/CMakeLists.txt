@@ -1,0 +1,17 @@
+# The studio's windows and widgets, as a library that the UI tests link too.
+add_library(inkrig_studio STATIC
+  command_runner.h
+  main_window.cpp main_window.h
+  properties_panel.cpp properties_panel.h
+  studio_benchmark.cpp studio_benchmark.h
+  viewport_widget.cpp viewport_widget.h)
+target_include_directories(inkrig_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(inkrig_studio PUBLIC inkrig::document inkrig::viewport inkrig::io Qt6::Widgets
+  PRIVATE Qt6::Concurrent)
+target_compile_definitions(inkrig_studio PRIVATE INKRIG_RESOURCES_DIR="${INKRIG_RESOURCES_DIR}")
+set_target_properties(inkrig_studio PROPERTIES AUTOMOC ON)
+inkrig_set_warnings(inkrig_studio)
+
+add_executable(inkrig-studio main.cpp)
+target_link_libraries(inkrig-studio PRIVATE inkrig_studio)
+inkrig_set_warnings(inkrig-studio)

@@ -1,0 +1,490 @@
+#include "main_window.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QEventLoop>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoView>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "inkrig/document/project_file.h"
+#include "inkrig/document/write_mesh_file.h"
+#include "inkrig/document/write_rigged_gltf.h"
+#include "inkrig/io/read_outlines.h"
+#include "properties_panel.h"
+
+namespace inkrig::studio {
+namespace {
+
+constexpr int kMaxRecentFiles = 10;
+constexpr auto kAutosaveInterval = std::chrono::seconds(30);
+
+QString errorText(const Error& error) {
+    return QString::fromStdString(error.message);
+}
+
+// A new project's state from an outline file, SVG or image: each outline a stroke.
+Result<document::DocumentState> importOutlines(const QString& path) {
+    auto file = io::readOutlines(path);
+    if (!file)
+        return std::unexpected(file.error());
+    document::Project project;
+    for (size_t i = 0; i < file->outlines.size(); ++i)
+        project.strokes.push_back({static_cast<document::StrokeId>(i + 1), file->outlines[i]});
+    return document::stateOfProject(project);
+}
+
+Result<document::DocumentState> loadProject(const QString& path) {
+    auto file = document::loadProjectFile(path);
+    if (!file)
+        return std::unexpected(file.error());
+    auto state = document::stateOfProject(file->project);
+    if (!state)
+        return fail(state.error().code,
+                    QFileInfo(path).fileName().toStdString() + ": " + state.error().message);
+    return state;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setWindowTitle(tr("Inkrig Studio"));
+    setAcceptDrops(true);
+    m_viewport = new ViewportWidget(m_document, m_runner, this);
+    setCentralWidget(m_viewport);
+    createActions();
+    createDocks();
+
+    m_rebuildLabel = new QLabel(tr("Ready"));
+    statusBar()->addPermanentWidget(m_rebuildLabel);
+    connect(&m_runner, &CommandRunner::succeeded, this, [this](const QString& what, double ms) {
+        m_rebuildLabel->setText(tr("%1: %2 ms").arg(what).arg(ms, 0, 'f', 1));
+    });
+    connect(&m_runner, &CommandRunner::failed, this,
+            [this](const QString& what, const QString& why) {
+                statusBar()->showMessage(tr("%1 refused: %2").arg(what, why), 8000);
+            });
+    connect(&m_document, &document::Document::editsDropped, this, [this](const QStringList& why) {
+        statusBar()->showMessage(tr("Joint edits dropped: %1").arg(why.join("; ")), 10000);
+    });
+    connect(m_viewport, &ViewportWidget::jointSelected, m_properties,
+            &PropertiesPanel::setSelectedJoint);
+    connect(&m_document.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(&m_document, &document::Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(&m_document, &document::Document::changed, this, &MainWindow::updateActions);
+
+    // Autosave into a recovery file of this session, locked while the session runs so that a
+    // second studio does not offer it for recovery.
+    QDir().mkpath(recoveryDirectory());
+    const QString recovery = QDir(recoveryDirectory())
+                                 .filePath(QStringLiteral("session-%1-%2.inkrig-recovery")
+                                               .arg(QCoreApplication::applicationPid())
+                                               .arg(QDateTime::currentMSecsSinceEpoch()));
+    m_recoveryLock = std::make_unique<QLockFile>(recovery + ".lock");
+    m_recoveryLock->tryLock(0);
+    QSettings settings;
+    const int seconds = settings.value("autosave/seconds", int(kAutosaveInterval.count())).toInt();
+    m_autosaver = std::make_unique<document::Autosaver>(m_document, recovery,
+                                                        std::chrono::seconds(std::max(seconds, 1)));
+    connect(m_autosaver.get(), &document::Autosaver::recoveryFailed, this,
+            [this](const QString& why) {
+                statusBar()->showMessage(tr("Autosave failed: %1").arg(why), 10000);
+            });
+
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
+    setTool(static_cast<Tool>(settings.value("tools/current", int(Tool::Sketch)).toInt()));
+    if (!m_viewport->has3D())
+        statusBar()->showMessage(tr("No display: the 3D view is off; everything else works."));
+    updateTitle();
+    updateActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+QString MainWindow::recoveryDirectory() {
+    const QString fromEnvironment = qEnvironmentVariable("INKRIG_RECOVERY_DIR");
+    return fromEnvironment.isEmpty() ? document::Autosaver::defaultRecoveryDirectory()
+                                     : fromEnvironment;
+}
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDocument);
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("&Import Outline…"), QKeySequence(tr("Ctrl+I")), this,
+                    &MainWindow::importDialog);
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &As…"), QKeySequence(tr("Ctrl+Shift+S")), this,
+                    &MainWindow::saveAsDialog);
+    file->addAction(tr("&Export…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportDialog);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    rebuildRecentMenu();
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    m_undo = m_document.undoStack().createUndoAction(this, tr("&Undo"));
+    m_undo->setShortcut(QKeySequence::Undo);
+    m_redo = m_document.undoStack().createRedoAction(this, tr("&Redo"));
+    m_redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+    edit->addAction(m_undo);
+    edit->addAction(m_redo);
+    addAction(m_undo);  // the shortcuts work wherever the focus is in the window
+    addAction(m_redo);
+    edit->addSeparator();
+    edit->addAction(tr("Reset &Pose"), QKeySequence(tr("Alt+R")), this, [this] {
+        m_runner.run(tr("Reset Pose"), [&] { return m_document.resetPose(); });
+    });
+    edit->addAction(tr("Recompute S&keleton"), this, [this] {
+        m_runner.run(tr("Compute Skeleton"), [&] { return m_document.computeSkeleton(); });
+    });
+    edit->addSeparator();
+    m_liveUpdate = edit->addAction(tr("&Live Update"));
+    m_liveUpdate->setCheckable(true);
+    m_liveUpdate->setChecked(true);
+    connect(m_liveUpdate, &QAction::toggled, this, [this](bool live) {
+        m_document.setLiveUpdate(live);
+        updateActions();
+    });
+    m_rebuild = edit->addAction(tr("Re&build Surface"), QKeySequence(tr("Ctrl+R")), this, [this] {
+        m_runner.run(tr("Rebuild Surface"), [&] { return m_document.rebuildSurface(); });
+    });
+
+    QToolBar* tools = addToolBar(tr("Tools"));
+    tools->setObjectName("tools");
+    m_tools = new QActionGroup(this);
+    auto addTool = [&](Tool tool, const QString& name, const QString& key, const QString& tip) {
+        QAction* action = tools->addAction(name);
+        action->setCheckable(true);
+        action->setShortcut(QKeySequence(key));
+        action->setToolTip(tr("%1 (%2)").arg(tip, key));
+        m_tools->addAction(action);
+        connect(action, &QAction::triggered, this, [this, tool] { setTool(tool); });
+        m_toolActions[tool] = action;
+    };
+    addTool(Tool::Sketch, tr("Sketch"), "S", tr("Draw closed outline strokes"));
+    addTool(Tool::Erase, tr("Erase"), "E",
+            tr("Remove the stroke under the pointer (or use the pen's eraser)"));
+    addTool(Tool::Pose, tr("Pose"), "P", tr("Drag a joint to turn its part"));
+    addTool(Tool::EditJoints, tr("Edit Joints"), "J",
+            tr("Drag joints along the spine, click the spine to add one, Delete to remove"));
+
+    QMenu* view = m_viewMenu = menuBar()->addMenu(tr("&View"));
+    view->addAction(tr("&Front"), QKeySequence(tr("1")), this,
+                    [this] { m_viewport->setView(viewport::ViewPreset::Front); });
+    view->addAction(tr("&Side"), QKeySequence(tr("3")), this,
+                    [this] { m_viewport->setView(viewport::ViewPreset::Side); });
+    view->addAction(tr("&Top"), QKeySequence(tr("7")), this,
+                    [this] { m_viewport->setView(viewport::ViewPreset::Top); });
+    view->addAction(tr("Frame &All"), QKeySequence(tr("Home")), this,
+                    [this] { m_viewport->frameAll(); });
+    m_orthographic = view->addAction(tr("&Orthographic"));
+    m_orthographic->setShortcut(QKeySequence(tr("5")));
+    m_orthographic->setCheckable(true);
+    connect(m_orthographic, &QAction::toggled, this, [this](bool on) {
+        m_viewport->camera().orthographic = on;
+        m_viewport->update();
+        m_viewport->frameAll();
+    });
+    m_showSkeleton = view->addAction(tr("Show S&keleton"));
+    m_showSkeleton->setCheckable(true);
+    connect(m_showSkeleton, &QAction::toggled, m_viewport, &ViewportWidget::setSkeletonVisible);
+    for (QAction* action : view->actions())
+        addAction(action);
+    view->addSeparator();
+}
+
+void MainWindow::createDocks() {
+    auto* properties = new QDockWidget(tr("Properties"), this);
+    properties->setObjectName("properties");
+    m_properties = new PropertiesPanel(m_document, m_runner, properties);
+    properties->setWidget(m_properties);
+    addDockWidget(Qt::RightDockWidgetArea, properties);
+
+    auto* history = new QDockWidget(tr("History"), this);
+    history->setObjectName("history");
+    auto* undoView = new QUndoView(&m_document.undoStack(), history);
+    undoView->setEmptyLabel(tr("<empty document>"));
+    history->setWidget(undoView);
+    addDockWidget(Qt::RightDockWidgetArea, history);
+
+    m_viewMenu->addAction(properties->toggleViewAction());
+    m_viewMenu->addAction(history->toggleViewAction());
+}
+
+void MainWindow::setTool(Tool tool) {
+    m_viewport->setTool(tool);
+    if (auto it = m_toolActions.find(tool); it != m_toolActions.end())
+        it->second->setChecked(true);
+    QSettings().setValue("tools/current", int(tool));
+}
+
+void MainWindow::updateTitle() {
+    const QString path = m_document.filePath();
+    const QString name = path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
+    setWindowTitle(tr("%1[*] — Inkrig Studio").arg(name));
+    setWindowModified(!m_document.undoStack().isClean());
+}
+
+void MainWindow::updateActions() {
+    m_rebuild->setEnabled(m_document.staleStage() != document::Stage::Current);
+}
+
+// ---- Files
+
+template <class Work>
+auto MainWindow::runInBackground(const QString& label, Work work) {
+    using ResultType = std::invoke_result_t<Work>;
+    QFutureWatcher<ResultType> watcher;
+    QEventLoop loop;
+    connect(&watcher, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
+    QProgressDialog progress(label, QString(), 0, 0, this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(400);  // quick work shows no dialog at all
+    progress.setCancelButton(nullptr);
+    watcher.setFuture(QtConcurrent::run(std::move(work)));
+    if (!watcher.isFinished())
+        loop.exec();
+    progress.reset();
+    return watcher.result();
+}
+
+Result<void> MainWindow::openFile(const QString& path) {
+    const bool project = QFileInfo(path).suffix().toLower() == "inkrig";
+    const QString label = tr("Opening %1…").arg(QFileInfo(path).fileName());
+    auto state = runInBackground(
+        label, [path, project] { return project ? loadProject(path) : importOutlines(path); });
+    if (!state)
+        return std::unexpected(state.error());
+    m_document.resetToState(std::move(*state));
+    if (project) {
+        m_document.setFilePath(path);
+        addRecentFile(path);
+    } else {
+        m_document.setFilePath(QString());
+        m_document.undoStack().resetClean();  // an import is a new, unsaved project
+    }
+    m_viewport->setView(viewport::ViewPreset::Front);
+    m_viewport->frameAll();
+    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
+    return {};
+}
+
+Result<void> MainWindow::saveTo(const QString& path) {
+    if (auto saved = m_document.save(path); !saved)
+        return saved;
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
+    return {};
+}
+
+Result<void> MainWindow::exportTo(const QString& path) {
+    const auto format = document::meshFileFormatForPath(path);
+    if (!format)
+        return fail(ErrorCode::UnsupportedFormat, "export as .glb, .obj, .ply or .stl");
+    if (m_document.model().shapes.empty())
+        return fail(ErrorCode::EmptyInput, "there is nothing to export yet: draw an outline");
+    // The state's parts are immutable: the worker reads them while the user goes on.
+    const document::DocumentState state = m_document.state();
+    return runInBackground(
+        tr("Exporting %1…").arg(QFileInfo(path).fileName()), [state, path, format] {
+            if (*format == document::MeshFileFormat::Glb)
+                return document::writeRiggedGltf(
+                    *state.model, *state.rigs,
+                    state.animation->frames.empty() ? nullptr : state.animation.get(), path);
+            return document::writeMeshFile(*state.model, path);
+        });
+}
+
+QStringList MainWindow::recentFiles() const {
+    return QSettings().value("files/recent").toStringList();
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QStringList files = recentFiles();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    QSettings().setValue("files/recent", files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    m_recentMenu->clear();
+    const QStringList files = recentFiles();
+    for (const QString& path : files) {
+        m_recentMenu
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] {
+                            if (!maybeSave())
+                                return;
+                            if (auto opened = openFile(path); !opened)
+                                QMessageBox::warning(this, tr("Open Recent"),
+                                                     errorText(opened.error()));
+                        })
+            ->setToolTip(path);
+    }
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+bool MainWindow::maybeSave() {
+    if (m_document.undoStack().isClean())
+        return true;
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"), tr("Save the changes to the drawing first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    return answer == QMessageBox::Discard || save();
+}
+
+void MainWindow::newDocument() {
+    if (!maybeSave())
+        return;
+    m_document.resetToState(document::DocumentState::empty());
+    m_document.setFilePath(QString());
+    m_viewport->frameAll();
+}
+
+void MainWindow::openDialog() {
+    if (!maybeSave())
+        return;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open"), QString(),
+                                     tr("Projects and outlines (*.inkrig *.json *.svg *.png *.gif "
+                                        "*.jpg *.jpeg);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    if (auto opened = openFile(path); !opened)
+        QMessageBox::warning(this, tr("Open"), errorText(opened.error()));
+}
+
+void MainWindow::importDialog() {
+    if (!maybeSave())
+        return;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import Outline"), QString(),
+                                     tr("Outlines (*.json *.svg *.png *.gif *.jpg *.jpeg)"));
+    if (path.isEmpty())
+        return;
+    if (auto opened = openFile(path); !opened)
+        QMessageBox::warning(this, tr("Import Outline"), errorText(opened.error()));
+}
+
+bool MainWindow::save() {
+    if (m_document.filePath().isEmpty())
+        return saveAsDialog();
+    if (auto saved = saveTo(m_document.filePath()); !saved) {
+        QMessageBox::warning(this, tr("Save"), errorText(saved.error()));
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::saveAsDialog() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save As"), m_document.filePath(),
+                                                tr("Inkrig projects (*.inkrig)"));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += ".inkrig";
+    if (auto saved = saveTo(path); !saved) {
+        QMessageBox::warning(this, tr("Save As"), errorText(saved.error()));
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::exportDialog() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export"), QString(),
+                                     tr("glTF binary, rigged (*.glb);;Wavefront OBJ "
+                                        "(*.obj);;Stanford PLY (*.ply);;STL (*.stl)"));
+    if (path.isEmpty())
+        return;
+    if (auto exported = exportTo(path); !exported)
+        QMessageBox::warning(this, tr("Export"), errorText(exported.error()));
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 5000);
+}
+
+void MainWindow::offerRecovery() {
+    for (const QString& file : document::Autosaver::findRecoveryFiles(recoveryDirectory())) {
+        if (file == m_autosaver->recoveryPath())
+            continue;
+        QLockFile lock(file + ".lock");
+        if (!lock.tryLock(0))
+            continue;  // another studio is running with it
+        const QString when =
+            QFileInfo(file).lastModified().toString(QLocale().dateTimeFormat(QLocale::ShortFormat));
+        const auto answer = QMessageBox::question(
+            this, tr("Recover unsaved work"),
+            tr("Inkrig did not close properly. Restore the unsaved drawing autosaved at %1?")
+                .arg(when),
+            QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Yes);
+        if (answer == QMessageBox::Ignore)
+            continue;
+        if (answer == QMessageBox::Yes) {
+            if (auto restored = m_document.restoreRecovery(file); !restored) {
+                QMessageBox::warning(this, tr("Recover"), errorText(restored.error()));
+                continue;
+            }
+            m_viewport->frameAll();
+        }
+        QFile::remove(file);
+        lock.unlock();
+        QFile::remove(file + ".lock");
+        if (answer == QMessageBox::Yes)
+            break;
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    settings.setValue("view/skeleton", m_showSkeleton->isChecked());
+    m_autosaver->discard();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.front().isLocalFile() || !maybeSave())
+        return;
+    if (auto opened = openFile(urls.front().toLocalFile()); !opened)
+        QMessageBox::warning(this, tr("Open"), errorText(opened.error()));
+    event->acceptProposedAction();
+}
+
+}  // namespace inkrig::studio

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <memory>
+
+#include <QLockFile>
+#include <QMainWindow>
+
+#include "command_runner.h"
+#include "inkrig/document/autosave.h"
+#include "inkrig/document/document.h"
+#include "viewport_widget.h"
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+
+namespace inkrig::studio {
+
+class PropertiesPanel;
+
+/// Inkrig Studio's main window: the viewport, the tool bar, the properties and history panels,
+/// the menus with the usual shortcuts, recent files, settings kept between runs, autosave with
+/// recovery after a crash, and a status bar saying what the last rebuild took.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    document::Document& document() { return m_document; }
+    ViewportWidget& viewport() { return *m_viewport; }
+    CommandRunner& runner() { return m_runner; }
+
+    /// Opens a project (.inkrig) or imports an outline file, SVG or image as a new project.
+    /// The work runs on a worker thread with a progress dialog; the window stays responsive.
+    /// Returns when it is done. On failure the open document is untouched.
+    Result<void> openFile(const QString& path);
+    /// Saves the project (atomic, with a backup) and adds it to the recent files.
+    Result<void> saveTo(const QString& path);
+    /// Exports .glb (rigged, with the animation) or .obj/.ply/.stl, on a worker thread.
+    Result<void> exportTo(const QString& path);
+    /// Asks whether to restore recovery files left by a crash (once, at start).
+    void offerRecovery();
+    /// The folder recovery files go to: $INKRIG_RECOVERY_DIR, or the per-user data folder.
+    static QString recoveryDirectory();
+    QStringList recentFiles() const;
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createDocks();
+    void updateTitle();
+    void updateActions();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    bool maybeSave();
+    void newDocument();
+    void openDialog();
+    void importDialog();
+    bool save();
+    bool saveAsDialog();
+    void exportDialog();
+    void setTool(Tool tool);
+    template <class Work>
+    auto runInBackground(const QString& label, Work work);
+
+    document::Document m_document;
+    CommandRunner m_runner;
+    ViewportWidget* m_viewport = nullptr;
+    PropertiesPanel* m_properties = nullptr;
+    std::unique_ptr<document::Autosaver> m_autosaver;
+    std::unique_ptr<QLockFile> m_recoveryLock;
+    QLabel* m_rebuildLabel = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    QActionGroup* m_tools = nullptr;
+    QAction* m_undo = nullptr;
+    QAction* m_redo = nullptr;
+    QAction* m_liveUpdate = nullptr;
+    QAction* m_rebuild = nullptr;
+    QAction* m_showSkeleton = nullptr;
+    QAction* m_orthographic = nullptr;
+    std::map<Tool, QAction*> m_toolActions;
+};
+
+}  // namespace inkrig::studio

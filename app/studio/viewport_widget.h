@@ -1,0 +1,172 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QTimer>
+#include <QWidget>
+
+#include "inkrig/document/document.h"
+#include "inkrig/rig/skin_mesh.h"
+#include "inkrig/viewport/orbit_camera.h"
+
+class QTabletEvent;
+
+namespace inkrig::viewport {
+class SceneRenderer;
+}
+
+namespace inkrig::studio {
+
+class CommandRunner;
+
+/// What the pointer does in the viewport.
+enum class Tool {
+    Sketch,      ///< draw outline strokes on the sketch plane
+    Erase,       ///< remove the stroke under the pointer
+    Pose,        ///< drag a joint to turn its part
+    EditJoints,  ///< click to select, drag to move, click the spine to add, Delete to remove
+};
+
+/// A joint of the document, by shape and index.
+struct JointRef {
+    int shape = -1;
+    int joint = -1;
+    bool valid() const { return shape >= 0 && joint >= 0; }
+    bool operator==(const JointRef&) const = default;
+};
+
+/// The 3D view of a document: the shaded mesh rendered by VTK (offscreen, painted as an
+/// image), with the strokes, the skeleton and the stroke being drawn on top in 2D. It works
+/// with a mouse and with a tablet (pressure, the pen's eraser end). Without a display there is
+/// no 3D picture, and everything else (sketching, erasing, posing, editing joints) still works.
+///
+/// Navigation is Blender's: middle-drag orbits, Shift + middle-drag pans, the wheel zooms;
+/// with a pen or a two-button mouse, Alt + drag orbits and Alt + Shift + drag pans.
+class ViewportWidget : public QWidget {
+    Q_OBJECT
+
+public:
+    ViewportWidget(document::Document& document, CommandRunner& runner, QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    Tool tool() const { return m_tool; }
+    void setTool(Tool tool);
+    viewport::OrbitCamera& camera() { return m_camera; }
+    const viewport::OrbitCamera& camera() const { return m_camera; }
+    void setView(viewport::ViewPreset preset);
+    /// Frames every shape of the model (or the sketch area when there is none).
+    void frameAll();
+    bool skeletonVisible() const { return m_skeletonVisible; }
+    void setSkeletonVisible(bool visible);
+    /// True when the 3D picture can be drawn (there is a display and OpenGL).
+    bool has3D() const;
+
+    JointRef selectedJoint() const { return m_selected; }
+    void selectJoint(JointRef joint);
+
+    /// Where a point of the sketch plane, or a joint in its current pose, is on screen.
+    QPointF toScreen(const geometry::Vec3& point) const;
+    std::optional<QPointF> jointOnScreen(JointRef joint) const;
+    /// The posed model-space positions of a shape's joints.
+    std::vector<geometry::Vec3> posedJointPositions(int shape) const;
+
+    /// How long the last scene update took, from the document's change to the new picture.
+    double lastUpdateMilliseconds() const { return m_lastUpdateMs; }
+    /// Renders the picture now (the 3D image, if any), as the next paint would show it.
+    void renderNow();
+    /// The number of 3D pictures rendered so far, and the time the last one took.
+    int renderedFrames() const { return m_renderedFrames; }
+    double lastRenderMilliseconds() const { return m_lastRenderMs; }
+    /// While a drag moves the view or the model, the picture is rendered at this fraction of
+    /// the full resolution; the full picture follows when the drag ends. 0 (the default) is
+    /// automatic: full resolution while a full picture renders in under 8 ms, half otherwise.
+    void setInteractiveScale(double scale) { m_interactiveScale = scale; }
+
+signals:
+    void jointSelected(inkrig::studio::JointRef joint);
+    void statusMessage(const QString& text);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void tabletEvent(QTabletEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    enum class Drag { None, Stroke, Orbit, Pan, PoseJoint, MoveJoint, Erase };
+
+    // Pointer handling shared by mouse and tablet.
+    void press(const QPointF& pos, double pressure, Qt::MouseButton button,
+               Qt::KeyboardModifiers modifiers, bool eraser);
+    void move(const QPointF& pos, double pressure, Qt::KeyboardModifiers modifiers);
+    void release(const QPointF& pos);
+
+    void documentChanged(document::Changes changes);
+    void rebuildSkinning();
+    void updatePosedMeshes();
+    void scheduleRender();
+
+    std::optional<geometry::Vec2> toSketch(const QPointF& pos) const;
+    JointRef jointAt(const QPointF& pos) const;
+    std::optional<document::StrokeId> strokeAt(const QPointF& pos) const;
+    void finishStroke();
+    void eraseAt(const QPointF& pos);
+    void poseTo(const QPointF& pos);
+
+    void paintStrokes(QPainter& painter) const;
+    void paintSkeleton(QPainter& painter) const;
+    void paintHints(QPainter& painter) const;
+
+    document::Document& m_document;
+    CommandRunner& m_runner;
+    std::unique_ptr<viewport::SceneRenderer> m_renderer;
+    viewport::OrbitCamera m_camera;
+    Tool m_tool = Tool::Sketch;
+    bool m_skeletonVisible = true;
+
+    // The scene, as the renderer and the overlay need it.
+    std::vector<rig::SkinningMesh> m_skins;
+    std::vector<std::vector<float>> m_posedPositions, m_posedNormals;
+    std::vector<std::vector<geometry::Vec3>> m_posedJoints;  // per shape
+    std::vector<std::vector<std::vector<geometry::Vec3>>> m_posedBones;
+    QImage m_picture;
+    bool m_pictureStale = true;
+    QTimer m_renderTimer;
+    QElapsedTimer m_changeClock;
+    double m_lastUpdateMs = 0.0;
+    double m_lastRenderMs = 0.0;
+    int m_renderedFrames = 0;
+    double m_interactiveScale = 0.0;
+    double m_lastFullRenderMs = 0.0;
+
+    // The drag in progress.
+    Drag m_drag = Drag::None;
+    QPointF m_lastPos, m_pressPos;
+    std::vector<geometry::Vec2> m_strokePoints;
+    std::vector<double> m_strokePressure;
+    std::vector<QPointF> m_strokeScreen;
+    bool m_strokeLeftStart = false;
+    bool m_usesPressure = false;  // a pen: the stroke keeps its pressures
+    document::DragId m_dragId = 0;
+    JointRef m_dragJoint;
+    Eigen::Quaterniond m_dragStartRotation = Eigen::Quaterniond::Identity();
+    JointRef m_selected, m_hovered;
+    std::optional<document::StrokeId> m_hoveredStroke;
+
+    // A refused stroke stays on view a moment with the reason.
+    std::vector<QPointF> m_refusedStroke;
+    QString m_refusedReason;
+    QTimer m_refusedTimer;
+};
+
+}  // namespace inkrig::studio

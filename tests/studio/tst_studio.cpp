@@ -1,0 +1,320 @@
+#include <cmath>
+#include <numbers>
+
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPointingDevice>
+#include <QStatusBar>
+#include <QTabletEvent>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "document_fingerprint.h"
+#include "main_window.h"
+
+using namespace inkrig;
+using studio::MainWindow;
+using studio::Tool;
+
+namespace {
+
+QString sample(const QString& name) {
+    return QString(INKRIG_RESOURCES_DIR) + "/sketches/" + name + ".json";
+}
+
+// A five-armed star around the viewport's centre, in screen pixels: a shape with joints.
+std::vector<QPointF> starPath(const QWidget& view, double radius = 160) {
+    std::vector<QPointF> points;
+    const QPointF centre(view.width() / 2.0, view.height() / 2.0);
+    for (int i = 0; i <= 200; ++i) {
+        const double t = 2 * std::numbers::pi * i / 200;
+        const double r = radius * (0.55 + 0.45 * std::cos(5 * t));
+        points.push_back(centre + QPointF(r * std::sin(t), -r * std::cos(t)));
+    }
+    return points;
+}
+
+void mouseMove(QWidget* widget, const QPointF& at, Qt::MouseButtons buttons,
+               Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QMouseEvent event(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, buttons,
+                      modifiers);
+    QApplication::sendEvent(widget, &event);
+}
+
+// Draws a stroke with the mouse: press, moves with the button held, release.
+void mouseStroke(QWidget* widget, const std::vector<QPointF>& path) {
+    QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, path.front().toPoint());
+    for (size_t i = 1; i < path.size(); ++i)
+        mouseMove(widget, path[i], Qt::LeftButton);
+    QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, path.back().toPoint());
+}
+
+void tablet(QWidget* widget, const QPointingDevice* device, QEvent::Type type, const QPointF& at,
+            double pressure) {
+    const Qt::MouseButton button = type == QEvent::TabletMove ? Qt::NoButton : Qt::LeftButton;
+    const Qt::MouseButtons buttons = type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton;
+    QTabletEvent event(type, device, at, widget->mapToGlobal(at), pressure, 0, 0, 0, 0, 0,
+                       Qt::NoModifier, button, buttons);
+    QApplication::sendEvent(widget, &event);
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<MainWindow> m_window;
+    MainWindow& window() { return *m_window; }
+    studio::ViewportWidget& view() { return m_window->viewport(); }
+    document::Document& doc() { return m_window->document(); }
+
+private slots:
+    void init() {
+        m_window = std::make_unique<MainWindow>();
+        m_window->resize(1100, 750);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->activateWindow();
+        QApplication::setActiveWindow(m_window.get());
+        view().setView(viewport::ViewPreset::Front);
+        view().frameAll();
+    }
+    void cleanup() {
+        doc().undoStack().setClean();  // no save prompt on the way out
+        m_window.reset();
+    }
+
+    void mouseStrokeGivesAMeshAndASkeleton() {
+        view().setTool(Tool::Sketch);
+        mouseStroke(&view(), starPath(view()));
+        QCOMPARE(doc().strokes().size(), size_t(1));
+        QVERIFY(doc().strokes()[0].outline.pressure.empty());  // a mouse has no pressure
+        QCOMPARE(doc().model().shapes.size(), size_t(1));
+        QVERIFY(doc().model().shapes[0].surface.positions.size() > 500);
+        QCOMPARE(doc().rigs().size(), size_t(1));
+        QVERIFY2(doc().rigs()[0].skeleton.joints.size() >= 6,
+                 qPrintable(QString::number(doc().rigs()[0].skeleton.joints.size())));
+        QCOMPARE(doc().undoStack().undoText(), QString("Add Stroke"));
+        // The stroke is where it was drawn: its first point maps back to the first pixel.
+        const QPointF first = view().toScreen(geometry::Vec3(
+            doc().strokes()[0].outline.points[0].x(), doc().strokes()[0].outline.points[0].y(), 0));
+        QVERIFY((first - starPath(view()).front()).manhattanLength() < 1.0);
+    }
+
+    void strokeClosesWhenItsEndComesNearItsStart() {
+        view().setTool(Tool::Sketch);
+        std::vector<QPointF> path = starPath(view());
+        // The pen goes on past the start: everything after the close is not part of it.
+        for (int i = 1; i <= 30; ++i)
+            path.push_back(path.front() + QPointF(3.0 * i, 2.0 * i));
+        mouseStroke(&view(), path);
+        QCOMPARE(doc().strokes().size(), size_t(1));
+        QVERIFY(doc().strokes()[0].outline.points.size() < 200);
+    }
+
+    void invalidStrokeIsShownAndExplained() {
+        view().setTool(Tool::Sketch);
+        const QPointF c(view().width() / 2.0, view().height() / 2.0);
+        std::vector<QPointF> figureEight;
+        for (int i = 0; i <= 120; ++i) {
+            // From the right end of a lobe, so the crossing is far from the start.
+            const double t = std::numbers::pi / 2 + 2 * std::numbers::pi * i / 120;
+            figureEight.push_back(c + QPointF(150 * std::sin(t), 90 * std::sin(2 * t)));
+        }
+        mouseStroke(&view(), figureEight);
+        QVERIFY(doc().strokes().empty());
+        QCOMPARE(doc().undoStack().count(), 0);
+        QVERIFY2(window().statusBar()->currentMessage().contains("crosses itself"),
+                 qPrintable(window().statusBar()->currentMessage()));
+    }
+
+    void tabletStrokeKeepsPressureAndTheEraserRemovesIt() {
+        view().setTool(Tool::Sketch);
+        const QPointingDevice pen(
+            "test pen", 101, QInputDevice::DeviceType::Stylus, QPointingDevice::PointerType::Pen,
+            QInputDevice::Capability::Position | QInputDevice::Capability::Pressure, 1, 3);
+        const QPointingDevice eraser(
+            "test pen eraser", 101, QInputDevice::DeviceType::Stylus,
+            QPointingDevice::PointerType::Eraser,
+            QInputDevice::Capability::Position | QInputDevice::Capability::Pressure, 1, 3);
+        const auto path = starPath(view());
+        tablet(&view(), &pen, QEvent::TabletPress, path.front(), 0.2);
+        for (size_t i = 1; i < path.size(); ++i)
+            tablet(&view(), &pen, QEvent::TabletMove, path[i], 0.2 + 0.6 * i / path.size());
+        tablet(&view(), &pen, QEvent::TabletRelease, path.back(), 0.0);
+        QCOMPARE(doc().strokes().size(), size_t(1));
+        const auto& pressure = doc().strokes()[0].outline.pressure;
+        QCOMPARE(pressure.size(), doc().strokes()[0].outline.points.size());
+        QVERIFY(pressure.front() < 0.3 && pressure.back() > 0.6);
+        QVERIFY(!doc().rigs().empty());
+
+        // The pen turned round: its eraser end removes the stroke under it, whatever the tool.
+        const QPointF centre(view().width() / 2.0, view().height() / 2.0);
+        tablet(&view(), &eraser, QEvent::TabletPress, centre, 0.5);
+        tablet(&view(), &eraser, QEvent::TabletRelease, centre, 0.0);
+        QVERIFY(doc().strokes().empty());
+        QCOMPARE(doc().undoStack().undoText(), QString("Erase Stroke"));
+    }
+
+    void eraseToolRemovesTheStrokeUnderThePointer() {
+        QVERIFY(window().openFile(sample("doll")));
+        view().setTool(Tool::Erase);
+        const auto& p = doc().strokes()[0].outline.points[0];
+        const QPointF on = view().toScreen(geometry::Vec3(p.x(), p.y(), 0));
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, on.toPoint());
+        QVERIFY(doc().strokes().empty());
+    }
+
+    void undoAndRedoByShortcut() {
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        view().setTool(Tool::Sketch);
+        mouseStroke(&view(), starPath(view()));
+        QCOMPARE(doc().strokes().size(), size_t(1));
+        QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(doc().strokes().empty());
+        QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(doc().strokes().size(), size_t(1));
+    }
+
+    void openAndSave() {
+        QVERIFY(window().openFile(sample("doll")));
+        QCOMPARE(doc().strokes().size(), size_t(1));
+        QVERIFY(!doc().undoStack().isClean());  // an imported outline is not saved yet
+        QVERIFY(window().isWindowModified());
+        const QString path = m_dir.filePath("doll.inkrig");
+        QVERIFY(window().saveTo(path));
+        QVERIFY(doc().undoStack().isClean());
+        QVERIFY(!window().isWindowModified());
+        QVERIFY(window().windowTitle().startsWith("doll.inkrig"));
+        QCOMPARE(window().recentFiles().front(), QFileInfo(path).absoluteFilePath());
+
+        MainWindow other;
+        QVERIFY(other.openFile(path));
+        QCOMPARE(test::fingerprint(other.document().state()), test::fingerprint(doc().state()));
+        QVERIFY(other.document().undoStack().isClean());
+
+        // A bad file is refused with the reason and the open drawing stays.
+        const QString bad = m_dir.filePath("bad.inkrig");
+        QFile file(bad);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("{\"format\": \"inkrig-project\", \"version\": 99, \"strokes\": []}");
+        file.close();
+        const auto refused = other.openFile(bad);
+        QVERIFY(!refused);
+        QCOMPARE(refused.error().code, ErrorCode::NewerVersion);
+        QCOMPARE(other.document().strokes().size(), size_t(1));
+        other.document().undoStack().setClean();
+    }
+
+    void posingDragTurnsTheJointInOneUndoStep() {
+        QVERIFY(window().openFile(sample("doll")));
+        view().setTool(Tool::Pose);
+        // A hinge joint and a point a little way along its bone.
+        const auto& skeleton = doc().rigs()[0].skeleton;
+        int joint = -1;
+        for (int j = 1; j < static_cast<int>(skeleton.joints.size()); ++j)
+            if (skeleton.joints[j].type == rig::JointType::Hinge) {
+                joint = j;
+                break;
+            }
+        QVERIFY(joint > 0);
+        const QPointF centre = *view().jointOnScreen({0, joint});
+        const geometry::Vec3 along = skeleton.joints[joint].orientation * geometry::Vec3::UnitX();
+        const QPointF direction =
+            view().toScreen(skeleton.joints[joint].position + 20 * along) - centre;
+        const QPointF start = centre + direction / std::hypot(direction.x(), direction.y()) * 8.0;
+        const int steps = doc().undoStack().count();
+        QTest::mousePress(&view(), Qt::LeftButton, Qt::NoModifier, start.toPoint());
+        QCOMPARE(view().selectedJoint(), (studio::JointRef{0, joint}));
+        // Round the joint by 40°, in small steps.
+        const QPointF arm = start - centre;
+        for (int k = 1; k <= 20; ++k) {
+            const double a = 2.0 * k * std::numbers::pi / 180.0;
+            const QPointF turned(arm.x() * std::cos(a) - arm.y() * std::sin(a),
+                                 arm.x() * std::sin(a) + arm.y() * std::cos(a));
+            mouseMove(&view(), centre + turned * 3.0, Qt::LeftButton);
+        }
+        QTest::mouseRelease(&view(), Qt::LeftButton, Qt::NoModifier,
+                            (centre + arm * 3.0).toPoint());
+        const Eigen::Quaterniond rotation = doc().poses()[0].rotations[joint];
+        QVERIFY2(
+            rotation.angularDistance(Eigen::Quaterniond::Identity()) > 0.3,
+            qPrintable(QString::number(rotation.angularDistance(Eigen::Quaterniond::Identity()))));
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        QVERIFY(doc().undoStack().undoText().startsWith("Pose Joint"));
+        doc().undoStack().undo();
+        QVERIFY(doc().poses()[0].rotations[joint].angularDistance(Eigen::Quaterniond::Identity()) <
+                1e-12);
+    }
+
+    void editJointsAddsAndRemovesAJoint() {
+        QVERIFY(window().openFile(sample("doll")));
+        view().setTool(Tool::EditJoints);
+        const auto& skeleton = doc().rigs()[0].skeleton;
+        const size_t joints = skeleton.joints.size();
+        // A click half way along a long bone adds a joint there.
+        const rig::Bone* longest = &skeleton.bones[0];
+        for (const auto& bone : skeleton.bones)
+            if (bone.length > longest->length)
+                longest = &bone;
+        const QPointF middle =
+            view().toScreen(longest->frames[longest->frames.size() / 2].position);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, middle.toPoint());
+        QCOMPARE(doc().rigs()[0].skeleton.joints.size(), joints + 1);
+        QCOMPARE(doc().undoStack().undoText(), QString("Add Joint"));
+        // Select it and press Delete.
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, middle.toPoint());
+        QVERIFY(view().selectedJoint().valid());
+        QTest::keyClick(&view(), Qt::Key_Delete);
+        QCOMPARE(doc().rigs()[0].skeleton.joints.size(), joints);
+    }
+
+    void orbitPanAndZoomMoveTheCamera() {
+        const auto before = view().camera();
+        const QPointF c(view().width() / 2.0, view().height() / 2.0);
+        QTest::mousePress(&view(), Qt::MiddleButton, Qt::NoModifier, c.toPoint());
+        mouseMove(&view(), c + QPointF(60, 20), Qt::MiddleButton);
+        QTest::mouseRelease(&view(), Qt::MiddleButton, Qt::NoModifier,
+                            (c + QPointF(60, 20)).toPoint());
+        QVERIFY(std::abs(view().camera().yaw - before.yaw) > 0.1);
+        QTest::mousePress(&view(), Qt::MiddleButton, Qt::ShiftModifier, c.toPoint());
+        mouseMove(&view(), c + QPointF(40, 0), Qt::MiddleButton, Qt::ShiftModifier);
+        QTest::mouseRelease(&view(), Qt::MiddleButton, Qt::ShiftModifier,
+                            (c + QPointF(40, 0)).toPoint());
+        QVERIFY((view().camera().target - before.target).norm() > 1.0);
+        const double distance = view().camera().distance;
+        QWheelEvent wheel(c, view().mapToGlobal(c), {}, {0, 120}, Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(&view(), &wheel);
+        QVERIFY(view().camera().distance < distance);
+    }
+
+    void parametersPanelChangesAreUndoable() {
+        QVERIFY(window().openFile(sample("doll")));
+        // The first number field is the inflation amount.
+        auto* amount = window().findChild<QDoubleSpinBox*>();
+        QVERIFY(amount);
+        amount->setValue(0.6);
+        QCOMPARE(doc().inflationParams().amount, 0.6);
+        QCOMPARE(doc().undoStack().undoText(), QString("Change Inflation"));
+        doc().undoStack().undo();
+        QCOMPARE(amount->value(), 1.0);  // the field follows the document
+    }
+};
+
+int main(int argc, char** argv) {
+    QTemporaryDir home;
+    qputenv("XDG_CONFIG_HOME", home.filePath("config").toLocal8Bit());
+    qputenv("XDG_DATA_HOME", home.filePath("data").toLocal8Bit());
+    qputenv("INKRIG_RECOVERY_DIR", home.filePath("recovery").toLocal8Bit());
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("Inkrig");
+    QApplication::setApplicationName("Inkrig Studio Test");
+    StudioTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_studio.moc"
