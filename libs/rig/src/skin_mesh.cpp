@@ -1,5 +1,6 @@
 #include "inkrig/rig/skin_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -13,24 +14,40 @@
 namespace inkrig::rig {
 namespace {
 
-// Each matrix as four padded columns, 16 floats: the layout the vector kernel loads whole.
-std::vector<float> paddedColumns(std::span<const SkinMatrix> matrices) {
-    std::vector<float> columns(matrices.size() * 16, 0.0f);
+#if INKRIG_SKIN_AVX2
+// One joint's matrix as the vector kernels load it: 16 floats, on a cache line of their own.
+struct alignas(64) PaddedMatrix {
+    float values[16];
+};
+
+// Each matrix as four padded columns (x y z 0): the AVX2 kernel's layout.
+std::vector<PaddedMatrix> paddedColumns(std::span<const SkinMatrix> matrices) {
+    std::vector<PaddedMatrix> columns(matrices.size(), PaddedMatrix{});
     for (size_t i = 0; i < matrices.size(); ++i)
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 3; ++r)
-                columns[16 * i + 4 * c + r] = matrices[i](r, c);
+                columns[i].values[4 * c + r] = matrices[i](r, c);
     return columns;
 }
 
-#if INKRIG_SKIN_AVX2
+// Each matrix as three padded rows (x y z t), then four zeros: the AVX-512 kernel's layout.
+std::vector<PaddedMatrix> paddedRows(std::span<const SkinMatrix> matrices) {
+    std::vector<PaddedMatrix> rows(matrices.size(), PaddedMatrix{});
+    for (size_t i = 0; i < matrices.size(); ++i)
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c)
+                rows[i].values[4 * r + c] = matrices[i](r, c);
+    return rows;
+}
+
 bool hasAvx2() {
     static const bool supported = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     return supported;
 }
 
 bool hasAvx512() {
-    static const bool supported = hasAvx2() && __builtin_cpu_supports("avx512f");
+    static const bool supported = hasAvx2() && __builtin_cpu_supports("avx512f") &&
+                                  __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
     return supported;
 }
 
@@ -84,34 +101,6 @@ __attribute__((target("avx2,fma"))) void skinLinearAvx2(const SkinningMesh& mesh
                         positionsOut, normalsOut);
     }
 }
-
-// With AVX-512 a whole padded matrix is one register: one fused multiply-add per influence.
-// (GCC 12's own avx512fintrin.h trips -Wmaybe-uninitialized in _mm512_extractf32x4_ps.)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-__attribute__((target("avx512f,avx2,fma"))) void skinLinearAvx512(const SkinningMesh& mesh,
-                                                                  const float* columns,
-                                                                  float* positionsOut,
-                                                                  float* normalsOut) {
-    const size_t count = mesh.vertexCount();
-    for (size_t v = 0; v < count; ++v) {
-        const auto& j = mesh.joints[v];
-        const auto& w = mesh.weights[v];
-        // Two independent pairs, then their sum: a shorter dependency chain than four in a row.
-        const __m512 m01 = _mm512_fmadd_ps(
-            _mm512_set1_ps(w[1]), _mm512_loadu_ps(columns + 16 * j[1]),
-            _mm512_mul_ps(_mm512_set1_ps(w[0]), _mm512_loadu_ps(columns + 16 * j[0])));
-        const __m512 m23 = _mm512_fmadd_ps(
-            _mm512_set1_ps(w[3]), _mm512_loadu_ps(columns + 16 * j[3]),
-            _mm512_mul_ps(_mm512_set1_ps(w[2]), _mm512_loadu_ps(columns + 16 * j[2])));
-        const __m512 m = _mm512_add_ps(m01, m23);
-        transformVertex(_mm512_castps512_ps128(m), _mm512_extractf32x4_ps(m, 1),
-                        _mm512_extractf32x4_ps(m, 2), _mm512_extractf32x4_ps(m, 3), mesh, v,
-                        positionsOut, normalsOut);
-    }
-}
-
-#pragma GCC diagnostic pop
 
 // Eight points (24 floats, x y z each) turned by the unit quaternions r (x, y, z, w: one
 // register per component) and moved by t: v + 2 r × (r × v + rw v) + t.
@@ -271,6 +260,665 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
             rotate(normals + 3 * v, normalsOut + 3 * v, 0.0f, 0.0f, 0.0f);
     }
 }
+
+// ---- AVX-512 kernels ----------------------------------------------------------------------
+//
+// With at most kFewJoints joints the whole joint table lives in registers and sixteen vertices
+// are skinned at once, one per lane (skin…FewJoints). With more, each vertex's blended matrix or
+// dual quaternion is one register, loaded joint by joint (skin…ManyJoints); the dual-quaternion
+// one needs a table per joint pair, so it runs only on meshes large next to that table (the
+// AVX2 kernel takes the others). Either way the kernels never read or write past the mesh's
+// arrays: the last vertices go through padded copies.
+//
+// (GCC 12's own avx512fintrin.h trips -Wmaybe-uninitialized in some intrinsics.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#define INKRIG_AVX512 __attribute__((target("avx512f,avx2,fma,bmi,bmi2")))
+#define INKRIG_AVX512_INLINE \
+    __attribute__((target("avx512f,avx2,fma,bmi,bmi2"), always_inline)) inline
+
+// The four 64-bit-packed joint indices of a vertex.
+inline std::uint64_t jointsOf(const std::uint16_t* joints) {
+    std::uint64_t packed;
+    std::memcpy(&packed, joints, sizeof packed);
+    return packed;
+}
+
+// The padded rows of influence k's joint, the joints packed as by jointsOf().
+INKRIG_AVX512_INLINE __m512 jointRows(const PaddedMatrix* table, std::uint64_t joints, int k) {
+    return _mm512_load_ps(table[(joints >> (16 * k)) & 0xffff].values);
+}
+
+// Row sums of four vertices' products, each register a vertex: row r of every vertex lands in
+// 128-bit lane r, vertex i in its element i (so lane 0 holds x0 x1 x2 x3, and so on).
+INKRIG_AVX512_INLINE __m512 rowSums(const __m512 (&q)[4]) {
+    const __m512 a01 =
+        _mm512_add_ps(_mm512_unpacklo_ps(q[0], q[1]), _mm512_unpackhi_ps(q[0], q[1]));
+    const __m512 a23 =
+        _mm512_add_ps(_mm512_unpacklo_ps(q[2], q[3]), _mm512_unpackhi_ps(q[2], q[3]));
+    return _mm512_add_ps(_mm512_shuffle_ps(a01, a23, 0x44), _mm512_shuffle_ps(a01, a23, 0xee));
+}
+
+// 4×4 transposes within the 128-bit lanes of a[0..3]: element i of lane l of b[k] is element k of
+// lane l of a[i].
+INKRIG_AVX512_INLINE void transposeLanes(const __m512 (&a)[4], __m512 (&b)[4]) {
+    const __m512 t0 = _mm512_unpacklo_ps(a[0], a[1]), t1 = _mm512_unpackhi_ps(a[0], a[1]);
+    const __m512 t2 = _mm512_unpacklo_ps(a[2], a[3]), t3 = _mm512_unpackhi_ps(a[2], a[3]);
+    b[0] = _mm512_shuffle_ps(t0, t2, 0x44);
+    b[1] = _mm512_shuffle_ps(t0, t2, 0xee);
+    b[2] = _mm512_shuffle_ps(t1, t3, 0x44);
+    b[3] = _mm512_shuffle_ps(t1, t3, 0xee);
+}
+
+// Rows in lanes to x y z per vertex: element 3i + r is element 4r + i.
+INKRIG_AVX512_INLINE __m512i lanesToPoints() {
+    return _mm512_setr_epi32(0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, 0, 0, 0, 0);
+}
+
+// Index vectors for moving 16 points (48 floats, x y z each) into and out of one register per
+// coordinate, with point laneVertex[l] in lane l.
+struct PointShuffles {
+    alignas(64) std::int32_t gatherLow[3][16];   // from floats 0-31 (two registers)
+    alignas(64) std::int32_t gatherHigh[3][16];  // from floats 32-47
+    std::uint16_t gatherHighMask[3];
+    alignas(64) std::int32_t scatterXY[3][16];  // output register k from the x and y registers
+    alignas(64) std::int32_t scatterZ[3][16];   // and from the z register
+    std::uint16_t scatterZMask[3];
+};
+
+constexpr PointShuffles makePointShuffles(const int (&laneVertex)[16]) {
+    PointShuffles s{};
+    int laneOf[16] = {};
+    for (int l = 0; l < 16; ++l)
+        laneOf[laneVertex[l]] = l;
+    for (int c = 0; c < 3; ++c) {
+        s.gatherHighMask[c] = 0;
+        for (int l = 0; l < 16; ++l) {
+            const int f = 3 * laneVertex[l] + c;
+            s.gatherLow[c][l] = f < 32 ? f : 0;
+            s.gatherHigh[c][l] = f < 32 ? 0 : f - 32;
+            if (f >= 32)
+                s.gatherHighMask[c] = static_cast<std::uint16_t>(s.gatherHighMask[c] | (1u << l));
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        s.scatterZMask[k] = 0;
+        for (int e = 0; e < 16; ++e) {
+            const int f = 16 * k + e, v = f / 3, c = f % 3, l = laneOf[v];
+            s.scatterXY[k][e] = c == 2 ? 0 : l + 16 * c;
+            s.scatterZ[k][e] = c == 2 ? l : 0;
+            if (c == 2)
+                s.scatterZMask[k] = static_cast<std::uint16_t>(s.scatterZMask[k] | (1u << e));
+        }
+    }
+    return s;
+}
+
+// Points in order, and in the order the dual-quaternion blend's transpose leaves them.
+constexpr int kInOrder[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+constexpr int kTransposed[16] = {0, 2, 4, 6, 1, 3, 5, 7, 8, 10, 12, 14, 9, 11, 13, 15};
+constexpr PointShuffles kInOrderPoints = makePointShuffles(kInOrder);
+constexpr PointShuffles kTransposedPoints = makePointShuffles(kTransposed);
+
+// 16 points to x, y and z registers.
+INKRIG_AVX512_INLINE void loadPoints(const float* source, const PointShuffles& shuffles,
+                                     __m512 (&a)[3]) {
+    const __m512 p0 = _mm512_loadu_ps(source), p1 = _mm512_loadu_ps(source + 16),
+                 p2 = _mm512_loadu_ps(source + 32);
+    for (int c = 0; c < 3; ++c) {
+        const __m512 low = _mm512_permutex2var_ps(p0, _mm512_load_si512(shuffles.gatherLow[c]), p1);
+        a[c] = _mm512_mask_permutexvar_ps(low, shuffles.gatherHighMask[c],
+                                          _mm512_load_si512(shuffles.gatherHigh[c]), p2);
+    }
+}
+
+// x, y and z registers to 16 points.
+INKRIG_AVX512_INLINE void storePoints(float* target, const PointShuffles& shuffles,
+                                      const __m512 (&a)[3]) {
+    for (int k = 0; k < 3; ++k) {
+        const __m512 xy =
+            _mm512_permutex2var_ps(a[0], _mm512_load_si512(shuffles.scatterXY[k]), a[1]);
+        _mm512_storeu_ps(target + 16 * k,
+                         _mm512_mask_permutexvar_ps(xy, shuffles.scatterZMask[k],
+                                                    _mm512_load_si512(shuffles.scatterZ[k]), a[2]));
+    }
+}
+
+// Four vertices by linear blend skinning: the moved points as rowSums() leaves them and, when
+// kNormals, the turned (not yet normalised) normals likewise. Reads 4 floats at each vertex's
+// position and normal, so the fourth vertex must not be the array's last.
+template <bool kNormals>
+INKRIG_AVX512_INLINE void skinLinearFour(const PaddedMatrix* table, const std::uint16_t* joints,
+                                         const float* weights, const float* positions,
+                                         const float* normals, __m512& moved, __m512& turned) {
+    __m512 q[4], nq[4];
+    for (int i = 0; i < 4; ++i) {
+        const std::uint64_t j = jointsOf(joints + 4 * i);
+        const float* w = weights + 4 * i;
+        // The weights: three spread from one load, the fourth broadcast from memory (the load
+        // ports and the shuffle units are both close to their limits).
+        const __m512 spread = _mm512_broadcast_f32x4(_mm_loadu_ps(w));
+        const __m512 w0 = _mm512_permute_ps(spread, 0x00), w1 = _mm512_permute_ps(spread, 0x55),
+                     w2 = _mm512_permute_ps(spread, 0xaa), w3 = _mm512_set1_ps(w[3]);
+        // Two independent pairs, then their sum: a shorter dependency chain than four in a row.
+        // Unused slots have weight 0 and joint 0: blending them is cheaper than a branch.
+        const __m512 m01 =
+            _mm512_fmadd_ps(w1, jointRows(table, j, 1), _mm512_mul_ps(w0, jointRows(table, j, 0)));
+        const __m512 m23 =
+            _mm512_fmadd_ps(w3, jointRows(table, j, 3), _mm512_mul_ps(w2, jointRows(table, j, 2)));
+        const __m512 m = _mm512_add_ps(m01, m23);
+        // Each row times (x, y, z) with its translation kept in the fourth element: the row sums
+        // are the moved point. (The fourth float read is the next vertex's x; it is masked off.)
+        const __m512 p = _mm512_broadcast_f32x4(_mm_loadu_ps(positions + 3 * i));
+        q[i] = _mm512_mask_mul_ps(m, 0x7777, m, p);
+        if constexpr (kNormals) {
+            const __m512 n = _mm512_broadcast_f32x4(_mm_loadu_ps(normals + 3 * i));
+            nq[i] = _mm512_maskz_mul_ps(0x7777, m, n);
+        }
+    }
+    moved = rowSums(q);
+    if constexpr (kNormals)
+        turned = rowSums(nq);
+}
+
+// Sixteen vertices by linear blend skinning, with the reads of skinLinearFour(): writes the 48
+// floats of moved points, and leaves the turned normals as four skinLinearFour() results.
+template <bool kNormals>
+INKRIG_AVX512_INLINE void skinLinearSixteen(const PaddedMatrix* table, const std::uint16_t* joints,
+                                            const float* weights, const float* positions,
+                                            const float* normals, float* positionsOut,
+                                            __m512 (&turned)[4]) {
+    for (int g = 0; g < 4; ++g) {
+        __m512 moved;
+        skinLinearFour<kNormals>(table, joints + 16 * g, weights + 16 * g, positions + 12 * g,
+                                 kNormals ? normals + 12 * g : nullptr, moved, turned[g]);
+        _mm512_mask_storeu_ps(positionsOut + 12 * g, 0x0fff,
+                              _mm512_permutexvar_ps(lanesToPoints(), moved));
+    }
+}
+
+// Sixteen turned normals, as skinLinearSixteen() leaves them, normalised: 48 floats.
+INKRIG_AVX512_INLINE void storeNormals(const __m512 (&n)[4], float* normalsOut) {
+    // The four groups' x lanes to one register, and so for y and z: all 16 lanes busy.
+    const __m512 t01 = _mm512_shuffle_f32x4(n[0], n[1], 0x44),
+                 t23 = _mm512_shuffle_f32x4(n[2], n[3], 0x44);
+    const __m512 z01 = _mm512_shuffle_f32x4(n[0], n[1], 0xaa),
+                 z23 = _mm512_shuffle_f32x4(n[2], n[3], 0xaa);
+    __m512 a[3] = {_mm512_shuffle_f32x4(t01, t23, 0x88), _mm512_shuffle_f32x4(t01, t23, 0xdd),
+                   _mm512_shuffle_f32x4(z01, z23, 0x88)};
+    const __m512 length2 = _mm512_max_ps(
+        _mm512_fmadd_ps(a[0], a[0], _mm512_fmadd_ps(a[1], a[1], _mm512_mul_ps(a[2], a[2]))),
+        _mm512_set1_ps(1e-30f));
+    // 1/√ to 14 bits, then one Newton step: to within a few units in the last place.
+    const __m512 estimate = _mm512_rsqrt14_ps(length2);
+    const __m512 inverse = _mm512_mul_ps(
+        estimate, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_set1_ps(0.5f), length2),
+                                   _mm512_mul_ps(estimate, estimate), _mm512_set1_ps(1.5f)));
+    for (int c = 0; c < 3; ++c)
+        a[c] = _mm512_mul_ps(a[c], inverse);
+    storePoints(normalsOut, kInOrderPoints, a);
+}
+
+template <bool kNormals>
+INKRIG_AVX512 void skinLinearManyJoints(const SkinningMesh& mesh, const PaddedMatrix* table,
+                                        float* positionsOut, float* normalsOut) {
+    const size_t count = mesh.vertexCount();
+    if (count == 0)
+        return;
+    const auto* joints = reinterpret_cast<const std::uint16_t*>(mesh.joints.data());
+    const auto* weights = reinterpret_cast<const float*>(mesh.weights.data());
+    const float* positions = mesh.positions.data();
+    const float* normals = mesh.normals.data();
+    // Blocks of sixteen whose 16-byte reads stay inside the arrays: all but the last vertex.
+    // A block's normals are finished after the next block's blending is under way: their long
+    // chain of dependent steps then hides behind independent work.
+    const size_t blocks = (count - 1) / 16;
+    __m512 turned[4], pending[4];
+    for (size_t b = 0; b < blocks; ++b) {
+        skinLinearSixteen<kNormals>(table, joints + 64 * b, weights + 64 * b, positions + 48 * b,
+                                    kNormals ? normals + 48 * b : nullptr, positionsOut + 48 * b,
+                                    turned);
+        if constexpr (kNormals) {
+            if (b > 0)
+                storeNormals(pending, normalsOut + 48 * (b - 1));
+            for (int g = 0; g < 4; ++g)
+                pending[g] = turned[g];
+        }
+    }
+    if constexpr (kNormals)
+        if (blocks > 0)
+            storeNormals(pending, normalsOut + 48 * (blocks - 1));
+    // The last 1 to 16 vertices, through padded copies (weight 0 for the padding).
+    const size_t first = 16 * blocks, rest = count - first;
+    alignas(64) std::uint16_t tailJoints[64] = {};
+    alignas(64) float tailWeights[64] = {}, tailPositions[52] = {}, tailNormals[52] = {};
+    alignas(64) float outPositions[48], outNormals[48];
+    std::memcpy(tailJoints, joints + 4 * first, rest * 4 * sizeof(std::uint16_t));
+    std::memcpy(tailWeights, weights + 4 * first, rest * 4 * sizeof(float));
+    std::memcpy(tailPositions, positions + 3 * first, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(tailNormals, normals + 3 * first, rest * 3 * sizeof(float));
+    skinLinearSixteen<kNormals>(table, tailJoints, tailWeights, tailPositions, tailNormals,
+                                outPositions, turned);
+    std::memcpy(positionsOut + 3 * first, outPositions, rest * 3 * sizeof(float));
+    if constexpr (kNormals) {
+        storeNormals(turned, outNormals);
+        std::memcpy(normalsOut + 3 * first, outNormals, rest * 3 * sizeof(float));
+    }
+}
+
+// ---- At most 32 joints ----------------------------------------------------------------------
+//
+// With few joints, each of the 12 matrix elements of every joint fits one pair of registers,
+// and a two-table permute fetches that element for the influences of 16 vertices at once:
+// sixteen vertices are skinned in SoA registers with no per-vertex matrix loads at all.
+
+constexpr size_t kFewJoints = 32;
+
+// Element e (row-major, 3×4) of joint j at values[e][j]; zeros past the last joint.
+struct alignas(64) TransposedMatrices {
+    float values[12][kFewJoints];
+};
+
+TransposedMatrices transposedMatrices(std::span<const SkinMatrix> matrices) {
+    TransposedMatrices t{};
+    for (size_t j = 0; j < matrices.size(); ++j)
+        for (int e = 0; e < 12; ++e)
+            t.values[e][j] = matrices[j](e / 4, e % 4);
+    return t;
+}
+
+// Lane l of the SoA registers holds vertex kInfluenceOrder[l] of the 16: the order a 4×4
+// transpose within 128-bit lanes leaves four 4-vertex registers in.
+constexpr int kInfluenceOrder[16] = {0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15};
+constexpr PointShuffles kInfluencePoints = makePointShuffles(kInfluenceOrder);
+
+// Sixteen vertices by linear blend skinning with the joints' matrices in `table`: reads and
+// writes exactly the sixteen vertices' data.
+template <bool kNormals>
+INKRIG_AVX512_INLINE void skinLinearFewSixteen(const TransposedMatrices& table,
+                                               const std::uint16_t* joints, const float* weights,
+                                               const float* positions, const float* normals,
+                                               float* positionsOut, float* normalsOut) {
+    // Joint indices and weights of influence k in register k, one lane per vertex.
+    __m512 loaded[4], w[4], joint[4];
+    for (int a = 0; a < 4; ++a)
+        loaded[a] = _mm512_castsi512_ps(_mm512_cvtepu16_epi32(
+            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(joints + 16 * a))));
+    transposeLanes(loaded, joint);
+    for (int a = 0; a < 4; ++a)
+        loaded[a] = _mm512_loadu_ps(weights + 16 * a);
+    transposeLanes(loaded, w);
+    __m512i index[4];
+    for (int k = 0; k < 4; ++k)
+        index[k] = _mm512_castps_si512(joint[k]);
+    __m512 p[3], n[3], moved[3], turned[3];
+    loadPoints(positions, kInfluencePoints, p);
+    if constexpr (kNormals)
+        loadPoints(normals, kInfluencePoints, n);
+    for (int r = 0; r < 3; ++r) {
+        __m512 m[4];
+        for (int c = 0; c < 4; ++c) {
+            const float* element = table.values[4 * r + c];
+            const __m512 low = _mm512_load_ps(element), high = _mm512_load_ps(element + 16);
+            // Unused slots have weight 0 and joint 0: blending them is cheaper than a branch.
+            m[c] = _mm512_add_ps(
+                _mm512_fmadd_ps(w[1], _mm512_permutex2var_ps(low, index[1], high),
+                                _mm512_mul_ps(w[0], _mm512_permutex2var_ps(low, index[0], high))),
+                _mm512_fmadd_ps(w[3], _mm512_permutex2var_ps(low, index[3], high),
+                                _mm512_mul_ps(w[2], _mm512_permutex2var_ps(low, index[2], high))));
+        }
+        moved[r] = _mm512_fmadd_ps(m[0], p[0],
+                                   _mm512_fmadd_ps(m[1], p[1], _mm512_fmadd_ps(m[2], p[2], m[3])));
+        if constexpr (kNormals)
+            turned[r] =
+                _mm512_fmadd_ps(m[0], n[0], _mm512_fmadd_ps(m[1], n[1], _mm512_mul_ps(m[2], n[2])));
+    }
+    storePoints(positionsOut, kInfluencePoints, moved);
+    if constexpr (kNormals) {
+        const __m512 length2 = _mm512_max_ps(
+            _mm512_fmadd_ps(
+                turned[0], turned[0],
+                _mm512_fmadd_ps(turned[1], turned[1], _mm512_mul_ps(turned[2], turned[2]))),
+            _mm512_set1_ps(1e-30f));
+        // 1/√ to 14 bits, then one Newton step: to within a few units in the last place.
+        const __m512 estimate = _mm512_rsqrt14_ps(length2);
+        const __m512 inverse = _mm512_mul_ps(
+            estimate, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_set1_ps(0.5f), length2),
+                                       _mm512_mul_ps(estimate, estimate), _mm512_set1_ps(1.5f)));
+        for (int c = 0; c < 3; ++c)
+            turned[c] = _mm512_mul_ps(turned[c], inverse);
+        storePoints(normalsOut, kInfluencePoints, turned);
+    }
+}
+
+template <bool kNormals>
+INKRIG_AVX512 void skinLinearFewJoints(const SkinningMesh& mesh, const TransposedMatrices& table,
+                                       float* positionsOut, float* normalsOut) {
+    const size_t count = mesh.vertexCount();
+    const auto* joints = reinterpret_cast<const std::uint16_t*>(mesh.joints.data());
+    const auto* weights = reinterpret_cast<const float*>(mesh.weights.data());
+    const float* positions = mesh.positions.data();
+    const float* normals = mesh.normals.data();
+    const size_t blocks = count / 16;
+    for (size_t b = 0; b < blocks; ++b)
+        skinLinearFewSixteen<kNormals>(table, joints + 64 * b, weights + 64 * b, positions + 48 * b,
+                                       kNormals ? normals + 48 * b : nullptr, positionsOut + 48 * b,
+                                       kNormals ? normalsOut + 48 * b : nullptr);
+    const size_t first = 16 * blocks, rest = count - first;
+    if (rest == 0)
+        return;
+    // The last vertices through padded copies (weight 0 for the padding).
+    alignas(64) std::uint16_t tailJoints[64] = {};
+    alignas(64) float tailWeights[64] = {}, tailPositions[48] = {}, tailNormals[48] = {};
+    alignas(64) float outPositions[48], outNormals[48];
+    std::memcpy(tailJoints, joints + 4 * first, rest * 4 * sizeof(std::uint16_t));
+    std::memcpy(tailWeights, weights + 4 * first, rest * 4 * sizeof(float));
+    std::memcpy(tailPositions, positions + 3 * first, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(tailNormals, normals + 3 * first, rest * 3 * sizeof(float));
+    skinLinearFewSixteen<kNormals>(table, tailJoints, tailWeights, tailPositions, tailNormals,
+                                   outPositions, outNormals);
+    std::memcpy(positionsOut + 3 * first, outPositions, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(normalsOut + 3 * first, outNormals, rest * 3 * sizeof(float));
+}
+
+// One joint's dual quaternion (real x y z w, dual x y z w), aligned to load as one register.
+struct alignas(32) PaddedDualQuaternion {
+    float values[8];
+};
+
+// Row j0 holds every joint's dual quaternion negated where its rotation is on the far side of
+// joint j0's (a negative real-part dot product): blending a vertex whose first joint is j0 then
+// takes the shorter arc with no per-vertex sign test.
+void signedPairs(const std::vector<float>& quaternions, size_t joints,
+                 std::vector<PaddedDualQuaternion>& pairs) {
+    pairs.resize(joints * joints);
+    for (size_t a = 0; a < joints; ++a) {
+        const float* qa = quaternions.data() + 8 * a;
+        for (size_t b = 0; b < joints; ++b) {
+            const float* qb = quaternions.data() + 8 * b;
+            const float dot = qa[0] * qb[0] + qa[1] * qb[1] + qa[2] * qb[2] + qa[3] * qb[3];
+            const float sign = dot < 0.0f ? -1.0f : 1.0f;
+            for (int c = 0; c < 8; ++c)
+                pairs[a * joints + b].values[c] = sign * qb[c];
+        }
+    }
+}
+
+// Influence k's dual quaternion from a row of the signed pair table.
+INKRIG_AVX512_INLINE __m256 jointDualQuaternion(const PaddedDualQuaternion* row,
+                                                std::uint64_t joints, int k) {
+    return _mm256_load_ps(row[(joints >> (16 * k)) & 0xffff].values);
+}
+
+// a turned by the unit quaternion r, then moved by t: a + 2 r × (r × a + rw a) + t.
+INKRIG_AVX512_INLINE void rotate(const __m512 (&r)[4], const __m512 (&a)[3], const __m512* t,
+                                 __m512 (&out)[3]) {
+    const __m512 cx =
+        _mm512_fmadd_ps(r[3], a[0], _mm512_fmsub_ps(r[1], a[2], _mm512_mul_ps(r[2], a[1])));
+    const __m512 cy =
+        _mm512_fmadd_ps(r[3], a[1], _mm512_fmsub_ps(r[2], a[0], _mm512_mul_ps(r[0], a[2])));
+    const __m512 cz =
+        _mm512_fmadd_ps(r[3], a[2], _mm512_fmsub_ps(r[0], a[1], _mm512_mul_ps(r[1], a[0])));
+    const __m512 two = _mm512_set1_ps(2.0f);
+    out[0] = _mm512_fmadd_ps(two, _mm512_fmsub_ps(r[1], cz, _mm512_mul_ps(r[2], cy)), a[0]);
+    out[1] = _mm512_fmadd_ps(two, _mm512_fmsub_ps(r[2], cx, _mm512_mul_ps(r[0], cz)), a[1]);
+    out[2] = _mm512_fmadd_ps(two, _mm512_fmsub_ps(r[0], cy, _mm512_mul_ps(r[1], cx)), a[2]);
+    if (t)
+        for (int c = 0; c < 3; ++c)
+            out[c] = _mm512_add_ps(out[c], t[c]);
+}
+
+// Sixteen vertices' blended dual quaternions, unnormalised: register c of r (and of d) holds
+// component c of all sixteen, vertex kTransposed[l] in lane l.
+INKRIG_AVX512_INLINE void blendDualQuaternions(const PaddedDualQuaternion* pairs, size_t jointCount,
+                                               const std::uint16_t* joints, const float* weights,
+                                               __m512 (&r)[4], __m512 (&d)[4]) {
+    // Blend: one 8-float register per vertex, two vertices to a 16-float register.
+    __m512 z[8];
+    for (int p = 0; p < 8; ++p) {
+        __m256 b[2];
+        for (int h = 0; h < 2; ++h) {
+            const int v = 2 * p + h;
+            const std::uint64_t j = jointsOf(joints + 4 * v);
+            const PaddedDualQuaternion* row = pairs + (j & 0xffff) * jointCount;
+            const float* w = weights + 4 * v;
+            const __m256 b01 = _mm256_fmadd_ps(
+                _mm256_set1_ps(w[1]), jointDualQuaternion(row, j, 1),
+                _mm256_mul_ps(_mm256_set1_ps(w[0]), jointDualQuaternion(row, j, 0)));
+            const __m256 b23 = _mm256_fmadd_ps(
+                _mm256_set1_ps(w[3]), jointDualQuaternion(row, j, 3),
+                _mm256_mul_ps(_mm256_set1_ps(w[2]), jointDualQuaternion(row, j, 2)));
+            b[h] = _mm256_add_ps(b01, b23);
+        }
+        z[p] = _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(b[0])),
+                                                   _mm256_castps_pd(b[1]), 1));
+    }
+    // Transpose: first 4×4 within 128-bit lanes, then the lanes.
+    __m512 u[2][4];
+    transposeLanes({z[0], z[1], z[2], z[3]}, u[0]);
+    transposeLanes({z[4], z[5], z[6], z[7]}, u[1]);
+    for (int c = 0; c < 4; ++c) {
+        r[c] = _mm512_shuffle_f32x4(u[0][c], u[1][c], 0x88);
+        d[c] = _mm512_shuffle_f32x4(u[0][c], u[1][c], 0xdd);
+    }
+}
+
+// Sixteen vertices moved by their blended dual quaternions, r and d with the vertices in `order`
+// (all reads and writes inside the 16).
+template <bool kNormals>
+INKRIG_AVX512_INLINE void moveByDualQuaternions(__m512 (&r)[4], __m512 (&d)[4],
+                                                const PointShuffles& order, const float* positions,
+                                                const float* normals, float* positionsOut,
+                                                float* normalsOut) {
+    // Normalise by the real part's length (exact square root: skinning must not drift).
+    __m512 norm2 = _mm512_mul_ps(r[0], r[0]);
+    for (int c = 1; c < 4; ++c)
+        norm2 = _mm512_fmadd_ps(r[c], r[c], norm2);
+    const __mmask16 safe = _mm512_cmp_ps_mask(norm2, _mm512_set1_ps(1e-24f), _CMP_GT_OQ);
+    const __m512 one = _mm512_set1_ps(1.0f);
+    const __m512 inverse = _mm512_mask_div_ps(one, safe, one, _mm512_sqrt_ps(norm2));
+    for (int c = 0; c < 4; ++c) {
+        r[c] = _mm512_mul_ps(r[c], inverse);
+        d[c] = _mm512_mul_ps(d[c], inverse);
+    }
+    // Translation 2 (rw d − dw r + r × d).
+    const __m512 two = _mm512_set1_ps(2.0f);
+    const __m512 t[3] = {
+        _mm512_mul_ps(
+            two, _mm512_fmadd_ps(
+                     r[3], d[0],
+                     _mm512_fnmadd_ps(d[3], r[0],
+                                      _mm512_fmsub_ps(r[1], d[2], _mm512_mul_ps(r[2], d[1]))))),
+        _mm512_mul_ps(
+            two, _mm512_fmadd_ps(
+                     r[3], d[1],
+                     _mm512_fnmadd_ps(d[3], r[1],
+                                      _mm512_fmsub_ps(r[2], d[0], _mm512_mul_ps(r[0], d[2]))))),
+        _mm512_mul_ps(
+            two, _mm512_fmadd_ps(
+                     r[3], d[2],
+                     _mm512_fnmadd_ps(d[3], r[2],
+                                      _mm512_fmsub_ps(r[0], d[1], _mm512_mul_ps(r[1], d[0]))))),
+    };
+    __m512 a[3], moved[3];
+    loadPoints(positions, order, a);
+    rotate(r, a, t, moved);
+    storePoints(positionsOut, order, moved);
+    if constexpr (kNormals) {
+        loadPoints(normals, order, a);
+        rotate(r, a, nullptr, moved);
+        storePoints(normalsOut, order, moved);
+    }
+}
+
+template <bool kNormals>
+INKRIG_AVX512 void skinDualQuaternionManyJoints(const SkinningMesh& mesh,
+                                                const PaddedDualQuaternion* pairs,
+                                                size_t jointCount, float* positionsOut,
+                                                float* normalsOut) {
+    const size_t count = mesh.vertexCount();
+    const auto* joints = reinterpret_cast<const std::uint16_t*>(mesh.joints.data());
+    const auto* weights = reinterpret_cast<const float*>(mesh.weights.data());
+    const float* positions = mesh.positions.data();
+    const float* normals = mesh.normals.data();
+    // A block is blended while the one before is applied: each is a long chain of dependent
+    // steps, which then overlap.
+    const size_t blocks = count / 16;
+    __m512 r[4], d[4], pendingR[4], pendingD[4];
+    for (size_t b = 0; b < blocks; ++b) {
+        blendDualQuaternions(pairs, jointCount, joints + 64 * b, weights + 64 * b, r, d);
+        if (b > 0)
+            moveByDualQuaternions<kNormals>(
+                pendingR, pendingD, kTransposedPoints, positions + 48 * (b - 1),
+                kNormals ? normals + 48 * (b - 1) : nullptr, positionsOut + 48 * (b - 1),
+                kNormals ? normalsOut + 48 * (b - 1) : nullptr);
+        for (int c = 0; c < 4; ++c) {
+            pendingR[c] = r[c];
+            pendingD[c] = d[c];
+        }
+    }
+    if (blocks > 0)
+        moveByDualQuaternions<kNormals>(
+            pendingR, pendingD, kTransposedPoints, positions + 48 * (blocks - 1),
+            kNormals ? normals + 48 * (blocks - 1) : nullptr, positionsOut + 48 * (blocks - 1),
+            kNormals ? normalsOut + 48 * (blocks - 1) : nullptr);
+    const size_t first = 16 * blocks, rest = count - first;
+    if (rest == 0)
+        return;
+    // The last vertices through padded copies (weight 0 for the padding).
+    alignas(64) std::uint16_t tailJoints[64] = {};
+    alignas(64) float tailWeights[64] = {}, tailPositions[48] = {}, tailNormals[48] = {};
+    alignas(64) float outPositions[48], outNormals[48];
+    std::memcpy(tailJoints, joints + 4 * first, rest * 4 * sizeof(std::uint16_t));
+    std::memcpy(tailWeights, weights + 4 * first, rest * 4 * sizeof(float));
+    std::memcpy(tailPositions, positions + 3 * first, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(tailNormals, normals + 3 * first, rest * 3 * sizeof(float));
+    blendDualQuaternions(pairs, jointCount, tailJoints, tailWeights, r, d);
+    moveByDualQuaternions<kNormals>(r, d, kTransposedPoints, tailPositions, tailNormals,
+                                    outPositions, outNormals);
+    std::memcpy(positionsOut + 3 * first, outPositions, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(normalsOut + 3 * first, outNormals, rest * 3 * sizeof(float));
+}
+
+// Dual-quaternion skinning with at most 32 joints, as skinLinearFewJoints(): the eight
+// components of every joint's dual quaternion in a pair of registers each, and for every joint
+// a bit per joint whose rotation is on its far side.
+struct alignas(64) TransposedDualQuaternions {
+    float values[8][kFewJoints];
+    std::uint32_t farSide[kFewJoints];  // bit b of row a: dot(real a, real b) < 0
+};
+
+TransposedDualQuaternions transposedDualQuaternions(const std::vector<float>& quaternions,
+                                                    size_t joints) {
+    TransposedDualQuaternions t{};
+    for (size_t a = 0; a < joints; ++a) {
+        const float* qa = quaternions.data() + 8 * a;
+        for (int c = 0; c < 8; ++c)
+            t.values[c][a] = qa[c];
+        for (size_t b = 0; b < joints; ++b) {
+            const float* qb = quaternions.data() + 8 * b;
+            if (qa[0] * qb[0] + qa[1] * qb[1] + qa[2] * qb[2] + qa[3] * qb[3] < 0.0f)
+                t.farSide[a] |= 1u << b;
+        }
+    }
+    return t;
+}
+
+// Sixteen vertices' blended dual quaternions, unnormalised, vertex kInfluenceOrder[l] in lane l.
+INKRIG_AVX512_INLINE void blendFewDualQuaternions(const TransposedDualQuaternions& table,
+                                                  const std::uint16_t* joints, const float* weights,
+                                                  __m512 (&r)[4], __m512 (&d)[4]) {
+    __m512 loaded[4], w[4], joint[4];
+    for (int a = 0; a < 4; ++a)
+        loaded[a] = _mm512_castsi512_ps(_mm512_cvtepu16_epi32(
+            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(joints + 16 * a))));
+    transposeLanes(loaded, joint);
+    for (int a = 0; a < 4; ++a)
+        loaded[a] = _mm512_loadu_ps(weights + 16 * a);
+    transposeLanes(loaded, w);
+    __m512i index[4];
+    for (int k = 0; k < 4; ++k)
+        index[k] = _mm512_castps_si512(joint[k]);
+    // Blend along the shorter arc: a joint on the far side of the first joint counts negated.
+    const __m512i farSide = _mm512_permutex2var_epi32(_mm512_load_si512(table.farSide), index[0],
+                                                      _mm512_load_si512(table.farSide + 16));
+    for (int k = 1; k < 4; ++k) {
+        const __mmask16 far =
+            _mm512_test_epi32_mask(_mm512_srlv_epi32(farSide, index[k]), _mm512_set1_epi32(1));
+        w[k] = _mm512_mask_sub_ps(w[k], far, _mm512_setzero_ps(), w[k]);
+    }
+    __m512 q[8];
+    for (int c = 0; c < 8; ++c) {
+        const __m512 low = _mm512_load_ps(table.values[c]),
+                     high = _mm512_load_ps(table.values[c] + 16);
+        q[c] = _mm512_add_ps(
+            _mm512_fmadd_ps(w[1], _mm512_permutex2var_ps(low, index[1], high),
+                            _mm512_mul_ps(w[0], _mm512_permutex2var_ps(low, index[0], high))),
+            _mm512_fmadd_ps(w[3], _mm512_permutex2var_ps(low, index[3], high),
+                            _mm512_mul_ps(w[2], _mm512_permutex2var_ps(low, index[2], high))));
+    }
+    for (int c = 0; c < 4; ++c) {
+        r[c] = q[c];
+        d[c] = q[4 + c];
+    }
+}
+
+template <bool kNormals>
+INKRIG_AVX512 void skinDualQuaternionFewJoints(const SkinningMesh& mesh,
+                                               const TransposedDualQuaternions& table,
+                                               float* positionsOut, float* normalsOut) {
+    const size_t count = mesh.vertexCount();
+    const auto* joints = reinterpret_cast<const std::uint16_t*>(mesh.joints.data());
+    const auto* weights = reinterpret_cast<const float*>(mesh.weights.data());
+    const float* positions = mesh.positions.data();
+    const float* normals = mesh.normals.data();
+    // A block is blended while the one before is moved, as in skinDualQuaternionManyJoints().
+    const size_t blocks = count / 16;
+    __m512 r[4], d[4], pendingR[4], pendingD[4];
+    for (size_t b = 0; b < blocks; ++b) {
+        blendFewDualQuaternions(table, joints + 64 * b, weights + 64 * b, r, d);
+        if (b > 0)
+            moveByDualQuaternions<kNormals>(
+                pendingR, pendingD, kInfluencePoints, positions + 48 * (b - 1),
+                kNormals ? normals + 48 * (b - 1) : nullptr, positionsOut + 48 * (b - 1),
+                kNormals ? normalsOut + 48 * (b - 1) : nullptr);
+        for (int c = 0; c < 4; ++c) {
+            pendingR[c] = r[c];
+            pendingD[c] = d[c];
+        }
+    }
+    if (blocks > 0)
+        moveByDualQuaternions<kNormals>(
+            pendingR, pendingD, kInfluencePoints, positions + 48 * (blocks - 1),
+            kNormals ? normals + 48 * (blocks - 1) : nullptr, positionsOut + 48 * (blocks - 1),
+            kNormals ? normalsOut + 48 * (blocks - 1) : nullptr);
+    const size_t first = 16 * blocks, rest = count - first;
+    if (rest == 0)
+        return;
+    // The last vertices through padded copies (weight 0 for the padding).
+    alignas(64) std::uint16_t tailJoints[64] = {};
+    alignas(64) float tailWeights[64] = {}, tailPositions[48] = {}, tailNormals[48] = {};
+    alignas(64) float outPositions[48], outNormals[48];
+    std::memcpy(tailJoints, joints + 4 * first, rest * 4 * sizeof(std::uint16_t));
+    std::memcpy(tailWeights, weights + 4 * first, rest * 4 * sizeof(float));
+    std::memcpy(tailPositions, positions + 3 * first, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(tailNormals, normals + 3 * first, rest * 3 * sizeof(float));
+    blendFewDualQuaternions(table, tailJoints, tailWeights, r, d);
+    moveByDualQuaternions<kNormals>(r, d, kInfluencePoints, tailPositions, tailNormals,
+                                    outPositions, outNormals);
+    std::memcpy(positionsOut + 3 * first, outPositions, rest * 3 * sizeof(float));
+    if constexpr (kNormals)
+        std::memcpy(normalsOut + 3 * first, outNormals, rest * 3 * sizeof(float));
+}
+
+#pragma GCC diagnostic pop
 #endif
 
 // Each joint's motion as a unit dual quaternion, 8 floats: real part r, dual part ½ t r.
@@ -309,47 +957,8 @@ void skinLinearGeneric(const SkinningMesh& mesh, std::span<const SkinMatrix> mat
     }
 }
 
-}  // namespace
-
-SkinningMesh SkinningMesh::from(const geometry::Surface& surface, const SkinWeights& weights) {
-    SkinningMesh mesh;
-    mesh.positions.reserve(surface.positions.size() * 3);
-    mesh.normals.reserve(surface.normals.size() * 3);
-    for (const auto& p : surface.positions)
-        for (int k = 0; k < 3; ++k)
-            mesh.positions.push_back(static_cast<float>(p[k]));
-    for (const auto& n : surface.normals)
-        for (int k = 0; k < 3; ++k)
-            mesh.normals.push_back(static_cast<float>(n[k]));
-    mesh.joints = weights.joints;
-    mesh.weights = weights.weights;
-    return mesh;
-}
-
-void skinLinear(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices, float* positionsOut,
-                float* normalsOut) {
-#if INKRIG_SKIN_AVX2
-    if (hasAvx2()) {
-        const std::vector<float> columns = paddedColumns(matrices);
-        if (hasAvx512())
-            skinLinearAvx512(mesh, columns.data(), positionsOut, normalsOut);
-        else
-            skinLinearAvx2(mesh, columns.data(), positionsOut, normalsOut);
-        return;
-    }
-#endif
-    skinLinearGeneric(mesh, matrices, positionsOut, normalsOut);
-}
-
-void skinDualQuaternion(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices,
-                        float* positionsOut, float* normalsOut) {
-    const std::vector<float> quaternions = dualQuaternions(matrices);
-#if INKRIG_SKIN_AVX2
-    if (hasAvx2()) {
-        skinDualQuaternionAvx2(mesh, quaternions.data(), positionsOut, normalsOut);
-        return;
-    }
-#endif
+void skinDualQuaternionGeneric(const SkinningMesh& mesh, const std::vector<float>& quaternions,
+                               float* positionsOut, float* normalsOut) {
     const size_t count = mesh.vertexCount();
     auto part = [&](int joint, int offset) {
         return Eigen::Map<const Eigen::Vector4f>(quaternions.data() + 8 * joint + offset);
@@ -377,6 +986,94 @@ void skinDualQuaternion(const SkinningMesh& mesh, std::span<const SkinMatrix> ma
             Eigen::Map<Eigen::Vector3f>(normalsOut + 3 * v) = (r * n).normalized();
         }
     }
+}
+
+}  // namespace
+
+SkinningMesh SkinningMesh::from(const geometry::Surface& surface, const SkinWeights& weights) {
+    SkinningMesh mesh;
+    mesh.positions.reserve(surface.positions.size() * 3);
+    mesh.normals.reserve(surface.normals.size() * 3);
+    for (const auto& p : surface.positions)
+        for (int k = 0; k < 3; ++k)
+            mesh.positions.push_back(static_cast<float>(p[k]));
+    for (const auto& n : surface.normals)
+        for (int k = 0; k < 3; ++k)
+            mesh.normals.push_back(static_cast<float>(n[k]));
+    mesh.joints = weights.joints;
+    mesh.weights = weights.weights;
+    return mesh;
+}
+
+void skinLinear(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices, float* positionsOut,
+                float* normalsOut, [[maybe_unused]] SkinKernel kernel) {
+    if (mesh.vertexCount() == 0)
+        return;
+#if INKRIG_SKIN_AVX2
+    const bool avx512 = kernel == SkinKernel::Best && hasAvx512();
+    if (avx512 && matrices.size() <= kFewJoints) {
+        const TransposedMatrices table = transposedMatrices(matrices);
+        if (normalsOut)
+            skinLinearFewJoints<true>(mesh, table, positionsOut, normalsOut);
+        else
+            skinLinearFewJoints<false>(mesh, table, positionsOut, nullptr);
+        return;
+    }
+    if (avx512) {
+        const std::vector<PaddedMatrix> rows = paddedRows(matrices);
+        if (normalsOut)
+            skinLinearManyJoints<true>(mesh, rows.data(), positionsOut, normalsOut);
+        else
+            skinLinearManyJoints<false>(mesh, rows.data(), positionsOut, nullptr);
+        return;
+    }
+    if (kernel != SkinKernel::Generic && hasAvx2()) {
+        const std::vector<PaddedMatrix> columns = paddedColumns(matrices);
+        skinLinearAvx2(mesh, columns.data()->values, positionsOut, normalsOut);
+        return;
+    }
+#endif
+    skinLinearGeneric(mesh, matrices, positionsOut, normalsOut);
+}
+
+void skinDualQuaternion(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices,
+                        float* positionsOut, float* normalsOut,
+                        [[maybe_unused]] SkinKernel kernel) {
+    const size_t count = mesh.vertexCount();
+    if (count == 0)
+        return;
+    const std::vector<float> quaternions = dualQuaternions(matrices);
+#if INKRIG_SKIN_AVX2
+    const size_t jointCount = matrices.size();
+    const bool avx512 = kernel == SkinKernel::Best && hasAvx512();
+    if (avx512 && jointCount <= kFewJoints) {
+        const TransposedDualQuaternions table = transposedDualQuaternions(quaternions, jointCount);
+        if (normalsOut)
+            skinDualQuaternionFewJoints<true>(mesh, table, positionsOut, normalsOut);
+        else
+            skinDualQuaternionFewJoints<false>(mesh, table, positionsOut, nullptr);
+        return;
+    }
+    // The signed pair table has a row per joint: worth building while it is small next to the
+    // mesh.
+    if (avx512 && jointCount * jointCount <= count / 4) {
+        // Reused between calls, as is the AVX2 kernel's blend buffer.
+        thread_local std::vector<PaddedDualQuaternion> pairs;
+        signedPairs(quaternions, jointCount, pairs);
+        if (normalsOut)
+            skinDualQuaternionManyJoints<true>(mesh, pairs.data(), jointCount, positionsOut,
+                                               normalsOut);
+        else
+            skinDualQuaternionManyJoints<false>(mesh, pairs.data(), jointCount, positionsOut,
+                                                nullptr);
+        return;
+    }
+    if (kernel != SkinKernel::Generic && hasAvx2()) {
+        skinDualQuaternionAvx2(mesh, quaternions.data(), positionsOut, normalsOut);
+        return;
+    }
+#endif
+    skinDualQuaternionGeneric(mesh, quaternions, positionsOut, normalsOut);
 }
 
 }  // namespace inkrig::rig

@@ -25,16 +25,25 @@ struct SkinningMesh {
     static SkinningMesh from(const geometry::Surface& surface, const SkinWeights& weights);
 };
 
+/// Which code skinLinear() and skinDualQuaternion() run. All give the same results to within
+/// float rounding; the choice is for tests and benchmarks.
+enum class SkinKernel {
+    Best,     ///< the fastest the processor supports (AVX-512, else AVX2, else Generic)
+    Avx2,     ///< AVX2 even where AVX-512 is available; Generic where AVX2 is not
+    Generic,  ///< the portable code
+};
+
 /// Linear blend skinning, the paper's equation (1): v̄ = Σ wᵢ Mᵢ Lᵢ⁻¹ v with the matrices from
 /// skinningMatrices(). Writes #V×3 positions and, when `normalsOut` is not null, #V×3 unit
 /// normals. The joint indices must be valid for `matrices`.
 void skinLinear(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices, float* positionsOut,
-                float* normalsOut = nullptr);
+                float* normalsOut = nullptr, SkinKernel kernel = SkinKernel::Best);
 
 /// Dual-quaternion skinning (Kavan et al.): blends rigid motions instead of matrices, so
 /// twisted joints keep their volume. Same arguments as skinLinear(); the matrices must be
 /// rigid (they are, from skinningMatrices()).
 void skinDualQuaternion(const SkinningMesh& mesh, std::span<const SkinMatrix> matrices,
-                        float* positionsOut, float* normalsOut = nullptr);
+                        float* positionsOut, float* normalsOut = nullptr,
+                        SkinKernel kernel = SkinKernel::Best);
 
 }  // namespace inkrig::rig
