@@ -1,6 +1,7 @@
 add_subdirectory(support)
 add_subdirectory(geometry)
 add_subdirectory(rig)
+add_subdirectory(anim)
 add_subdirectory(io)
 add_subdirectory(document)
 add_subdirectory(viewport)

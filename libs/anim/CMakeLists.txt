@@ -1,0 +1,4 @@
+inkrig_add_library(anim SOURCES
+  src/clip.cpp
+  src/track.cpp)
+target_link_libraries(inkrig_anim PUBLIC inkrig::rig)

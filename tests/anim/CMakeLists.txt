@@ -1,0 +1,1 @@
+inkrig_add_test(anim tracks SOURCES tst_tracks.cpp LIBS inkrig::anim)
