@@ -2,16 +2,22 @@
 #include <numbers>
 
 #include <QApplication>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPointingDevice>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QTabletEvent>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include "document_fingerprint.h"
+#include "figure_strokes.h"
+#include "inkrig/document/project_file.h"
 #include "main_window.h"
 
 using namespace inkrig;
@@ -290,6 +296,27 @@ private slots:
                           Qt::NoScrollPhase, false);
         QApplication::sendEvent(&view(), &wheel);
         QVERIFY(view().camera().distance < distance);
+    }
+
+    void offersToRecoverWorkAfterACrash() {
+        // A recovery file left by a session that crashed: nobody holds its lock.
+        document::Project project;
+        project.strokes.push_back({1, test::figureStrokes().front()});
+        const QString recovery =
+            QDir(MainWindow::recoveryDirectory()).filePath("session-1-1.inkrig-recovery");
+        QVERIFY(document::saveProjectFile(project, recovery, false, "/somewhere/figure.inkrig"));
+        MainWindow restarted;
+        QTimer::singleShot(100, [] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (box)
+                box->button(QMessageBox::Yes)->click();
+        });
+        restarted.offerRecovery();
+        QCOMPARE(restarted.document().strokes().size(), size_t(1));
+        QCOMPARE(restarted.document().filePath(), QString("/somewhere/figure.inkrig"));
+        QVERIFY(!restarted.document().undoStack().isClean());
+        QVERIFY(!QFile::exists(recovery));
+        restarted.document().undoStack().setClean();
     }
 
     void parametersPanelChangesAreUndoable() {
