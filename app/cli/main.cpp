@@ -2,13 +2,13 @@
 #include <cstdio>
 #include <exception>
 
-#include <QDir>
 #include <QGuiApplication>
 
 #include "cli_common.h"
 #include "inkrig/base/tune_allocator.h"
 #include "mesh_command.h"
 #include "project_commands.h"
+#include "qt_environment.h"
 #include "rig_command.h"
 
 namespace {
@@ -30,17 +30,10 @@ void printUsage(std::FILE* to) {
 int main(int argc, char** argv) {
     inkrig::keepFreedMemoryForReuse();
     // Reading SVG drawings renders them (text needs a QGuiApplication for its fonts); the
-    // tool never opens a window, so the offscreen platform does. That platform wants a
-    // private runtime folder and complains on stderr without one.
+    // tool never opens a window, so the offscreen platform does.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
-    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-        const QString runtime =
-            QDir::tempPath() + "/inkrig-runtime-" + qEnvironmentVariable("USER", "user");
-        if (QDir().mkpath(runtime) &&
-            QFile::setPermissions(runtime, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
-            qputenv("XDG_RUNTIME_DIR", runtime.toLocal8Bit());
-    }
+    inkrig::ensureRuntimeDirectory();
     try {
         QGuiApplication app(argc, argv);
         QStringList arguments = app.arguments().mid(1);

@@ -3,12 +3,12 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QDir>
 #include <QElapsedTimer>
 #include <QTimer>
 
 #include "inkrig/base/tune_allocator.h"
 #include "main_window.h"
+#include "qt_environment.h"
 #include "studio_benchmark.h"
 
 namespace {
@@ -19,13 +19,7 @@ void chooseQtPlatform() {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
         qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
-    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-        const QString runtime =
-            QDir::tempPath() + "/inkrig-runtime-" + qEnvironmentVariable("USER", "user");
-        if (QDir().mkpath(runtime) &&
-            QFile::setPermissions(runtime, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
-            qputenv("XDG_RUNTIME_DIR", runtime.toLocal8Bit());
-    }
+    inkrig::ensureRuntimeDirectory();
 }
 
 }  // namespace

@@ -755,41 +755,41 @@ INKRIG_AVX512_INLINE void moveByDualQuaternions(__m512 (&r)[4], __m512 (&d)[4],
     }
 }
 
-template <bool kNormals>
-INKRIG_AVX512 void skinDualQuaternionManyJoints(const SkinningMesh& mesh,
-                                                const PaddedDualQuaternion* pairs,
-                                                size_t jointCount, float* positionsOut,
-                                                float* normalsOut) {
+// The block loop both dual-quaternion kernels share: a block of 16 vertices is blended (by
+// `blend`, which leaves vertex shuffles' order in the lanes) while the one before is moved: each
+// is a long chain of dependent steps, which then overlap. The last vertices go through padded
+// copies (weight 0 for the padding).
+template <bool kNormals, class Blend>
+INKRIG_AVX512_INLINE void skinDualQuaternionBlocks(const SkinningMesh& mesh, const Blend& blend,
+                                                   const PointShuffles& shuffles,
+                                                   float* positionsOut, float* normalsOut) {
     const size_t count = mesh.vertexCount();
     const auto* joints = reinterpret_cast<const std::uint16_t*>(mesh.joints.data());
     const auto* weights = reinterpret_cast<const float*>(mesh.weights.data());
     const float* positions = mesh.positions.data();
     const float* normals = mesh.normals.data();
-    // A block is blended while the one before is applied: each is a long chain of dependent
-    // steps, which then overlap.
     const size_t blocks = count / 16;
     __m512 r[4], d[4], pendingR[4], pendingD[4];
     for (size_t b = 0; b < blocks; ++b) {
-        blendDualQuaternions(pairs, jointCount, joints + 64 * b, weights + 64 * b, r, d);
+        blend(joints + 64 * b, weights + 64 * b, r, d);
         if (b > 0)
-            moveByDualQuaternions<kNormals>(
-                pendingR, pendingD, kTransposedPoints, positions + 48 * (b - 1),
-                kNormals ? normals + 48 * (b - 1) : nullptr, positionsOut + 48 * (b - 1),
-                kNormals ? normalsOut + 48 * (b - 1) : nullptr);
+            moveByDualQuaternions<kNormals>(pendingR, pendingD, shuffles, positions + 48 * (b - 1),
+                                            kNormals ? normals + 48 * (b - 1) : nullptr,
+                                            positionsOut + 48 * (b - 1),
+                                            kNormals ? normalsOut + 48 * (b - 1) : nullptr);
         for (int c = 0; c < 4; ++c) {
             pendingR[c] = r[c];
             pendingD[c] = d[c];
         }
     }
     if (blocks > 0)
-        moveByDualQuaternions<kNormals>(
-            pendingR, pendingD, kTransposedPoints, positions + 48 * (blocks - 1),
-            kNormals ? normals + 48 * (blocks - 1) : nullptr, positionsOut + 48 * (blocks - 1),
-            kNormals ? normalsOut + 48 * (blocks - 1) : nullptr);
+        moveByDualQuaternions<kNormals>(pendingR, pendingD, shuffles, positions + 48 * (blocks - 1),
+                                        kNormals ? normals + 48 * (blocks - 1) : nullptr,
+                                        positionsOut + 48 * (blocks - 1),
+                                        kNormals ? normalsOut + 48 * (blocks - 1) : nullptr);
     const size_t first = 16 * blocks, rest = count - first;
     if (rest == 0)
         return;
-    // The last vertices through padded copies (weight 0 for the padding).
     alignas(64) std::uint16_t tailJoints[64] = {};
     alignas(64) float tailWeights[64] = {}, tailPositions[48] = {}, tailNormals[48] = {};
     alignas(64) float outPositions[48], outNormals[48];
@@ -798,12 +798,29 @@ INKRIG_AVX512 void skinDualQuaternionManyJoints(const SkinningMesh& mesh,
     std::memcpy(tailPositions, positions + 3 * first, rest * 3 * sizeof(float));
     if constexpr (kNormals)
         std::memcpy(tailNormals, normals + 3 * first, rest * 3 * sizeof(float));
-    blendDualQuaternions(pairs, jointCount, tailJoints, tailWeights, r, d);
-    moveByDualQuaternions<kNormals>(r, d, kTransposedPoints, tailPositions, tailNormals,
-                                    outPositions, outNormals);
+    blend(tailJoints, tailWeights, r, d);
+    moveByDualQuaternions<kNormals>(r, d, shuffles, tailPositions, tailNormals, outPositions,
+                                    outNormals);
     std::memcpy(positionsOut + 3 * first, outPositions, rest * 3 * sizeof(float));
     if constexpr (kNormals)
         std::memcpy(normalsOut + 3 * first, outNormals, rest * 3 * sizeof(float));
+}
+
+template <bool kNormals>
+INKRIG_AVX512 void skinDualQuaternionManyJoints(const SkinningMesh& mesh,
+                                                const PaddedDualQuaternion* pairs,
+                                                size_t jointCount, float* positionsOut,
+                                                float* normalsOut) {
+    struct Blend {
+        const PaddedDualQuaternion* pairs;
+        size_t jointCount;
+        INKRIG_AVX512_INLINE void operator()(const std::uint16_t* joints, const float* weights,
+                                             __m512 (&r)[4], __m512 (&d)[4]) const {
+            blendDualQuaternions(pairs, jointCount, joints, weights, r, d);
+        }
+    };
+    skinDualQuaternionBlocks<kNormals>(mesh, Blend{pairs, jointCount}, kTransposedPoints,
+                                       positionsOut, normalsOut);
 }
 
 // Dual-quaternion skinning with at most 32 joints, as skinLinearFewJoints(): the eight
@@ -873,49 +890,15 @@ template <bool kNormals>
 INKRIG_AVX512 void skinDualQuaternionFewJoints(const SkinningMesh& mesh,
                                                const TransposedDualQuaternions& table,
                                                float* positionsOut, float* normalsOut) {
-    const size_t count = mesh.vertexCount();
-    const auto* joints = reinterpret_cast<const std::uint16_t*>(mesh.joints.data());
-    const auto* weights = reinterpret_cast<const float*>(mesh.weights.data());
-    const float* positions = mesh.positions.data();
-    const float* normals = mesh.normals.data();
-    // A block is blended while the one before is moved, as in skinDualQuaternionManyJoints().
-    const size_t blocks = count / 16;
-    __m512 r[4], d[4], pendingR[4], pendingD[4];
-    for (size_t b = 0; b < blocks; ++b) {
-        blendFewDualQuaternions(table, joints + 64 * b, weights + 64 * b, r, d);
-        if (b > 0)
-            moveByDualQuaternions<kNormals>(
-                pendingR, pendingD, kInfluencePoints, positions + 48 * (b - 1),
-                kNormals ? normals + 48 * (b - 1) : nullptr, positionsOut + 48 * (b - 1),
-                kNormals ? normalsOut + 48 * (b - 1) : nullptr);
-        for (int c = 0; c < 4; ++c) {
-            pendingR[c] = r[c];
-            pendingD[c] = d[c];
+    struct Blend {
+        const TransposedDualQuaternions& table;
+        INKRIG_AVX512_INLINE void operator()(const std::uint16_t* joints, const float* weights,
+                                             __m512 (&r)[4], __m512 (&d)[4]) const {
+            blendFewDualQuaternions(table, joints, weights, r, d);
         }
-    }
-    if (blocks > 0)
-        moveByDualQuaternions<kNormals>(
-            pendingR, pendingD, kInfluencePoints, positions + 48 * (blocks - 1),
-            kNormals ? normals + 48 * (blocks - 1) : nullptr, positionsOut + 48 * (blocks - 1),
-            kNormals ? normalsOut + 48 * (blocks - 1) : nullptr);
-    const size_t first = 16 * blocks, rest = count - first;
-    if (rest == 0)
-        return;
-    // The last vertices through padded copies (weight 0 for the padding).
-    alignas(64) std::uint16_t tailJoints[64] = {};
-    alignas(64) float tailWeights[64] = {}, tailPositions[48] = {}, tailNormals[48] = {};
-    alignas(64) float outPositions[48], outNormals[48];
-    std::memcpy(tailJoints, joints + 4 * first, rest * 4 * sizeof(std::uint16_t));
-    std::memcpy(tailWeights, weights + 4 * first, rest * 4 * sizeof(float));
-    std::memcpy(tailPositions, positions + 3 * first, rest * 3 * sizeof(float));
-    if constexpr (kNormals)
-        std::memcpy(tailNormals, normals + 3 * first, rest * 3 * sizeof(float));
-    blendFewDualQuaternions(table, tailJoints, tailWeights, r, d);
-    moveByDualQuaternions<kNormals>(r, d, kInfluencePoints, tailPositions, tailNormals,
-                                    outPositions, outNormals);
-    std::memcpy(positionsOut + 3 * first, outPositions, rest * 3 * sizeof(float));
-    if constexpr (kNormals)
-        std::memcpy(normalsOut + 3 * first, outNormals, rest * 3 * sizeof(float));
+    };
+    skinDualQuaternionBlocks<kNormals>(mesh, Blend{table}, kInfluencePoints, positionsOut,
+                                       normalsOut);
 }
 
 #pragma GCC diagnostic pop
