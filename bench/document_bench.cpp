@@ -121,7 +121,7 @@ QString benchFile(const char* name) {
 // The lobster project written to disk (atomic save with a backup of the previous file).
 void BM_SaveLobsterProject(benchmark::State& state) {
     auto doc = lobsterDocument(state.range(0));
-    (void)doc->setAnimation(rig::makeDemoMotion(doc->rigs()[0].skeleton));
+    (void)doc->setAnimation(anim::keyEveryFrame(rig::makeDemoMotion(doc->rigs()[0].skeleton)));
     const QString path = benchFile("save.inkrig");
     for (auto _ : state)
         if (!doc->save(path))
@@ -137,7 +137,7 @@ void BM_LoadLobsterProject(benchmark::State& state) {
     const QString path = benchFile("load.inkrig");
     {
         auto doc = lobsterDocument(state.range(0));
-        (void)doc->setAnimation(rig::makeDemoMotion(doc->rigs()[0].skeleton));
+        (void)doc->setAnimation(anim::keyEveryFrame(rig::makeDemoMotion(doc->rigs()[0].skeleton)));
         (void)doc->save(path);
     }
     Document doc;

@@ -15,6 +15,7 @@
 #include "inkrig/io/read_outlines.h"
 
 namespace inkrig::cli {
+using document::bakedAnimation;
 namespace {
 
 void printLoadWarnings(const std::vector<std::string>& warnings) {
@@ -42,9 +43,10 @@ struct Summary {
                 hinges += joint.type == rig::JointType::Hinge;
             }
         jointEdits = doc.jointEdits().size();
-        frames = doc.animation().frames.size();
-        duration = doc.animation().durationSeconds();
-        framesPerSecond = frames ? doc.animation().framesPerSecond : 0.0;
+        const bool animated = !doc.animation().rotations.empty();
+        frames = animated ? bakedAnimation(doc.state()).frames.size() : 0;
+        duration = animated ? doc.animation().length : 0.0;
+        framesPerSecond = animated ? doc.animation().framesPerSecond : 0.0;
     }
 
     void print() const {
@@ -137,7 +139,9 @@ int runNewCommand(const QStringList& arguments) {
     }
     printWarnings(doc.model().warnings);
     if (parser.isSet(demoMotion) && !doc.rigs().empty()) {
-        if (auto set = doc.setAnimation(rig::makeDemoMotion(doc.rigs().front().skeleton)); !set) {
+        if (auto set = doc.setAnimation(
+                anim::keyEveryFrame(rig::makeDemoMotion(doc.rigs().front().skeleton)));
+            !set) {
             printError(set.error());
             return kExitFailure;
         }
@@ -179,11 +183,11 @@ int runExportCommand(const QStringList& arguments) {
         printError({ErrorCode::EmptyInput, "the project has no strokes to export"});
         return kExitBadInput;
     }
+    const rig::SampledClip clip = bakedAnimation(doc.state());
     const auto written =
         *format == document::MeshFileFormat::Glb
             ? document::writeRiggedGltf(doc.model(), doc.rigs(),
-                                        doc.animation().frames.empty() ? nullptr : &doc.animation(),
-                                        paths->output)
+                                        clip.frames.empty() ? nullptr : &clip, paths->output)
             : document::writeMeshFile(doc.model(), paths->output);
     if (!written) {
         printError(written.error());

@@ -307,11 +307,11 @@ Result<void> MainWindow::exportTo(const QString& path) {
     const document::DocumentState state = m_document.state();
     return runInBackground(
         tr("Exporting %1…").arg(QFileInfo(path).fileName()), [state, path, format] {
-            if (*format == document::MeshFileFormat::Glb)
-                return document::writeRiggedGltf(
-                    *state.model, *state.rigs,
-                    state.animation->frames.empty() ? nullptr : state.animation.get(), path);
-            return document::writeMeshFile(*state.model, path);
+            if (*format != document::MeshFileFormat::Glb)
+                return document::writeMeshFile(*state.model, path);
+            const rig::SampledClip clip = document::bakedAnimation(state);
+            return document::writeRiggedGltf(*state.model, *state.rigs,
+                                             clip.frames.empty() ? nullptr : &clip, path);
         });
 }
 

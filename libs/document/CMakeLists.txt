@@ -10,6 +10,6 @@ inkrig_add_library(document SOURCES
   src/write_rigged_gltf.cpp)
 set_target_properties(inkrig_document PROPERTIES AUTOMOC ON)
 target_link_libraries(inkrig_document
-  PUBLIC inkrig::geometry inkrig::rig Qt6::Core Qt6::Gui
+  PUBLIC inkrig::geometry inkrig::rig inkrig::anim Qt6::Core Qt6::Gui
   PRIVATE inkrig::io
   assimp::assimp)

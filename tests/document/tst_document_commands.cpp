@@ -363,15 +363,100 @@ private slots:
     void setAnimation() {
         Document doc;
         drawFigure(doc);
-        const rig::SampledClip clip = rig::makeDemoMotion(doc.rigs()[0].skeleton, 1.0, 24.0);
+        const anim::Clip clip =
+            anim::keyEveryFrame(rig::makeDemoMotion(doc.rigs()[0].skeleton, 1.0, 24.0));
         CHECK_STEP(
             doc, [&] { return doc.setAnimation(clip); }, "Set Animation");
-        QCOMPARE(doc.animation().frames.size(), clip.frames.size());
+        QCOMPARE(doc.animation().rotations.size(), clip.rotations.size());
         CHECK_STEP(
             doc, [&] { return doc.setAnimation({}); }, "Remove Animation");
-        rig::SampledClip wrong = clip;
-        wrong.frames[3].rotations.pop_back();
+        anim::Clip wrong = clip;
+        wrong.rotations.pop_back();
         QCOMPARE(doc.setAnimation(wrong).error().code, ErrorCode::InvalidParameter);
+    }
+
+    void insertKeysFromThePose() {
+        Document doc;
+        drawFigure(doc);
+        const int limb = limbJoint(doc);
+        const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+        QVERIFY(doc.poseJoint(0, limb, turn));
+        const int joints[] = {0, limb};
+        CHECK_STEP(
+            doc, [&] { return doc.insertKeys(joints, true, 0.5); }, "Insert Keyframe");
+        QCOMPARE(doc.animation().rotations[limb].size(), size_t(1));
+        QCOMPARE(doc.animation().rootTranslation.size(), size_t(1));
+        QCOMPARE(doc.animation().length, 0.5);
+        QVERIFY(doc.animationPose(0.5).rotations[limb].angularDistance(turn) < 1e-12);
+        QVERIFY(doc.resetPose());
+        CHECK_STEP(
+            doc, [&] { return doc.insertKeys(joints, false, 1.5); }, "Insert Keyframe");
+        QCOMPARE(doc.animation().length, 1.5);
+        // Between the keys the pose moves from the turn back to rest.
+        const double half = doc.animationPose(1.0).rotations[limb].angularDistance(turn);
+        QVERIFY(half > 0.05 && half < 0.35);
+    }
+
+    void moveRemoveInterpolateAndPasteKeys() {
+        Document doc;
+        drawFigure(doc);
+        const int limb = limbJoint(doc);
+        const int joints[] = {limb};
+        for (int k = 0; k < 4; ++k) {
+            QVERIFY(doc.poseJoint(
+                0, limb, Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d::UnitZ()))));
+            QVERIFY(doc.insertKeys(joints, false, 0.5 * k));
+        }
+        const document::KeyRef second{limb, 1};
+        const document::KeyRef keys[] = {second};
+        CHECK_STEP(
+            doc, [&] { return doc.setKeyInterpolation(keys, anim::Interpolation::Constant); },
+            "Interpolation: Constant");
+        // A drag of one key: one step, and the key is found where it went.
+        const int steps = doc.undoStack().count();
+        const document::DragId drag = doc.beginDrag();
+        std::vector<document::KeyRef> moving{second};
+        for (int k = 0; k < 3; ++k) {
+            auto moved = doc.moveKeys(moving, 0.05, drag);
+            QVERIFY(moved);
+            moving = *moved;
+        }
+        QCOMPARE(doc.undoStack().count(), steps + 1);
+        QCOMPARE(doc.undoStack().undoText(), QString("Move Keys"));
+        QVERIFY(std::abs(doc.animation().rotations[limb].keys()[moving[0].index].time - 0.65) <
+                1e-9);
+        CHECK_STEP(
+            doc, [&] { return doc.removeKeys(moving); }, "Delete Key");
+        QCOMPARE(doc.animation().rotations[limb].size(), size_t(3));
+        const document::KeyClipboard copied = doc.copyKeys(0.0, 1.0, joints);
+        CHECK_STEP(
+            doc, [&] { return doc.pasteKeys(copied, 2.0); }, "Paste Keys");
+        QCOMPARE(doc.animation().rotations[limb].size(), size_t(5));
+        QCOMPARE(doc.animation().length, 3.0);
+        CHECK_STEP(
+            doc, [&] { return doc.setClipTiming(24.0, 3.5, true); }, "Change Clip Timing");
+        QVERIFY(doc.animation().looping);
+        // Keys past the end, a bad frame rate and keys that are not there are refused.
+        QCOMPARE(doc.setClipTiming(24.0, 1.0, true).error().code, ErrorCode::InvalidParameter);
+        QCOMPARE(doc.setClipTiming(0.0, 3.5, true).error().code, ErrorCode::InvalidParameter);
+        const document::KeyRef missing[] = {{limb, 99}};
+        QCOMPARE(doc.removeKeys(missing).error().code, ErrorCode::InvalidEdit);
+    }
+
+    void animationFollowsTheSkeleton() {
+        Document doc;
+        drawFigure(doc);
+        const int limb = limbJoint(doc);
+        const geometry::Vec2 place = at(doc, limb);
+        const int joints[] = {limb};
+        QVERIFY(doc.poseJoint(
+            0, limb, Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))));
+        QVERIFY(doc.insertKeys(joints, false, 0.0));
+        QVERIFY(doc.addStroke(test::tailStroke()));
+        const int same = rig::jointNear(doc.model().shapes[0], doc.rigs()[0].skeleton, place);
+        QVERIFY(same > 0);
+        QCOMPARE(doc.animation().rotations.size(), doc.rigs()[0].skeleton.joints.size());
+        QCOMPARE(doc.animation().rotations[same].size(), size_t(1));
     }
 
     void failedEditsPushNothing_data() {

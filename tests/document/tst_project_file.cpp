@@ -61,7 +61,8 @@ void makeRichDocument(Document& doc) {
                        Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))) ||
         !doc.setRootTranslation(0, geometry::Vec3(1.5, -2, 0.25)))
         qFatal("pose refused");
-    if (!doc.setAnimation(rig::makeDemoMotion(doc.rigs()[0].skeleton, 0.5, 12.0)))
+    if (!doc.setAnimation(
+            anim::keyEveryFrame(rig::makeDemoMotion(doc.rigs()[0].skeleton, 0.5, 12.0))))
         qFatal("animation refused");
 }
 
@@ -117,6 +118,10 @@ class ProjectFileTest : public QObject {
         QCOMPARE(doc.filePath(), path("open.inkrig"));
     }
 
+    static QByteArray currentVersion() {
+        return "\"version\": " + QByteArray::number(document::kProjectFormatVersion) + ",";
+    }
+
     QByteArray validProject() {
         Document doc;
         makeRichDocument(doc);
@@ -129,7 +134,9 @@ private slots:
         if (qEnvironmentVariableIsSet("INKRIG_REGENERATE_FIXTURES")) {
             Document doc;
             makeRichDocument(doc);
-            writeAll(fixture("project-v1.inkrig"), document::writeProject(doc.project()));
+            // The current version's file; older ones stay as they were saved.
+            writeAll(fixture(QString("project-v%1.inkrig").arg(document::kProjectFormatVersion)),
+                     document::writeProject(doc.project()));
         }
     }
 
@@ -199,12 +206,34 @@ private slots:
         QCOMPARE(doc.inflationParams().amount, 0.8);
         QCOMPARE(doc.rigParams().joints.sensitivity, 1.5);
         QCOMPARE(doc.jointEdits().size(), size_t(3));
-        QVERIFY(!doc.animation().frames.empty());
+        // Version 1 kept a pose per frame: now a linear key per frame.
+        QCOMPARE(doc.animation().rotations.size(), doc.rigs()[0].skeleton.joints.size());
+        QCOMPARE(doc.animation().rotations[1].size(), size_t(7));
+        QCOMPARE(doc.animation().framesPerSecond, 12.0);
         QCOMPARE(doc.poses()[0].rootTranslation, geometry::Vec3(1.5, -2, 0.25));
         // While version 1 is the current format, re-saving gives the same file.
         if (document::kProjectFormatVersion == 1) {
             QVERIFY(doc.save(path("again.inkrig")));
             COMPARE_FILES(readAll(path("again.inkrig")), readAll(fixture("project-v1.inkrig")));
+        }
+    }
+
+    void versionTwoFileKeepsLoading() {
+        Document doc;
+        const auto opened = doc.open(fixture("project-v2.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(opened->empty());
+        QCOMPARE(doc.strokes().size(), size_t(6));
+        QCOMPARE(doc.jointEdits().size(), size_t(3));
+        QCOMPARE(doc.animation().rotations[1].size(), size_t(7));
+        QCOMPARE(doc.animation().length, 0.5);
+        // Version 1 and 2 files of the same document give the same document.
+        Document one;
+        QVERIFY(one.open(fixture("project-v1.inkrig")));
+        QCOMPARE(test::fingerprint(one.state()), test::fingerprint(doc.state()));
+        if (document::kProjectFormatVersion == 2) {
+            QVERIFY(doc.save(path("again2.inkrig")));
+            COMPARE_FILES(readAll(path("again2.inkrig")), readAll(fixture("project-v2.inkrig")));
         }
     }
 
@@ -253,13 +282,13 @@ private slots:
 
     void newerVersion() {
         QByteArray data = validProject();
-        data.replace("\"version\": 1,", "\"version\": 7,");
+        data.replace(currentVersion(), "\"version\": 7,");
         checkRefused(data, ErrorCode::NewerVersion, "newer Inkrig (project format 7)");
     }
 
     void versionIsNotANumber() {
         QByteArray data = validProject();
-        data.replace("\"version\": 1,", "\"version\": \"one\",");
+        data.replace(currentVersion(), "\"version\": \"one\",");
         checkRefused(data, ErrorCode::ParseError, "version: expected a whole number");
     }
 
@@ -325,6 +354,19 @@ private slots:
         QByteArray data = validProject();
         data.replace("\"framesPerSecond\": 12,", "");
         checkRefused(data, ErrorCode::ParseError, "animation has no \"framesPerSecond\"");
+    }
+
+    void animationKeyOfTheWrongShape() {
+        QByteArray data = validProject();
+        const qsizetype at = data.indexOf("\"tracks\": [\n      [[") + 19;
+        data.insert(at, "\"soon\", ");
+        checkRefused(data, ErrorCode::ParseError, "animation.tracks[0][0]: expected a key");
+    }
+
+    void animationKeyAfterTheEnd() {
+        QByteArray data = validProject();
+        data.replace("\"length\": 0.5", "\"length\": 0.25");
+        checkRefused(data, ErrorCode::ParseError, "after the end of the clip");
     }
 
     void jointEditOfUnknownKind() {

@@ -95,15 +95,17 @@ Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit
     for (size_t s = 0; s < build->rigs.size(); ++s)
         poses.push_back(s < state.poses->size() ? remapPose((*state.poses)[s], match[s])
                                                 : rig::Pose::rest(build->rigs[s].skeleton));
-    if (!state.animation->frames.empty()) {
-        rig::SampledClip clip;
-        clip.framesPerSecond = state.animation->framesPerSecond;
-        if (!build->rigs.empty()) {
-            clip.frames.reserve(state.animation->frames.size());
-            for (const rig::Pose& frame : state.animation->frames)
-                clip.frames.push_back(remapPose(frame, match[0]));
-        }
-        state.animation = std::make_shared<const rig::SampledClip>(std::move(clip));
+    if (!state.animation->rotations.empty()) {
+        // The tracks follow their joints; a new joint starts without keys.
+        anim::Clip clip = *state.animation;
+        clip.rotations.assign(build->rigs.empty() ? 0 : build->rigs[0].skeleton.joints.size(), {});
+        for (size_t j = 0; j < clip.rotations.size(); ++j)
+            if (const int old = match[0][j];
+                old >= 0 && old < int(state.animation->rotations.size()))
+                clip.rotations[j] = state.animation->rotations[old];
+        if (clip.rotations.empty())
+            clip = anim::Clip{};
+        state.animation = std::make_shared<const anim::Clip>(std::move(clip));
     }
     state.poses = std::make_shared<const std::vector<rig::Pose>>(std::move(poses));
     state.rigs = std::make_shared<const std::vector<rig::ShapeRig>>(std::move(build->rigs));
@@ -129,7 +131,7 @@ DocumentState DocumentState::empty() {
     state.model = std::make_shared<const geometry::Model>();
     state.rigs = std::make_shared<const std::vector<rig::ShapeRig>>();
     state.poses = std::make_shared<const std::vector<rig::Pose>>();
-    state.animation = std::make_shared<const rig::SampledClip>();
+    state.animation = std::make_shared<const anim::Clip>();
     return state;
 }
 
@@ -166,6 +168,12 @@ Result<DocumentState> recompute(DocumentState state, Stage from,
     }
     state.stale = Stage::Current;
     return state;
+}
+
+rig::SampledClip bakedAnimation(const DocumentState& state) {
+    if (state.animation->rotations.empty() || state.rigs->empty())
+        return {};
+    return anim::bake(*state.animation, state.rigs->front().skeleton);
 }
 
 Project projectOf(const DocumentState& state) {
@@ -257,23 +265,36 @@ Result<DocumentState> stateOfProject(const Project& project, std::vector<std::st
         }
         built->poses = std::make_shared<const std::vector<rig::Pose>>(std::move(poses));
     }
-    if (!project.animation.frames.empty()) {
+    if (!project.animation.rotations.empty()) {
         if (rigs.empty())
             return fail(ErrorCode::ParseError, "the project has an animation but no drawing");
-        if (!(project.animation.framesPerSecond > 0.0))
-            return fail(ErrorCode::ParseError, "the animation's frame rate must be above 0");
-        rig::SampledClip clip;
-        clip.framesPerSecond = project.animation.framesPerSecond;
-        std::vector<std::string> ignored;
-        for (size_t f = 0; f < project.animation.frames.size(); ++f) {
-            auto frame = poseForSkeleton(project.animation.frames[f], namesOf(0), rigs[0].skeleton,
-                                         "animation frame " + std::to_string(f + 1),
-                                         f == 0 ? warnings : &ignored);
-            if (!frame)
-                return std::unexpected(frame.error());
-            clip.frames.push_back(std::move(*frame));
+        const anim::Clip& given = project.animation;
+        const std::vector<std::string>* names = namesOf(0);
+        const size_t count = names ? names->size() : rigs[0].skeleton.joints.size();
+        if (given.rotations.size() != count)
+            return fail(ErrorCode::ParseError,
+                        "the animation has " + std::to_string(given.rotations.size()) +
+                            " tracks for " + std::to_string(count) + " joints");
+        anim::Clip clip = given;
+        if (names) {
+            // Tracks go to the joints of the same name.
+            std::map<std::string, int> index;
+            for (int j = 0; j < static_cast<int>(rigs[0].skeleton.joints.size()); ++j)
+                index[rigs[0].skeleton.joints[j].name] = j;
+            clip.rotations.assign(rigs[0].skeleton.joints.size(), {});
+            for (size_t k = 0; k < count; ++k) {
+                const auto found = index.find((*names)[k]);
+                if (found != index.end())
+                    clip.rotations[found->second] = given.rotations[k];
+                else if (warnings && !given.rotations[k].empty())
+                    warnings->push_back("the animation: the skeleton has no joint \"" +
+                                        (*names)[k] + "\" any more; its keys are left out");
+            }
         }
-        built->animation = std::make_shared<const rig::SampledClip>(std::move(clip));
+        if (const std::string problem = clip.validate(rigs[0].skeleton.joints.size());
+            !problem.empty())
+            return fail(ErrorCode::ParseError, "the animation: " + problem);
+        built->animation = std::make_shared<const anim::Clip>(std::move(clip));
     }
     return built;
 }

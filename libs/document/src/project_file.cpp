@@ -56,6 +56,16 @@ public:
         m_out += ']';
     }
     void quaternion(const Eigen::Quaterniond& q) { numbers({q.x(), q.y(), q.z(), q.w()}); }
+    // [a, b, …, "name"]: an animation key.
+    void numbersThen(std::initializer_list<double> values, const char* text) {
+        m_out += '[';
+        for (double value : values) {
+            number(value);
+            m_out += ", ";
+        }
+        name(text);
+        m_out += ']';
+    }
 
     // An object on one line: {"a": 1, "b": 2}.
     template <class Fields>
@@ -83,6 +93,18 @@ const char* modeName(geometry::InflationMode mode) {
 
 const char* methodName(rig::WeightMethod method) {
     return method == rig::WeightMethod::Paper ? "paper" : "smooth";
+}
+
+const char* interpolationName(anim::Interpolation interpolation) {
+    switch (interpolation) {
+        case anim::Interpolation::Constant:
+            return "constant";
+        case anim::Interpolation::Linear:
+            return "linear";
+        case anim::Interpolation::Smooth:
+            return "smooth";
+    }
+    return "smooth";
 }
 
 const char* kindName(rig::JointEditKind kind) {
@@ -411,6 +433,101 @@ Result<void> readParameters(const Fields& root, Project& project) {
     return {};
 }
 
+// Version 1: a pose per frame, read as a linear key per frame.
+Result<anim::Clip> readFrameAnimation(const Fields& clip) {
+    if (!clip.has("framesPerSecond"))
+        return std::unexpected(clip.missing("framesPerSecond").error());
+    rig::SampledClip sampled;
+    INKRIG_TRY(clip.number("framesPerSecond", sampled.framesPerSecond));
+    if (!(sampled.framesPerSecond > 0.0))
+        return fail(ErrorCode::ParseError, "animation.framesPerSecond: must be above 0");
+    auto frames = readList<rig::Pose>(clip, "frames", true, readPose);
+    if (!frames)
+        return std::unexpected(frames.error());
+    sampled.frames = std::move(*frames);
+    for (size_t f = 1; f < sampled.frames.size(); ++f)
+        if (sampled.frames[f].rotations.size() != sampled.frames[0].rotations.size())
+            return fail(ErrorCode::ParseError, "animation.frames[" + std::to_string(f) +
+                                                   "]: a different number of rotations");
+    return anim::keyEveryFrame(sampled);
+}
+
+Result<anim::Interpolation> readInterpolation(const QJsonValue& value, const std::string& path) {
+    const QString text = value.toString();
+    if (text == "constant")
+        return anim::Interpolation::Constant;
+    if (text == "linear")
+        return anim::Interpolation::Linear;
+    if (text == "smooth")
+        return anim::Interpolation::Smooth;
+    return jsonTypeError(path, "\"constant\", \"linear\" or \"smooth\"", value);
+}
+
+// A key [time, value…, "interpolation"] with N numbers of value.
+template <int N>
+Result<std::pair<std::array<double, N + 1>, anim::Interpolation>> readKey(const QJsonValue& value,
+                                                                          const std::string& path,
+                                                                          const char* expected) {
+    if (!value.isArray() || value.toArray().size() != N + 2)
+        return jsonTypeError(path, expected, value);
+    const QJsonArray array = value.toArray();
+    std::array<double, N + 1> numbers{};
+    for (int i = 0; i <= N; ++i) {
+        if (!array[i].isDouble() || !std::isfinite(array[i].toDouble()))
+            return jsonTypeError(jsonIndexPath(path, i), "a number", array[i]);
+        numbers[i] = array[i].toDouble();
+    }
+    auto interpolation = readInterpolation(array[N + 1], jsonIndexPath(path, N + 1));
+    if (!interpolation)
+        return std::unexpected(interpolation.error());
+    return std::pair{numbers, *interpolation};
+}
+
+// Version 2: key-framed tracks.
+Result<anim::Clip> readKeyAnimation(const Fields& fields) {
+    anim::Clip clip;
+    for (const char* key : {"framesPerSecond", "length"})
+        if (!fields.has(key))
+            return std::unexpected(fields.missing(key).error());
+    INKRIG_TRY(fields.number("framesPerSecond", clip.framesPerSecond));
+    INKRIG_TRY(fields.number("length", clip.length));
+    INKRIG_TRY(fields.boolean("looping", clip.looping));
+    auto tracks = fields.array("tracks", true);
+    if (!tracks)
+        return std::unexpected(tracks.error());
+    for (qsizetype j = 0; j < tracks->size(); ++j) {
+        const std::string path = jsonIndexPath("animation.tracks", j);
+        if (!(*tracks)[j].isArray())
+            return jsonTypeError(path, "an array of keys", (*tracks)[j]);
+        const QJsonArray keys = (*tracks)[j].toArray();
+        std::vector<anim::RotationKey> track;
+        for (qsizetype k = 0; k < keys.size(); ++k) {
+            auto key =
+                readKey<4>(keys[k], jsonIndexPath(path, k), "a key [time, x, y, z, w, \"smooth\"]");
+            if (!key)
+                return std::unexpected(key.error());
+            const auto& n = key->first;
+            track.push_back({n[0], Eigen::Quaterniond(n[4], n[1], n[2], n[3]), key->second});
+        }
+        clip.rotations.emplace_back();
+        clip.rotations.back().assign(std::move(track));
+    }
+    auto root = fields.array("root", false);
+    if (!root)
+        return std::unexpected(root.error());
+    std::vector<anim::TranslationKey> keys;
+    for (qsizetype k = 0; k < root->size(); ++k) {
+        auto key = readKey<3>((*root)[k], jsonIndexPath("animation.root", k),
+                              "a key [time, x, y, z, \"smooth\"]");
+        if (!key)
+            return std::unexpected(key.error());
+        const auto& n = key->first;
+        keys.push_back({n[0], Eigen::Vector3d(n[1], n[2], n[3]), key->second});
+    }
+    clip.rootTranslation.assign(std::move(keys));
+    return clip;
+}
+
 Result<int> readVersion(const Fields& root) {
     const QJsonValue format = root.value("format");
     if (!format.isString() || format.toString() != QLatin1String(kFormatName))
@@ -552,19 +669,39 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
     writeList(w, project.poses, [&](const rig::Pose& pose) { writePose(w, pose); });
     w.raw(",\n  ");
     w.key("animation");
-    if (project.animation.frames.empty()) {
+    if (project.animation.rotations.empty()) {
         w.raw("null");
     } else {
+        const anim::Clip& clip = project.animation;
         w.raw("{\n    \"framesPerSecond\": ");
-        w.number(project.animation.framesPerSecond);
-        w.raw(",\n    \"frames\": [\n");
-        const auto& frames = project.animation.frames;
-        for (size_t f = 0; f < frames.size(); ++f) {
-            w.raw("      ");
-            writePose(w, frames[f]);
-            w.raw(f + 1 < frames.size() ? ",\n" : "\n");
+        w.number(clip.framesPerSecond);
+        w.raw(", \"length\": ");
+        w.number(clip.length);
+        w.raw(", \"looping\": ");
+        w.boolean(clip.looping);
+        w.raw(",\n    \"tracks\": [\n");
+        for (size_t j = 0; j < clip.rotations.size(); ++j) {
+            w.raw("      [");
+            const auto& keys = clip.rotations[j].keys();
+            for (size_t k = 0; k < keys.size(); ++k) {
+                if (k > 0)
+                    w.raw(", ");
+                const Eigen::Quaterniond& q = keys[k].value;
+                w.numbersThen({keys[k].time, q.x(), q.y(), q.z(), q.w()},
+                              interpolationName(keys[k].interpolation));
+            }
+            w.raw(j + 1 < clip.rotations.size() ? "],\n" : "]\n");
         }
-        w.raw("    ]\n  }");
+        w.raw("    ],\n    \"root\": [");
+        const auto& root = clip.rootTranslation.keys();
+        for (size_t k = 0; k < root.size(); ++k) {
+            if (k > 0)
+                w.raw(", ");
+            const Eigen::Vector3d& p = root[k].value;
+            w.numbersThen({root[k].time, p.x(), p.y(), p.z()},
+                          interpolationName(root[k].interpolation));
+        }
+        w.raw("]\n  }");
     }
     w.raw("\n}\n");
     return w.take();
@@ -612,16 +749,12 @@ Result<ProjectFile> readProject(const QByteArray& data) {
     if (!animation.isNull() && !animation.isUndefined()) {
         if (!animation.isObject())
             return jsonTypeError("animation", "an object or null", animation);
-        const Fields clip(animation.toObject(), "animation");
-        if (!clip.has("framesPerSecond"))
-            return std::unexpected(clip.missing("framesPerSecond").error());
-        INKRIG_TRY(clip.number("framesPerSecond", project.animation.framesPerSecond));
-        if (!(project.animation.framesPerSecond > 0.0))
-            return fail(ErrorCode::ParseError, "animation.framesPerSecond: must be above 0");
-        auto frames = readList<rig::Pose>(clip, "frames", true, readPose);
-        if (!frames)
-            return std::unexpected(frames.error());
-        project.animation.frames = std::move(*frames);
+        auto clip = file.version == 1
+                        ? readFrameAnimation(Fields(animation.toObject(), "animation"))
+                        : readKeyAnimation(Fields(animation.toObject(), "animation"));
+        if (!clip)
+            return std::unexpected(clip.error());
+        project.animation = std::move(*clip);
     }
     return file;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include <QObject>
 #include <QString>
@@ -30,6 +31,29 @@ enum class CommandId : int {
     PoseJoint,
     ResetPose,
     SetAnimation,
+    InsertKeys,
+    RemoveKeys,
+    MoveKeys,
+    SetInterpolation,
+    SetClipTiming,
+    PasteKeys,
+};
+
+/// A key of the animation: its joint of the first shape (−1: the root translation) and its
+/// index in that track.
+struct KeyRef {
+    int joint = -1;
+    size_t index = 0;
+    bool operator==(const KeyRef&) const = default;
+    auto operator<=>(const KeyRef&) const = default;
+};
+
+/// Keys copied for pasting, per joint of the first shape and for the root, with times
+/// relative to the start of the copied range.
+struct KeyClipboard {
+    std::vector<std::vector<anim::RotationKey>> rotations;
+    std::vector<anim::TranslationKey> root;
+    bool empty() const;
 };
 
 namespace detail {
@@ -66,7 +90,7 @@ public:
     const geometry::Model& model() const { return *m_state.model; }
     const std::vector<rig::ShapeRig>& rigs() const { return *m_state.rigs; }
     const std::vector<rig::Pose>& poses() const { return *m_state.poses; }
-    const rig::SampledClip& animation() const { return *m_state.animation; }
+    const anim::Clip& animation() const { return *m_state.animation; }
     Stage staleStage() const { return m_state.stale; }
     Project project() const { return projectOf(m_state); }
 
@@ -116,8 +140,29 @@ public:
                            DragId drag = 0);
     Result<void> setRootTranslation(int shape, const geometry::Vec3& translation, DragId drag = 0);
     Result<void> resetPose();
-    /// Replaces the animation of the first shape (an empty clip removes it).
-    Result<void> setAnimation(rig::SampledClip clip);
+    /// Replaces the animation of the first shape (a clip with no tracks removes it).
+    Result<void> setAnimation(anim::Clip clip);
+    /// Keys the current pose of these joints of the first shape (and the root's translation
+    /// when `root`) at `time` (Blender's I). The first key makes a clip (30 frames/s); the clip
+    /// grows to reach `time`.
+    Result<void> insertKeys(std::span<const int> joints, bool root, double time,
+                            anim::Interpolation interpolation = anim::Interpolation::Smooth);
+    Result<void> removeKeys(std::span<const KeyRef> keys);
+    /// Moves keys in time (a moved key replaces one it lands on; none goes before 0); steps of
+    /// one drag merge. Returns where the keys are now.
+    Result<std::vector<KeyRef>> moveKeys(std::span<const KeyRef> keys, double offset,
+                                         DragId drag = 0);
+    Result<void> setKeyInterpolation(std::span<const KeyRef> keys,
+                                     anim::Interpolation interpolation);
+    /// The clip's frame rate, length (keys after it are refused) and looping.
+    Result<void> setClipTiming(double framesPerSecond, double length, bool looping);
+    /// The keys in [from, to] of these joints (−1: the root translation).
+    KeyClipboard copyKeys(double from, double to, std::span<const int> joints) const;
+    /// Sets the clipboard's keys at `time` + their own times.
+    Result<void> pasteKeys(const KeyClipboard& keys, double time);
+    /// The pose of the first shape at `time` in the animation (the current pose when there is
+    /// none).
+    rig::Pose animationPose(double time) const;
 
     // Whole document
     /// Replaces the document with a project: clears the history and marks it clean. On failure
@@ -162,6 +207,7 @@ private:
     Result<void> checkJoint(int shape, int joint) const;
     Result<void> checkSkeletonCurrent() const;
     Result<void> checkEditableJoint(int shape, int joint) const;
+    Result<void> checkKeys(std::span<const KeyRef> keys) const;
     QString jointName(int shape, int joint) const;
 
     DocumentState m_state;

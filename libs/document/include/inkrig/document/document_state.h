@@ -48,7 +48,8 @@ Q_DECLARE_OPERATORS_FOR_FLAGS(Changes)
 /// Invariants: every pointer is set. When `stale` is Current, model, rigs, poses and animation
 /// are derived from the parts before them exactly as recompute() derives them; otherwise the
 /// stages from `stale` on still show an earlier result (live update is off). poses has one
-/// entry per rig, with one rotation per joint; the animation's frames fit the first rig.
+/// entry per rig, with one rotation per joint; the animation has no tracks or one rotation track
+/// per joint of the first rig.
 struct DocumentState {
     Shared<std::vector<Stroke>> strokes;
     Shared<geometry::InflationParams> inflation;
@@ -59,7 +60,7 @@ struct DocumentState {
     /// Changes whenever the skeleton stage ran: tells a skeleton change from a weights change.
     std::uint64_t skeletonRevision = 0;
     Shared<std::vector<rig::Pose>> poses;
-    Shared<rig::SampledClip> animation;
+    Shared<anim::Clip> animation;
     Stage stale = Stage::Current;
 
     /// An empty document with default parameters.
@@ -77,6 +78,9 @@ Changes changesBetween(const DocumentState& before, const DocumentState& after);
 /// Fails with the pipeline's error (a message naming the stroke: "outline 2" is the second).
 Result<DocumentState> recompute(DocumentState state, Stage from,
                                 std::vector<rig::DroppedJointEdit>* dropped = nullptr);
+
+/// The animation sampled at every frame for export (no frames when there is no animation).
+rig::SampledClip bakedAnimation(const DocumentState& state);
 
 /// The user's part of a state (what a project file holds).
 Project projectOf(const DocumentState& state);

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "inkrig/anim/clip.h"
 #include "inkrig/geometry/inflation_params.h"
 #include "inkrig/geometry/types.h"
 #include "inkrig/rig/build_rig.h"
-#include "inkrig/rig/make_demo_motion.h"
 #include "inkrig/rig/pose.h"
 
 namespace inkrig::document {
@@ -26,17 +26,18 @@ struct Stroke {
 ///
 /// Invariants (stateOfProject() checks them): stroke ids are unique and not 0; the parameters
 /// are within their documented ranges; poses and animation frames have one rotation per name
-/// in jointNames (or per joint of the skeleton, when there are no names).
+/// in jointNames (or per joint of the skeleton, when there are no names), and the animation one
+/// rotation track per name of the first shape (or none at all).
 struct Project {
     std::vector<Stroke> strokes;
     geometry::InflationParams inflation;
     rig::RigParams rig;
     std::vector<rig::JointEdit> jointEdits;  ///< in the order they were made
     std::vector<rig::Pose> poses;            ///< one per shape, or empty for the rest pose
-    /// Keys of the first shape's joints, one pose per frame; no frames means no animation.
-    rig::SampledClip animation;
+    /// The key-framed clip of the first shape's joints; a clip with no tracks is no animation.
+    anim::Clip animation;
     /// Per shape, the names of the joints the rotations of its pose (and, for the first shape,
-    /// of the animation frames) belong to, in their order. Empty: the skeleton's own order.
+    /// the animation's tracks) belong to, in their order. Empty: the skeleton's own order.
     /// A file keeps them so that poses survive a skeleton whose joints come out in another
     /// order (a later version of the joint rule).
     std::vector<std::vector<std::string>> jointNames;

@@ -9,8 +9,9 @@
 namespace inkrig::document {
 
 /// The newest project format version this Inkrig reads and the one it writes. Every older
-/// version keeps loading (the tests hold a file of each).
-constexpr int kProjectFormatVersion = 1;
+/// version keeps loading (the tests hold a file of each). Version 2 keeps the animation as
+/// key-framed tracks; version 1 had a pose per frame (read as a linear key per frame).
+constexpr int kProjectFormatVersion = 2;
 
 /// A project file's content.
 struct ProjectFile {
