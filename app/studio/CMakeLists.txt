@@ -4,6 +4,7 @@ add_library(inkrig_studio STATIC
   main_window.cpp main_window.h
   properties_panel.cpp properties_panel.h
   studio_benchmark.cpp studio_benchmark.h
+  timeline_widget.cpp timeline_widget.h
   viewport_widget.cpp viewport_widget.h)
 target_include_directories(inkrig_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(inkrig_studio PUBLIC inkrig::document inkrig::viewport inkrig::io Qt6::Widgets

@@ -28,6 +28,7 @@
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/io/read_outlines.h"
 #include "properties_panel.h"
+#include "timeline_widget.h"
 
 namespace inkrig::studio {
 namespace {
@@ -227,8 +228,32 @@ void MainWindow::createDocks() {
     history->setWidget(undoView);
     addDockWidget(Qt::RightDockWidgetArea, history);
 
+    auto* timeline = new QDockWidget(tr("Timeline"), this);
+    timeline->setObjectName("timeline");
+    m_timeline = new TimelineWidget(m_document, m_runner, timeline);
+    timeline->setWidget(m_timeline);
+    addDockWidget(Qt::BottomDockWidgetArea, timeline);
+    // The viewport shows the animation at the timeline's time, when there is one.
+    auto showAnimation = [this] {
+        if (m_document.animation().rotations.empty() || m_document.rigs().empty())
+            m_viewport->setDisplayedPose(std::nullopt);
+        else
+            m_viewport->setDisplayedPose(
+                m_document.animationPose(m_timeline->keys().currentTime()));
+    };
+    connect(m_timeline, &TimelineWidget::currentTimeChanged, this, showAnimation);
+    connect(&m_document, &document::Document::changed, this,
+            [showAnimation](document::Changes what) {
+                if (what & (document::Change::Animation | document::Change::Skeleton))
+                    showAnimation();
+            });
+    connect(m_viewport, &ViewportWidget::jointSelected, this, [this](JointRef joint) {
+        m_timeline->keys().setSelectedJoint(joint.shape == 0 ? joint.joint : -1);
+    });
+
     m_viewMenu->addAction(properties->toggleViewAction());
     m_viewMenu->addAction(history->toggleViewAction());
+    m_viewMenu->addAction(timeline->toggleViewAction());
 }
 
 void MainWindow::setTool(Tool tool) {

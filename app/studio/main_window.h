@@ -18,6 +18,7 @@ class QMenu;
 namespace inkrig::studio {
 
 class PropertiesPanel;
+class TimelineWidget;
 
 /// Inkrig Studio's main window: the viewport, the tool bar, the properties and history panels,
 /// the menus with the usual shortcuts, recent files, settings kept between runs, autosave with
@@ -32,6 +33,7 @@ public:
     document::Document& document() { return m_document; }
     ViewportWidget& viewport() { return *m_viewport; }
     CommandRunner& runner() { return m_runner; }
+    TimelineWidget& timeline() { return *m_timeline; }
 
     /// Opens a project (.inkrig) or imports an outline file, SVG or image as a new project.
     /// The work runs on a worker thread with a progress dialog; the window stays responsive.
@@ -74,6 +76,7 @@ private:
     CommandRunner m_runner;
     ViewportWidget* m_viewport = nullptr;
     PropertiesPanel* m_properties = nullptr;
+    TimelineWidget* m_timeline = nullptr;
     std::unique_ptr<document::Autosaver> m_autosaver;
     std::unique_ptr<QLockFile> m_recoveryLock;
     QLabel* m_rebuildLabel = nullptr;

@@ -42,6 +42,7 @@ PropertiesPanel::PropertiesPanel(document::Document& document, CommandRunner& ru
     m_mode = new QComboBox;
     m_mode->addItems({tr("Smooth"), tr("Teddy (the paper's)")});
     m_amount = numberField(0.05, 10, 0.1, 2, tr("Height scale: 1 gives round limbs"));
+    m_amount->setObjectName("inflationAmount");
     m_rings = new QSpinBox;
     m_rings->setRange(2, 64);
     m_rings->setKeyboardTracking(false);

@@ -154,6 +154,7 @@ void ViewportWidget::documentChanged(document::Changes changes) {
             selectJoint({});
         rebuildSkinning();
     } else if (changes & Change::Pose) {
+        m_displayedPose.reset();
         updatePosedMeshes();
     }
     scheduleRender();
@@ -189,9 +190,18 @@ void ViewportWidget::rebuildSkinning() {
     updatePosedMeshes();
 }
 
+void ViewportWidget::setDisplayedPose(std::optional<rig::Pose> pose) {
+    m_displayedPose = std::move(pose);
+    updatePosedMeshes();
+    scheduleRender();
+}
+
 void ViewportWidget::updatePosedMeshes() {
     const auto& rigs = m_document.rigs();
-    const auto& poses = m_document.poses();
+    std::vector<rig::Pose> poses = m_document.poses();
+    if (m_displayedPose && !poses.empty() &&
+        m_displayedPose->rotations.size() == poses.front().rotations.size())
+        poses.front() = *m_displayedPose;
     m_posedJoints.assign(rigs.size(), {});
     m_posedBones.assign(rigs.size(), {});
     for (size_t s = 0; s < rigs.size() && s < poses.size(); ++s) {

@@ -74,6 +74,10 @@ public:
     /// The posed model-space positions of a shape's joints.
     std::vector<geometry::Vec3> posedJointPositions(int shape) const;
 
+    /// Shows this pose of the first shape instead of the document's (the animation at the
+    /// timeline's time); nothing goes back to the document's pose. Posing clears it.
+    void setDisplayedPose(std::optional<rig::Pose> pose);
+
     /// How long the last scene update took, from the document's change to the new picture.
     double lastUpdateMilliseconds() const { return m_lastUpdateMs; }
     /// Renders the picture now (the 3D image, if any), as the next paint would show it.
@@ -135,6 +139,7 @@ private:
     bool m_skeletonVisible = true;
 
     // The scene, as the renderer and the overlay need it.
+    std::optional<rig::Pose> m_displayedPose;
     std::vector<rig::SkinningMesh> m_skins;
     std::vector<std::vector<float>> m_posedPositions, m_posedNormals;
     std::vector<std::vector<geometry::Vec3>> m_posedJoints;  // per shape

@@ -19,6 +19,7 @@
 #include "figure_strokes.h"
 #include "inkrig/document/project_file.h"
 #include "main_window.h"
+#include "timeline_widget.h"
 
 using namespace inkrig;
 using studio::MainWindow;
@@ -319,10 +320,71 @@ private slots:
         restarted.document().undoStack().setClean();
     }
 
+    void timelineKeysDragUndoAndPlayback() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::TimelineWidget& timeline = window().timeline();
+        studio::KeyArea& keys = timeline.keys();
+        // A limb joint whose part has a joint further on, so turning it moves that one.
+        const auto& skeleton = doc().rigs()[0].skeleton;
+        int joint = -1;
+        for (int j = 1; j < static_cast<int>(skeleton.joints.size()) && joint < 0; ++j)
+            for (const auto& other : skeleton.joints)
+                if (other.parent == j)
+                    joint = j;
+        QVERIFY(joint > 0);
+        view().selectJoint({0, joint});
+        const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+        QVERIFY(doc().poseJoint(0, joint, turn));
+        keys.setCurrentTime(0.0);
+        QTest::keyClick(&keys, Qt::Key_I);  // Blender's key
+        QCOMPARE(doc().undoStack().undoText(), QString("Insert Keyframe"));
+        QCOMPARE(doc().animation().rotations[joint].size(), size_t(1));
+        QVERIFY(doc().resetPose());
+        keys.setCurrentTime(1.0);
+        QTest::keyClick(&keys, Qt::Key_I);
+        QCOMPARE(doc().animation().rotations[joint].size(), size_t(2));
+
+        // Drag the second key half a second later: one undo step, snapped to a frame.
+        const int steps = doc().undoStack().count();
+        const QPointF from = keys.keyPosition({joint, 1});
+        const double dx = keys.xAt(1.5) - keys.xAt(1.0);
+        QTest::mousePress(&keys, Qt::LeftButton, Qt::NoModifier, from.toPoint());
+        for (int k = 1; k <= 5; ++k)
+            mouseMove(&keys, from + QPointF(dx * k / 5.0, 0), Qt::LeftButton);
+        QTest::mouseRelease(&keys, Qt::LeftButton, Qt::NoModifier,
+                            (from + QPointF(dx, 0)).toPoint());
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        QCOMPARE(doc().undoStack().undoText(), QString("Move Keys"));
+        const double moved = doc().animation().rotations[joint].keys()[1].time;
+        QVERIFY2(std::abs(moved - 1.5) < 0.05, qPrintable(QString::number(moved)));
+        QVERIFY(std::abs(moved * 30 - std::round(moved * 30)) < 1e-9);
+        doc().undoStack().undo();
+        QCOMPARE(doc().animation().rotations[joint].keys()[1].time, 1.0);
+
+        // Play a few frames: the time runs and the picture's pose follows the keys.
+        keys.setCurrentTime(0.0);
+        const auto start = view().posedJointPositions(0);
+        timeline.setPlaying(true);
+        QTest::qWait(400);
+        timeline.setPlaying(false);
+        QVERIFY2(keys.currentTime() > 0.15, qPrintable(QString::number(keys.currentTime())));
+        const auto now = view().posedJointPositions(0);
+        double change = 0.0;
+        for (size_t j = 0; j < now.size(); ++j)
+            change = std::max(change, (now[j] - start[j]).norm());
+        QVERIFY2(change > 0.5, qPrintable(QString::number(change)));
+
+        // Select a key and delete it.
+        QTest::mouseClick(&keys, Qt::LeftButton, Qt::NoModifier,
+                          keys.keyPosition({joint, 0}).toPoint());
+        QCOMPARE(keys.selection().size(), size_t(1));
+        QTest::keyClick(&keys, Qt::Key_Delete);
+        QCOMPARE(doc().animation().rotations[joint].size(), size_t(1));
+    }
+
     void parametersPanelChangesAreUndoable() {
         QVERIFY(window().openFile(sample("doll")));
-        // The first number field is the inflation amount.
-        auto* amount = window().findChild<QDoubleSpinBox*>();
+        auto* amount = window().findChild<QDoubleSpinBox*>("inflationAmount");
         QVERIFY(amount);
         amount->setValue(0.6);
         QCOMPARE(doc().inflationParams().amount, 0.6);
