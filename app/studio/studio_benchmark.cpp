@@ -10,6 +10,7 @@
 #include <QThread>
 
 #include "main_window.h"
+#include "timeline_widget.h"
 
 namespace inkrig::studio {
 namespace {
@@ -115,6 +116,30 @@ int runStudioBenchmark(MainWindow& window, const QElapsedTimer& sinceMain) {
     }
     send(QEvent::MouseButtonRelease, centre + arm, Qt::LeftButton, Qt::NoButton);
     view.setInteractiveScale(0.0);
+
+    // Scrubbing: a key on every joint at 0 s and 2 s, then the cursor moved frame by frame:
+    // each step samples the clip, skins the model and renders and paints the view.
+    std::vector<int> everyJoint;
+    for (int j = 0; j < static_cast<int>(doc.rigs()[0].skeleton.joints.size()); ++j)
+        everyJoint.push_back(j);
+    (void)doc.resetPose();
+    (void)doc.insertKeys(everyJoint, true, 0.0);
+    (void)doc.poseJoint(0, joint,
+                        Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ())));
+    (void)doc.insertKeys(everyJoint, true, 2.0);
+    KeyArea& keys = window.timeline().keys();
+    std::vector<double> scrubTimes;
+    for (int f = 0; f <= 60; ++f) {
+        QElapsedTimer step;
+        step.start();
+        keys.setCurrentTime(f / 30.0);
+        view.repaint();
+        scrubTimes.push_back(step.nsecsElapsed() / 1e6);
+    }
+    std::printf(
+        "scrubbing          %.1f ms median a frame (lobster: sample %zu joints, skin, render, "
+        "paint; 61 frames)\n",
+        median(scrubTimes), everyJoint.size());
     window.document().undoStack().setClean();  // nothing to save on the way out
     return 0;
 }

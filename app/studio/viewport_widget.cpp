@@ -24,6 +24,8 @@ constexpr double kStrokePickPixels = 8.0;
 constexpr double kCloseStrokePixels = 12.0;  // the end this near the start closes the stroke
 constexpr double kLeaveStartPixels = 30.0;   // ... once the stroke has been this far from it
 constexpr double kTrackballPixels = 120.0;
+// A full picture that takes longer than this is rendered at half resolution while things move.
+constexpr double kFullRenderBudgetMs = 5.0;
 
 const QColor kBackgroundTop(58, 63, 74), kBackgroundBottom(28, 30, 36);
 const QColor kStrokeColour(230, 200, 120), kStrokeDrawing(255, 214, 102);
@@ -83,6 +85,11 @@ ViewportWidget::ViewportWidget(document::Document& document, CommandRunner& runn
             m_renderer->setSkeletonVisible(false);  // the skeleton is drawn on top, in 2D
     }
     m_renderTimer.setSingleShot(true);
+    m_settleTimer.setSingleShot(true);
+    connect(&m_settleTimer, &QTimer::timeout, this, [this] {
+        m_animating = false;
+        scheduleRender();
+    });
     m_refusedTimer.setSingleShot(true);
     connect(&m_refusedTimer, &QTimer::timeout, this, [this] {
         m_refusedStroke.clear();
@@ -193,6 +200,12 @@ void ViewportWidget::rebuildSkinning() {
 void ViewportWidget::setDisplayedPose(std::optional<rig::Pose> pose) {
     m_displayedPose = std::move(pose);
     updatePosedMeshes();
+    // Scrubbing or playing: pictures follow fast, so they render as during a drag; the full
+    // picture follows once the time stays put.
+    if (m_displayedPose) {
+        m_animating = true;
+        m_settleTimer.start(150);
+    }
     scheduleRender();
 }
 
@@ -239,9 +252,9 @@ void ViewportWidget::renderNow() {
     timer.start();
     m_renderer->setCamera(m_camera);
     // Dragging: fewer pixels, so that the picture keeps up with the pointer.
-    const bool interactive = m_drag == Drag::PoseJoint || m_drag == Drag::Orbit ||
+    const bool interactive = m_animating || m_drag == Drag::PoseJoint || m_drag == Drag::Orbit ||
                              m_drag == Drag::Pan || m_drag == Drag::MoveJoint;
-    const double automatic = m_lastFullRenderMs < 8.0 ? 1.0 : 0.5;
+    const double automatic = m_lastFullRenderMs < kFullRenderBudgetMs ? 1.0 : 0.5;
     const double scale =
         interactive ? (m_interactiveScale > 0 ? m_interactiveScale : automatic) : 1.0;
     const qreal ratio = devicePixelRatioF() * scale;

@@ -87,7 +87,8 @@ public:
     double lastRenderMilliseconds() const { return m_lastRenderMs; }
     /// While a drag moves the view or the model, the picture is rendered at this fraction of
     /// the full resolution; the full picture follows when the drag ends. 0 (the default) is
-    /// automatic: full resolution while a full picture renders in under 8 ms, half otherwise.
+    /// automatic: full resolution while a full picture renders in under 5 ms, half otherwise.
+    /// Scrubbing and playing the timeline count as moving.
     void setInteractiveScale(double scale) { m_interactiveScale = scale; }
 
 signals:
@@ -147,6 +148,8 @@ private:
     QImage m_picture;
     bool m_pictureStale = true;
     QTimer m_renderTimer;
+    QTimer m_settleTimer;  // ends the fast pictures of scrubbing and playback
+    bool m_animating = false;
     QElapsedTimer m_changeClock;
     double m_lastUpdateMs = 0.0;
     double m_lastRenderMs = 0.0;
