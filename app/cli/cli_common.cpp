@@ -68,6 +68,11 @@ std::expected<rig::RigParams, QString> RigOptions::read(const QCommandLineParser
     return params;
 }
 
+QCommandLineOption demoMotionOption() {
+    return QCommandLineOption("demo-motion",
+                              "Add a short clip that swings every joint within its limits.");
+}
+
 void printError(const Error& error) {
     std::fprintf(stderr, "inkrig: error: %s (%s)\n", error.message.c_str(),
                  std::string(errorCodeName(error.code)).c_str());

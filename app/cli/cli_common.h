@@ -45,6 +45,9 @@ private:
     QCommandLineOption m_sensitivity, m_weights;
 };
 
+/// --demo-motion, shared by `rig` and `new`.
+QCommandLineOption demoMotionOption();
+
 void printError(const Error& error);
 void printWarnings(const Warnings& warnings);
 /// Prints "inkrig <command>: <message>" and a pointer to --help; returns kExitBadInput.

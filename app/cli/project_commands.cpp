@@ -99,8 +99,7 @@ int runNewCommand(const QStringList& arguments) {
         "stroke; the surface, skeleton and skin are computed with the given parameters.");
     parser.addPositionalArgument("input", "Outline file, SVG or image.");
     const QCommandLineOption output({"o", "output"}, "The .inkrig project to write.", "file");
-    const QCommandLineOption demoMotion(
-        "demo-motion", "Add a short clip that swings every joint within its limits.");
+    const QCommandLineOption demoMotion = demoMotionOption();
     parser.addOptions({output, demoMotion});
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);

@@ -112,8 +112,7 @@ int runRigCommand(const QStringList& arguments) {
         "rigged binary glTF (.glb) for Blender, Godot, three.js and game engines.");
     parser.addPositionalArgument("input", "Outline file, SVG or image.");
     const QCommandLineOption output({"o", "output"}, "The .glb file to write.", "file");
-    const QCommandLineOption demoMotion(
-        "demo-motion", "Add a short clip that swings every joint within its limits.");
+    const QCommandLineOption demoMotion = demoMotionOption();
     const QCommandLineOption report("report", "Also write the skeleton as JSON.", "rig.json");
     parser.addOptions({output, demoMotion, report});
     const RigOptions rigOptions(parser);

@@ -84,7 +84,6 @@ ViewportWidget::ViewportWidget(document::Document& document, CommandRunner& runn
         else
             m_renderer->setSkeletonVisible(false);  // the skeleton is drawn on top, in 2D
     }
-    m_renderTimer.setSingleShot(true);
     m_settleTimer.setSingleShot(true);
     connect(&m_settleTimer, &QTimer::timeout, this, [this] {
         m_animating = false;
@@ -152,7 +151,6 @@ void ViewportWidget::selectJoint(JointRef joint) {
 
 void ViewportWidget::documentChanged(document::Changes changes) {
     using document::Change;
-    m_changeClock.start();
     if (changes & (Change::Surface | Change::Skeleton | Change::Weights)) {
         if (m_selected.valid() &&
             (m_selected.shape >= static_cast<int>(m_document.rigs().size()) ||
@@ -636,10 +634,6 @@ void ViewportWidget::paintEvent(QPaintEvent*) {
     if (m_skeletonVisible)
         paintSkeleton(painter);
     paintHints(painter);
-    if (m_changeClock.isValid()) {
-        m_lastUpdateMs = m_changeClock.nsecsElapsed() / 1e6;
-        m_changeClock.invalidate();
-    }
 }
 
 void ViewportWidget::paintStrokes(QPainter& painter) const {

@@ -78,8 +78,6 @@ public:
     /// timeline's time); nothing goes back to the document's pose. Posing clears it.
     void setDisplayedPose(std::optional<rig::Pose> pose);
 
-    /// How long the last scene update took, from the document's change to the new picture.
-    double lastUpdateMilliseconds() const { return m_lastUpdateMs; }
     /// Renders the picture now (the 3D image, if any), as the next paint would show it.
     void renderNow();
     /// The number of 3D pictures rendered so far, and the time the last one took.
@@ -147,11 +145,8 @@ private:
     std::vector<std::vector<std::vector<geometry::Vec3>>> m_posedBones;
     QImage m_picture;
     bool m_pictureStale = true;
-    QTimer m_renderTimer;
     QTimer m_settleTimer;  // ends the fast pictures of scrubbing and playback
     bool m_animating = false;
-    QElapsedTimer m_changeClock;
-    double m_lastUpdateMs = 0.0;
     double m_lastRenderMs = 0.0;
     int m_renderedFrames = 0;
     double m_interactiveScale = 0.0;
