@@ -1,0 +1,55 @@
+#include "inkrig/anim/motion.h"
+
+#include <cmath>
+#include <unordered_set>
+
+namespace inkrig::anim {
+
+std::string MotionClip::validate() const {
+    if (joints.empty())
+        return "the clip has no joints";
+    std::unordered_set<std::string> names;
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const MotionJoint& joint = joints[j];
+        if (joint.name.empty())
+            return "joint " + std::to_string(j) + " has no name";
+        if (!names.insert(joint.name).second)
+            return "joint name \"" + joint.name + "\" is used twice";
+        if (j == 0 ? joint.parent != -1 : (joint.parent < 0 || joint.parent >= int(j)))
+            return "joint \"" + joint.name + "\" has a parent out of depth-first order";
+        if (j > 0 && joints[size_t(joint.parent)].endSite)
+            return "End Site \"" + joints[size_t(joint.parent)].name + "\" has a child";
+        if (!joint.offset.allFinite())
+            return "joint \"" + joint.name + "\" has a non-finite offset";
+    }
+    if (!std::isfinite(framesPerSecond) || framesPerSecond <= 0.0)
+        return "the frame rate must be finite and > 0";
+    if (rotations.size() % joints.size() != 0 || translations.size() != rotations.size())
+        return "rotations and translations must hold frames × joints entries";
+    for (const Eigen::Quaterniond& q : rotations)
+        if (!q.coeffs().allFinite() || std::abs(q.squaredNorm() - 1.0) > 1e-6)
+            return "a rotation is not a finite unit quaternion";
+    for (const Eigen::Vector3d& t : translations)
+        if (!t.allFinite())
+            return "a translation is not finite";
+    return {};
+}
+
+std::vector<Eigen::Vector3d> motionJointPositions(const MotionClip& clip, size_t frame) {
+    const size_t count = clip.joints.size();
+    const bool rest = frame >= clip.frameCount();
+    std::vector<Eigen::Isometry3d> world(count);
+    std::vector<Eigen::Vector3d> positions(count);
+    for (size_t j = 0; j < count; ++j) {
+        Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+        local.translation() = rest ? clip.joints[j].offset : clip.translation(frame, j);
+        if (!rest)
+            local.linear() = clip.rotation(frame, j).toRotationMatrix();
+        const int parent = clip.joints[j].parent;
+        world[j] = parent < 0 ? local : world[size_t(parent)] * local;
+        positions[j] = world[j].translation();
+    }
+    return positions;
+}
+
+}  // namespace inkrig::anim
