@@ -397,6 +397,55 @@ private slots:
         QVERIFY(half > 0.05 && half < 0.35);
     }
 
+
+    void posingOnTheTimelineStartsFromTheAnimationAndAutoKeys() {
+        Document doc;
+        drawFigure(doc);
+        const int limb = limbJoint(doc);
+        const auto& joints = doc.rigs()[0].skeleton.joints;
+        int other = -1;
+        for (int j = 1; j < int(joints.size()) && other < 0; ++j)
+            if (j != limb && joints[j].parent == 0)
+                other = j;
+        QVERIFY(other > 0);
+        const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+        const int keyed[] = {other};
+        QVERIFY(doc.poseJoint(0, other, turn));
+        QVERIFY(doc.insertKeys(keyed, false, 0.0, anim::Interpolation::Linear));
+        QVERIFY(doc.resetPose());
+        // Auto-key at 1 s: one step that sets the pose and a key of the dragged joint.
+        const Eigen::Quaterniond bend(Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitZ()));
+        const document::PoseTime autoKey{1.0, true};
+        CHECK_STEP(
+            doc, [&] { return doc.poseJoint(0, limb, bend, 0, autoKey); },
+            "Pose Joint " + QString::fromStdString(joints[limb].name));
+        QCOMPARE(doc.animation().rotations[limb].size(), size_t(1));
+        QCOMPARE(doc.animation().rotations[limb].keys()[0].time, 1.0);
+        QCOMPARE(doc.animation().length, 1.0);
+        QVERIFY(doc.animationPose(1.0).rotations[limb].angularDistance(bend) < 1e-9);
+        // The other joints of the edited pose are the animation's, not the rest pose.
+        QVERIFY(doc.poses()[0].rotations[other].angularDistance(turn) < 1e-9);
+        // A drag re-keys in place, keeps the key's interpolation, and is one step.
+        const document::KeyRef key[] = {{limb, 0}};
+        QVERIFY(doc.setKeyInterpolation(key, anim::Interpolation::Constant));
+        const int steps = doc.undoStack().count();
+        const document::DragId drag = doc.beginDrag();
+        for (int k = 1; k <= 3; ++k)
+            QVERIFY(doc.poseJoint(
+                0, limb, Eigen::Quaterniond(Eigen::AngleAxisd(-0.1 * k, Eigen::Vector3d::UnitZ())),
+                drag, autoKey));
+        QCOMPARE(doc.undoStack().count(), steps + 1);
+        QCOMPARE(doc.animation().rotations[limb].size(), size_t(1));
+        QCOMPARE(doc.animation().rotations[limb].keys()[0].interpolation,
+                 anim::Interpolation::Constant);
+        // Without auto-key the pose changes and the animation does not.
+        const auto animation = doc.state().animation;
+        QVERIFY(doc.poseJoint(0, limb, turn, 0, document::PoseTime{0.5, false}));
+        QCOMPARE(doc.state().animation, animation);
+        QVERIFY(doc.poses()[0].rotations[limb].angularDistance(turn) < 1e-9);
+        QCOMPARE(doc.poseJoint(0, limb, turn, 0, document::PoseTime{-1.0, true}).error().code,
+                 ErrorCode::InvalidParameter);
+    }
     void moveRemoveInterpolateAndPasteKeys() {
         Document doc;
         drawFigure(doc);

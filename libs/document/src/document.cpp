@@ -473,15 +473,52 @@ Result<void> Document::bindSkin(const rig::WeightParams& params) {
 
 // Pose and animation
 
+namespace {
+
+// The clip of a state, or a new one for the first shape's joints.
+anim::Clip clipToEdit(const DocumentState& state) {
+    if (!state.animation->rotations.empty())
+        return *state.animation;
+    return anim::Clip::forJoints(state.rigs->front().skeleton.joints.size(), 30.0, 0.0);
+}
+
+// Groups key references by track: joint → indices (−1 is the root).
+std::map<int, std::vector<size_t>> byTrack(std::span<const KeyRef> keys) {
+    std::map<int, std::vector<size_t>> tracks;
+    for (const KeyRef& key : keys)
+        tracks[key.joint].push_back(key.index);
+    return tracks;
+}
+
+}  // namespace
+
 Result<void> Document::poseJoint(int shape, int joint, const Eigen::Quaterniond& rotation,
-                                 DragId drag) {
+                                 DragId drag, std::optional<PoseTime> at) {
     if (auto valid = checkJoint(shape, joint); !valid)
         return valid;
+    if (at && (!std::isfinite(at->time) || at->time < 0.0))
+        return fail(ErrorCode::InvalidParameter, "a key's time must be 0 or later");
+    const bool onTimeline = at && shape == 0;
     std::vector<rig::Pose> poses = *m_state.poses;
     rig::Pose& pose = poses[shape];
+    if (onTimeline && !m_state.animation->rotations.empty())
+        pose = animationPose(at->time);
     pose.rotations[joint] = rig::normalizedOrIdentity(rotation);
     pose = rig::clampToLimits((*m_state.rigs)[shape].skeleton, pose);
     DocumentState state = m_state;
+    if (onTimeline && at->autoKey) {
+        anim::Clip clip = clipToEdit(m_state);
+        auto& track = clip.rotations[joint];
+        // A key already there keeps its interpolation: auto-key changes values, not curves.
+        const auto existing = std::ranges::find_if(track.keys(), [&](const auto& key) {
+            return std::abs(key.time - at->time) <= 1e-9;
+        });
+        track.setKey(at->time, pose.rotations[joint],
+                     existing != track.keys().end() ? existing->interpolation
+                                                    : anim::Interpolation::Smooth);
+        clip.length = std::max(clip.length, at->time);
+        state.animation = share(std::move(clip));
+    }
     state.poses = share(std::move(poses));
     return push(CommandId::PoseJoint, tr("Pose Joint %1").arg(jointName(shape, joint)),
                 std::move(state), drag);
@@ -530,24 +567,6 @@ bool KeyClipboard::empty() const {
            std::ranges::all_of(rotations, [](const auto& keys) { return keys.empty(); });
 }
 
-namespace {
-
-// The clip of a state, or a new one for the first shape's joints.
-anim::Clip clipToEdit(const DocumentState& state) {
-    if (!state.animation->rotations.empty())
-        return *state.animation;
-    return anim::Clip::forJoints(state.rigs->front().skeleton.joints.size(), 30.0, 0.0);
-}
-
-// Groups key references by track: joint → indices (−1 is the root).
-std::map<int, std::vector<size_t>> byTrack(std::span<const KeyRef> keys) {
-    std::map<int, std::vector<size_t>> tracks;
-    for (const KeyRef& key : keys)
-        tracks[key.joint].push_back(key.index);
-    return tracks;
-}
-
-}  // namespace
 
 Result<void> Document::checkKeys(std::span<const KeyRef> keys) const {
     const anim::Clip& clip = *m_state.animation;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include <QObject>
@@ -59,6 +60,14 @@ struct KeyClipboard {
 namespace detail {
 class DocumentCommand;
 }
+
+/// Where on the timeline a pose edit happens. With an animation, the edited pose starts from
+/// the animation's pose at `time` (the one the viewport shows), so the other joints stay where
+/// they are seen; with `autoKey`, the new rotation is also keyed there, in the same undo step.
+struct PoseTime {
+    double time = 0.0;
+    bool autoKey = false;
+};
 
 /// Identifies one drag (of a joint, a stroke point, a posing handle): the steps of one drag
 /// merge into one undo step. 0 means "not part of a drag": never merged.
@@ -135,9 +144,10 @@ public:
     Result<void> bindSkin(const rig::WeightParams& params);
 
     // Pose and animation
-    /// Sets a joint's rotation (clamped to its limits); steps of one drag merge.
+    /// Sets a joint's rotation (clamped to its limits); steps of one drag merge. `at` places
+    /// the edit on the timeline (see PoseTime); it applies to the first shape, the animated one.
     Result<void> poseJoint(int shape, int joint, const Eigen::Quaterniond& rotation,
-                           DragId drag = 0);
+                           DragId drag = 0, std::optional<PoseTime> at = std::nullopt);
     Result<void> setRootTranslation(int shape, const geometry::Vec3& translation, DragId drag = 0);
     Result<void> resetPose();
     /// Replaces the animation of the first shape (a clip with no tracks removes it).
