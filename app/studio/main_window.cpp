@@ -250,6 +250,12 @@ void MainWindow::createDocks() {
     connect(m_viewport, &ViewportWidget::jointSelected, this, [this](JointRef joint) {
         m_timeline->keys().setSelectedJoint(joint.shape == 0 ? joint.joint : -1);
     });
+    connect(&m_timeline->keys(), &KeyArea::jointPicked, this,
+            [this](int joint) { m_viewport->selectJoint({0, joint}); });
+    // Posing happens at the timeline's time: on the animation's pose, keyed with auto-key.
+    m_viewport->setPoseTimeSource([this]() -> std::optional<document::PoseTime> {
+        return document::PoseTime{m_timeline->keys().currentTime(), m_timeline->autoKey()};
+    });
 
     m_viewMenu->addAction(properties->toggleViewAction());
     m_viewMenu->addAction(history->toggleViewAction());

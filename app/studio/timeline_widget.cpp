@@ -4,38 +4,139 @@
 #include <cmath>
 
 #include <QCheckBox>
+#include <QContextMenuEvent>
 #include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPainterPath>
 #include <QPushButton>
-#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "command_runner.h"
 
 namespace inkrig::studio {
 
+namespace {
+
+constexpr double kKeyRadius = 5.0;
+constexpr double kSameTime = 1e-6;
+
+QString interpolationName(anim::Interpolation interpolation) {
+    switch (interpolation) {
+        case anim::Interpolation::Constant:
+            return KeyArea::tr("Constant");
+        case anim::Interpolation::Linear:
+            return KeyArea::tr("Linear");
+        case anim::Interpolation::Smooth:
+            return KeyArea::tr("Smooth");
+    }
+    return {};
+}
+
+}  // namespace
+
 KeyArea::KeyArea(document::Document& document, CommandRunner& runner, QWidget* parent)
     : QWidget(parent), m_document(document), m_runner(runner) {
     setFocusPolicy(Qt::StrongFocus);
-    setMinimumHeight(kRuler + kRow);
-    connect(&m_document, &document::Document::changed, this, [this] {
-        // Keys may have gone: keep only the selection that still exists.
-        const auto& clip = m_document.animation();
-        std::erase_if(m_selection, [&](const document::KeyRef& key) {
-            const size_t size = key.joint < 0 ? clip.rootTranslation.size()
-                                : key.joint < int(clip.rotations.size())
-                                    ? clip.rotations[key.joint].size()
-                                    : 0;
-            return key.index >= size;
-        });
-        update();
+    setMinimumHeight(kRuler + 2 * kRow);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    connect(&m_document, &document::Document::changed, this, &KeyArea::documentChanged);
+    rebuildRows();
+}
+
+void KeyArea::documentChanged() {
+    // Keys may have gone: keep only the selection that still exists.
+    const auto& clip = m_document.animation();
+    const size_t before = m_selection.size();
+    std::erase_if(m_selection, [&](const document::KeyRef& key) {
+        const size_t size = key.joint < 0 ? clip.rootTranslation.size()
+                            : key.joint < int(clip.rotations.size())
+                                ? clip.rotations[key.joint].size()
+                                : 0;
+        return key.index >= size;
     });
+    rebuildRows();
+    if (m_selection.size() != before)
+        emit selectionChanged();
+}
+
+void KeyArea::rebuildRows() {
+    const auto& rigs = m_document.rigs();
+    const int joints = rigs.empty() ? 0 : int(rigs.front().skeleton.joints.size());
+    // The joint names' limb rule, from the topology (names may come from older files).
+    m_limbOf.assign(joints, 0);
+    std::vector<int> children(joints, 0);
+    m_limbs = 0;
+    for (int j = 1; j < joints; ++j) {
+        const int parent = rigs.front().skeleton.joints[j].parent;
+        const bool starts = parent <= 0 || children[parent] > 0;
+        m_limbOf[j] = starts ? ++m_limbs : m_limbOf[parent];
+        ++children[parent];
+    }
+    std::erase_if(m_collapsed, [&](int limb) { return limb > m_limbs; });
+    if (m_joint >= joints)
+        m_joint = -1;
+
+    m_rows.clear();
+    m_rowOfJoint.assign(joints, 0);
+    m_rows.push_back({Row::Kind::RootTranslation});
+    if (joints > 0) {
+        m_rowOfJoint[0] = int(m_rows.size());
+        m_rows.push_back({Row::Kind::Joint, 0, 0});
+    }
+    for (int limb = 1; limb <= m_limbs; ++limb) {
+        const int header = int(m_rows.size());
+        m_rows.push_back({Row::Kind::Limb, -1, limb});
+        for (int j = 1; j < joints; ++j) {
+            if (m_limbOf[j] != limb)
+                continue;
+            if (limbCollapsed(limb)) {
+                m_rowOfJoint[j] = header;
+            } else {
+                m_rowOfJoint[j] = int(m_rows.size());
+                m_rows.push_back({Row::Kind::Joint, j, limb});
+            }
+        }
+    }
+    setScrollOffset(m_scroll);  // clamps to the new height
+    emit contentHeightChanged();
+    invalidate();
+}
+
+void KeyArea::invalidate() {
+    m_cacheValid = false;
+    update();
+}
+
+void KeyArea::setLimbCollapsed(int limb, bool collapsed) {
+    if (limb < 1 || limb > m_limbs || collapsed == limbCollapsed(limb))
+        return;
+    if (collapsed)
+        m_collapsed.insert(limb);
+    else
+        m_collapsed.erase(limb);
+    rebuildRows();
+}
+
+int KeyArea::contentHeight() const {
+    return kRuler + int(m_rows.size()) * kRow;
+}
+
+void KeyArea::setScrollOffset(int offset) {
+    const int clamped = std::clamp(offset, 0, std::max(0, contentHeight() - height()));
+    if (clamped == m_scroll)
+        return;
+    m_scroll = clamped;
+    emit scrollOffsetChanged(m_scroll);
+    invalidate();
 }
 
 double KeyArea::visibleLength() const {
@@ -62,37 +163,222 @@ void KeyArea::setCurrentTime(double time) {
     update();
 }
 
-QPointF KeyArea::keyPosition(const document::KeyRef& key) const {
-    const auto& clip = m_document.animation();
-    const double time = key.joint < 0 ? clip.rootTranslation.keys()[key.index].time
-                                      : clip.rotations[key.joint].keys()[key.index].time;
-    const int row = key.joint < 0 ? 0 : key.joint + 1;
-    return {xAt(time), kRuler + row * kRow + kRow / 2.0};
+void KeyArea::setSelection(std::vector<document::KeyRef> keys) {
+    std::ranges::sort(keys);
+    const auto [first, last] = std::ranges::unique(keys);
+    keys.erase(first, last);
+    if (keys == m_selection)
+        return;
+    m_selection = std::move(keys);
+    emit selectionChanged();
+    invalidate();
 }
 
-std::optional<document::KeyRef> KeyArea::keyAt(const QPointF& pos) const {
+void KeyArea::selectAll() {
+    setSelection(allKeys());
+}
+
+void KeyArea::setSelectedJoint(int joint) {
+    if (joint == m_joint)
+        return;
+    m_joint = joint;
+    invalidate();
+}
+
+bool KeyArea::selected(const document::KeyRef& key) const {
+    return std::ranges::binary_search(m_selection, key);
+}
+
+double KeyArea::keyTime(const document::KeyRef& key) const {
     const auto& clip = m_document.animation();
-    const int row = static_cast<int>(std::floor((pos.y() - kRuler) / kRow));
-    if (row < 0 || row > static_cast<int>(clip.rotations.size()))
-        return std::nullopt;
-    const int joint = row - 1;
-    const size_t count = joint < 0 ? clip.rootTranslation.size() : clip.rotations[joint].size();
-    for (size_t i = 0; i < count; ++i) {
-        const document::KeyRef key{joint, i};
-        if (std::abs(keyPosition(key).x() - pos.x()) <= 6.0)
-            return key;
+    return key.joint < 0 ? clip.rootTranslation.keys()[key.index].time
+                         : clip.rotations[key.joint].keys()[key.index].time;
+}
+
+int KeyArea::rowOfKey(const document::KeyRef& key) const {
+    return key.joint < 0 ? 0 : m_rowOfJoint[key.joint];
+}
+
+QPointF KeyArea::keyPosition(const document::KeyRef& key) const {
+    return {xAt(keyTime(key)), rowTop(rowOfKey(key)) + kRow / 2.0};
+}
+
+QPointF KeyArea::limbHeaderPosition(int limb) const {
+    for (size_t row = 0; row < m_rows.size(); ++row)
+        if (m_rows[row].kind == Row::Kind::Limb && m_rows[row].limb == limb)
+            return {kNames / 2.0, rowTop(int(row)) + kRow / 2.0};
+    return {};
+}
+
+int KeyArea::rowAt(double y) const {
+    if (y < kRuler)
+        return -1;
+    const int row = int(std::floor((y + m_scroll - kRuler) / kRow));
+    return row < int(m_rows.size()) ? row : -1;
+}
+
+std::vector<document::KeyRef> KeyArea::allKeys() const {
+    const auto& clip = m_document.animation();
+    std::vector<document::KeyRef> keys;
+    for (size_t i = 0; i < clip.rootTranslation.size(); ++i)
+        keys.push_back({-1, i});
+    for (int j = 0; j < int(clip.rotations.size()) && j < int(m_rowOfJoint.size()); ++j)
+        for (size_t i = 0; i < clip.rotations[j].size(); ++i)
+            keys.push_back({j, i});
+    return keys;
+}
+
+std::vector<document::KeyRef> KeyArea::keysAt(const QPointF& pos) const {
+    const int row = rowAt(pos.y());
+    if (row < 0 || pos.x() < kNames)
+        return {};
+    std::vector<document::KeyRef> hit;
+    std::optional<double> time;  // on a header: the time of the nearest mark
+    double best = kKeyRadius + 1.0;
+    for (const document::KeyRef& key : allKeys()) {
+        if (rowOfKey(key) != row)
+            continue;
+        const double distance = std::abs(xAt(keyTime(key)) - pos.x());
+        if (distance < best) {
+            best = distance;
+            time = keyTime(key);
+        }
     }
-    return std::nullopt;
+    if (!time)
+        return {};
+    for (const document::KeyRef& key : allKeys())
+        if (rowOfKey(key) == row && std::abs(keyTime(key) - *time) < kSameTime) {
+            hit.push_back(key);
+            if (m_rows[row].kind != Row::Kind::Limb)
+                break;
+        }
+    return hit;
+}
+
+void KeyArea::resizeEvent(QResizeEvent*) {
+    setScrollOffset(m_scroll);
+    emit contentHeightChanged();
+    invalidate();
 }
 
 void KeyArea::paintEvent(QPaintEvent*) {
+    if (!m_cacheValid || m_cache.size() != size() * devicePixelRatioF()) {
+        m_cache = QPixmap(size() * devicePixelRatioF());
+        m_cache.setDevicePixelRatio(devicePixelRatioF());
+        QPainter painter(&m_cache);
+        paintKeys(painter);
+        m_cacheValid = true;
+    }
     QPainter painter(this);
+    painter.drawPixmap(0, 0, m_cache);
+    painter.setPen(QPen(QColor(90, 160, 255), 2));
+    painter.drawLine(QPointF(xAt(m_time), 0), QPointF(xAt(m_time), height()));
+    if (m_drag == Drag::Box) {
+        painter.setPen(QPen(QColor(255, 200, 60), 1, Qt::DashLine));
+        painter.setBrush(QColor(255, 200, 60, 40));
+        painter.drawRect(QRectF(m_boxStart, m_boxEnd).normalized());
+    }
+}
+
+void KeyArea::paintKeys(QPainter& painter) {
     painter.fillRect(rect(), QColor(42, 44, 50));
     const auto& clip = m_document.animation();
-    const double fps = clip.rotations.empty() ? 30.0 : clip.framesPerSecond;
-    // Ruler: a tick every frame when there is room, numbers every second.
+    const auto& rigs = m_document.rigs();
+    // Rows below the ruler, only those in view.
+    painter.save();
+    painter.setClipRect(QRect(0, kRuler, width(), height() - kRuler));
+    const int firstRow = std::max(0, m_scroll / kRow);
+    const int lastRow = std::min(int(m_rows.size()) - 1, (m_scroll + height()) / kRow);
+    for (int row = firstRow; row <= lastRow; ++row) {
+        const Row& r = m_rows[row];
+        const int y = rowTop(row);
+        const bool header = r.kind == Row::Kind::Limb;
+        if (header)
+            painter.fillRect(QRect(0, y, width(), kRow), QColor(52, 55, 64));
+        if (r.kind == Row::Kind::Joint && r.joint == m_joint)
+            painter.fillRect(QRect(0, y, width(), kRow), QColor(70, 74, 90));
+        painter.setPen(header ? QColor(235, 235, 240) : QColor(200, 200, 210));
+        QString name;
+        int indent = 6;
+        if (r.kind == Row::Kind::RootTranslation) {
+            name = tr("root translation");
+        } else if (header) {
+            name = (limbCollapsed(r.limb) ? QStringLiteral("▸ ") : QStringLiteral("▾ ")) +
+                   tr("limb %1").arg(r.limb);
+        } else {
+            name = QString::fromStdString(rigs.front().skeleton.joints[r.joint].name);
+            indent = r.limb > 0 ? 18 : 6;
+        }
+        painter.drawText(QRect(indent, y, kNames - indent, kRow), Qt::AlignVCenter, name);
+        painter.setPen(QColor(60, 62, 70));
+        painter.drawLine(0, y + kRow, width(), y + kRow);
+    }
+    // Keys, shaped by interpolation; selected ones bright. A folded limb's header shows one
+    // mark per time, selected when every key there is.
+    painter.setRenderHint(QPainter::Antialiasing);
+    auto mark = [&](double time, int row, anim::Interpolation interpolation, bool isSelected) {
+        const double y = rowTop(row) + kRow / 2.0;
+        if (y < kRuler - kKeyRadius || y > height() + kKeyRadius)
+            return;
+        const QPointF c(xAt(time), y);
+        painter.setPen(QColor(20, 20, 20));
+        painter.setBrush(isSelected ? QColor(255, 200, 60) : QColor(220, 220, 220));
+        const double r = kKeyRadius;
+        switch (interpolation) {
+            case anim::Interpolation::Constant:
+                painter.drawRect(QRectF(c.x() - r + 1, c.y() - r + 1, 2 * r - 2, 2 * r - 2));
+                break;
+            case anim::Interpolation::Linear:
+                painter.drawPolygon(QPolygonF{c + QPointF(0, -r), c + QPointF(r, 0),
+                                              c + QPointF(0, r), c + QPointF(-r, 0)});
+                break;
+            case anim::Interpolation::Smooth:
+                painter.drawEllipse(c, r - 0.5, r - 0.5);
+                break;
+        }
+    };
+    struct HeaderMark {
+        double time;
+        anim::Interpolation interpolation;
+        bool allSelected;
+    };
+    std::vector<std::vector<HeaderMark>> headers(m_rows.size());
+    auto draw = [&](const document::KeyRef& key, double time, anim::Interpolation interpolation) {
+        const int row = rowOfKey(key);
+        if (m_rows[row].kind != Row::Kind::Limb) {
+            mark(time, row, interpolation, selected(key));
+            return;
+        }
+        auto& marks = headers[row];
+        auto it = std::ranges::find_if(
+            marks, [&](const HeaderMark& m) { return std::abs(m.time - time) < kSameTime; });
+        if (it == marks.end())
+            marks.push_back({time, interpolation, selected(key)});
+        else
+            it->allSelected = it->allSelected && selected(key);
+    };
+    for (size_t i = 0; i < clip.rootTranslation.size(); ++i)
+        draw({-1, i}, clip.rootTranslation.keys()[i].time,
+             clip.rootTranslation.keys()[i].interpolation);
+    for (int j = 0; j < int(clip.rotations.size()) && j < int(m_rowOfJoint.size()); ++j) {
+        const int row = m_rowOfJoint[j];
+        const int y = rowTop(row);
+        if (y + kRow < kRuler || y > height())
+            continue;
+        for (size_t i = 0; i < clip.rotations[j].size(); ++i)
+            draw({j, i}, clip.rotations[j].keys()[i].time,
+                 clip.rotations[j].keys()[i].interpolation);
+    }
+    for (size_t row = 0; row < headers.size(); ++row)
+        for (const HeaderMark& m : headers[row])
+            mark(m.time, int(row), m.interpolation, m.allSelected);
+    painter.restore();
+
+    // The ruler stays put while the rows scroll: a tick every frame when there is room,
+    // numbers every second.
     painter.fillRect(QRect(0, 0, width(), kRuler), QColor(58, 60, 68));
     painter.setPen(QColor(160, 160, 170));
+    const double fps = clip.rotations.empty() ? 30.0 : clip.framesPerSecond;
     const double pixelsPerFrame = (xAt(1.0) - xAt(0.0)) / fps;
     const int every =
         std::max(1, static_cast<int>(std::ceil(6.0 / std::max(pixelsPerFrame, 1e-6))));
@@ -103,72 +389,71 @@ void KeyArea::paintEvent(QPaintEvent*) {
         if (second)
             painter.drawText(QPointF(x + 2, 11), QString::number(f));
     }
-    // Rows: the root's translation, then a row per joint.
-    const auto& rigs = m_document.rigs();
-    const int joints = rigs.empty() ? 0 : static_cast<int>(rigs.front().skeleton.joints.size());
-    for (int row = 0; row <= joints; ++row) {
-        const int y = kRuler + row * kRow;
-        if (row - 1 == m_joint)
-            painter.fillRect(QRect(0, y, width(), kRow), QColor(70, 74, 90));
-        painter.setPen(QColor(200, 200, 210));
-        const QString name =
-            row == 0 ? tr("root translation")
-                     : QString::fromStdString(rigs.front().skeleton.joints[row - 1].name);
-        painter.drawText(QRect(6, y, kNames - 6, kRow), Qt::AlignVCenter, name);
-        painter.setPen(QColor(60, 62, 70));
-        painter.drawLine(0, y + kRow, width(), y + kRow);
+    if (clip.length > 0.0) {
+        painter.setPen(QPen(QColor(230, 120, 80), 1, Qt::DashLine));
+        painter.drawLine(QPointF(xAt(clip.length), 0), QPointF(xAt(clip.length), height()));
     }
-    // Keys as diamonds; selected ones bright.
-    painter.setRenderHint(QPainter::Antialiasing);
-    auto diamond = [&](const document::KeyRef& key) {
-        const QPointF c = keyPosition(key);
-        const bool selected = std::ranges::find(m_selection, key) != m_selection.end();
-        painter.setPen(QColor(20, 20, 20));
-        painter.setBrush(selected ? QColor(255, 200, 60) : QColor(220, 220, 220));
-        painter.drawPolygon(QPolygonF{c + QPointF(0, -5), c + QPointF(5, 0), c + QPointF(0, 5),
-                                      c + QPointF(-5, 0)});
-    };
-    for (size_t i = 0; i < clip.rootTranslation.size(); ++i)
-        diamond({-1, i});
-    for (int j = 0; j < static_cast<int>(clip.rotations.size()); ++j)
-        for (size_t i = 0; i < clip.rotations[j].size(); ++i)
-            diamond({j, i});
-    // The current time.
-    painter.setPen(QPen(QColor(90, 160, 255), 2));
-    painter.drawLine(QPointF(xAt(m_time), 0), QPointF(xAt(m_time), height()));
 }
 
 void KeyArea::mousePressEvent(QMouseEvent* event) {
     setFocus();
+    if (event->button() != Qt::LeftButton)
+        return;  // the context menu comes from contextMenuEvent()
     const QPointF pos = event->position();
+    const bool shift = event->modifiers() & Qt::ShiftModifier;
     if (pos.y() < kRuler) {
         m_drag = Drag::Scrub;
         setCurrentTime(snap(timeAt(pos.x())));
         return;
     }
-    const auto key = keyAt(pos);
-    if (!key) {
-        if (!(event->modifiers() & Qt::ShiftModifier))
-            m_selection.clear();
+    const int row = rowAt(pos.y());
+    if (row >= 0 && pos.x() < kNames) {
+        const Row& r = m_rows[row];
+        if (r.kind == Row::Kind::Limb) {
+            setLimbCollapsed(r.limb, !limbCollapsed(r.limb));
+        } else if (r.kind == Row::Kind::Joint) {
+            setSelectedJoint(r.joint);
+            emit jointPicked(r.joint);
+        }
+        return;
+    }
+    const std::vector<document::KeyRef> hit = keysAt(pos);
+    if (hit.empty()) {
+        // Empty space: a box selection starts (Shift adds to the selection).
+        m_drag = Drag::Box;
+        m_boxStart = m_boxEnd = pos;
+        m_boxBase = shift ? m_selection : std::vector<document::KeyRef>{};
+        if (!shift)
+            setSelection({});
         update();
         return;
     }
-    if (event->modifiers() & Qt::ShiftModifier) {
-        m_selection.push_back(*key);
-    } else if (std::ranges::find(m_selection, *key) == m_selection.end()) {
-        m_selection = {*key};
+    const bool allSelected = std::ranges::all_of(hit, [&](const auto& key) { return selected(key); });
+    if (shift) {
+        std::vector<document::KeyRef> keys = m_selection;
+        if (allSelected)
+            std::erase_if(keys, [&](const auto& key) { return std::ranges::find(hit, key) != hit.end(); });
+        else
+            keys.insert(keys.end(), hit.begin(), hit.end());
+        setSelection(std::move(keys));
+        if (allSelected)
+            return;  // a toggled-off key is not dragged
+    } else if (!allSelected) {
+        setSelection(hit);
     }
     m_drag = Drag::Keys;
     m_dragStartTime = snap(timeAt(pos.x()));
     m_dragApplied = 0.0;
     m_dragId = m_document.beginDrag();
-    update();
 }
 
 void KeyArea::mouseMoveEvent(QMouseEvent* event) {
     const QPointF pos = event->position();
     if (m_drag == Drag::Scrub) {
         setCurrentTime(snap(timeAt(pos.x())));
+    } else if (m_drag == Drag::Box) {
+        m_boxEnd = pos;
+        update();
     } else if (m_drag == Drag::Keys) {
         const double offset = snap(timeAt(pos.x())) - m_dragStartTime - m_dragApplied;
         if (std::abs(offset) < 1e-9)
@@ -181,32 +466,146 @@ void KeyArea::mouseMoveEvent(QMouseEvent* event) {
                 moved = std::move(*result);
                 return {};
             })) {
-            m_selection = moved;
+            setSelection(std::move(moved));
             m_dragApplied += offset;
         }
     }
 }
 
-void KeyArea::mouseReleaseEvent(QMouseEvent*) {
+void KeyArea::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_drag == Drag::Box) {
+        m_boxEnd = event->position();
+        const QRectF box = QRectF(m_boxStart, m_boxEnd).normalized().adjusted(-2, -2, 2, 2);
+        std::vector<document::KeyRef> keys = m_boxBase;
+        for (const document::KeyRef& key : allKeys())
+            if (box.contains(keyPosition(key)) && keyPosition(key).y() >= kRuler)
+                keys.push_back(key);
+        m_drag = Drag::None;
+        setSelection(std::move(keys));
+        update();
+        return;
+    }
     m_drag = Drag::None;
 }
 
-void KeyArea::keyPressEvent(QKeyEvent* event) {
-    if (event->key() == Qt::Key_I) {
-        std::vector<int> joints;
-        const auto& rigs = m_document.rigs();
-        if (m_joint >= 0) {
-            joints.push_back(m_joint);
-        } else if (!rigs.empty()) {
-            for (int j = 0; j < static_cast<int>(rigs.front().skeleton.joints.size()); ++j)
-                joints.push_back(j);
+void KeyArea::wheelEvent(QWheelEvent* event) {
+    setScrollOffset(m_scroll - event->angleDelta().y() / 120 * 3 * kRow);
+    event->accept();
+}
+
+void KeyArea::insertKeys() {
+    std::vector<int> joints;
+    if (m_joint >= 0) {
+        joints.push_back(m_joint);
+    } else if (!m_document.rigs().empty()) {
+        for (int j = 0; j < int(m_document.rigs().front().skeleton.joints.size()); ++j)
+            joints.push_back(j);
+    }
+    m_runner.run(tr("Insert Keyframe"),
+                 [&] { return m_document.insertKeys(joints, m_joint < 0, snap(m_time)); });
+}
+
+void KeyArea::deleteSelection() {
+    if (m_runner.run(tr("Delete Keys"), [&] { return m_document.removeKeys(m_selection); }))
+        setSelection({});
+}
+
+void KeyArea::copySelection() {
+    if (m_selection.empty()) {
+        m_runner.run(tr("Copy Keys"), []() -> Result<void> {
+            return std::unexpected(Error{ErrorCode::InvalidEdit, "select the keys to copy"});
+        });
+        return;
+    }
+    // The selected keys themselves, relative to the earliest one, so that pasting puts that
+    // one at the current time.
+    const auto& clip = m_document.animation();
+    double start = keyTime(m_selection.front());
+    for (const auto& key : m_selection)
+        start = std::min(start, keyTime(key));
+    document::KeyClipboard copied;
+    copied.rotations.resize(clip.rotations.size());
+    for (const auto& key : m_selection) {
+        if (key.joint < 0) {
+            auto k = clip.rootTranslation.keys()[key.index];
+            k.time -= start;
+            copied.root.push_back(k);
+        } else {
+            auto k = clip.rotations[key.joint].keys()[key.index];
+            k.time -= start;
+            copied.rotations[key.joint].push_back(k);
         }
-        m_runner.run(tr("Insert Keyframe"),
-                     [&] { return m_document.insertKeys(joints, m_joint < 0, snap(m_time)); });
+    }
+    m_clipboard = std::move(copied);
+}
+
+void KeyArea::paste() {
+    m_runner.run(tr("Paste Keys"), [&] { return m_document.pasteKeys(m_clipboard, snap(m_time)); });
+}
+
+void KeyArea::setSelectionInterpolation(anim::Interpolation interpolation) {
+    m_runner.run(tr("Set Interpolation"),
+                 [&] { return m_document.setKeyInterpolation(m_selection, interpolation); });
+}
+
+void KeyArea::fillKeyMenu(QMenu& menu) {
+    const bool any = !m_selection.empty();
+    menu.addAction(tr("Insert Key"), QKeySequence(Qt::Key_I), this, &KeyArea::insertKeys);
+    menu.addAction(tr("Delete Keys"), QKeySequence::Delete, this, &KeyArea::deleteSelection)
+        ->setEnabled(any);
+    menu.addSeparator();
+    menu.addAction(tr("Copy Keys"), QKeySequence::Copy, this, &KeyArea::copySelection)
+        ->setEnabled(any);
+    menu.addAction(tr("Paste Keys"), QKeySequence::Paste, this, &KeyArea::paste)
+        ->setEnabled(hasCopiedKeys());
+    menu.addAction(tr("Select All Keys"), QKeySequence(Qt::Key_A), this, &KeyArea::selectAll);
+    menu.addSeparator();
+    // The interpolation the selection has, checked when all of it agrees.
+    std::optional<anim::Interpolation> common;
+    bool mixed = false;
+    const auto& clip = m_document.animation();
+    for (const auto& key : m_selection) {
+        const anim::Interpolation i = key.joint < 0
+                                          ? clip.rootTranslation.keys()[key.index].interpolation
+                                          : clip.rotations[key.joint].keys()[key.index].interpolation;
+        mixed = mixed || (common && *common != i);
+        common = i;
+    }
+    for (anim::Interpolation i : {anim::Interpolation::Constant, anim::Interpolation::Linear,
+                                  anim::Interpolation::Smooth}) {
+        QAction* action = menu.addAction(tr("Interpolation: %1").arg(interpolationName(i)), this,
+                                         [this, i] { setSelectionInterpolation(i); });
+        action->setEnabled(any);
+        action->setCheckable(true);
+        action->setChecked(any && !mixed && common == i);
+    }
+}
+
+void KeyArea::contextMenuEvent(QContextMenuEvent* event) {
+    const std::vector<document::KeyRef> hit = keysAt(event->pos());
+    if (!hit.empty() && !std::ranges::all_of(hit, [&](const auto& key) { return selected(key); }))
+        setSelection(hit);
+    QMenu menu(this);
+    fillKeyMenu(menu);
+    menu.exec(event->globalPos());
+}
+
+void KeyArea::keyPressEvent(QKeyEvent* event) {
+    if (event->matches(QKeySequence::Copy)) {
+        copySelection();
+    } else if (event->matches(QKeySequence::Paste)) {
+        paste();
+    } else if (event->key() == Qt::Key_I && event->modifiers() == Qt::NoModifier) {
+        insertKeys();
+    } else if (event->key() == Qt::Key_A && event->modifiers() == Qt::NoModifier) {
+        selectAll();
+    } else if (event->key() == Qt::Key_T && event->modifiers() == Qt::NoModifier) {
+        QMenu menu(this);
+        fillKeyMenu(menu);
+        menu.exec(QCursor::pos());
     } else if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
-        if (!m_selection.empty() &&
-            m_runner.run(tr("Delete Keys"), [&] { return m_document.removeKeys(m_selection); }))
-            m_selection.clear();
+        if (!m_selection.empty())
+            deleteSelection();
     } else {
         QWidget::keyPressEvent(event);
         return;
@@ -223,6 +622,21 @@ TimelineWidget::TimelineWidget(document::Document& document, CommandRunner& runn
     m_play = new QPushButton(tr("Play"));
     auto* forward = new QPushButton(tr("Frame ▶"));
     m_loop = new QCheckBox(tr("Loop"));
+    m_autoKey = new QPushButton(tr("● Auto Key"));
+    m_autoKey->setCheckable(true);
+    m_autoKey->setToolTip(tr("Posing a joint keys it at the current time"));
+    m_autoKey->setStyleSheet("QPushButton:checked { color: white; background: #b03030; }");
+    m_keys = new KeyArea(document, runner, this);
+    // The Keys menu: everything of the context menu, for a pen without a right button.
+    auto* keyMenuButton = new QToolButton;
+    keyMenuButton->setText(tr("Keys"));
+    keyMenuButton->setPopupMode(QToolButton::InstantPopup);
+    auto* keyMenu = new QMenu(keyMenuButton);
+    keyMenuButton->setMenu(keyMenu);
+    connect(keyMenu, &QMenu::aboutToShow, this, [this, keyMenu] {
+        keyMenu->clear();
+        m_keys->fillKeyMenu(*keyMenu);
+    });
     m_fps = new QDoubleSpinBox;
     m_fps->setRange(1, 240);
     m_fps->setSuffix(tr(" fps"));
@@ -232,7 +646,8 @@ TimelineWidget::TimelineWidget(document::Document& document, CommandRunner& runn
     m_length->setDecimals(2);
     m_length->setSuffix(tr(" s"));
     m_length->setKeyboardTracking(false);
-    for (QWidget* w : std::initializer_list<QWidget*>{back, m_play, forward, m_loop})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{back, m_play, forward, m_loop, m_autoKey, keyMenuButton})
         bar->addWidget(w);
     bar->addStretch();
     bar->addWidget(new QLabel(tr("Rate")));
@@ -240,13 +655,13 @@ TimelineWidget::TimelineWidget(document::Document& document, CommandRunner& runn
     bar->addWidget(new QLabel(tr("Length")));
     bar->addWidget(m_length);
     layout->addLayout(bar);
-    m_keys = new KeyArea(document, runner, this);
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(m_keys);
-    scroll->setWidgetResizable(true);  // as wide as the dock; as tall as its rows
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumHeight(KeyArea::kRuler + 5 * KeyArea::kRow);
-    layout->addWidget(scroll, 1);
+    auto* area = new QHBoxLayout;
+    area->setSpacing(0);
+    area->addWidget(m_keys, 1);
+    m_scrollBar = new QScrollBar(Qt::Vertical);
+    area->addWidget(m_scrollBar);
+    layout->addLayout(area, 1);
+    setMinimumHeight(KeyArea::kRuler + 6 * KeyArea::kRow);
 
     connect(back, &QPushButton::clicked, this, [this] { step(-1); });
     connect(forward, &QPushButton::clicked, this, [this] { step(1); });
@@ -255,6 +670,9 @@ TimelineWidget::TimelineWidget(document::Document& document, CommandRunner& runn
     connect(m_fps, &QDoubleSpinBox::valueChanged, this, &TimelineWidget::applyTiming);
     connect(m_length, &QDoubleSpinBox::valueChanged, this, &TimelineWidget::applyTiming);
     connect(m_keys, &KeyArea::currentTimeChanged, this, &TimelineWidget::currentTimeChanged);
+    connect(m_keys, &KeyArea::contentHeightChanged, this, &TimelineWidget::updateScrollBar);
+    connect(m_keys, &KeyArea::scrollOffsetChanged, m_scrollBar, &QScrollBar::setValue);
+    connect(m_scrollBar, &QScrollBar::valueChanged, m_keys, &KeyArea::setScrollOffset);
     connect(&m_document, &document::Document::changed, this, &TimelineWidget::refresh);
     // Real time: each tick moves by the time that passed, whatever the timer's jitter.
     m_timer.setTimerType(Qt::PreciseTimer);
@@ -274,6 +692,22 @@ TimelineWidget::TimelineWidget(document::Document& document, CommandRunner& runn
         m_keys->setCurrentTime(time);
     });
     refresh();
+}
+
+bool TimelineWidget::autoKey() const {
+    return m_autoKey->isChecked();
+}
+
+void TimelineWidget::setAutoKey(bool on) {
+    m_autoKey->setChecked(on);
+}
+
+void TimelineWidget::updateScrollBar() {
+    const int visible = std::max(0, m_keys->height() - KeyArea::kRuler);
+    m_scrollBar->setRange(0, std::max(0, m_keys->contentHeight() - m_keys->height()));
+    m_scrollBar->setPageStep(visible);
+    m_scrollBar->setSingleStep(KeyArea::kRow);
+    m_scrollBar->setValue(m_keys->scrollOffset());
 }
 
 void TimelineWidget::setPlaying(bool playing) {
@@ -302,9 +736,6 @@ void TimelineWidget::refresh() {
     m_fps->setValue(clip.rotations.empty() ? 30.0 : clip.framesPerSecond);
     m_length->setValue(clip.length);
     m_loop->setChecked(clip.looping);
-    const auto& rigs = m_document.rigs();
-    const int rows = rigs.empty() ? 1 : static_cast<int>(rigs.front().skeleton.joints.size()) + 1;
-    m_keys->setMinimumHeight(KeyArea::kRuler + rows * KeyArea::kRow);
 }
 
 void TimelineWidget::applyTiming() {

@@ -207,6 +207,13 @@ void ViewportWidget::setDisplayedPose(std::optional<rig::Pose> pose) {
     scheduleRender();
 }
 
+rig::Pose ViewportWidget::shownPose(int shape) const {
+    const rig::Pose& pose = m_document.poses()[shape];
+    if (shape == 0 && m_displayedPose && m_displayedPose->rotations.size() == pose.rotations.size())
+        return *m_displayedPose;
+    return pose;
+}
+
 void ViewportWidget::updatePosedMeshes() {
     const auto& rigs = m_document.rigs();
     std::vector<rig::Pose> poses = m_document.poses();
@@ -396,7 +403,7 @@ void ViewportWidget::press(const QPointF& pos, double pressure, Qt::MouseButton 
             m_drag = Drag::PoseJoint;
             m_dragJoint = joint;
             m_dragId = m_document.beginDrag();
-            m_dragStartRotation = m_document.poses()[joint.shape].rotations[joint.joint];
+            m_dragStartRotation = shownPose(joint.shape).rotations[joint.joint];
             break;
         }
         case Tool::EditJoints: {
@@ -536,7 +543,7 @@ void ViewportWidget::poseTo(const QPointF& pos) {
     const rig::Skeleton& skeleton = rigs[m_dragJoint.shape].skeleton;
     const rig::Joint& joint = skeleton.joints[m_dragJoint.joint];
     // The joint's world rotation at the start of the drag: J = P · L · r.
-    rig::Pose start = m_document.poses()[m_dragJoint.shape];
+    rig::Pose start = shownPose(m_dragJoint.shape);
     start.rotations[m_dragJoint.joint] = m_dragStartRotation;
     const Eigen::Quaterniond world(
         rig::posedTransforms(skeleton, start)[m_dragJoint.joint].rotation());
@@ -566,7 +573,7 @@ void ViewportWidget::poseTo(const QPointF& pos) {
     }
     m_runner.run(tr("Pose Joint"), [&] {
         return m_document.poseJoint(m_dragJoint.shape, m_dragJoint.joint, rotation.normalized(),
-                                    m_dragId);
+                                    m_dragId, m_poseTime ? m_poseTime() : std::nullopt);
     });
 }
 

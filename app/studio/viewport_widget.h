@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -77,6 +78,11 @@ public:
     /// Shows this pose of the first shape instead of the document's (the animation at the
     /// timeline's time); nothing goes back to the document's pose. Posing clears it.
     void setDisplayedPose(std::optional<rig::Pose> pose);
+    /// Where posing happens on the timeline (its time and auto-key), asked at every pose step;
+    /// none (the default) poses the document's pose alone.
+    void setPoseTimeSource(std::function<std::optional<document::PoseTime>()> source) {
+        m_poseTime = std::move(source);
+    }
 
     /// Renders the picture now (the 3D image, if any), as the next paint would show it.
     void renderNow();
@@ -117,6 +123,8 @@ private:
     void documentChanged(document::Changes changes);
     void rebuildSkinning();
     void updatePosedMeshes();
+    /// The pose a shape is shown in: the displayed (animation) pose or the document's.
+    rig::Pose shownPose(int shape) const;
     void scheduleRender();
 
     std::optional<geometry::Vec2> toSketch(const QPointF& pos) const;
@@ -139,6 +147,7 @@ private:
 
     // The scene, as the renderer and the overlay need it.
     std::optional<rig::Pose> m_displayedPose;
+    std::function<std::optional<document::PoseTime>()> m_poseTime;
     std::vector<rig::SkinningMesh> m_skins;
     std::vector<std::vector<float>> m_posedPositions, m_posedNormals;
     std::vector<std::vector<geometry::Vec3>> m_posedJoints;  // per shape

@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenu>
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QPointingDevice>
@@ -216,24 +217,25 @@ private slots:
         other.document().undoStack().setClean();
     }
 
-    void posingDragTurnsTheJointInOneUndoStep() {
-        QVERIFY(window().openFile(sample("doll")));
-        view().setTool(Tool::Pose);
-        // A hinge joint and a point a little way along its bone.
+    // The first hinge joint of the doll.
+    int hingeJoint() {
         const auto& skeleton = doc().rigs()[0].skeleton;
-        int joint = -1;
         for (int j = 1; j < static_cast<int>(skeleton.joints.size()); ++j)
-            if (skeleton.joints[j].type == rig::JointType::Hinge) {
-                joint = j;
-                break;
-            }
-        QVERIFY(joint > 0);
+            if (skeleton.joints[j].type == rig::JointType::Hinge)
+                return j;
+        return -1;
+    }
+
+    // Drags a joint round itself by 40° with the Pose tool, from a point a little way along
+    // its bone, in small steps.
+    void dragJointRound(int joint) {
+        view().setTool(Tool::Pose);
+        const auto& skeleton = doc().rigs()[0].skeleton;
         const QPointF centre = *view().jointOnScreen({0, joint});
         const geometry::Vec3 along = skeleton.joints[joint].orientation * geometry::Vec3::UnitX();
         const QPointF direction =
             view().toScreen(skeleton.joints[joint].position + 20 * along) - centre;
         const QPointF start = centre + direction / std::hypot(direction.x(), direction.y()) * 8.0;
-        const int steps = doc().undoStack().count();
         QTest::mousePress(&view(), Qt::LeftButton, Qt::NoModifier, start.toPoint());
         QCOMPARE(view().selectedJoint(), (studio::JointRef{0, joint}));
         // Round the joint by 40°, in small steps.
@@ -246,6 +248,16 @@ private slots:
         }
         QTest::mouseRelease(&view(), Qt::LeftButton, Qt::NoModifier,
                             (centre + arm * 3.0).toPoint());
+    }
+
+    void posingDragTurnsTheJointInOneUndoStep() {
+        QVERIFY(window().openFile(sample("doll")));
+        const int joint = hingeJoint();
+        QVERIFY(joint > 0);
+        const int steps = doc().undoStack().count();
+        dragJointRound(joint);
+        if (QTest::currentTestFailed())
+            return;
         const Eigen::Quaterniond rotation = doc().poses()[0].rotations[joint];
         QVERIFY2(
             rotation.angularDistance(Eigen::Quaterniond::Identity()) > 0.3,
@@ -379,6 +391,136 @@ private slots:
                           keys.keyPosition({joint, 0}).toPoint());
         QCOMPARE(keys.selection().size(), size_t(1));
         QTest::keyClick(&keys, Qt::Key_Delete);
+        QCOMPARE(doc().animation().rotations[joint].size(), size_t(1));
+    }
+
+    void timelineBoxSelectCopyPasteAndInterpolation() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::KeyArea& keys = window().timeline().keys();
+        keys.resize(900, 40 * studio::KeyArea::kRow);
+        const size_t joints = doc().rigs()[0].skeleton.joints.size();
+        // No joint picked: I keys every joint and the root's translation.
+        keys.setSelectedJoint(-1);
+        keys.setCurrentTime(0.0);
+        QTest::keyClick(&keys, Qt::Key_I);
+        keys.setCurrentTime(1.0);
+        QTest::keyClick(&keys, Qt::Key_I);
+        QCOMPARE(doc().animation().rotations[1].size(), size_t(2));
+
+        // A box from empty space round the keys at 0 s (and none at 1 s) takes them all.
+        const QPointF first = keys.keyPosition({-1, 0});
+        const QPointF last = keys.keyPosition({int(joints) - 1, 0});
+        const QPointF from(first.x() - 8, studio::KeyArea::kRuler + 2);
+        const QPointF to(last.x() + 8, last.y() + 8);
+        QTest::mousePress(&keys, Qt::LeftButton, Qt::NoModifier, from.toPoint());
+        mouseMove(&keys, (from + to) / 2, Qt::LeftButton);
+        mouseMove(&keys, to, Qt::LeftButton);
+        QTest::mouseRelease(&keys, Qt::LeftButton, Qt::NoModifier, to.toPoint());
+        QCOMPARE(keys.selection().size(), joints + 1);
+        for (const auto& key : keys.selection())
+            QCOMPARE(key.index, size_t(0));
+
+        // Copy, and paste at 2 s: one step; every track has a third key at 2 s.
+        QTest::keyClick(&keys, Qt::Key_C, Qt::ControlModifier);
+        keys.setCurrentTime(2.0);
+        const int steps = doc().undoStack().count();
+        QTest::keyClick(&keys, Qt::Key_V, Qt::ControlModifier);
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        QCOMPARE(doc().undoStack().undoText(), QString("Paste Keys"));
+        QCOMPARE(doc().animation().rotations[1].size(), size_t(3));
+        QCOMPARE(doc().animation().rotations[1].keys()[2].time, 2.0);
+        QCOMPARE(doc().animation().rootTranslation.size(), size_t(3));
+
+        // The Keys menu (what a pen uses instead of the context menu) sets the interpolation.
+        QMenu menu;
+        keys.fillKeyMenu(menu);
+        QAction* constant = nullptr;
+        for (QAction* action : menu.actions())
+            if (action->text() == "Interpolation: Constant")
+                constant = action;
+        QVERIFY(constant && constant->isEnabled());
+        constant->trigger();
+        for (size_t j = 0; j < joints; ++j) {
+            QCOMPARE(doc().animation().rotations[j].keys()[0].interpolation,
+                     anim::Interpolation::Constant);
+            QCOMPARE(doc().animation().rotations[j].keys()[1].interpolation,
+                     anim::Interpolation::Smooth);
+        }
+        doc().undoStack().undo();
+        QCOMPARE(doc().animation().rotations[1].keys()[0].interpolation,
+                 anim::Interpolation::Smooth);
+    }
+
+    void timelineLimbsFoldAndScrollUnderAFixedRuler() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::KeyArea& keys = window().timeline().keys();
+        keys.resize(900, studio::KeyArea::kRuler + 4 * studio::KeyArea::kRow);
+        QVERIFY(keys.limbCount() >= 4);
+        // The joints of limb 1, and a key on each at 0 s and 1 s.
+        std::vector<int> limb;
+        for (int j = 0; j < int(keys.limbOfJoint().size()); ++j)
+            if (keys.limbOfJoint()[j] == 1)
+                limb.push_back(j);
+        QVERIFY(!limb.empty());
+        for (double time : {0.0, 1.0}) {
+            QVERIFY(doc().insertKeys(limb, false, time));
+        }
+        const double rowY = keys.keyPosition({limb.back(), 0}).y();
+        // Press the limb's header: it folds, and its keys show on the header row.
+        QTest::mouseClick(&keys, Qt::LeftButton, Qt::NoModifier,
+                          keys.limbHeaderPosition(1).toPoint());
+        QVERIFY(keys.limbCollapsed(1));
+        const QPointF header = keys.keyPosition({limb.front(), 1});
+        QCOMPARE(header.y(), keys.limbHeaderPosition(1).y());
+        QVERIFY(limb.size() == 1 || keys.keyPosition({limb.back(), 0}).y() < rowY);
+        // Dragging the header's mark at 1 s moves every key of the limb there, in one step.
+        const int steps = doc().undoStack().count();
+        const double dx = keys.xAt(1.5) - keys.xAt(1.0);
+        QTest::mousePress(&keys, Qt::LeftButton, Qt::NoModifier, header.toPoint());
+        QCOMPARE(keys.selection().size(), limb.size());
+        for (int k = 1; k <= 4; ++k)
+            mouseMove(&keys, header + QPointF(dx * k / 4.0, 0), Qt::LeftButton);
+        QTest::mouseRelease(&keys, Qt::LeftButton, Qt::NoModifier,
+                            (header + QPointF(dx, 0)).toPoint());
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        for (int j : limb)
+            QVERIFY(std::abs(doc().animation().rotations[j].keys()[1].time - 1.5) < 0.05);
+        QTest::mouseClick(&keys, Qt::LeftButton, Qt::NoModifier,
+                          keys.limbHeaderPosition(1).toPoint());
+        QVERIFY(!keys.limbCollapsed(1));
+
+        // Scrolled, the rows move up and the ruler does not: pressing it still scrubs.
+        QVERIFY(keys.contentHeight() > keys.height());
+        const double before = keys.keyPosition({limb.front(), 0}).y();
+        keys.setScrollOffset(2 * studio::KeyArea::kRow);
+        QCOMPARE(keys.scrollOffset(), 2 * studio::KeyArea::kRow);
+        QCOMPARE(keys.keyPosition({limb.front(), 0}).y(), before - 2 * studio::KeyArea::kRow);
+        QTest::mouseClick(&keys, Qt::LeftButton, Qt::NoModifier,
+                          QPointF(keys.xAt(0.5), 8).toPoint());
+        QVERIFY(std::abs(keys.currentTime() - 0.5) < 0.02);
+    }
+
+    void autoKeyKeysAPosedJointAtTheCurrentTime() {
+        QVERIFY(window().openFile(sample("doll")));
+        const int joint = hingeJoint();
+        QVERIFY(joint > 0);
+        studio::TimelineWidget& timeline = window().timeline();
+        timeline.setAutoKey(true);
+        timeline.keys().setCurrentTime(0.5);
+        const int steps = doc().undoStack().count();
+        dragJointRound(joint);
+        if (QTest::currentTestFailed())
+            return;
+        // One step poses and keys the joint at 0.5 s.
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        const auto& track = doc().animation().rotations[joint];
+        QCOMPARE(track.size(), size_t(1));
+        QCOMPARE(track.keys()[0].time, 0.5);
+        QVERIFY(track.keys()[0].value.angularDistance(Eigen::Quaterniond::Identity()) > 0.3);
+        // Off: posing changes the pose and no key.
+        timeline.setAutoKey(false);
+        timeline.keys().setCurrentTime(1.0);
+        dragJointRound(joint);
         QCOMPARE(doc().animation().rotations[joint].size(), size_t(1));
     }
 
