@@ -109,6 +109,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             });
 
     restoreGeometry(settings.value("window/geometry").toByteArray());
+    // A first start shows a dozen timeline rows; a saved layout replaces that.
+    if (auto* timeline = findChild<QDockWidget*>("timeline"))
+        resizeDocks({timeline}, {KeyArea::kRuler + 14 * KeyArea::kRow}, Qt::Vertical);
     restoreState(settings.value("window/state").toByteArray());
     m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
     setTool(static_cast<Tool>(settings.value("tools/current", int(Tool::Sketch)).toInt()));

@@ -128,18 +128,29 @@ int runStudioBenchmark(MainWindow& window, const QElapsedTimer& sinceMain) {
                         Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ())));
     (void)doc.insertKeys(everyJoint, true, 2.0);
     KeyArea& keys = window.timeline().keys();
-    std::vector<double> scrubTimes;
+    std::vector<double> scrubTimes, poseTimes, renderTimes, paintTimes, timelineTimes;
     for (int f = 0; f <= 60; ++f) {
         QElapsedTimer step;
         step.start();
-        keys.setCurrentTime(f / 30.0);
+        keys.setCurrentTime(f / 30.0);  // samples the clip and skins the model
+        const qint64 posed = step.nsecsElapsed();
         view.repaint();
-        scrubTimes.push_back(step.nsecsElapsed() / 1e6);
+        const qint64 painted = step.nsecsElapsed();
+        keys.repaint();
+        const qint64 done = step.nsecsElapsed();
+        scrubTimes.push_back(done / 1e6);
+        poseTimes.push_back(posed / 1e6);
+        renderTimes.push_back(view.lastRenderMilliseconds());
+        paintTimes.push_back((painted - posed) / 1e6 - view.lastRenderMilliseconds());
+        timelineTimes.push_back((done - painted) / 1e6);
     }
     std::printf(
         "scrubbing          %.1f ms median a frame (lobster: sample %zu joints, skin, render, "
-        "paint; 61 frames)\n",
-        median(scrubTimes), everyJoint.size());
+        "paint, timeline; 61 frames)\n"
+        "                   of which pose + skin %.2f ms, render %.2f ms, view paint %.2f ms, "
+        "timeline paint %.2f ms\n",
+        median(scrubTimes), everyJoint.size(), median(poseTimes), median(renderTimes),
+        median(paintTimes), median(timelineTimes));
     window.document().undoStack().setClean();  // nothing to save on the way out
     return 0;
 }

@@ -257,11 +257,9 @@ void ViewportWidget::renderNow() {
     timer.start();
     m_renderer->setCamera(m_camera);
     // Dragging: fewer pixels, so that the picture keeps up with the pointer.
-    const bool interactive = m_animating || m_drag == Drag::PoseJoint || m_drag == Drag::Orbit ||
-                             m_drag == Drag::Pan || m_drag == Drag::MoveJoint;
     const double automatic = m_lastFullRenderMs < kFullRenderBudgetMs ? 1.0 : 0.5;
     const double scale =
-        interactive ? (m_interactiveScale > 0 ? m_interactiveScale : automatic) : 1.0;
+        interactive() ? (m_interactiveScale > 0 ? m_interactiveScale : automatic) : 1.0;
     const qreal ratio = devicePixelRatioF() * scale;
     m_picture = m_renderer->render(QSize(int(width() * ratio), int(height() * ratio)));
     m_picture.setDevicePixelRatio(ratio);
@@ -270,6 +268,11 @@ void ViewportWidget::renderNow() {
     m_lastRenderMs = timer.nsecsElapsed() / 1e6;
     if (scale == 1.0)
         m_lastFullRenderMs = m_lastRenderMs;
+}
+
+bool ViewportWidget::interactive() const {
+    return m_animating || m_drag == Drag::PoseJoint || m_drag == Drag::Orbit ||
+           m_drag == Drag::Pan || m_drag == Drag::MoveJoint;
 }
 
 std::vector<geometry::Vec3> ViewportWidget::posedJointPositions(int shape) const {
@@ -676,8 +679,12 @@ void ViewportWidget::paintStrokes(QPainter& painter) const {
 
 void ViewportWidget::paintSkeleton(QPainter& painter) const {
     const auto& rigs = m_document.rigs();
+    // Antialiased lines wider than a pixel go through Qt's general stroker, about five times
+    // slower than its one-pixel path: while the picture moves, bones are drawn a pixel wide.
+    QPen bonePen(kBone, interactive() ? 1.0 : 1.5);
+    bonePen.setCosmetic(true);
     for (size_t s = 0; s < m_posedJoints.size() && s < rigs.size(); ++s) {
-        painter.setPen(QPen(kBone, 1.5));
+        painter.setPen(bonePen);
         for (const auto& bone : m_posedBones[s])
             painter.drawPolyline(screenPolyline(
                 bone, [this](const geometry::Vec3& p) { return toScreen(p); }, 6.0));
@@ -688,15 +695,10 @@ void ViewportWidget::paintSkeleton(QPainter& painter) const {
             const QColor fill = root                                      ? kRoot
                                 : joints[j].type == rig::JointType::Hinge ? kHinge
                                                                           : kBall;
-            const double radius = root ? 7.0 : 5.0;
             const bool selected = m_selected == JointRef{int(s), int(j)};
-            painter.setPen(QPen(selected ? kSelected : QColor(20, 20, 20), selected ? 2.5 : 1.2));
-            painter.setBrush(fill);
-            painter.drawEllipse(at, radius, radius);
-            if (root) {
-                painter.setBrush(Qt::NoBrush);
-                painter.drawEllipse(at, radius + 3, radius + 3);
-            }
+            const QPixmap& sprite = jointSprite(fill, root, selected);
+            const QSizeF size = sprite.deviceIndependentSize();
+            painter.drawPixmap(at - QPointF(size.width() / 2, size.height() / 2), sprite);
         }
     }
     if (m_hovered.valid() && m_hovered.shape < static_cast<int>(rigs.size())) {
@@ -714,6 +716,35 @@ void ViewportWidget::paintSkeleton(QPainter& painter) const {
         painter.setPen(Qt::white);
         painter.drawText(box, Qt::AlignCenter, label);
     }
+}
+
+const QPixmap& ViewportWidget::jointSprite(const QColor& fill, bool root, bool selected) const {
+    // Drawn once per look: an antialiased disc costs tens of microseconds, a pixmap a few.
+    const qreal ratio = devicePixelRatioF();
+    if (ratio != m_spriteRatio) {
+        m_jointSprites.clear();
+        m_spriteRatio = ratio;
+    }
+    const quint64 key = (quint64(fill.rgba()) << 2) | (root ? 2 : 0) | (selected ? 1 : 0);
+    auto it = m_jointSprites.find(key);
+    if (it != m_jointSprites.end())
+        return it->second;
+    const double radius = root ? 7.0 : 5.0;
+    const double extent = radius + (root ? 4.5 : 2.0);
+    QPixmap sprite(QSize(int(std::ceil(2 * extent * ratio)), int(std::ceil(2 * extent * ratio))));
+    sprite.setDevicePixelRatio(ratio);
+    sprite.fill(Qt::transparent);
+    QPainter painter(&sprite);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const QPointF centre = QRectF(QPointF(0, 0), sprite.deviceIndependentSize()).center();
+    painter.setPen(QPen(selected ? kSelected : QColor(20, 20, 20), selected ? 2.5 : 1.2));
+    painter.setBrush(fill);
+    painter.drawEllipse(centre, radius, radius);
+    if (root) {
+        painter.setBrush(Qt::NoBrush);
+        painter.drawEllipse(centre, radius + 3, radius + 3);
+    }
+    return m_jointSprites.emplace(key, std::move(sprite)).first->second;
 }
 
 void ViewportWidget::paintHints(QPainter& painter) const {

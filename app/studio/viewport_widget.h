@@ -2,11 +2,13 @@
 
 #include <memory>
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QPixmap>
 #include <QTimer>
 #include <QWidget>
 
@@ -125,6 +127,9 @@ private:
     void updatePosedMeshes();
     /// The pose a shape is shown in: the displayed (animation) pose or the document's.
     rig::Pose shownPose(int shape) const;
+    /// Whether the picture is moving (a drag, scrubbing, playing): it renders faster then.
+    bool interactive() const;
+    const QPixmap& jointSprite(const QColor& fill, bool root, bool selected) const;
     void scheduleRender();
 
     std::optional<geometry::Vec2> toSketch(const QPointF& pos) const;
@@ -156,6 +161,8 @@ private:
     bool m_pictureStale = true;
     QTimer m_settleTimer;  // ends the fast pictures of scrubbing and playback
     bool m_animating = false;
+    mutable std::map<quint64, QPixmap> m_jointSprites;
+    mutable qreal m_spriteRatio = 0.0;
     double m_lastRenderMs = 0.0;
     int m_renderedFrames = 0;
     double m_interactiveScale = 0.0;
