@@ -6,6 +6,8 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "figure_strokes.h"
+#include "inkrig/document/document.h"
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/rig/pose.h"
 #include "rig_fixtures.h"
@@ -282,6 +284,76 @@ private slots:
         for (size_t i = 1; i < s.rigs.size(); ++i)
             for (const auto& joint : s.rigs[i].skeleton.joints)
                 QVERIFY(!channels.contains(riggedJointNodeName(int(i), joint.name)));
+    }
+
+    // A hand-keyed clip of a document, exported as `inkrig export` does and read back with
+    // Assimp: at every key's frame each joint has the key's rotation, and a Constant key holds
+    // until the next one.
+    void keyFramedAnimationReimportsWithItsKeys() {
+        Document doc;
+        for (const auto& stroke : figureStrokes())
+            QVERIFY(doc.addStroke(stroke));
+        const rig::Skeleton& skeleton = doc.rigs()[0].skeleton;
+        std::vector<int> every;
+        for (int j = 0; j < int(skeleton.joints.size()); ++j)
+            every.push_back(j);
+        const std::pair<double, anim::Interpolation> keys[] = {
+            {0.0, anim::Interpolation::Smooth},
+            {0.5, anim::Interpolation::Linear},
+            {1.0, anim::Interpolation::Constant},
+            {1.6, anim::Interpolation::Smooth}};
+        for (size_t k = 0; k < std::size(keys); ++k) {
+            for (int j = 1; j < int(skeleton.joints.size()); ++j)
+                QVERIFY(doc.poseJoint(0, j,
+                                      Eigen::Quaterniond(Eigen::AngleAxisd(
+                                          0.1 * (k + 1) * (j % 3 - 1), Eigen::Vector3d::UnitZ()))));
+            QVERIFY(doc.setRootTranslation(0, geometry::Vec3(4.0 * k, -3.0 * k, 0.0)));
+            QVERIFY(doc.insertKeys(every, true, keys[k].first, keys[k].second));
+        }
+        const anim::Clip& clip = doc.animation();
+        const rig::SampledClip baked = bakedAnimation(doc.state());
+        const QString path = m_dir.filePath("keyed.glb");
+        QVERIFY(writeRiggedGltf(doc.model(), doc.rigs(), &baked, path));
+
+        Assimp::Importer importer;
+        const aiScene* scene = importer.ReadFile(path.toStdString(), 0);
+        QVERIFY2(scene && scene->mNumAnimations == 1, importer.GetErrorString());
+        const aiAnimation* animation = scene->mAnimations[0];
+        std::map<std::string, const aiNodeAnim*> channels;
+        for (unsigned c = 0; c < animation->mNumChannels; ++c)
+            channels[animation->mChannels[c]->mNodeName.C_Str()] = animation->mChannels[c];
+        QCOMPARE(channels.size(), skeleton.joints.size());
+        // The file's pose at a frame, against the pose made of the keys themselves.
+        auto check = [&](unsigned frame, size_t key) {
+            rig::Pose expected;
+            for (const auto& track : clip.rotations)
+                expected.rotations.push_back(track.keys()[key].value);
+            expected.rootTranslation = clip.rootTranslation.keys()[key].value;
+            std::map<std::string, Eigen::Matrix4d> local;
+            for (const auto& [node, channel] : channels) {
+                if (frame >= channel->mNumRotationKeys)
+                    return false;
+                local[node] = keyTransform(channel, frame);
+            }
+            const auto posed = rig::posedTransforms(skeleton, expected);
+            for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+                const aiNode* node = scene->mRootNode->FindNode(skeleton.joints[j].name.c_str());
+                const auto [r, t] = difference(worldOf(node, local), posed[j].matrix());
+                if (!node || r > kRotationTolerance || t > kPositionTolerance)
+                    return false;
+            }
+            return true;
+        };
+        for (size_t k = 0; k < std::size(keys); ++k) {
+            const auto frame = unsigned(std::lround(keys[k].first * clip.framesPerSecond));
+            QVERIFY2(check(frame, k), qPrintable(QString("key %1, frame %2").arg(k).arg(frame)));
+            QVERIFY(std::abs(channels.begin()->second->mRotationKeys[frame].mTime /
+                                 animation->mTicksPerSecond -
+                             keys[k].first) < 1e-4);
+        }
+        // The Constant key at 1.0 s holds to the frame before 1.6 s; the Linear one does not.
+        QVERIFY(check(unsigned(std::lround(1.6 * clip.framesPerSecond)) - 1, 2));
+        QVERIFY(!check(unsigned(std::lround(1.0 * clip.framesPerSecond)) - 1, 1));
     }
 
     void zeroAndNonFiniteRotationsCountAsIdentity() {
