@@ -16,6 +16,7 @@
 #include <QPainterPath>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QTabletEvent>
 #include <QSignalBlocker>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -396,11 +397,49 @@ void KeyArea::paintKeys(QPainter& painter) {
 }
 
 void KeyArea::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton)
+        press(event->position(), event->modifiers());
+    // The context menu comes from contextMenuEvent().
+}
+
+void KeyArea::mouseMoveEvent(QMouseEvent* event) {
+    move(event->position());
+}
+
+void KeyArea::mouseReleaseEvent(QMouseEvent* event) {
+    release(event->position());
+}
+
+void KeyArea::tabletEvent(QTabletEvent* event) {
+    // The pen's tip works as the left button, its barrel button opens the Keys menu. Handled
+    // here rather than left to Qt's mouse emulation, so that every pen event arrives whole.
+    switch (event->type()) {
+        case QEvent::TabletPress:
+            if (event->button() == Qt::LeftButton) {
+                press(event->position(), event->modifiers());
+            } else if (event->button() == Qt::RightButton) {
+                QContextMenuEvent menu(QContextMenuEvent::Other, event->position().toPoint(),
+                                       event->globalPosition().toPoint(), event->modifiers());
+                contextMenuEvent(&menu);
+            }
+            break;
+        case QEvent::TabletMove:
+            if (event->buttons() & Qt::LeftButton)
+                move(event->position());
+            break;
+        case QEvent::TabletRelease:
+            if (event->button() == Qt::LeftButton)
+                release(event->position());
+            break;
+        default:
+            break;
+    }
+    event->accept();
+}
+
+void KeyArea::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
     setFocus();
-    if (event->button() != Qt::LeftButton)
-        return;  // the context menu comes from contextMenuEvent()
-    const QPointF pos = event->position();
-    const bool shift = event->modifiers() & Qt::ShiftModifier;
+    const bool shift = modifiers & Qt::ShiftModifier;
     if (pos.y() < kRuler) {
         m_drag = Drag::Scrub;
         setCurrentTime(snap(timeAt(pos.x())));
@@ -447,8 +486,7 @@ void KeyArea::mousePressEvent(QMouseEvent* event) {
     m_dragId = m_document.beginDrag();
 }
 
-void KeyArea::mouseMoveEvent(QMouseEvent* event) {
-    const QPointF pos = event->position();
+void KeyArea::move(const QPointF& pos) {
     if (m_drag == Drag::Scrub) {
         setCurrentTime(snap(timeAt(pos.x())));
     } else if (m_drag == Drag::Box) {
@@ -472,9 +510,9 @@ void KeyArea::mouseMoveEvent(QMouseEvent* event) {
     }
 }
 
-void KeyArea::mouseReleaseEvent(QMouseEvent* event) {
+void KeyArea::release(const QPointF& pos) {
     if (m_drag == Drag::Box) {
-        m_boxEnd = event->position();
+        m_boxEnd = pos;
         const QRectF box = QRectF(m_boxStart, m_boxEnd).normalized().adjusted(-2, -2, 2, 2);
         std::vector<document::KeyRef> keys = m_boxBase;
         for (const document::KeyRef& key : allKeys())

@@ -96,6 +96,7 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void tabletEvent(QTabletEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
@@ -107,6 +108,9 @@ private:
         int limb = 0;    ///< Limb rows, and the limb of a Joint row
     };
 
+    void press(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void move(const QPointF& pos);
+    void release(const QPointF& pos);
     void documentChanged();
     void rebuildRows();
     void invalidate();

@@ -451,6 +451,41 @@ private slots:
                  anim::Interpolation::Smooth);
     }
 
+    void timelineWorksWithAPen() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::KeyArea& keys = window().timeline().keys();
+        keys.resize(900, 30 * studio::KeyArea::kRow);
+        const QPointingDevice pen(
+            "test pen", 102, QInputDevice::DeviceType::Stylus, QPointingDevice::PointerType::Pen,
+            QInputDevice::Capability::Position | QInputDevice::Capability::Pressure, 1, 3);
+        const int joint = 1;
+        const int joints[] = {joint};
+        QVERIFY(doc().insertKeys(joints, false, 0.0));
+        QVERIFY(doc().insertKeys(joints, false, 1.0));
+        // Scrub on the ruler.
+        tablet(&keys, &pen, QEvent::TabletPress, QPointF(keys.xAt(0.2), 8), 0.5);
+        tablet(&keys, &pen, QEvent::TabletMove, QPointF(keys.xAt(0.6), 8), 0.5);
+        tablet(&keys, &pen, QEvent::TabletRelease, QPointF(keys.xAt(0.6), 8), 0.0);
+        QVERIFY(std::abs(keys.currentTime() - 0.6) < 0.02);
+        // Drag the key at 1 s to 1.5 s: one step.
+        const int steps = doc().undoStack().count();
+        const QPointF from = keys.keyPosition({joint, 1});
+        const QPointF to = from + QPointF(keys.xAt(1.5) - keys.xAt(1.0), 0);
+        tablet(&keys, &pen, QEvent::TabletPress, from, 0.5);
+        for (int k = 1; k <= 4; ++k)
+            tablet(&keys, &pen, QEvent::TabletMove, from + (to - from) * k / 4.0, 0.5);
+        tablet(&keys, &pen, QEvent::TabletRelease, to, 0.0);
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        QVERIFY(std::abs(doc().animation().rotations[joint].keys()[1].time - 1.5) < 0.05);
+        // A box from empty space takes both keys.
+        const QPointF a = keys.keyPosition({joint, 0}) + QPointF(-7, -8);  // the names end 8 px left
+        const QPointF b = keys.keyPosition({joint, 1}) + QPointF(10, 8);
+        tablet(&keys, &pen, QEvent::TabletPress, a, 0.5);
+        tablet(&keys, &pen, QEvent::TabletMove, b, 0.5);
+        tablet(&keys, &pen, QEvent::TabletRelease, b, 0.0);
+        QCOMPARE(keys.selection().size(), size_t(2));
+    }
+
     void timelineLimbsFoldAndScrollUnderAFixedRuler() {
         QVERIFY(window().openFile(sample("doll")));
         studio::KeyArea& keys = window().timeline().keys();
