@@ -109,10 +109,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             });
 
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    // A first start shows a dozen timeline rows; a saved layout replaces that.
-    if (auto* timeline = findChild<QDockWidget*>("timeline"))
-        resizeDocks({timeline}, {KeyArea::kRuler + 14 * KeyArea::kRow}, Qt::Vertical);
-    restoreState(settings.value("window/state").toByteArray());
+    if (!restoreState(settings.value("window/state").toByteArray())) {
+        // A first start: room for a dozen timeline rows, once the window has its size.
+        QTimer::singleShot(0, this, [this] {
+            if (auto* timeline = findChild<QDockWidget*>("timeline"))
+                resizeDocks({timeline}, {m_timeline->sizeHint().height()}, Qt::Vertical);
+        });
+    }
     m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
     setTool(static_cast<Tool>(settings.value("tools/current", int(Tool::Sketch)).toInt()));
     if (!m_viewport->has3D())

@@ -732,6 +732,10 @@ TimelineWidget::TimelineWidget(document::Document& document, CommandRunner& runn
     refresh();
 }
 
+QSize TimelineWidget::sizeHint() const {
+    return {900, 40 + KeyArea::kRuler + 12 * KeyArea::kRow};
+}
+
 bool TimelineWidget::autoKey() const {
     return m_autoKey->isChecked();
 }

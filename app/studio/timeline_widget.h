@@ -171,6 +171,8 @@ public:
     /// Auto-key: posing a joint keys it at the current time.
     bool autoKey() const;
     void setAutoKey(bool on);
+    /// Room for the transport bar and a dozen rows.
+    QSize sizeHint() const override;
 
 signals:
     void currentTimeChanged(double time);
