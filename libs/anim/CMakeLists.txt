@@ -1,5 +1,11 @@
 inkrig_add_library(anim SOURCES
   src/clip.cpp
+  src/find_motion_chains.cpp
+  src/make_procedural_motion.cpp
+  src/map_motion_to_skeleton.cpp
+  src/measure_retarget_quality.cpp
   src/motion.cpp
+  src/retarget_motion.cpp
+  src/retarget_plan.cpp
   src/track.cpp)
 target_link_libraries(inkrig_anim PUBLIC inkrig::rig)

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "inkrig/anim/find_motion_chains.h"
+#include "inkrig/base/error.h"
+#include "inkrig/rig/skeleton.h"
+
+namespace inkrig::anim {
+
+/// One character joint and the part of the motion-capture skeleton it follows.
+struct MappedJoint {
+    std::string joint;        ///< character joint ("root", "limb_2_joint_1")
+    std::string motionJoint;  ///< mocap joint where the followed segment starts ("LeftUpLeg")
+    /// Mocap joint where the segment ends, a descendant of motionJoint (may be an End Site):
+    /// the character bone points the way motionJoint → motionEndJoint does. Empty for the
+    /// root, which turns as motionJoint (the hips) turns and carries the root motion.
+    std::string motionEndJoint;
+    /// The motion mirrored left ↔ right (the sketch's x negated): an extra limb copying the
+    /// other side's chain, so that it moves in the opposite phase.
+    bool mirrored = false;
+
+    bool operator==(const MappedJoint&) const = default;
+};
+
+/// Which mocap joints drive which character joints: a plain value, saved with a project.
+/// At most one entry per character joint; a joint without an entry keeps its rest pose
+/// relative to its parent. An empty mapping moves nothing.
+struct MotionMapping {
+    std::vector<MappedJoint> joints;
+
+    /// The entry of a character joint, or nullptr.
+    const MappedJoint* find(std::string_view joint) const;
+    bool operator==(const MotionMapping&) const = default;
+};
+
+/// Parameters of mapMotionToSkeleton(). Angles are in the sketch plane, degrees, 0 along +x,
+/// 90 up.
+struct MappingParams {
+    /// A limb takes a human chain only when its direction is within this of the chain's
+    /// template direction; otherwise it copies the nearest chain.
+    double maxAngleDegrees = 80.0;
+    double headDegrees = 90.0;       ///< template direction of the head
+    double armDegrees = 0.0;         ///< of the character's left arm (right arm: 180 − this)
+    double legDegrees = -70.0;       ///< of the character's left leg (right leg: −180 − this)
+
+    bool operator==(const MappingParams&) const = default;
+};
+
+/// The automatic mapping. The rule (the README quotes it):
+///
+/// Sides. The character is drawn facing the viewer, so its own left is on the viewer's right
+/// (+x in the sketch). A mocap chain named Left is the performer's own left, so it drives the
+/// limb on the viewer's right: the mocap's left goes to +x, up to +y and forward to +z
+/// (towards the viewer); see MotionChains::toSketch.
+///
+/// Limbs. A limb is a chain of joints from a child of the root, following each joint's first
+/// child (the names "limb_k_joint_j" count them). Its direction is the chord from its first
+/// joint to its tip (the end of its last bone), in the sketch plane. With three or more limbs:
+/// 1. the head (template 90°), the left arm (0°), the right arm (180°), the left leg (−70°)
+///    and the right leg (−110°), when the mocap has them, take the limbs nearest in
+///    direction, the closest pair first, each template and each limb used once, none more
+///    than maxAngleDegrees off;
+/// 2. if the mocap has a tail, the longest remaining limb pointing downward takes it;
+/// 3. every other limb copies the human chain nearest in direction; a second copy of the
+///    same sided chain takes the other side's chain mirrored instead, and so on alternately,
+///    so that an octopus's extra arms swing in both phases.
+/// With one limb, or two pointing apart (more than 120°; a snake, a worm), every limb follows
+/// the mocap spine from above the hips to the head tip. A skeleton without limbs (an egg, a
+/// stone) gets an empty mapping. The root follows the hips whenever the mapping has a limb.
+///
+/// Joints along a limb. A character joint at arc-length fraction t of its limb (its bone
+/// spanning [t, t′]) follows the mocap segment from the chain joint nearest fraction t to the
+/// one nearest t′ (later than the first), fractions measured along the mocap chain at rest.
+///
+/// Fails with InvalidParameter when the clip breaks its invariants (findMotionChains()) or the
+/// skeleton breaks its own.
+Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                          const MappingParams& params = {});
+
+/// A limb of a character skeleton, as the mapping sees it.
+struct CharacterLimb {
+    std::vector<int> joints;      ///< from the limb's first joint (a child of the root) down
+    std::vector<double> starts;   ///< arc-length fraction of each joint along the limb
+    rig::Vec3 tip = rig::Vec3::Zero();  ///< end of the last bone, model space
+    double length = 0.0;          ///< arc length, sketch units
+    double directionDegrees = 0.0;  ///< chord first joint → tip, 0 along +x, 90 up
+};
+
+/// The limbs of a skeleton in joint order (see mapMotionToSkeleton()).
+std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton);
+
+}  // namespace inkrig::anim

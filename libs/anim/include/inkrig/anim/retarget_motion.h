@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "inkrig/anim/clip.h"
+#include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/motion.h"
+#include "inkrig/base/error.h"
+#include "inkrig/rig/skeleton.h"
+
+namespace inkrig::anim {
+
+/// Where the retargeted motion may go.
+enum class RetargetPlane : std::uint8_t {
+    Sketch,  ///< stays in the sketch plane: bone directions are flattened onto it before the
+             ///< rotations are computed, and the root moves only in x and y
+    Full3D,  ///< keeps the motion's depth (towards and away from the viewer)
+};
+
+/// Parameters of retargetMotion().
+struct RetargetParams {
+    RetargetPlane plane = RetargetPlane::Sketch;
+    /// Root motion: the hips' motion times (character leg length / mocap leg length), or the
+    /// height ratio without legs. false keeps the root where it is drawn.
+    bool moveRoot = true;
+    /// Sketch plane: a bone whose flattened direction is shorter than this fraction of its
+    /// length (it points at the viewer) blends towards holding its rest pose relative to its
+    /// parent, fully at half this fraction. In (0, 1).
+    double flatThreshold = 0.3;
+
+    bool operator==(const RetargetParams&) const = default;
+};
+
+/// What a retargeting did, joint by joint and sample by sample.
+struct RetargetTally {
+    size_t frames = 0;          ///< keys per track
+    size_t mappedJoints = 0;    ///< character joints driven by the mocap
+    size_t unmappedJoints = 0;  ///< character joints that keep their rest pose
+    size_t skippedEntries = 0;  ///< mapping entries that could not be used (see notes)
+    size_t clampedSamples = 0;  ///< joint samples moved back into the joint's limits
+    size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
+    double rootScale = 0.0;     ///< sketch units per mocap unit for the root motion
+    std::vector<std::string> notes;  ///< one line per skipped entry, saying why
+};
+
+/// A retargeted clip and its tally.
+struct RetargetResult {
+    Clip clip;
+    RetargetTally tally;
+};
+
+/// Transfers a motion-capture clip onto a sketched character's skeleton, as an anim::Clip with
+/// a Linear key at every mocap frame on every joint (rotations relative to each joint's rest
+/// orientation in its rest frame, as rig::Pose) and on the root translation.
+///
+/// The method, per frame, from the root down (directions in the sketch frame: the mocap's axes
+/// converted by MotionChains::toSketch, flattened onto the sketch plane in Sketch mode):
+/// 1. the mapped mocap segment's direction d (MappedJoint: motionJoint → motionEndJoint,
+///    mirrored when asked) is carried into the character by the fixed rotation A that takes the
+///    segment's rest direction to the character bone's rest direction (x axis of its rest
+///    orientation): the target is A·d, so the bone's change from its rest is the mocap
+///    segment's change from its own rest, whatever the two rest poses (T-pose, A-pose, drawn);
+/// 2. the joint's rotation is the shortest arc that turns its x axis, under its parent's posed
+///    frame, onto the target; a hinge keeps only the turn about its local z; both are then
+///    clamped to the joint's limits (rig::clampToLimits' rule);
+/// 3. the root turns as the hips turn (only about the sketch normal in Sketch mode) and moves
+///    as the hips move, scaled (RetargetTally::rootScale), horizontally from frame 0 and
+///    vertically from the rest height above the lowest point any joint reaches in the clip.
+/// Unmapped joints keep their rest pose relative to their parent.
+///
+/// Fails with EmptyInput when the clip has no frames, InvalidParameter when the clip or the
+/// skeleton breaks its invariants or a parameter is out of range. Entries naming unknown
+/// joints or segments of zero length (or, in Sketch mode, perpendicular to the sketch plane at
+/// rest) are skipped and noted in the tally. The keys are always finite.
+Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                      const MotionMapping& mapping,
+                                      const RetargetParams& params = {});
+
+}  // namespace inkrig::anim

@@ -1,0 +1,230 @@
+#include "inkrig/anim/map_motion_to_skeleton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace inkrig::anim {
+namespace {
+
+using Eigen::Vector3d;
+
+// Smallest difference of two directions, degrees in [0, 180].
+double angleBetween(double a, double b) {
+    const double d = std::fmod(std::abs(a - b), 360.0);
+    return d > 180.0 ? 360.0 - d : d;
+}
+
+struct Template {
+    ChainKind kind;
+    double degrees;
+};
+
+ChainKind otherSide(ChainKind kind) {
+    switch (kind) {
+        case ChainKind::LeftArm:
+            return ChainKind::RightArm;
+        case ChainKind::RightArm:
+            return ChainKind::LeftArm;
+        case ChainKind::LeftLeg:
+            return ChainKind::RightLeg;
+        case ChainKind::RightLeg:
+            return ChainKind::LeftLeg;
+        default:
+            return kind;
+    }
+}
+
+// Arc-length fractions of a mocap joint list at rest.
+std::vector<double> fractions(const MotionClip& clip, const std::vector<int>& joints) {
+    std::vector<double> s(joints.size(), 0.0);
+    for (size_t i = 1; i < joints.size(); ++i)
+        s[i] = s[i - 1] + clip.joints[size_t(joints[i])].offset.norm();
+    const double total = s.back();
+    for (double& v : s)
+        v = total > 0.0 ? v / total : 0.0;
+    return s;
+}
+
+size_t nearest(const std::vector<double>& s, double t, size_t from, size_t to) {
+    size_t best = from;
+    for (size_t k = from; k <= to; ++k)
+        if (std::abs(s[k] - t) < std::abs(s[best] - t))
+            best = k;
+    return best;
+}
+
+// Entries for a limb following a mocap joint list.
+void mapLimb(const MotionClip& clip, const CharacterLimb& limb, const rig::Skeleton& skeleton,
+             const std::vector<int>& chain, bool mirrored, MotionMapping& mapping) {
+    if (chain.size() < 2)
+        return;
+    const std::vector<double> s = fractions(clip, chain);
+    size_t previous = 0;
+    for (size_t i = 0; i < limb.joints.size(); ++i) {
+        const double t0 = limb.starts[i];
+        const double t1 = i + 1 < limb.joints.size() ? limb.starts[i + 1] : 1.0;
+        const size_t start = nearest(s, t0, previous, chain.size() - 2);
+        const size_t end = i + 1 < limb.joints.size() ? nearest(s, t1, start + 1, chain.size() - 1)
+                                                      : chain.size() - 1;
+        previous = start;
+        mapping.joints.push_back({skeleton.joints[size_t(limb.joints[i])].name,
+                                  clip.joints[size_t(chain[start])].name,
+                                  clip.joints[size_t(chain[end])].name, mirrored});
+    }
+}
+
+}  // namespace
+
+const MappedJoint* MotionMapping::find(std::string_view joint) const {
+    for (const MappedJoint& entry : joints)
+        if (entry.joint == joint)
+            return &entry;
+    return nullptr;
+}
+
+std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
+    const size_t n = skeleton.joints.size();
+    std::vector<int> firstChild(n, -1);
+    for (size_t j = 1; j < n; ++j) {
+        const int p = skeleton.joints[j].parent;
+        if (p >= 0 && firstChild[size_t(p)] < 0)
+            firstChild[size_t(p)] = int(j);
+    }
+    // Each joint's longest bone: the one that carries its x axis.
+    std::vector<const rig::Bone*> longest(n, nullptr);
+    for (const rig::Bone& bone : skeleton.bones)
+        if (bone.joint >= 0 && size_t(bone.joint) < n &&
+            (!longest[size_t(bone.joint)] || bone.length > longest[size_t(bone.joint)]->length))
+            longest[size_t(bone.joint)] = &bone;
+
+    std::vector<CharacterLimb> limbs;
+    for (size_t j = 1; j < n; ++j) {
+        if (skeleton.joints[j].parent != 0)
+            continue;
+        CharacterLimb limb;
+        for (int k = int(j); k >= 0; k = firstChild[size_t(k)])
+            limb.joints.push_back(k);
+        std::vector<double> arc{0.0};
+        for (size_t i = 0; i + 1 < limb.joints.size(); ++i)
+            arc.push_back(arc.back() + (skeleton.joints[size_t(limb.joints[i + 1])].position -
+                                        skeleton.joints[size_t(limb.joints[i])].position)
+                                           .norm());
+        const int last = limb.joints.back();
+        const rig::Bone* bone = longest[size_t(last)];
+        limb.tip = bone && !bone->frames.empty() ? bone->frames.back().position
+                                                 : skeleton.joints[size_t(last)].position;
+        limb.length = arc.back() + (bone ? bone->length : 0.0);
+        for (double a : arc)
+            limb.starts.push_back(limb.length > 0.0 ? a / limb.length : 0.0);
+        const rig::Vec3 chord = limb.tip - skeleton.joints[j].position;
+        limb.directionDegrees = std::atan2(chord.y(), chord.x()) * 180.0 / std::numbers::pi;
+        limbs.push_back(std::move(limb));
+    }
+    return limbs;
+}
+
+Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                          const MappingParams& params) {
+    if (std::string problem = skeleton.validate(); !problem.empty())
+        return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
+    Result<MotionChains> found = findMotionChains(clip);
+    if (!found)
+        return std::unexpected(found.error());
+    const MotionChains& chains = *found;
+    const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+    MotionMapping mapping;
+    if (limbs.empty())
+        return mapping;
+    mapping.joints.push_back({skeleton.joints[0].name, clip.joints[0].name, "", false});
+
+    const MotionChain* spine = chains.find(ChainKind::Spine);
+    const MotionChain* head = chains.find(ChainKind::Head);
+    const bool chainBody =
+        limbs.size() == 1 ||
+        (limbs.size() == 2 &&
+         angleBetween(limbs[0].directionDegrees, limbs[1].directionDegrees) > 120.0);
+    if (chainBody) {
+        // The spine above the hips and the head, as one chain.
+        std::vector<int> body(spine->joints.begin() + 1, spine->joints.end());
+        if (head)
+            body.insert(body.end(), head->joints.begin(), head->joints.end());
+        if (body.size() < 2)
+            body = spine->joints;
+        for (const CharacterLimb& limb : limbs)
+            mapLimb(clip, limb, skeleton, body, false, mapping);
+        return mapping;
+    }
+
+    // 1: the human templates, closest pair first.
+    std::vector<Template> templates;
+    auto addTemplate = [&](ChainKind kind, double degrees) {
+        if (chains.find(kind))
+            templates.push_back({kind, degrees});
+    };
+    addTemplate(ChainKind::Head, params.headDegrees);
+    addTemplate(ChainKind::LeftArm, params.armDegrees);
+    addTemplate(ChainKind::RightArm, 180.0 - params.armDegrees);
+    addTemplate(ChainKind::LeftLeg, params.legDegrees);
+    addTemplate(ChainKind::RightLeg, -180.0 - params.legDegrees);
+    std::vector<int> assigned(limbs.size(), -1);  // template index per limb
+    std::vector<bool> used(templates.size(), false);
+    for (;;) {
+        double best = params.maxAngleDegrees;
+        int bestLimb = -1, bestTemplate = -1;
+        for (size_t l = 0; l < limbs.size(); ++l) {
+            if (assigned[l] >= 0)
+                continue;
+            for (size_t k = 0; k < templates.size(); ++k) {
+                const double angle = angleBetween(limbs[l].directionDegrees, templates[k].degrees);
+                if (!used[k] && angle <= best) {
+                    best = angle;
+                    bestLimb = int(l);
+                    bestTemplate = int(k);
+                }
+            }
+        }
+        if (bestLimb < 0)
+            break;
+        assigned[size_t(bestLimb)] = bestTemplate;
+        used[size_t(bestTemplate)] = true;
+    }
+    std::vector<std::pair<const MotionChain*, bool>> follow(limbs.size(), {nullptr, false});
+    for (size_t l = 0; l < limbs.size(); ++l)
+        if (assigned[l] >= 0)
+            follow[l] = {chains.find(templates[size_t(assigned[l])].kind), false};
+
+    // 2: a tail.
+    if (const MotionChain* tail = chains.find(ChainKind::Tail)) {
+        int longest = -1;
+        for (size_t l = 0; l < limbs.size(); ++l)
+            if (!follow[l].first && limbs[l].directionDegrees < 0.0 &&
+                (longest < 0 || limbs[l].length > limbs[size_t(longest)].length))
+                longest = int(l);
+        if (longest >= 0)
+            follow[size_t(longest)] = {tail, false};
+    }
+
+    // 3: copies of the nearest chain, alternately mirrored.
+    std::vector<int> copies(size_t(ChainKind::Other) + 1, 0);
+    for (size_t l = 0; l < limbs.size(); ++l) {
+        if (follow[l].first || templates.empty())
+            continue;
+        size_t nearestTemplate = 0;
+        for (size_t k = 1; k < templates.size(); ++k)
+            if (angleBetween(limbs[l].directionDegrees, templates[k].degrees) <
+                angleBetween(limbs[l].directionDegrees, templates[nearestTemplate].degrees))
+                nearestTemplate = k;
+        const ChainKind kind = templates[nearestTemplate].kind;
+        const ChainKind mirror = otherSide(kind);
+        const bool mirrored = mirror != kind && chains.find(mirror) && copies[size_t(kind)] % 2 == 0;
+        ++copies[size_t(kind)];
+        follow[l] = {mirrored ? chains.find(mirror) : chains.find(kind), mirrored};
+    }
+    for (size_t l = 0; l < limbs.size(); ++l)
+        if (follow[l].first)
+            mapLimb(clip, limbs[l], skeleton, follow[l].first->joints, follow[l].second, mapping);
+    return mapping;
+}
+
+}  // namespace inkrig::anim

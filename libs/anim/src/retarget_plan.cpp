@@ -1,0 +1,218 @@
+#include "retarget_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "inkrig/rig/pose.h"
+
+namespace inkrig::anim::detail {
+
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+namespace {
+
+// A turn about z taking the in-plane direction a to b; the shortest arc otherwise. Antiparallel
+// directions in the plane turn about z, never out of it.
+Quaterniond turnBetween(const Vector3d& a, const Vector3d& b, bool planar) {
+    if (planar) {
+        const double angle = std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x());
+        return Quaterniond(Eigen::AngleAxisd(angle, Vector3d::UnitZ()));
+    }
+    return Quaterniond::FromTwoVectors(a, b);
+}
+
+bool isDescendant(const std::vector<int>& parents, int joint, int ancestor) {
+    for (int j = parents[size_t(joint)]; j >= 0; j = parents[size_t(j)])
+        if (j == ancestor)
+            return true;
+    return false;
+}
+
+}  // namespace
+
+void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t frame,
+                     std::vector<Quaterniond>& rotations, std::vector<Vector3d>& positions) {
+    const size_t n = clip.joints.size();
+    rotations.resize(n);
+    positions.resize(n);
+    const Quaterniond* r = clip.rotations.data() + frame * n;
+    const Vector3d* t = clip.translations.data() + frame * n;
+    for (size_t j = 0; j < n; ++j) {
+        const int parent = plan.motionParents[j];
+        if (parent < 0) {
+            rotations[j] = r[j];
+            positions[j] = t[j];
+        } else {
+            rotations[j] = rotations[size_t(parent)] * r[j];
+            positions[j] = positions[size_t(parent)] + rotations[size_t(parent)] * t[j];
+        }
+    }
+}
+
+Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
+                          const std::vector<Vector3d>& positions, double* full) {
+    Vector3d d = plan.chains.toSketch * (positions[size_t(joint.end)] - positions[size_t(joint.start)]);
+    if (joint.mirrored)
+        d.x() = -d.x();
+    if (full)
+        *full = d.norm();
+    if (plan.flatten)
+        d.z() = 0.0;
+    return d;
+}
+
+Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld,
+                     const Quaterniond& rootRest) {
+    Quaterniond turn = plan.toSketch * hipsWorld * plan.toSketch.conjugate();
+    if (plan.flatten) {
+        // The twist about the sketch normal.
+        Quaterniond twist(turn.w(), 0.0, 0.0, turn.z());
+        turn = twist.norm() > 1e-12 ? twist.normalized() : Quaterniond::Identity();
+    }
+    return (rootRest.conjugate() * turn * rootRest).normalized();
+}
+
+Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                  const MotionMapping& mapping, const RetargetParams& params) {
+    if (!(params.flatThreshold > 0.0 && params.flatThreshold < 1.0))
+        return fail(ErrorCode::InvalidParameter, "the flat threshold must be in (0, 1)");
+    if (std::string problem = skeleton.validate(); !problem.empty())
+        return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
+    Result<MotionChains> chains = findMotionChains(clip);
+    if (!chains)
+        return std::unexpected(chains.error());
+    if (clip.frameCount() == 0)
+        return fail(ErrorCode::EmptyInput, "the motion clip has no frames");
+
+    RetargetPlan plan;
+    plan.chains = std::move(*chains);
+    plan.toSketch = Quaterniond(plan.chains.toSketch).normalized();
+    plan.flatten = params.plane == RetargetPlane::Sketch;
+    for (const MotionJoint& joint : clip.joints)
+        plan.motionParents.push_back(joint.parent);
+
+    std::unordered_map<std::string, int> motionIndex, characterIndex;
+    for (size_t j = 0; j < clip.joints.size(); ++j)
+        motionIndex.emplace(clip.joints[j].name, int(j));
+    for (size_t j = 0; j < skeleton.joints.size(); ++j)
+        characterIndex.emplace(skeleton.joints[j].name, int(j));
+
+    const std::vector<Vector3d> rest = motionRestPositions(clip);
+    plan.joints.resize(skeleton.joints.size());
+    for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+        const rig::Joint& joint = skeleton.joints[j];
+        JointPlan& p = plan.joints[j];
+        p.restWorld = rig::normalizedOrIdentity(joint.orientation);
+        p.restLocal = joint.parent < 0
+                          ? p.restWorld
+                          : plan.joints[size_t(joint.parent)].restWorld.conjugate() * p.restWorld;
+        p.hinge = joint.parent >= 0 && joint.type == rig::JointType::Hinge;
+        p.limits = joint.limits;
+    }
+
+    auto skip = [&](const MappedJoint& entry, const std::string& why) {
+        ++plan.skipped;
+        plan.notes.push_back(entry.joint + " → " + entry.motionJoint + ": " + why);
+    };
+    std::vector<bool> seen(skeleton.joints.size(), false);
+    for (const MappedJoint& entry : mapping.joints) {
+        const auto character = characterIndex.find(entry.joint);
+        const auto start = motionIndex.find(entry.motionJoint);
+        if (character == characterIndex.end()) {
+            skip(entry, "the character has no such joint");
+            continue;
+        }
+        if (start == motionIndex.end()) {
+            skip(entry, "the motion has no such joint");
+            continue;
+        }
+        const size_t j = size_t(character->second);
+        if (seen[j]) {
+            skip(entry, "the joint is mapped twice");
+            continue;
+        }
+        if (skeleton.joints[j].parent < 0) {
+            seen[j] = true;
+            plan.rootMotionJoint = start->second;
+            ++plan.mapped;
+            continue;
+        }
+        const auto end = motionIndex.find(entry.motionEndJoint);
+        if (end == motionIndex.end() ||
+            !isDescendant(plan.motionParents, end->second, start->second)) {
+            skip(entry, "\"" + entry.motionEndJoint + "\" is not a joint below it");
+            continue;
+        }
+        JointPlan& p = plan.joints[j];
+        p.start = start->second;
+        p.end = end->second;
+        p.mirrored = entry.mirrored;
+        double full = 0.0;
+        const Vector3d d = segmentDirection(plan, p, rest, &full);
+        if (!(full > 1e-9 * std::max(plan.chains.height, 1e-300)) ||
+            d.norm() < 0.5 * params.flatThreshold * full) {
+            p.start = p.end = -1;
+            skip(entry, full > 0.0 ? "the segment points at the viewer at rest"
+                                   : "the segment has no length at rest");
+            continue;
+        }
+        p.restSegmentLength = full;
+        Vector3d bone = p.restWorld * Vector3d::UnitX();
+        if (plan.flatten)
+            bone.z() = 0.0;
+        if (bone.norm() < 1e-9) {
+            p.start = p.end = -1;
+            skip(entry, "the character bone points at the viewer");
+            continue;
+        }
+        p.align = turnBetween(d.normalized(), bone.normalized(), plan.flatten);
+        seen[j] = true;
+        ++plan.mapped;
+    }
+
+    // Root motion scale: leg lengths, else heights.
+    const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+    double legSum = 0.0;
+    int legs = 0;
+    for (const CharacterLimb& limb : limbs) {
+        const JointPlan& first = plan.joints[size_t(limb.joints.front())];
+        if (first.start < 0 || first.mirrored)
+            continue;
+        for (ChainKind kind : {ChainKind::LeftLeg, ChainKind::RightLeg}) {
+            const MotionChain* chain = plan.chains.find(kind);
+            if (chain && chain->joints.front() == first.start) {
+                legSum += limb.length;
+                ++legs;
+                plan.legLimbTips.push_back(limb.joints.back());
+                plan.legContactJoints.push_back(chain->contactJoint);
+            }
+        }
+    }
+    if (legs > 0 && plan.chains.legLength > 0.0) {
+        plan.characterLegLength = legSum / legs;
+        plan.rootScale = plan.characterLegLength / plan.chains.legLength;
+    } else if (plan.chains.height > 0.0) {
+        double low = 1e300, high = -1e300;
+        for (const rig::Joint& joint : skeleton.joints) {
+            low = std::min(low, joint.position.y());
+            high = std::max(high, joint.position.y());
+        }
+        for (const rig::Bone& bone : skeleton.bones)
+            for (const rig::BoneFrame& frame : bone.frames) {
+                low = std::min(low, frame.position.y());
+                high = std::max(high, frame.position.y());
+            }
+        plan.rootScale = high > low ? (high - low) / plan.chains.height : 0.0;
+    }
+    if (!params.moveRoot || !std::isfinite(plan.rootScale))
+        plan.rootScale = 0.0;
+    double lowest = 1e300;
+    for (const Vector3d& p : rest)
+        lowest = std::min(lowest, p.dot(plan.chains.up));
+    plan.restRootHeight = rest[0].dot(plan.chains.up) - lowest;
+    return plan;
+}
+
+}  // namespace inkrig::anim::detail

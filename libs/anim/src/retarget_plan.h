@@ -1,0 +1,59 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "inkrig/anim/find_motion_chains.h"
+#include "inkrig/anim/retarget_motion.h"
+
+// What retargetMotion() and measureRetargetQuality() work out once, before the frames.
+namespace inkrig::anim::detail {
+
+struct JointPlan {
+    int start = -1, end = -1;  // mocap segment; -1: unmapped
+    bool mirrored = false;
+    double restSegmentLength = 0.0;           // mocap, file units
+    Eigen::Quaterniond align = Eigen::Quaterniond::Identity();  // mocap rest dir → bone rest dir
+    Eigen::Quaterniond restLocal = Eigen::Quaterniond::Identity();  // parent rest⁻¹ · own rest
+    Eigen::Quaterniond restWorld = Eigen::Quaterniond::Identity();
+    bool hinge = false;
+    rig::JointLimits limits;
+};
+
+struct RetargetPlan {
+    MotionChains chains;
+    Eigen::Quaterniond toSketch = Eigen::Quaterniond::Identity();
+    bool flatten = true;
+    std::vector<JointPlan> joints;  // one per character joint
+    std::vector<int> motionParents;
+    int rootMotionJoint = -1;  // the mocap joint the root follows, -1: the root stays
+    double rootScale = 0.0;
+    double restRootHeight = 0.0;  // mocap rest: root height above the lowest joint, file units
+    size_t mapped = 0, skipped = 0;
+    std::vector<std::string> notes;
+    std::vector<int> legLimbTips;       // character joints whose bone tip is a foot
+    std::vector<int> legContactJoints;  // the mocap contact joint of each
+    double characterLegLength = 0.0;
+};
+
+Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                  const MotionMapping& mapping, const RetargetParams& params);
+
+// World positions (file units and axes) of every mocap joint in a frame; `rotations` is scratch.
+void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t frame,
+                     std::vector<Eigen::Quaterniond>& rotations,
+                     std::vector<Eigen::Vector3d>& positions);
+
+// A mapped joint's mocap segment in the sketch frame (mirrored, flattened as planned), not
+// normalised; `full` receives the unflattened length.
+Eigen::Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
+                                 const std::vector<Eigen::Vector3d>& positions, double* full);
+
+// The mocap root's world rotation, as a turn of the character root (sketch frame, flattened to
+// a turn about z as planned).
+Eigen::Quaterniond rootTurn(const RetargetPlan& plan, const Eigen::Quaterniond& hipsWorld,
+                            const Eigen::Quaterniond& rootRest);
+
+}  // namespace inkrig::anim::detail
