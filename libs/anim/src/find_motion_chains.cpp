@@ -155,11 +155,12 @@ int sideFromName(std::string_view raw) {
         return -1;
     if (name.size() < 2)
         return 0;
+    // A lone "l" or "r" between separators: "L_Hand", "hand_r", "thigh.L", "Bip01 L Thigh".
     auto isSeparator = [](char c) { return c == '_' || c == '.' || c == ' ' || c == '-'; };
-    if (isSeparator(name[1]) && (name[0] == 'l' || name[0] == 'r'))
-        return name[0] == 'l' ? 1 : -1;
-    if (isSeparator(name[name.size() - 2]) && (name.back() == 'l' || name.back() == 'r'))
-        return name.back() == 'l' ? 1 : -1;
+    for (size_t i = 0; i < name.size(); ++i)
+        if ((name[i] == 'l' || name[i] == 'r') && (i == 0 || isSeparator(name[i - 1])) &&
+            (i + 1 == name.size() || isSeparator(name[i + 1])))
+            return name[i] == 'l' ? 1 : -1;
     if ((raw[0] == 'L' || raw[0] == 'R') && std::isupper(static_cast<unsigned char>(raw[1])))
         return raw[0] == 'L' ? 1 : -1;
     if ((name[0] == 'l' || name[0] == 'r') && startsWithPart(std::string_view(name).substr(1)))

@@ -1,0 +1,563 @@
+#include <cmath>
+#include <numbers>
+
+#include <QFile>
+#include <QTest>
+
+#include "inkrig/anim/find_motion_chains.h"
+#include "inkrig/anim/make_procedural_motion.h"
+#include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/measure_retarget_quality.h"
+#include "inkrig/anim/retarget_motion.h"
+#include "inkrig/rig/pose.h"
+#include "rig_fixtures.h"
+#include "synthetic_shapes.h"
+
+using namespace inkrig;
+using namespace inkrig::anim;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+Q_DECLARE_METATYPE(inkrig::anim::ProceduralMotionParams)
+Q_DECLARE_METATYPE(inkrig::anim::RetargetPlane)
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+ProceduralMotionParams motionParams(MotionNaming naming, bool zUp = false,
+                                    MotionRestPose rest = MotionRestPose::TPose) {
+    ProceduralMotionParams params;
+    params.naming = naming;
+    params.zUp = zUp;
+    params.restPose = rest;
+    return params;
+}
+
+const rig::Skeleton& dollSkeleton() {
+    static const test::Rigged doll = test::rigFile(test::samplePath("doll"));
+    return doll.rigs[0].skeleton;
+}
+
+rig::Skeleton skeletonOf(const std::vector<geometry::Outline>& outlines) {
+    auto model = geometry::buildModel(outlines, {});
+    if (!model)
+        qFatal("%s", model.error().message.c_str());
+    auto rigs = rig::buildRig(*model, {});
+    if (!rigs)
+        qFatal("%s", rigs.error().message.c_str());
+    return (*rigs)[0].skeleton;
+}
+
+// The chain kind a mapped joint follows, from the name of its first mocap joint.
+ChainKind followedKind(const MotionClip& clip, const MotionChains& chains,
+                       const MappedJoint& entry) {
+    for (const MotionChain& chain : chains.chains)
+        for (int j : chain.joints)
+            if (clip.joints[size_t(j)].name == entry.motionJoint)
+                return chain.kind;
+    return ChainKind::Other;
+}
+
+// The rest pose of a clip at every frame.
+MotionClip stillClip(MotionClip clip) {
+    for (size_t f = 0; f < clip.frameCount(); ++f)
+        for (size_t j = 0; j < clip.joints.size(); ++j) {
+            clip.rotations[f * clip.joints.size() + j] = Quaterniond::Identity();
+            clip.translations[f * clip.joints.size() + j] = clip.joints[j].offset;
+        }
+    return clip;
+}
+
+MotionClip scaled(MotionClip clip, double factor) {
+    for (MotionJoint& joint : clip.joints)
+        joint.offset *= factor;
+    for (Vector3d& t : clip.translations)
+        t *= factor;
+    return clip;
+}
+
+double angleOf(const Quaterniond& q) {
+    return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
+}
+
+}  // namespace
+
+class TestRetarget : public QObject {
+    Q_OBJECT
+
+private slots:
+    void proceduralMotionIsValid_data() {
+        QTest::addColumn<ProceduralMotionParams>("params");
+        QTest::newRow("walk") << ProceduralMotionParams{};
+        ProceduralMotionParams jump;
+        jump.kind = ProceduralMotionKind::Jump;
+        QTest::newRow("jump") << jump;
+        QTest::newRow("walk, z-up, mixamo, a-pose")
+            << motionParams(MotionNaming::Mixamo, true, MotionRestPose::APose);
+    }
+    void proceduralMotionIsValid() {
+        QFETCH(ProceduralMotionParams, params);
+        const MotionClip clip = makeProceduralMotion(params);
+        QCOMPARE(QString::fromStdString(clip.validate()), QString());
+        QVERIFY(clip.frameCount() > 30);
+        // Feet planted: in the walk, an ankle on the ground does not move.
+        if (params.kind != ProceduralMotionKind::Walk || params.zUp)
+            return;
+        const auto chains = findMotionChains(clip);
+        QVERIFY(chains);
+        const int ankle = chains->find(ChainKind::LeftLeg)->contactJoint;
+        QCOMPARE(clip.joints[size_t(ankle)].name, std::string("LeftFoot"));
+        int planted = 0;
+        for (size_t f = 0; f + 1 < clip.frameCount(); ++f) {
+            const Vector3d a = motionJointPositions(clip, f)[size_t(ankle)];
+            const Vector3d b = motionJointPositions(clip, f + 1)[size_t(ankle)];
+            if (a.y() < 8.01 && b.y() < 8.01) {
+                QVERIFY2((a - b).norm() < 1e-6, qPrintable(QString::number((a - b).norm())));
+                ++planted;
+            }
+        }
+        QVERIFY(planted > int(clip.frameCount()) / 3);
+    }
+
+    void classifiesChains_data() {
+        QTest::addColumn<ProceduralMotionParams>("params");
+        QTest::addColumn<int>("upAxis");
+        QTest::addColumn<int>("evidence");
+        QTest::newRow("bvh names, y-up") << motionParams(MotionNaming::Bvh) << 1
+                                         << int(SideEvidence::Names);
+        QTest::newRow("bvh names, z-up") << motionParams(MotionNaming::Bvh, true) << 2
+                                         << int(SideEvidence::Names);
+        QTest::newRow("mixamo names, a-pose")
+            << motionParams(MotionNaming::Mixamo, false, MotionRestPose::APose) << 1
+            << int(SideEvidence::Names);
+        QTest::newRow("no names, y-up") << motionParams(MotionNaming::Anonymous) << 1
+                                        << int(SideEvidence::Toes);
+        QTest::newRow("no names, z-up") << motionParams(MotionNaming::Anonymous, true) << 2
+                                        << int(SideEvidence::Toes);
+        ProceduralMotionParams extras = motionParams(MotionNaming::Anonymous, true);
+        extras.fingers = true;
+        extras.tail = true;
+        QTest::newRow("no names, fingers and a tail") << extras << 2 << int(SideEvidence::Toes);
+    }
+    void classifiesChains() {
+        QFETCH(ProceduralMotionParams, params);
+        QFETCH(int, upAxis);
+        QFETCH(int, evidence);
+        const MotionClip clip = makeProceduralMotion(params);
+        const MotionClip named = makeProceduralMotion(
+            [&] {
+                ProceduralMotionParams p = params;
+                p.naming = MotionNaming::Bvh;
+                return p;
+            }());
+        const auto chains = findMotionChains(clip);
+        QVERIFY2(chains, chains ? "" : chains.error().message.c_str());
+        QCOMPARE(int(chains->sideEvidence), evidence);
+        Vector3d up = Vector3d::Zero();
+        up[upAxis] = 1.0;
+        QCOMPARE(chains->up, up);
+        // Each chain starts where the named skeleton says it does.
+        const std::pair<ChainKind, const char*> expected[] = {
+            {ChainKind::Spine, "Hips"},         {ChainKind::Head, "Neck"},
+            {ChainKind::LeftArm, "LeftShoulder"}, {ChainKind::RightArm, "RightShoulder"},
+            {ChainKind::LeftLeg, "LeftUpLeg"},  {ChainKind::RightLeg, "RightUpLeg"}};
+        for (const auto& [kind, first] : expected) {
+            const MotionChain* chain = chains->find(kind);
+            QVERIFY2(chain, chainKindName(kind).data());
+            QCOMPARE(named.joints[size_t(chain->joints.front())].name, std::string(first));
+        }
+        QCOMPARE(chains->find(ChainKind::Spine)->joints.size(), size_t(3));
+        QCOMPARE(chains->find(ChainKind::LeftLeg)->joints.size(), size_t(5));
+        int fingers = 0, tails = 0;
+        for (const MotionChain& chain : chains->chains) {
+            fingers += chain.kind == ChainKind::Finger;
+            tails += chain.kind == ChainKind::Tail;
+        }
+        QCOMPARE(fingers, params.fingers ? 4 : 0);
+        QCOMPARE(tails, params.tail ? 1 : 0);
+        // The performer's left goes to the sketch's +x, forward to +z.
+        const auto rest = motionRestPositions(clip);
+        const Vector3d leftFoot =
+            chains->toSketch * (rest[size_t(chains->find(ChainKind::LeftLeg)->joints.back())] -
+                                rest[0]);
+        QVERIFY(leftFoot.x() > 5.0 && leftFoot.z() > 5.0);
+        QVERIFY(std::abs(chains->legLength - 90.0) < 1e-9);
+    }
+
+    void sidesFromNames_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("side");
+        for (const char* left :
+             {"LeftArm", "mixamorig:LeftUpLeg", "L_Hand", "hand_l", "thigh.L", "LThigh", "lfemur",
+              "Bip01 L Thigh", "LeftFoot_End"})
+            QTest::newRow(left) << QString(left) << 1;
+        for (const char* right : {"RightArm", "R_Hand", "hand_r", "RThigh", "rhumerus"})
+            QTest::newRow(right) << QString(right) << -1;
+        for (const char* none : {"Hips", "lowerback", "LowerBack", "j12", "Head_End", "Chest"})
+            QTest::newRow(none) << QString(none) << 0;
+    }
+    void sidesFromNames() {
+        QFETCH(QString, name);
+        QFETCH(int, side);
+        QCOMPARE(sideFromName(name.toStdString()), side);
+    }
+
+    void mapsTheDoll_data() {
+        QTest::addColumn<ProceduralMotionParams>("params");
+        QTest::newRow("bvh") << motionParams(MotionNaming::Bvh);
+        QTest::newRow("mixamo, a-pose")
+            << motionParams(MotionNaming::Mixamo, false, MotionRestPose::APose);
+        QTest::newRow("no names, z-up") << motionParams(MotionNaming::Anonymous, true);
+    }
+    void mapsTheDoll() {
+        QFETCH(ProceduralMotionParams, params);
+        const MotionClip clip = makeProceduralMotion(params);
+        const rig::Skeleton& doll = dollSkeleton();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        QVERIFY(mapping);
+        const auto chains = findMotionChains(clip);
+        const auto limbs = findCharacterLimbs(doll);
+        QCOMPARE(limbs.size(), size_t(5));
+        QVERIFY(mapping->find("root"));
+        QCOMPARE(mapping->find("root")->motionJoint, clip.joints[0].name);
+        if (params.naming == MotionNaming::Bvh)
+            for (const MappedJoint& entry : mapping->joints)
+                qInfo("%s (%s) follows %s → %s", entry.joint.c_str(),
+                      doll.joints[0].name == entry.joint ? "root"
+                      : doll.joints[size_t(std::find_if(doll.joints.begin(), doll.joints.end(),
+                                                        [&](const rig::Joint& j) {
+                                                            return j.name == entry.joint;
+                                                        }) -
+                                           doll.joints.begin())]
+                                  .type == rig::JointType::Hinge
+                          ? "hinge"
+                          : "ball",
+                      entry.motionJoint.c_str(), entry.motionEndJoint.c_str());
+        const Vector3d root = doll.joints[0].position;
+        for (const CharacterLimb& limb : limbs) {
+            const Vector3d first = doll.joints[size_t(limb.joints.front())].position;
+            const Vector3d tip = limb.tip;
+            // The drawing's own layout: head up, legs down, arms out; the character's left
+            // (the performer's left) on the viewer's right, +x.
+            ChainKind expected;
+            if (tip.y() > root.y() && std::abs(tip.x() - root.x()) < 40)
+                expected = ChainKind::Head;
+            else if (tip.y() < root.y() - 100)
+                expected = first.x() > root.x() ? ChainKind::LeftLeg : ChainKind::RightLeg;
+            else
+                expected = tip.x() > root.x() ? ChainKind::LeftArm : ChainKind::RightArm;
+            for (int j : limb.joints) {
+                const MappedJoint* entry = mapping->find(doll.joints[size_t(j)].name);
+                QVERIFY(entry);
+                QCOMPARE(chainKindName(followedKind(clip, *chains, *entry)),
+                         chainKindName(expected));
+                QVERIFY(!entry->mirrored);
+            }
+        }
+    }
+
+    void mapsOtherShapes_data() {
+        QTest::addColumn<QString>("shape");
+        QTest::addColumn<int>("limbs");
+        QTest::newRow("sea star") << "sea_star.json" << 5;
+        QTest::newRow("egg") << "egg.json" << 0;
+        QTest::newRow("snake") << "snake" << -1;
+        QTest::newRow("octopus") << "mpeg7_octopus-1.gif" << 8;
+    }
+    void mapsOtherShapes() {
+        QFETCH(QString, shape);
+        QFETCH(int, limbs);
+        rig::Skeleton skeleton;
+        if (shape == "snake") {
+            skeleton = skeletonOf({test::capsule(600, 40)});
+        } else {
+            const QString path = test::fixturePath(shape);
+            if (!QFile::exists(path))
+                QSKIP("the shared shapes are not here");
+            skeleton = test::rigFile(path).rigs[0].skeleton;
+        }
+        const MotionClip clip = makeProceduralMotion();
+        const auto chains = findMotionChains(clip);
+        const auto mapping = mapMotionToSkeleton(clip, skeleton);
+        QVERIFY(mapping);
+        const auto found = findCharacterLimbs(skeleton);
+        if (limbs == 0) {
+            QCOMPARE(found.size(), size_t(0));
+            QVERIFY(mapping->joints.empty());
+            const auto result = retargetMotion(clip, skeleton, *mapping);
+            QVERIFY(result);
+            QCOMPARE(result->tally.mappedJoints, size_t(0));
+            QCOMPARE(QString::fromStdString(result->clip.validate(skeleton.joints.size())),
+                     QString());
+            return;
+        }
+        if (limbs > 0) {
+            QVERIFY2(found.size() >= size_t(limbs), qPrintable(QString::number(found.size())));
+        }
+        // Every joint of every limb follows something, and every chain kind is one of the
+        // human ones; the snake's follow the spine.
+        std::vector<int> kinds(size_t(ChainKind::Other) + 1, 0);
+        for (const CharacterLimb& limb : found) {
+            const MappedJoint* entry = mapping->find(skeleton.joints[size_t(limb.joints[0])].name);
+            QVERIFY(entry);
+            const ChainKind kind = followedKind(clip, *chains, *entry);
+            ++kinds[size_t(kind)];
+            if (limbs < 0)
+                QVERIFY(kind == ChainKind::Spine || kind == ChainKind::Head);
+        }
+        if (shape == "sea_star.json")
+            for (ChainKind kind : {ChainKind::Head, ChainKind::LeftArm, ChainKind::RightArm,
+                                   ChainKind::LeftLeg, ChainKind::RightLeg})
+                QCOMPARE(kinds[size_t(kind)], 1);
+        if (limbs == 8) {
+            int mirrored = 0;
+            for (const MappedJoint& entry : mapping->joints)
+                mirrored += entry.mirrored;
+            QVERIFY(mirrored > 0);
+        }
+        const auto result = retargetMotion(clip, skeleton, *mapping);
+        QVERIFY(result);
+        QCOMPARE(QString::fromStdString(result->clip.validate(skeleton.joints.size())),
+                 QString());
+        QCOMPARE(result->tally.skippedEntries, size_t(0));
+    }
+
+    void retargetsTheWalk_data() {
+        QTest::addColumn<ProceduralMotionParams>("params");
+        QTest::addColumn<RetargetPlane>("plane");
+        QTest::addColumn<double>("maxMeanError");
+        // In the sketch plane every rotation is about z, so only limits and the parents'
+        // clamps cost direction; 15° leaves room for the arms' swing limit.
+        QTest::newRow("walk, sketch") << motionParams(MotionNaming::Bvh) << RetargetPlane::Sketch
+                                      << 15.0;
+        QTest::newRow("walk, a-pose, sketch")
+            << motionParams(MotionNaming::Mixamo, false, MotionRestPose::APose)
+            << RetargetPlane::Sketch << 15.0;
+        // In 3D hinges cannot follow a segment out of their plane: the error is larger.
+        QTest::newRow("walk, full 3d") << motionParams(MotionNaming::Bvh) << RetargetPlane::Full3D
+                                       << 25.0;
+        ProceduralMotionParams jump;
+        jump.kind = ProceduralMotionKind::Jump;
+        QTest::newRow("jump, sketch") << jump << RetargetPlane::Sketch << 15.0;
+    }
+    void retargetsTheWalk() {
+        QFETCH(ProceduralMotionParams, params);
+        QFETCH(RetargetPlane, plane);
+        QFETCH(double, maxMeanError);
+        const MotionClip clip = makeProceduralMotion(params);
+        const rig::Skeleton& doll = dollSkeleton();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        QVERIFY(mapping);
+        RetargetParams rp;
+        rp.plane = plane;
+        const auto result = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY2(result, result ? "" : result.error().message.c_str());
+        const Clip& out = result->clip;
+        QCOMPARE(QString::fromStdString(out.validate(doll.joints.size())), QString());
+        QCOMPARE(result->tally.frames, clip.frameCount());
+        QCOMPARE(result->tally.mappedJoints + result->tally.unmappedJoints, doll.joints.size());
+        QCOMPARE(result->tally.skippedEntries, size_t(0));
+        QCOMPARE(out.rootTranslation.size(), clip.frameCount());
+        for (size_t j = 0; j < doll.joints.size(); ++j) {
+            const rig::Joint& joint = doll.joints[j];
+            QCOMPARE(out.rotations[j].size(), clip.frameCount());
+            for (const RotationKey& key : out.rotations[j].keys()) {
+                QVERIFY(key.value.coeffs().allFinite());
+                QCOMPARE(key.interpolation, Interpolation::Linear);
+                if (plane == RetargetPlane::Sketch || joint.type == rig::JointType::Hinge) {
+                    // On the z axis (hinges always; everything in the sketch plane).
+                    QVERIFY(std::abs(key.value.x()) < 1e-9 && std::abs(key.value.y()) < 1e-9);
+                }
+                if (joint.parent < 0)
+                    continue;
+                rig::Pose one = rig::Pose::rest(doll);
+                one.rotations[j] = key.value;
+                const rig::Pose clamped = rig::clampToLimits(doll, one);
+                QVERIFY2(angleOf(clamped.rotations[j].conjugate() * key.value) < 1e-7,
+                         joint.name.c_str());
+            }
+        }
+        for (const TranslationKey& key : out.rootTranslation.keys()) {
+            QVERIFY(key.value.allFinite());
+            if (plane == RetargetPlane::Sketch)
+                QCOMPARE(key.value.z(), 0.0);
+        }
+        const auto quality = measureRetargetQuality(clip, doll, *mapping, out, rp);
+        QVERIFY(quality);
+        qInfo("direction error %.2f° mean, %.2f° max; raw %.2f°; foot slide %.2f units/s "
+              "(%.3f legs/s, %zu samples); clamped %zu, held %zu of %zu",
+              quality->meanDirectionErrorDegrees, quality->maxDirectionErrorDegrees,
+              quality->meanRawAngleDegrees, quality->footSlideSpeed,
+              quality->footSlideLegsPerSecond, quality->contactSamples,
+              result->tally.clampedSamples, result->tally.heldSamples,
+              result->tally.frames * result->tally.mappedJoints);
+        QVERIFY2(quality->meanDirectionErrorDegrees < maxMeanError,
+                 qPrintable(QString::number(quality->meanDirectionErrorDegrees)));
+        QVERIFY(quality->contactSamples > 0);
+    }
+
+    void restFramesGiveIdentity() {
+        const MotionClip clip = stillClip(makeProceduralMotion());
+        const rig::Skeleton& doll = dollSkeleton();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        QVERIFY(mapping);
+        for (RetargetPlane plane : {RetargetPlane::Sketch, RetargetPlane::Full3D}) {
+            RetargetParams rp;
+            rp.plane = plane;
+            const auto result = retargetMotion(clip, doll, *mapping, rp);
+            QVERIFY(result);
+            QVERIFY(result->tally.mappedJoints == doll.joints.size());
+            for (const RotationTrack& track : result->clip.rotations)
+                for (const RotationKey& key : track.keys())
+                    QVERIFY2(angleOf(key.value) < 1e-9, qPrintable(QString::number(angleOf(key.value))));
+            for (const TranslationKey& key : result->clip.rootTranslation.keys())
+                QVERIFY(key.value.norm() < 1e-9);
+        }
+    }
+
+    void sameKeysWhateverTheFileAxesAndUnits_data() {
+        QTest::addColumn<ProceduralMotionParams>("params");
+        QTest::addColumn<double>("unit");
+        QTest::addColumn<RetargetPlane>("plane");
+        QTest::newRow("z-up, sketch") << motionParams(MotionNaming::Bvh, true) << 1.0
+                                      << RetargetPlane::Sketch;
+        QTest::newRow("z-up, full 3d") << motionParams(MotionNaming::Bvh, true) << 1.0
+                                       << RetargetPlane::Full3D;
+        QTest::newRow("z-up, no names") << motionParams(MotionNaming::Anonymous, true) << 1.0
+                                        << RetargetPlane::Full3D;
+        QTest::newRow("metres") << motionParams(MotionNaming::Bvh) << 0.01
+                                << RetargetPlane::Full3D;
+        QTest::newRow("inches") << motionParams(MotionNaming::Bvh) << 1 / 2.54
+                                << RetargetPlane::Sketch;
+    }
+    void sameKeysWhateverTheFileAxesAndUnits() {
+        QFETCH(ProceduralMotionParams, params);
+        QFETCH(double, unit);
+        QFETCH(RetargetPlane, plane);
+        const rig::Skeleton& doll = dollSkeleton();
+        RetargetParams rp;
+        rp.plane = plane;
+        auto run = [&](const MotionClip& clip) {
+            const auto mapping = mapMotionToSkeleton(clip, doll);
+            if (!mapping)
+                qFatal("mapping failed");
+            auto result = retargetMotion(clip, doll, *mapping, rp);
+            if (!result)
+                qFatal("%s", result.error().message.c_str());
+            return std::move(result->clip);
+        };
+        const Clip reference = run(makeProceduralMotion(motionParams(MotionNaming::Bvh)));
+        const Clip other = run(scaled(makeProceduralMotion(params), unit));
+        for (size_t j = 0; j < doll.joints.size(); ++j)
+            for (size_t k = 0; k < reference.rotations[j].size(); ++k) {
+                const Quaterniond a = reference.rotations[j].keys()[k].value;
+                const Quaterniond b = other.rotations[j].keys()[k].value;
+                QVERIFY2(angleOf(a.conjugate() * b) < 1e-6,
+                         qPrintable(QString("%1 frame %2").arg(j).arg(k)));
+            }
+        for (size_t k = 0; k < reference.rootTranslation.size(); ++k)
+            QVERIFY((reference.rootTranslation.keys()[k].value -
+                     other.rootTranslation.keys()[k].value)
+                        .norm() < 1e-6);
+    }
+
+    void rootMotionScalesWithLegLength() {
+        const MotionClip clip = makeProceduralMotion();
+        const rig::Skeleton& doll = dollSkeleton();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        RetargetParams rp;
+        rp.plane = RetargetPlane::Full3D;
+        const auto result = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY(result);
+        // The doll's legs: the limbs following the mocap legs.
+        const auto chains = findMotionChains(clip);
+        double legs = 0.0;
+        int count = 0;
+        for (const CharacterLimb& limb : findCharacterLimbs(doll)) {
+            const MappedJoint* entry = mapping->find(doll.joints[size_t(limb.joints[0])].name);
+            const ChainKind kind = followedKind(clip, *chains, *entry);
+            if (kind == ChainKind::LeftLeg || kind == ChainKind::RightLeg) {
+                legs += limb.length;
+                ++count;
+            }
+        }
+        QCOMPARE(count, 2);
+        const double ratio = legs / count / chains->legLength;
+        QVERIFY(std::abs(result->tally.rootScale - ratio) < 1e-12);
+        // Four cycles of 90 cm forward, towards the viewer; the hips 8 cm lower than at rest on
+        // average.
+        const auto& keys = result->clip.rootTranslation.keys();
+        QVERIFY(std::abs(keys.back().value.z() - 4 * 90.0 * ratio) < 1e-6);
+        double height = 0.0;
+        for (const auto& key : keys)
+            height += key.value.y();
+        QVERIFY(std::abs(height / keys.size() + 8.0 * ratio) < 0.5 * ratio);
+        // Not moving the root keeps it where it is drawn.
+        rp.moveRoot = false;
+        const auto still = retargetMotion(clip, doll, *mapping, rp);
+        for (const auto& key : still->clip.rootTranslation.keys())
+            QCOMPARE(key.value, Vector3d::Zero());
+    }
+
+    void badInputIsAnError() {
+        const rig::Skeleton& doll = dollSkeleton();
+        const MotionClip walk = makeProceduralMotion();
+        const auto mapping = mapMotionToSkeleton(walk, doll);
+        QVERIFY(mapping);
+        {
+            MotionClip none = walk;
+            none.rotations.clear();
+            none.translations.clear();
+            const auto result = retargetMotion(none, doll, *mapping);
+            QVERIFY(!result);
+            QCOMPARE(result.error().code, ErrorCode::EmptyInput);
+        }
+        {
+            MotionClip nan = walk;
+            nan.rotations[40] = Quaterniond(std::nan(""), 0, 0, 0);
+            const auto result = retargetMotion(nan, doll, *mapping);
+            QVERIFY(!result);
+            QCOMPARE(result.error().code, ErrorCode::InvalidParameter);
+        }
+        {
+            MotionClip flat = scaled(walk, 0.0);
+            const auto result = retargetMotion(flat, doll, *mapping);
+            QVERIFY(!result);
+            QCOMPARE(result.error().code, ErrorCode::InvalidParameter);
+            QVERIFY(!mapMotionToSkeleton(flat, doll));
+        }
+        {
+            RetargetParams rp;
+            rp.flatThreshold = 0.0;
+            const auto result = retargetMotion(walk, doll, *mapping, rp);
+            QVERIFY(!result);
+            QCOMPARE(result.error().code, ErrorCode::InvalidParameter);
+        }
+        {
+            // Entries that cannot be used are skipped and noted; a zero-length segment too.
+            MotionClip zero = walk;
+            const auto chains = findMotionChains(zero);
+            const int knee = chains->find(ChainKind::LeftLeg)->joints[1];
+            zero.joints[size_t(knee)].offset.setZero();
+            for (size_t f = 0; f < zero.frameCount(); ++f)
+                zero.translations[f * zero.joints.size() + size_t(knee)].setZero();
+            MotionMapping broken = *mapping;
+            QVERIFY(broken.joints.size() >= 4);
+            broken.joints[1].motionJoint = "LeftUpLeg";  // zero length
+            broken.joints[1].motionEndJoint = "LeftLeg";
+            broken.joints[3].motionEndJoint = "Hips";  // not below its start
+            broken.joints.push_back(broken.joints[2]);  // twice
+            broken.joints.push_back({"no_such_joint", "Hips", "Spine", false});
+            const auto result = retargetMotion(zero, doll, broken);
+            QVERIFY(result);
+            QCOMPARE(result->tally.skippedEntries, size_t(4));
+            QCOMPARE(result->tally.notes.size(), size_t(4));
+            QCOMPARE(QString::fromStdString(result->clip.validate(doll.joints.size())),
+                     QString());
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestRetarget)
+#include "tst_retarget.moc"
