@@ -14,25 +14,47 @@ using Eigen::Vector3d;
 
 // The rotation that turns x onto the unit vector v, within the joint's limits, by
 // rig::clampToLimits' rule: a hinge keeps its turn about z, clamped; a ball swings (no twist),
-// its swing angle clamped to the cone.
+// its swing angle clamped to the cone. Half-angle quaternions throughout: no trigonometry.
 Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, bool& clamped) {
+    clamped = false;
     if (joint.hinge) {
-        const double angle = std::atan2(v.y(), v.x());
-        const double limited = std::clamp(angle, joint.limits.minAngle, joint.limits.maxAngle);
-        clamped = limited != angle;
-        return Quaterniond(std::cos(0.5 * limited), 0.0, 0.0, std::sin(0.5 * limited));
+        // The turn about z that takes x to (v.x, v.y): (1 + cos, sin) normalised is its half
+        // angle; within (−π, π], its angle grows with z / w.
+        const double c = v.x(), s = v.y();
+        const double n = std::sqrt(c * c + s * s);
+        if (n < 1e-12)
+            return Quaterniond::Identity();
+        double w = 1.0 + c / n, z = s / n;
+        if (w < 1e-12) {  // straight back: a half turn, past either limit
+            clamped = true;
+            return std::abs(joint.limits.maxAngle) >= std::abs(joint.limits.minAngle)
+                       ? joint.maxTurn
+                       : joint.minTurn;
+        }
+        const double norm = std::sqrt(w * w + z * z);
+        w /= norm;
+        z /= norm;
+        if (z * joint.maxTurn.w() > w * joint.maxTurn.z()) {
+            clamped = true;
+            return joint.maxTurn;
+        }
+        if (z * joint.minTurn.w() < w * joint.minTurn.z()) {
+            clamped = true;
+            return joint.minTurn;
+        }
+        return Quaterniond(w, 0.0, 0.0, z);
     }
-    // Swing about x × v by the angle between them.
-    const Vector3d axis(0.0, -v.z(), v.y());
-    const double s = axis.norm();
-    const double angle = std::atan2(s, v.x());
-    const double limited = std::min(angle, joint.limits.swing);
-    clamped = limited < angle;
-    if (s < 1e-12)  // along ±x: straight back turns about z
-        return Quaterniond(std::cos(0.5 * limited), 0.0, 0.0, std::sin(0.5 * limited));
-    const Vector3d u = axis / s;
-    const double h = 0.5 * limited;
-    return Quaterniond(std::cos(h), std::sin(h) * u.x(), std::sin(h) * u.y(), std::sin(h) * u.z());
+    // Swing about x × v = (0, −v.z, v.y).
+    const double s = std::sqrt(v.y() * v.y() + v.z() * v.z());
+    if (v.x() < joint.cosSwing) {
+        clamped = true;
+        if (s < 1e-12)  // straight back: swing about z
+            return Quaterniond(joint.cosHalfSwing, 0.0, 0.0, joint.sinHalfSwing);
+        const double k = joint.sinHalfSwing / s;
+        return Quaterniond(joint.cosHalfSwing, 0.0, -v.z() * k, v.y() * k);
+    }
+    const Quaterniond q(1.0 + v.x(), 0.0, -v.z(), v.y());
+    return q.coeffs().squaredNorm() > 1e-24 ? q.normalized() : Quaterniond::Identity();
 }
 
 }  // namespace
@@ -107,7 +129,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleto
             }
             if (!rotation.coeffs().allFinite())
                 rotation = Quaterniond::Identity();
-            keys[j].push_back({time, rotation.normalized(), Interpolation::Linear});
+            keys[j].push_back({time, rotation, Interpolation::Linear});
         }
     }
     for (size_t j = 0; j < joints; ++j)

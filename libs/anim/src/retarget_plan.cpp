@@ -110,6 +110,11 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
                           : plan.joints[size_t(joint.parent)].restWorld.conjugate() * p.restWorld;
         p.hinge = joint.parent >= 0 && joint.type == rig::JointType::Hinge;
         p.limits = joint.limits;
+        p.minTurn = Quaterniond(Eigen::AngleAxisd(joint.limits.minAngle, Vector3d::UnitZ()));
+        p.maxTurn = Quaterniond(Eigen::AngleAxisd(joint.limits.maxAngle, Vector3d::UnitZ()));
+        p.cosSwing = std::cos(joint.limits.swing);
+        p.cosHalfSwing = std::cos(0.5 * joint.limits.swing);
+        p.sinHalfSwing = std::sin(0.5 * joint.limits.swing);
     }
 
     auto skip = [&](const MappedJoint& entry, const std::string& why) {

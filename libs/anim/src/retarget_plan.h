@@ -20,6 +20,11 @@ struct JointPlan {
     Eigen::Quaterniond restWorld = Eigen::Quaterniond::Identity();
     bool hinge = false;
     rig::JointLimits limits;
+    // The limits as half-angle quaternion parts, so that no frame needs trigonometry: a
+    // hinge's turns to minAngle and maxAngle, a ball's cos(swing) and half-swing.
+    Eigen::Quaterniond minTurn = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond maxTurn = Eigen::Quaterniond::Identity();
+    double cosSwing = 1.0, cosHalfSwing = 1.0, sinHalfSwing = 0.0;
 };
 
 struct RetargetPlan {

@@ -58,17 +58,24 @@ Quaternion slerpShorter(const Quaternion& a, const Quaternion& b, double u) {
 
 template <class T>
 void Track<T>::normalise() {
-    std::stable_sort(m_keys.begin(), m_keys.end(),
-                     [](const Key<T>& a, const Key<T>& b) { return a.time < b.time; });
-    // Later duplicates win: keep the last of each run of equal times.
-    std::vector<Key<T>> unique;
-    for (const Key<T>& key : m_keys) {
-        if (!unique.empty() && key.time - unique.back().time <= kSameTime)
-            unique.back() = key;
-        else
-            unique.push_back(key);
+    auto earlier = [](const Key<T>& a, const Key<T>& b) { return a.time < b.time; };
+    // Keys made in order (a retargeted clip, a bake) need neither the sort nor the copy.
+    if (!std::is_sorted(m_keys.begin(), m_keys.end(), earlier))
+        std::stable_sort(m_keys.begin(), m_keys.end(), earlier);
+    bool duplicates = false;
+    for (size_t i = 1; i < m_keys.size() && !duplicates; ++i)
+        duplicates = m_keys[i].time - m_keys[i - 1].time <= kSameTime;
+    if (duplicates) {
+        // Later duplicates win: keep the last of each run of equal times.
+        std::vector<Key<T>> unique;
+        for (const Key<T>& key : m_keys) {
+            if (!unique.empty() && key.time - unique.back().time <= kSameTime)
+                unique.back() = key;
+            else
+                unique.push_back(key);
+        }
+        m_keys = std::move(unique);
     }
-    m_keys = std::move(unique);
     const size_t n = m_keys.size();
     m_tangents.assign(n, T{});
     if constexpr (std::is_same_v<T, Quaternion>) {
@@ -106,8 +113,15 @@ void Track<T>::normalise() {
         m_slopes.assign(n, 0.0);
         // Each key's angle in (−π, π], not unwrapped: a hinge's limits lie within that range,
         // and going between two keys the short way round could pass outside them.
-        for (size_t i = 0; i < n; ++i)
-            m_angles[i] = std::remainder(hingeAngle(m_keys[i].value), 2 * std::numbers::pi);
+        for (size_t i = 0; i < n; ++i) {
+            // 2·atan2 lies in [−2π, 2π]: one wrap is std::remainder's result, without its cost.
+            double angle = hingeAngle(m_keys[i].value);
+            if (angle > std::numbers::pi)
+                angle -= 2 * std::numbers::pi;
+            else if (angle < -std::numbers::pi)
+                angle += 2 * std::numbers::pi;
+            m_angles[i] = angle;
+        }
         for (size_t i = 0; i < n; ++i) {
             if (n < 2)
                 break;
