@@ -173,9 +173,18 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
             continue;
         }
         p.align = turnBetween(d.normalized(), bone.normalized(), plan.flatten);
+        p.alignCos = p.align.w() * p.align.w() - p.align.z() * p.align.z();
+        p.alignSin = 2.0 * p.align.w() * p.align.z();
         seen[j] = true;
         ++plan.mapped;
     }
+
+    auto aboutZ = [](const Quaterniond& q) {
+        return std::abs(q.x()) < 1e-12 && std::abs(q.y()) < 1e-12;
+    };
+    plan.planar = plan.flatten;
+    for (const JointPlan& p : plan.joints)
+        plan.planar = plan.planar && aboutZ(p.restLocal) && aboutZ(p.restWorld) && aboutZ(p.align);
 
     // Root motion scale: leg lengths, else heights.
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);

@@ -25,12 +25,16 @@ struct JointPlan {
     Eigen::Quaterniond minTurn = Eigen::Quaterniond::Identity();
     Eigen::Quaterniond maxTurn = Eigen::Quaterniond::Identity();
     double cosSwing = 1.0, cosHalfSwing = 1.0, sinHalfSwing = 0.0;
+    double alignCos = 1.0, alignSin = 0.0;  // planar plans: the alignment's full angle
 };
 
 struct RetargetPlan {
     MotionChains chains;
     Eigen::Quaterniond toSketch = Eigen::Quaterniond::Identity();
     bool flatten = true;
+    // Flattened and every rest frame and alignment a turn about z: every rotation of every
+    // frame is one too, and retargetMotion() works with half-angle unit complex numbers.
+    bool planar = false;
     std::vector<JointPlan> joints;  // one per character joint
     std::vector<int> motionParents;
     int rootMotionJoint = -1;  // the mocap joint the root follows, -1: the root stays

@@ -105,7 +105,8 @@ void Track<T>::normalise() {
         for (size_t i = 0; i + 1 < n; ++i) {
             const double dot = std::clamp(m_keys[i].value.dot(m_keys[i + 1].value), -1.0, 1.0);
             const double theta = std::acos(dot);
-            m_arcs[i] = {dot, theta, theta > 1e-6 ? 1.0 / std::sin(theta) : 0.0};
+            // sin(acos(dot)) without the sine: the arc's sine from its cosine.
+            m_arcs[i] = {dot, theta, theta > 1e-6 ? 1.0 / std::sqrt(1.0 - dot * dot) : 0.0};
         }
         // Hinge angles and their monotone (Fritsch–Butland) slopes: zero at a turning point, so
         // that no segment goes past its keys (and so past the joint's limits).

@@ -64,9 +64,11 @@ struct MappingParams {
 ///    direction, the closest pair first, each template and each limb used once, none more
 ///    than maxAngleDegrees off;
 /// 2. if the mocap has a tail, the longest remaining limb pointing downward takes it;
-/// 3. every other limb copies the human chain nearest in direction; a second copy of the
-///    same sided chain takes the other side's chain mirrored instead, and so on alternately,
-///    so that an octopus's extra arms swing in both phases.
+/// 3. every other limb copies the human chain nearest in direction. Copies of a sided chain
+///    alternate, counting the limb that took it in step 1 as the first: the first copy takes
+///    the other side's chain mirrored (it points the same way but moves in the opposite
+///    phase), the next the chain itself, and so on, so that an octopus's extra arms swing in
+///    both phases. The head has no other side: its copies all copy it.
 /// With one limb, or two pointing apart (more than 120°; a snake, a worm), every limb follows
 /// the mocap spine from above the hips to the head tip. A skeleton without limbs (an egg, a
 /// stone) gets an empty mapping. The root follows the hips whenever the mapping has a limb.
