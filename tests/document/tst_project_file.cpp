@@ -5,6 +5,8 @@
 
 #include "document_fingerprint.h"
 #include "figure_strokes.h"
+#include "inkrig/anim/make_procedural_motion.h"
+#include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/document/document.h"
 #include "inkrig/document/project_file.h"
 
@@ -64,6 +66,35 @@ void makeRichDocument(Document& doc) {
     if (!doc.setAnimation(
             anim::keyEveryFrame(rig::makeDemoMotion(doc.rigs()[0].skeleton, 0.5, 12.0))))
         qFatal("animation refused");
+}
+
+// A short walk retargeted onto the figure, with one mapping entry changed by hand: what a
+// project with a motion source holds.
+document::MotionSource walkSource(const Document& doc, const anim::MotionClip& walk) {
+    auto mapping = anim::mapMotionToSkeleton(walk, doc.rigs()[0].skeleton);
+    if (!mapping || mapping->joints.size() < 2)
+        qFatal("no mapping");
+    mapping->joints.back().mirrored = !mapping->joints.back().mirrored;
+    document::MotionSource source;
+    source.clipPath = "motions/walk \"slow\".bvh";
+    source.mapping = std::move(*mapping);
+    source.params.plane = anim::RetargetPlane::Full3D;
+    source.params.flatThreshold = 0.25;
+    return source;
+}
+
+anim::MotionClip shortWalk() {
+    anim::ProceduralMotionParams params;
+    params.framesPerSecond = 12.0;
+    params.cycles = 1;
+    return anim::makeProceduralMotion(params);
+}
+
+void makeRetargetedDocument(Document& doc) {
+    makeRichDocument(doc);
+    const anim::MotionClip walk = shortWalk();
+    if (!doc.retargetMotion(walk, walkSource(doc, walk)))
+        qFatal("retarget refused");
 }
 
 // The first line where two files differ, for a readable failure.
@@ -133,7 +164,7 @@ private slots:
         QVERIFY(m_dir.isValid());
         if (qEnvironmentVariableIsSet("INKRIG_REGENERATE_FIXTURES")) {
             Document doc;
-            makeRichDocument(doc);
+            makeRetargetedDocument(doc);
             // The current version's file; older ones stay as they were saved.
             writeAll(fixture(QString("project-v%1.inkrig").arg(document::kProjectFormatVersion)),
                      document::writeProject(doc.project()));
@@ -235,6 +266,93 @@ private slots:
             QVERIFY(doc.save(path("again2.inkrig")));
             COMPARE_FILES(readAll(path("again2.inkrig")), readAll(fixture("project-v2.inkrig")));
         }
+        QVERIFY(doc.motionSource().empty());
+    }
+
+    void versionThreeFileKeepsLoading() {
+        Document doc;
+        const auto opened = doc.open(fixture("project-v3.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(opened->empty());
+        // The motion source: file, parameters and the mapping with its hand-changed entry.
+        Document made;
+        makeRetargetedDocument(made);
+        QCOMPARE(doc.motionSource(), made.motionSource());
+        QCOMPARE(doc.motionSource().clipPath, std::string("motions/walk \"slow\".bvh"));
+        QCOMPARE(doc.motionSource().params.plane, anim::RetargetPlane::Full3D);
+        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
+        if (document::kProjectFormatVersion == 3) {
+            QVERIFY(doc.save(path("again3.inkrig")));
+            COMPARE_FILES(readAll(path("again3.inkrig")), readAll(fixture("project-v3.inkrig")));
+        }
+    }
+
+    void retargetingIsOneUndoStepAndSaved() {
+        Document doc;
+        makeRichDocument(doc);
+        const anim::MotionClip walk = shortWalk();
+        const auto before = doc.state();
+        const int steps = doc.undoStack().count();
+        const auto tally = doc.retargetMotion(walk, walkSource(doc, walk));
+        QVERIFY2(tally, tally ? "" : tally.error().message.c_str());
+        QCOMPARE(tally->frames, walk.frameCount());
+        QVERIFY(tally->mappedJoints > 3);
+        QCOMPARE(doc.undoStack().count(), steps + 1);
+        QCOMPARE(doc.undoStack().undoText(), QString("Retarget walk \"slow\".bvh"));
+        QCOMPARE(doc.animation().rotations[1].size(), walk.frameCount());
+        QVERIFY(doc.save(path("retargeted.inkrig")));
+        Document loaded;
+        QVERIFY(loaded.open(path("retargeted.inkrig")));
+        QCOMPARE(loaded.motionSource(), doc.motionSource());
+        QCOMPARE(test::fingerprint(loaded.state()), test::fingerprint(doc.state()));
+        doc.undoStack().undo();
+        QCOMPARE(doc.state().animation, before.animation);
+        QVERIFY(doc.motionSource().empty());
+        // A clip with no frames is refused and pushes nothing.
+        anim::MotionClip empty = walk;
+        empty.rotations.clear();
+        empty.translations.clear();
+        QVERIFY(!doc.retargetMotion(empty, walkSource(doc, walk)));
+        QCOMPARE(doc.undoStack().count(), steps + 1);  // the undone step, still there to redo
+        QVERIFY(doc.undoStack().canRedo());
+    }
+
+    void mappingFileRoundTripsAndBadOnesAreRefused() {
+        Document doc;
+        makeRichDocument(doc);
+        const anim::MotionMapping mapping = walkSource(doc, shortWalk()).mapping;
+        const QByteArray data = document::writeMotionMapping(mapping);
+        const auto read = document::readMotionMapping(data);
+        QVERIFY2(read, read ? "" : read.error().message.c_str());
+        QCOMPARE(*read, mapping);
+        QCOMPARE(document::writeMotionMapping(*read), data);
+        QCOMPARE(document::readMotionMapping("").error().code, ErrorCode::EmptyInput);
+        QCOMPARE(document::readMotionMapping("{\"format\": \"inkrig-project\"}").error().code,
+                 ErrorCode::ParseError);
+        QCOMPARE(document::readMotionMapping(
+                     "{\"format\": \"inkrig-mapping\", \"version\": 7, \"mapping\": []}")
+                     .error()
+                     .code,
+                 ErrorCode::NewerVersion);
+        const auto twice = document::readMotionMapping(
+            "{\"format\": \"inkrig-mapping\", \"version\": 1, \"mapping\": ["
+            "{\"joint\": \"root\", \"source\": \"Hips\"}, "
+            "{\"joint\": \"root\", \"source\": \"Chest\"}]}");
+        QCOMPARE(twice.error().code, ErrorCode::ParseError);
+        QVERIFY2(QString::fromStdString(twice.error().message).contains("mapping[1]"),
+                 twice.error().message.c_str());
+        const auto wrongType = document::readMotionMapping(
+            "{\"format\": \"inkrig-mapping\", \"version\": 1, \"mapping\": ["
+            "{\"joint\": \"root\", \"source\": 3}]}");
+        QVERIFY2(QString::fromStdString(wrongType.error().message).contains("mapping[0].source"),
+                 wrongType.error().message.c_str());
+    }
+
+    void badMotionSectionIsRefused() {
+        QByteArray data = validProject();
+        data.replace("\"motion\": null", "\"motion\": {\"clip\": \"a.bvh\", \"plane\": \"sideways\", "
+                                         "\"mapping\": []}");
+        checkRefused(data, ErrorCode::ParseError, "motion.plane");
     }
 
     void posesGoToJointsByName() {

@@ -62,7 +62,7 @@ bool sameUserData(const DocumentState& a, const DocumentState& b) {
     return sameStrokes(*a.strokes, *b.strokes) && *a.inflation == *b.inflation &&
            *a.rigParams == *b.rigParams && *a.jointEdits == *b.jointEdits &&
            samePoses(*a.poses, *b.poses) && sameClip(*a.animation, *b.animation) &&
-           a.stale == b.stale;
+           *a.motion == *b.motion && a.stale == b.stale;
 }
 
 Result<void> invalidEdit(const QString& message) {
@@ -735,6 +735,29 @@ Result<void> Document::pasteKeys(const KeyClipboard& keys, double time) {
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
     return push(CommandId::PasteKeys, tr("Paste Keys"), std::move(state));
+}
+
+Result<anim::RetargetTally> Document::retargetMotion(const anim::MotionClip& clip,
+                                                     MotionSource source) {
+    if (m_state.rigs->empty())
+        return std::unexpected(
+            invalidEdit(tr("there is no skeleton to retarget the motion onto")).error());
+    if (auto current = checkSkeletonCurrent(); !current)
+        return std::unexpected(current.error());
+    auto retargeted = anim::retargetMotion(clip, m_state.rigs->front().skeleton, source.mapping,
+                                           source.params);
+    if (!retargeted)
+        return std::unexpected(retargeted.error());
+    DocumentState state = m_state;
+    state.animation = share(std::move(retargeted->clip));
+    state.motion = share(std::move(source));
+    const QString name = QFileInfo(QString::fromStdString(state.motion->clipPath)).fileName();
+    if (auto pushed = push(CommandId::RetargetMotion,
+                           name.isEmpty() ? tr("Retarget Motion") : tr("Retarget %1").arg(name),
+                           std::move(state));
+        !pushed)
+        return std::unexpected(pushed.error());
+    return std::move(retargeted->tally);
 }
 
 rig::Pose Document::animationPose(double time) const {

@@ -132,6 +132,7 @@ DocumentState DocumentState::empty() {
     state.rigs = std::make_shared<const std::vector<rig::ShapeRig>>();
     state.poses = std::make_shared<const std::vector<rig::Pose>>();
     state.animation = std::make_shared<const anim::Clip>();
+    state.motion = std::make_shared<const MotionSource>();
     return state;
 }
 
@@ -150,6 +151,7 @@ Changes changesBetween(const DocumentState& before, const DocumentState& after) 
     mark(before.rigs != after.rigs, Change::Weights);
     mark(before.poses != after.poses, Change::Pose);
     mark(before.animation != after.animation, Change::Animation);
+    mark(before.motion != after.motion, Change::Motion);
     mark(before.stale != after.stale, Change::Stale);
     return changes;
 }
@@ -184,6 +186,7 @@ Project projectOf(const DocumentState& state) {
     project.jointEdits = *state.jointEdits;
     project.poses = *state.poses;
     project.animation = *state.animation;
+    project.motion = *state.motion;
     for (const rig::ShapeRig& rig : *state.rigs) {
         std::vector<std::string> names;
         for (const rig::Joint& joint : rig.skeleton.joints)
@@ -295,6 +298,12 @@ Result<DocumentState> stateOfProject(const Project& project, std::vector<std::st
             !problem.empty())
             return fail(ErrorCode::ParseError, "the animation: " + problem);
         built->animation = std::make_shared<const anim::Clip>(std::move(clip));
+    }
+    if (!project.motion.empty()) {
+        const double flat = project.motion.params.flatThreshold;
+        if (!(flat > 0.0 && flat < 1.0))
+            return fail(ErrorCode::ParseError, "motion.flatThreshold: must be in (0, 1)");
+        built->motion = std::make_shared<const MotionSource>(project.motion);
     }
     return built;
 }

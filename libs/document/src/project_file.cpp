@@ -176,6 +176,32 @@ void writeList(Writer& w, const std::vector<Item>& items, Write write) {
     w.raw("  ]");
 }
 
+// The mapping's entries, one a line, at `indent` spaces.
+void writeMappingEntries(Writer& w, const anim::MotionMapping& mapping, const char* indent) {
+    if (mapping.joints.empty()) {
+        w.raw("[]");
+        return;
+    }
+    w.raw("[\n");
+    for (size_t i = 0; i < mapping.joints.size(); ++i) {
+        const anim::MappedJoint& m = mapping.joints[i];
+        w.raw(indent);
+        w.inlineObject([&] {
+            w.field("joint");
+            w.string(QString::fromStdString(m.joint));
+            w.field("source");
+            w.string(QString::fromStdString(m.motionJoint));
+            w.field("end");
+            w.string(QString::fromStdString(m.motionEndJoint));
+            w.field("mirrored");
+            w.boolean(m.mirrored);
+        });
+        w.raw(i + 1 < mapping.joints.size() ? ",\n" : "\n");
+    }
+    w.raw(indent + 2);  // the closing bracket one level out
+    w.raw("]");
+}
+
 // ---- Reading
 
 using io::jsonIndexPath;
@@ -223,6 +249,15 @@ public:
         if (!v.isBool())
             return jsonTypeError(at(key), "true or false", v);
         out = v.toBool();
+        return {};
+    }
+    Result<void> text(const char* key, std::string& out) const {
+        if (!has(key))
+            return {};
+        const QJsonValue v = value(key);
+        if (!v.isString())
+            return jsonTypeError(at(key), "a string", v);
+        out = v.toString().toStdString();
         return {};
     }
     // One of `names`, by index.
@@ -359,6 +394,23 @@ Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string&
     return edit;
 }
 
+Result<anim::MappedJoint> readMappedJoint(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject())
+        return jsonTypeError(path, "a mapping entry {\"joint\": …, \"source\": …}", value);
+    const Fields fields(value.toObject(), path);
+    for (const char* key : {"joint", "source"})
+        if (!fields.has(key))
+            return std::unexpected(fields.missing(key).error());
+    anim::MappedJoint m;
+    INKRIG_TRY(fields.text("joint", m.joint));
+    INKRIG_TRY(fields.text("source", m.motionJoint));
+    INKRIG_TRY(fields.text("end", m.motionEndJoint));
+    INKRIG_TRY(fields.boolean("mirrored", m.mirrored));
+    if (m.joint.empty())
+        return fail(ErrorCode::ParseError, fields.at("joint") + ": must name a joint");
+    return m;
+}
+
 template <class Item, class Read>
 Result<std::vector<Item>> readList(const Fields& fields, const char* key, bool required,
                                    Read read) {
@@ -374,6 +426,33 @@ Result<std::vector<Item>> readList(const Fields& fields, const char* key, bool r
         items.push_back(std::move(*item));
     }
     return items;
+}
+
+Result<anim::MotionMapping> readMapping(const Fields& fields) {
+    auto entries = readList<anim::MappedJoint>(fields, "mapping", true, readMappedJoint);
+    if (!entries)
+        return std::unexpected(entries.error());
+    anim::MotionMapping mapping{std::move(*entries)};
+    for (size_t i = 0; i < mapping.joints.size(); ++i)
+        for (size_t k = 0; k < i; ++k)
+            if (mapping.joints[k].joint == mapping.joints[i].joint)
+                return fail(ErrorCode::ParseError, jsonIndexPath(fields.at("mapping"), i) +
+                                                       ": joint \"" + mapping.joints[i].joint +
+                                                       "\" is mapped twice");
+    return mapping;
+}
+
+Result<MotionSource> readMotion(const Fields& fields) {
+    MotionSource motion;
+    INKRIG_TRY(fields.text("clip", motion.clipPath));
+    INKRIG_TRY(fields.choice("plane", std::array{"sketch", "3d"}, motion.params.plane));
+    INKRIG_TRY(fields.boolean("moveRoot", motion.params.moveRoot));
+    INKRIG_TRY(fields.number("flatThreshold", motion.params.flatThreshold));
+    auto mapping = readMapping(fields);
+    if (!mapping)
+        return std::unexpected(mapping.error());
+    motion.mapping = std::move(*mapping);
+    return motion;
 }
 
 Result<std::vector<std::string>> readNames(const QJsonValue& value, const std::string& path) {
@@ -703,8 +782,53 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         }
         w.raw("]\n  }");
     }
+    w.raw(",\n  ");
+    w.key("motion");
+    if (project.motion.empty()) {
+        w.raw("null");
+    } else {
+        const MotionSource& motion = project.motion;
+        w.raw("{\n    \"clip\": ");
+        w.string(QString::fromStdString(motion.clipPath));
+        w.raw(", \"plane\": ");
+        w.name(motion.params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");
+        w.raw(", \"moveRoot\": ");
+        w.boolean(motion.params.moveRoot);
+        w.raw(", \"flatThreshold\": ");
+        w.number(motion.params.flatThreshold);
+        w.raw(",\n    \"mapping\": ");
+        writeMappingEntries(w, motion.mapping, "      ");
+        w.raw("\n  }");
+    }
     w.raw("\n}\n");
     return w.take();
+}
+
+QByteArray writeMotionMapping(const anim::MotionMapping& mapping) {
+    Writer w;
+    w.raw("{\n  \"format\": \"inkrig-mapping\",\n  \"version\": 1,\n  \"mapping\": ");
+    writeMappingEntries(w, mapping, "    ");
+    w.raw("\n}\n");
+    return w.take();
+}
+
+Result<anim::MotionMapping> readMotionMapping(const QByteArray& data) {
+    if (data.trimmed().isEmpty())
+        return fail(ErrorCode::EmptyInput, "the mapping file is empty");
+    auto parsed = io::parseJson(data);
+    if (!parsed)
+        return std::unexpected(parsed.error());
+    if (!parsed->isObject() || parsed->object().value("format") != QLatin1String("inkrig-mapping"))
+        return fail(ErrorCode::ParseError,
+                    "this is not an Inkrig mapping (expected {\"format\": \"inkrig-mapping\", …})");
+    const Fields root(parsed->object(), "");
+    int version = 0;
+    INKRIG_TRY(root.integer("version", version));
+    if (version > 1)
+        return fail(ErrorCode::NewerVersion,
+                    "the mapping was written by a newer Inkrig (version " +
+                        std::to_string(version) + "); this one reads version 1");
+    return readMapping(root);
 }
 
 Result<ProjectFile> readProject(const QByteArray& data) {
@@ -755,6 +879,15 @@ Result<ProjectFile> readProject(const QByteArray& data) {
         if (!clip)
             return std::unexpected(clip.error());
         project.animation = std::move(*clip);
+    }
+    const QJsonValue motion = root.value("motion");
+    if (!motion.isNull() && !motion.isUndefined()) {
+        if (!motion.isObject())
+            return jsonTypeError("motion", "an object or null", motion);
+        auto source = readMotion(Fields(motion.toObject(), "motion"));
+        if (!source)
+            return std::unexpected(source.error());
+        project.motion = std::move(*source);
     }
     return file;
 }

@@ -38,6 +38,7 @@ enum class CommandId : int {
     SetInterpolation,
     SetClipTiming,
     PasteKeys,
+    RetargetMotion,
 };
 
 /// A key of the animation: its joint of the first shape (−1: the root translation) and its
@@ -170,6 +171,13 @@ public:
     KeyClipboard copyKeys(double from, double to, std::span<const int> joints) const;
     /// Sets the clipboard's keys at `time` + their own times.
     Result<void> pasteKeys(const KeyClipboard& keys, double time);
+    /// Retargets a motion-capture clip onto the first shape's skeleton (anim::retargetMotion()
+    /// with the source's mapping and parameters): the animation becomes the result, a linear
+    /// key at every mocap frame, editable like any other, and `source` is kept with the project.
+    /// One undo step, "Retarget <file name>". Returns the tally (what was mapped, clamped or
+    /// skipped). Fails when there is no skeleton, it is out of date, or the clip is unusable.
+    Result<anim::RetargetTally> retargetMotion(const anim::MotionClip& clip, MotionSource source);
+    const MotionSource& motionSource() const { return *m_state.motion; }
     /// The pose of the first shape at `time` in the animation (the current pose when there is
     /// none).
     rig::Pose animationPose(double time) const;

@@ -38,6 +38,7 @@ enum class Change : std::uint16_t {
     Pose = 1 << 6,       ///< joint rotations, root translation
     Animation = 1 << 7,  ///< the clip
     Stale = 1 << 8,      ///< which stages wait for a rebuild
+    Motion = 1 << 9,     ///< the motion source (retarget mapping)
 };
 Q_DECLARE_FLAGS(Changes, Change)
 Q_DECLARE_OPERATORS_FOR_FLAGS(Changes)
@@ -61,6 +62,7 @@ struct DocumentState {
     std::uint64_t skeletonRevision = 0;
     Shared<std::vector<rig::Pose>> poses;
     Shared<anim::Clip> animation;
+    Shared<MotionSource> motion;
     Stage stale = Stage::Current;
 
     /// An empty document with default parameters.

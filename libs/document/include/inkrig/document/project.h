@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "inkrig/anim/clip.h"
+#include "inkrig/anim/retarget_motion.h"
 #include "inkrig/geometry/inflation_params.h"
 #include "inkrig/geometry/types.h"
 #include "inkrig/rig/build_rig.h"
@@ -19,6 +20,18 @@ using StrokeId = std::uint32_t;
 struct Stroke {
     StrokeId id = 0;
     geometry::Outline outline;
+};
+
+/// Where the animation came from when it was retargeted from motion capture, so that it can be
+/// retargeted again with the same choices: the file, the mapping (automatic or edited) and
+/// the transfer's parameters. Empty: the animation was not retargeted.
+struct MotionSource {
+    std::string clipPath;  ///< the motion file as the user chose it
+    anim::MotionMapping mapping;
+    anim::RetargetParams params;
+
+    bool empty() const { return clipPath.empty() && mapping.joints.empty(); }
+    bool operator==(const MotionSource&) const = default;
 };
 
 /// What the user made: everything a project file holds. The document derives the surface, the
@@ -36,6 +49,8 @@ struct Project {
     std::vector<rig::Pose> poses;            ///< one per shape, or empty for the rest pose
     /// The key-framed clip of the first shape's joints; a clip with no tracks is no animation.
     anim::Clip animation;
+    /// How the animation was last retargeted (empty when it was not).
+    MotionSource motion;
     /// Per shape, the names of the joints the rotations of its pose (and, for the first shape,
     /// the animation's tracks) belong to, in their order. Empty: the skeleton's own order.
     /// A file keeps them so that poses survive a skeleton whose joints come out in another

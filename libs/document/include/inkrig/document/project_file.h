@@ -10,8 +10,9 @@ namespace inkrig::document {
 
 /// The newest project format version this Inkrig reads and the one it writes. Every older
 /// version keeps loading (the tests hold a file of each). Version 2 keeps the animation as
-/// key-framed tracks; version 1 had a pose per frame (read as a linear key per frame).
-constexpr int kProjectFormatVersion = 2;
+/// key-framed tracks; version 1 had a pose per frame (read as a linear key per frame). Version 3
+/// adds the motion source (the retargeting's file, mapping and parameters).
+constexpr int kProjectFormatVersion = 3;
 
 /// A project file's content.
 struct ProjectFile {
@@ -33,6 +34,14 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf = {});
 /// Parameter ranges, stroke geometry and joint names are checked when the project is loaded
 /// into a document (stateOfProject()).
 Result<ProjectFile> readProject(const QByteArray& data);
+
+/// A motion mapping as its own file (`inkrig retarget --mapping`): JSON with
+/// "format": "inkrig-mapping", "version": 1 and "mapping", the same entries a project's
+/// "motion" holds.
+QByteArray writeMotionMapping(const anim::MotionMapping& mapping);
+/// Reads a mapping file: EmptyInput, ParseError (with the place of the bad value, or a joint
+/// mapped twice) or NewerVersion.
+Result<anim::MotionMapping> readMotionMapping(const QByteArray& data);
 
 /// Where saveProjectFile() keeps the previous version: `<path>.bak`.
 QString projectBackupPath(const QString& path);
