@@ -42,3 +42,18 @@ function(inkrig_add_test lib unit)
   set_tests_properties(${lib}::${unit} PROPERTIES LABELS ${lib}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${ARG_ENV}")
 endfunction()
+
+# Every plugin is built into one folder, which the plugin registry searches in a build tree.
+set(INKRIG_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/plugins")
+
+# inkrig_add_plugin(<target> SOURCES ... [LIBS ...]): a Qt plugin (a MODULE library with moc)
+# built into ${INKRIG_PLUGIN_OUTPUT_DIR}, linking the plugin interface and Qt Core.
+function(inkrig_add_plugin target)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE inkrig::plugin_interface Qt6::Core ${ARG_LIBS})
+  set_target_properties(${target} PROPERTIES
+    AUTOMOC ON
+    LIBRARY_OUTPUT_DIRECTORY "${INKRIG_PLUGIN_OUTPUT_DIR}")
+  inkrig_set_warnings(${target})
+endfunction()
