@@ -1,0 +1,638 @@
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include <QDir>
+#include <QTest>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
+#include "inkrig/bvh/read_bvh.h"
+
+using namespace inkrig;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+namespace {
+
+QString bvhDir() { return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh"); }
+
+// A small valid file; lines numbered in the comments.
+const std::string kSimple =
+    "HIERARCHY\n"                                                                      // 1
+    "ROOT Hips\n"                                                                      // 2
+    "{\n"                                                                              // 3
+    "  OFFSET 0 0 0\n"                                                                 // 4
+    "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"      // 5
+    "  JOINT Spine\n"                                                                  // 6
+    "  {\n"                                                                            // 7
+    "    OFFSET 0 10 0\n"                                                              // 8
+    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"                                   // 9
+    "    End Site\n"                                                                   // 10
+    "    {\n"                                                                          // 11
+    "      OFFSET 0 5 0\n"                                                             // 12
+    "    }\n"                                                                          // 13
+    "  }\n"                                                                            // 14
+    "}\n"                                                                              // 15
+    "MOTION\n"                                                                         // 16
+    "Frames: 2\n"                                                                      // 17
+    "Frame Time: 0.04\n"                                                               // 18
+    "1 2 3 10 20 30 40 50 60\n"                                                        // 19
+    "4 5 6 -10 -20 -30 -40 -50 -60\n";                                                 // 20
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    Q_ASSERT(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+}
+
+Quaterniond about(char axis, double degrees) {
+    const double radians = degrees * std::numbers::pi / 180.0;
+    const Vector3d unit = axis == 'X' ? Vector3d::UnitX()
+                          : axis == 'Y' ? Vector3d::UnitY()
+                                        : Vector3d::UnitZ();
+    return Quaterniond(Eigen::AngleAxisd(radians, unit));
+}
+
+// Distance between two rotations as quaternions, whichever sign each has.
+double rotationDistance(const Quaterniond& a, const Quaterniond& b) {
+    return std::min((a.coeffs() - b.coeffs()).norm(), (a.coeffs() + b.coeffs()).norm());
+}
+
+// Checks that `text` fails with a parse error whose message starts with "line <line>:" and
+// contains `needle`.
+void expectParseError(const std::string& text, int line, const QString& needle) {
+    const auto result = bvh::readBvh(text);
+    QVERIFY2(!result, "the input was accepted");
+    QCOMPARE(result.error().code, ErrorCode::ParseError);
+    const QString message = QString::fromStdString(result.error().message);
+    if (line > 0)
+        QVERIFY2(message.startsWith(QStringLiteral("line %1: ").arg(line)), qPrintable(message));
+    QVERIFY2(message.contains(needle), qPrintable(message));
+}
+
+// World positions at `frame` from Assimp's scene: nodes with an animation channel take that
+// frame's position and rotation keys (Assimp keeps a single position key, the offset, for joints
+// without position channels), the others their node transform (the offset).
+std::map<std::string, Vector3d> assimpPositions(const aiScene* scene, unsigned frame) {
+    std::map<std::string, const aiNodeAnim*> channels;
+    if (scene->mNumAnimations > 0) {
+        const aiAnimation* animation = scene->mAnimations[0];
+        for (unsigned c = 0; c < animation->mNumChannels; ++c)
+            channels[animation->mChannels[c]->mNodeName.C_Str()] = animation->mChannels[c];
+    }
+    std::map<std::string, Vector3d> positions;
+    std::vector<std::pair<const aiNode*, Eigen::Isometry3d>> stack{
+        {scene->mRootNode, Eigen::Isometry3d::Identity()}};
+    while (!stack.empty()) {
+        auto [node, parentWorld] = stack.back();
+        stack.pop_back();
+        Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+        const auto found = channels.find(node->mName.C_Str());
+        if (found != channels.end()) {
+            const aiNodeAnim* channel = found->second;
+            const aiVector3D& t =
+                channel->mPositionKeys[std::min(frame, channel->mNumPositionKeys - 1)].mValue;
+            const aiQuaternion& q =
+                channel->mRotationKeys[std::min(frame, channel->mNumRotationKeys - 1)].mValue;
+            local.translation() = Vector3d(t.x, t.y, t.z);
+            local.linear() = Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+        } else {
+            const aiMatrix4x4& m = node->mTransformation;
+            local.translation() = Vector3d(m.a4, m.b4, m.c4);
+        }
+        const Eigen::Isometry3d world = parentWorld * local;
+        positions[node->mName.C_Str()] = world.translation();
+        for (unsigned c = 0; c < node->mNumChildren; ++c)
+            stack.push_back({node->mChildren[c], world});
+    }
+    return positions;
+}
+
+}  // namespace
+
+class ReadBvhTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void corpusImports_data();
+    void corpusImports();
+    void corpusMatchesAssimp_data() { corpusImports_data(); }
+    void corpusMatchesAssimp();
+    void corpusFacts();
+
+    void simpleFile();
+    void channelOrders_data();
+    void channelOrders();
+    void interleavedPositions();
+    void sixChannelsOnChild();
+    void partialPositions();
+    void namesWithColonsAndSpaces();
+    void endSiteNames();
+    void crlfTabsAndBlankLines();
+    void scientificNotation();
+    void numberForms();
+    void probe();
+
+    void emptyFile();
+    void noHierarchy();
+    void noJoints();
+    void missingJointName();
+    void missingOpeningBrace();
+    void missingClosingBrace();
+    void unknownKeyword();
+    void unknownChannel();
+    void channelCountMismatch();
+    void repeatedChannel();
+    void repeatedJointName();
+    void missingMotion();
+    void missingFrames();
+    void missingFrameTime();
+    void zeroFrameTime();
+    void negativeFrameTime();
+    void tooFewValuesOnRow();
+    void tooManyValuesOnRow();
+    void nonNumericValue();
+    void nonFiniteValue();
+    void fewerRowsThanDeclared();
+    void moreRowsThanDeclared();
+    void fileCutOffMidRow();
+    void truncatedAnywhere();
+    void missingFile();
+};
+
+void ReadBvhTest::corpusImports_data() {
+    QTest::addColumn<QString>("path");
+    const QStringList files = QDir(bvhDir()).entryList({"*.bvh"}, QDir::Files, QDir::Name);
+    QVERIFY2(files.size() >= 13, qPrintable("expected the 13 real BVH files in " + bvhDir()));
+    for (const QString& file : files)
+        QTest::newRow(qPrintable(file)) << QDir(bvhDir()).filePath(file);
+}
+
+void ReadBvhTest::corpusImports() {
+    QFETCH(QString, path);
+    const auto result = bvh::readBvhFile(path.toStdString());
+    QVERIFY2(result, result ? "" : result.error().message.c_str());
+    const anim::MotionClip& clip = result->clip;
+    QCOMPARE(QString::fromStdString(clip.validate()), QString());
+    QVERIFY(clip.frameCount() >= 2);
+    QVERIFY(clip.joints.size() >= 3);
+    QVERIFY(clip.framesPerSecond > 10.0 && clip.framesPerSecond < 200.0);
+}
+
+void ReadBvhTest::corpusMatchesAssimp() {
+    QFETCH(QString, path);
+    const auto result = bvh::readBvhFile(path.toStdString());
+    QVERIFY(result);
+    const anim::MotionClip& clip = result->clip;
+
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(path.toStdString(), 0);
+    QVERIFY2(scene, importer.GetErrorString());
+    // Frame 0, and a frame in the middle (Assimp reads only the declared number of frames).
+    const unsigned middle = scene->mAnimations[0]->mChannels[0]->mNumRotationKeys / 2;
+    QVERIFY(middle > 0);
+    for (const unsigned frame : {0u, middle}) {
+        const std::map<std::string, Vector3d> expected = assimpPositions(scene, frame);
+        const std::vector<Vector3d> positions = anim::motionJointPositions(clip, frame);
+        double worst = 0.0;
+        std::string worstJoint;
+        for (size_t j = 0; j < clip.joints.size(); ++j) {
+            const anim::MotionJoint& joint = clip.joints[j];
+            // Assimp names End Sites "EndSite_<parent>"; we name them "<parent>_End".
+            const std::string assimpName =
+                joint.endSite ? "EndSite_" + clip.joints[size_t(joint.parent)].name : joint.name;
+            const auto found = expected.find(assimpName);
+            QVERIFY2(found != expected.end(), assimpName.c_str());
+            const double distance = (positions[j] - found->second).norm();
+            if (distance > worst) {
+                worst = distance;
+                worstJoint = joint.name;
+            }
+        }
+        QCOMPARE(expected.size(), clip.joints.size());
+        // Absolute, in file units. Assimp computes in single precision: the largest difference
+        // seen is 2.9e-5 (bandai, 450-unit rest offsets composed over 10 joints).
+        qInfo("%s frame %u: largest distance %.3g at %s", qPrintable(QFileInfo(path).fileName()),
+              frame, worst, worstJoint.c_str());
+        QVERIFY2(worst < 1e-4, qPrintable(QString("frame %1: %2 is %3 from Assimp's position")
+                                              .arg(frame)
+                                              .arg(QString::fromStdString(worstJoint))
+                                              .arg(worst)));
+    }
+}
+
+void ReadBvhTest::corpusFacts() {
+    auto read = [](const char* name) {
+        auto result = bvh::readBvhFile((bvhDir() + "/" + name).toStdString());
+        if (!result)
+            qFatal("%s", result.error().message.c_str());
+        return *std::move(result);
+    };
+    // Declares 3069 frames, has 3070 rows: all rows are used, with a warning.
+    const plugins::MotionImport boxing = read("assimp_Boxing_Toes.bvh");
+    QCOMPARE(boxing.clip.frameCount(), size_t(3070));
+    QCOMPARE(boxing.warnings.size(), size_t(1));
+    QVERIFY(QString::fromStdString(boxing.warnings[0]).contains("declares 3069 frames but has 3070"));
+    QCOMPARE(boxing.clip.framesPerSecond, 100.0);
+
+    // CRLF throughout.
+    const plugins::MotionImport louise = read("matlab_louise.bvh");
+    QCOMPARE(louise.clip.frameCount(), size_t(2998));
+    QVERIFY(louise.warnings.empty());
+    QCOMPARE(louise.clip.joints.size(), size_t(18 + 5));
+
+    // CMU: 31 joints and 7 End Sites, 120 fps from ".0083333".
+    const plugins::MotionImport cmu = read("assimp_01_01.bvh");
+    QCOMPARE(cmu.clip.joints.size(), size_t(31 + 7));
+    QCOMPARE(cmu.clip.frameCount(), size_t(2752));
+    QVERIFY(std::abs(cmu.clip.framesPerSecond - 1.0 / 0.0083333) < 1e-9);
+    int endSites = 0;
+    for (const anim::MotionJoint& joint : cmu.clip.joints)
+        endSites += joint.endSite;
+    QCOMPARE(endSites, 7);
+
+    // Z-up: the spine's offset is along +Z and is kept so.
+    const plugins::MotionImport dab = read("ad_fair1_dab.bvh");
+    QCOMPARE(dab.clip.joints[1].name, std::string("Spine"));
+    QVERIFY((dab.clip.joints[1].offset - Vector3d(0.0, 1.15266, 1.729)).norm() < 1e-12);
+
+    // 6 channels on every joint: the Hips' translation in frame 0 comes from its channels.
+    const plugins::MotionImport kick = read("bandai1_kick_normal_001.bvh");
+    QCOMPARE(kick.clip.joints[1].name, std::string("Hips"));
+    QCOMPARE(kick.clip.joints.size(), size_t(22 + 5));
+}
+
+void ReadBvhTest::simpleFile() {
+    const auto result = bvh::readBvh(kSimple);
+    QVERIFY(result);
+    const anim::MotionClip& clip = result->clip;
+    QVERIFY(result->warnings.empty());
+    QCOMPARE(clip.joints.size(), size_t(3));
+    QCOMPARE(clip.joints[0].name, std::string("Hips"));
+    QCOMPARE(clip.joints[1].name, std::string("Spine"));
+    QCOMPARE(clip.joints[2].name, std::string("Spine_End"));
+    QCOMPARE(clip.joints[0].parent, -1);
+    QCOMPARE(clip.joints[1].parent, 0);
+    QCOMPARE(clip.joints[2].parent, 1);
+    QVERIFY(clip.joints[2].endSite && !clip.joints[1].endSite && !clip.joints[0].endSite);
+    QCOMPARE(clip.joints[2].offset, Vector3d(0, 5, 0));
+    QCOMPARE(clip.frameCount(), size_t(2));
+    QCOMPARE(clip.framesPerSecond, 25.0);
+    QCOMPARE(clip.translation(0, 0), Vector3d(1, 2, 3));
+    QCOMPARE(clip.translation(1, 0), Vector3d(4, 5, 6));
+    QCOMPARE(clip.translation(1, 1), Vector3d(0, 10, 0));
+    QCOMPARE(clip.translation(1, 2), Vector3d(0, 5, 0));
+    QVERIFY(rotationDistance(clip.rotation(0, 0),
+                             about('Z', 10) * about('X', 20) * about('Y', 30)) < 1e-14);
+    QVERIFY(rotationDistance(clip.rotation(1, 1),
+                             about('Z', -40) * about('X', -50) * about('Y', -60)) < 1e-14);
+    QVERIFY(rotationDistance(clip.rotation(1, 2), Quaterniond::Identity()) < 1e-15);
+
+    // The End Site's world position, composed by hand.
+    const Eigen::Matrix3d r0 = (about('Z', 10) * about('X', 20) * about('Y', 30)).toRotationMatrix();
+    const Eigen::Matrix3d r1 = (about('Z', 40) * about('X', 50) * about('Y', 60)).toRotationMatrix();
+    const Vector3d end = Vector3d(1, 2, 3) + r0 * (Vector3d(0, 10, 0) + r1 * Vector3d(0, 5, 0));
+    QVERIFY((anim::motionJointPositions(clip, 0)[2] - end).norm() < 1e-12);
+}
+
+void ReadBvhTest::channelOrders_data() {
+    QTest::addColumn<QString>("order");
+    for (const char* order : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
+        QTest::newRow(order) << QString(order);
+}
+
+void ReadBvhTest::channelOrders() {
+    QFETCH(QString, order);
+    const std::string o = order.toStdString();
+    std::string channels;
+    for (char axis : o)
+        channels += std::string(" ") + axis + "rotation";
+    std::string text = replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation",
+                                "CHANNELS 3" + channels);
+    text = replaced(text, "Zposition Zrotation Xrotation Yrotation", "Zposition" + channels);
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    const double first[3] = {10, 20, 30}, second[3] = {-40, -50, -60};
+    const Quaterniond expectedRoot = about(o[0], first[0]) * about(o[1], first[1]) * about(o[2], first[2]);
+    const Quaterniond expectedSpine =
+        about(o[0], second[0]) * about(o[1], second[1]) * about(o[2], second[2]);
+    QVERIFY(rotationDistance(result->clip.rotation(0, 0), expectedRoot) < 1e-14);
+    QVERIFY(rotationDistance(result->clip.rotation(1, 1), expectedSpine) < 1e-14);
+    // The orders give different rotations: the test would notice a wrong composition.
+    QVERIFY(rotationDistance(expectedRoot, about(o[2], first[2]) * about(o[1], first[1]) *
+                                               about(o[0], first[0])) > 0.01);
+}
+
+void ReadBvhTest::interleavedPositions() {
+    const std::string text = replaced(
+        kSimple, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+        "CHANNELS 6 Yrotation Zposition Xrotation Xposition Zrotation Yposition");
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    // Row "1 2 3 10 20 30": Yrot 1, Zpos 2, Xrot 3, Xpos 10, Zrot 20, Ypos 30.
+    QCOMPARE(result->clip.translation(0, 0), Vector3d(10, 30, 2));
+    QVERIFY(rotationDistance(result->clip.rotation(0, 0),
+                             about('Y', 1) * about('X', 3) * about('Z', 20)) < 1e-14);
+}
+
+void ReadBvhTest::sixChannelsOnChild() {
+    std::string text = replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation",
+                                "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
+    text = replaced(text, "1 2 3 10 20 30 40 50 60\n", "1 2 3 10 20 30 7 8 9 40 50 60\n");
+    text = replaced(text, "4 5 6 -10 -20 -30 -40 -50 -60\n", "4 5 6 -10 -20 -30 0 10 0 -40 -50 -60\n");
+    const auto result = bvh::readBvh(text);
+    QVERIFY2(result, result ? "" : result.error().message.c_str());
+    const anim::MotionClip& clip = result->clip;
+    // The position channels replace the offset (0 10 0) as the local translation.
+    QCOMPARE(clip.translation(0, 1), Vector3d(7, 8, 9));
+    QCOMPARE(clip.translation(1, 1), Vector3d(0, 10, 0));
+    QCOMPARE(clip.joints[1].offset, Vector3d(0, 10, 0));
+    QVERIFY(rotationDistance(clip.rotation(0, 1), about('Z', 40) * about('X', 50) * about('Y', 60)) <
+            1e-14);
+}
+
+void ReadBvhTest::partialPositions() {
+    std::string text = replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation",
+                                "CHANNELS 4 Yposition Zrotation Xrotation Yrotation");
+    text = replaced(text, "1 2 3 10 20 30 40 50 60\n", "1 2 3 10 20 30 77 40 50 60\n");
+    text = replaced(text, "4 5 6 -10 -20 -30 -40 -50 -60\n", "4 5 6 -10 -20 -30 0 -40 -50 -60\n");
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    QCOMPARE(result->clip.translation(0, 1), Vector3d(0, 77, 0));
+    QCOMPARE(result->warnings.size(), size_t(1));
+    QVERIFY(QString::fromStdString(result->warnings[0]).startsWith("line 6: joint \"Spine\""));
+}
+
+void ReadBvhTest::namesWithColonsAndSpaces() {
+    std::string text = replaced(kSimple, "ROOT Hips", "ROOT mixamorig:Hips");
+    text = replaced(text, "JOINT Spine", "JOINT\tLeft Upper Arm  ");
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    QCOMPARE(result->clip.joints[0].name, std::string("mixamorig:Hips"));
+    QCOMPARE(result->clip.joints[1].name, std::string("Left Upper Arm"));
+    QCOMPARE(result->clip.joints[2].name, std::string("Left Upper Arm_End"));
+    // A brace on the name's line is not part of the name.
+    const auto braced = bvh::readBvh(replaced(kSimple, "JOINT Spine\n  {", "JOINT Spine {"));
+    QVERIFY(braced);
+    QCOMPARE(braced->clip.joints[1].name, std::string("Spine"));
+}
+
+void ReadBvhTest::endSiteNames() {
+    // Two End Sites under one joint, and a joint already named like an End Site.
+    std::string text = replaced(kSimple, "      OFFSET 0 5 0\n    }\n",
+                                "      OFFSET 0 5 0\n    }\n    End Site\n    {\n      OFFSET 1 0 0\n    }\n");
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    QCOMPARE(result->clip.joints.size(), size_t(4));
+    QCOMPARE(result->clip.joints[2].name, std::string("Spine_End"));
+    QCOMPARE(result->clip.joints[3].name, std::string("Spine_End2"));
+    QCOMPARE(QString::fromStdString(result->clip.validate()), QString());
+}
+
+void ReadBvhTest::crlfTabsAndBlankLines() {
+    std::string text;
+    int line = 0;
+    for (char c : kSimple) {
+        if (c == ' ')
+            text += "\t ";
+        else if (c == '\n')
+            text += (++line % 3 == 0) ? "\r\n\r\n" : (line % 3 == 1 ? "\r\n" : "\n  \t\n");
+        else
+            text += c;
+    }
+    const auto crlf = bvh::readBvh(text);
+    QVERIFY2(crlf, crlf ? "" : crlf.error().message.c_str());
+    const auto plain = bvh::readBvh(kSimple);
+    QCOMPARE(crlf->clip.joints.size(), plain->clip.joints.size());
+    QCOMPARE(crlf->clip.frameCount(), plain->clip.frameCount());
+    for (size_t i = 0; i < plain->clip.rotations.size(); ++i) {
+        QCOMPARE(crlf->clip.rotations[i].coeffs(), plain->clip.rotations[i].coeffs());
+        QCOMPARE(crlf->clip.translations[i], plain->clip.translations[i]);
+    }
+    QVERIFY(crlf->warnings.empty());
+    // Old Mac line ends (CR only) count lines too: an error names the right line.
+    std::string cr = replaced(kSimple, "Yrotation\n  JOINT", "Wrotation\n  JOINT");
+    std::replace(cr.begin(), cr.end(), '\n', '\r');
+    expectParseError(cr, 5, "unknown channel \"Wrotation\"");
+}
+
+void ReadBvhTest::scientificNotation() {
+    const std::string text =
+        replaced(kSimple, "1 2 3 10 20 30 40 50 60", "1e0 2.5E+1 -3e-2 1.87007e-05 20 30 4E1 50 6e1");
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    QCOMPARE(result->clip.translation(0, 0), Vector3d(1.0, 25.0, -0.03));
+    QVERIFY(rotationDistance(result->clip.rotation(0, 0),
+                             about('Z', 1.87007e-05) * about('X', 20) * about('Y', 30)) < 1e-15);
+    QVERIFY(rotationDistance(result->clip.rotation(0, 1),
+                             about('Z', 40) * about('X', 50) * about('Y', 60)) < 1e-14);
+}
+
+void ReadBvhTest::numberForms() {
+    const std::string text =
+        replaced(kSimple, "1 2 3 10 20 30 40 50 60", ".5 -.25 +3 -0 0.000 30 40 50 60");
+    const auto result = bvh::readBvh(replaced(text, "Frame Time: 0.04", "Frame Time:\t.04"));
+    QVERIFY2(result, result ? "" : result.error().message.c_str());
+    QCOMPARE(result->clip.translation(0, 0), Vector3d(0.5, -0.25, 3.0));
+    QCOMPARE(result->clip.framesPerSecond, 25.0);
+}
+
+void ReadBvhTest::probe() {
+    QVERIFY(bvh::looksLikeBvh(kSimple));
+    QVERIFY(bvh::looksLikeBvh("\xEF\xBB\xBF\r\n  HIERARCHY\r\nROOT"));
+    QVERIFY(!bvh::looksLikeBvh(""));
+    QVERIFY(!bvh::looksLikeBvh("glTF"));
+    QVERIFY(!bvh::looksLikeBvh("ROOT Hips"));
+}
+
+void ReadBvhTest::emptyFile() {
+    for (const char* text : {"", " \n\t\r\n"}) {
+        const auto result = bvh::readBvh(text);
+        QVERIFY(!result);
+        QCOMPARE(result.error().code, ErrorCode::ParseError);
+        QVERIFY(QString::fromStdString(result.error().message).contains("empty"));
+    }
+}
+
+void ReadBvhTest::noHierarchy() {
+    expectParseError(kSimple.substr(kSimple.find("ROOT")), 1, "expected HIERARCHY");
+    expectParseError("\n\nskeleton\n", 3, "expected HIERARCHY");
+}
+
+void ReadBvhTest::noJoints() {
+    expectParseError("HIERARCHY\nMOTION\nFrames: 0\nFrame Time: 0.1\n", 2,
+                     "expected ROOT after HIERARCHY, found \"MOTION\"");
+    expectParseError("HIERARCHY\n", 1, "expected ROOT after HIERARCHY, found the end of the file");
+}
+
+void ReadBvhTest::missingJointName() {
+    expectParseError(replaced(kSimple, "JOINT Spine", "JOINT"), 6, "expected a joint name after JOINT");
+}
+
+void ReadBvhTest::missingOpeningBrace() {
+    expectParseError(replaced(kSimple, "ROOT Hips\n{\n", "ROOT Hips\n"), 3,
+                     "expected '{' after joint name \"Hips\"");
+    expectParseError(replaced(kSimple, "    End Site\n    {\n", "    End Site\n"), 11,
+                     "expected '{' after End Site");
+}
+
+void ReadBvhTest::missingClosingBrace() {
+    // Without the root's '}', MOTION is read as a keyword inside the root.
+    expectParseError(replaced(kSimple, "  }\n}\nMOTION", "  }\nMOTION"), 15,
+                     "expected OFFSET, CHANNELS, JOINT, End Site or '}' in \"Hips\", found \"MOTION\"");
+    expectParseError(kSimple.substr(0, kSimple.find("  }\n}\n")), 13,
+                     "the file ends inside the hierarchy: expected '}' closing \"Spine\" (opened on line 6)");
+}
+
+void ReadBvhTest::unknownKeyword() {
+    expectParseError(replaced(kSimple, "    OFFSET 0 10 0", "    OFFSETS 0 10 0"), 8, "found \"OFFSETS\"");
+    expectParseError(replaced(kSimple, "    OFFSET 0 10 0", "    OFFSET 0 ten 0"), 8,
+                     "expected 3 numbers after OFFSET, found \"ten\"");
+}
+
+void ReadBvhTest::unknownChannel() {
+    expectParseError(replaced(kSimple, "3 Zrotation Xrotation Yrotation", "3 Zrotation Xrotation Wrotation"),
+                     9, "unknown channel \"Wrotation\"");
+}
+
+void ReadBvhTest::channelCountMismatch() {
+    expectParseError(replaced(kSimple, "CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation"), 9,
+                     "CHANNELS declares 4 channels but lists 3");
+    expectParseError(replaced(kSimple, "CHANNELS 3 Zrotation", "CHANNELS 2 Zrotation"), 9,
+                     "CHANNELS declares 2 channels but lists more");
+    expectParseError(replaced(kSimple, "CHANNELS 3 Zrotation", "CHANNELS three Zrotation"), 9,
+                     "expected a channel count");
+}
+
+void ReadBvhTest::repeatedChannel() {
+    expectParseError(replaced(kSimple, "3 Zrotation Xrotation Yrotation", "3 Zrotation Xrotation Zrotation"),
+                     9, "channel \"Zrotation\" is listed twice");
+}
+
+void ReadBvhTest::repeatedJointName() {
+    expectParseError(replaced(kSimple, "JOINT Spine", "JOINT Hips"), 6,
+                     "joint name \"Hips\" is used twice");
+}
+
+void ReadBvhTest::missingMotion() {
+    expectParseError(kSimple.substr(0, kSimple.find("MOTION")), 15, "missing MOTION");
+    expectParseError(replaced(kSimple, "MOTION", "MOVEMENT"), 16,
+                     "expected MOTION after the hierarchy, found \"MOVEMENT\"");
+}
+
+void ReadBvhTest::missingFrames() {
+    expectParseError(replaced(kSimple, "Frames: 2", "Frame: 2"), 17, "expected \"Frames:\"");
+    expectParseError(replaced(kSimple, "Frames: 2", "Frames: many"), 17, "expected a frame count");
+    expectParseError(replaced(kSimple, "Frames: 2", "Frames: -2"), 17, "expected a frame count");
+}
+
+void ReadBvhTest::missingFrameTime() {
+    expectParseError(replaced(kSimple, "Frame Time: 0.04\n", ""), 18, "expected \"Frame Time:\"");
+    expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: fast"), 18,
+                     "expected a number of seconds");
+}
+
+void ReadBvhTest::zeroFrameTime() {
+    expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: 0"), 18,
+                     "Frame Time must be a positive number");
+    expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: 0.0000"), 18,
+                     "Frame Time must be a positive number");
+}
+
+void ReadBvhTest::negativeFrameTime() {
+    expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: -0.04"), 18,
+                     "Frame Time must be a positive number");
+}
+
+void ReadBvhTest::tooFewValuesOnRow() {
+    expectParseError(replaced(kSimple, "1 2 3 10 20 30 40 50 60", "1 2 3 10 20 30 40 50"), 19,
+                     "expected 9 values, found 8");
+    // A short last row that ends with a line break is an error too (only a cut-off file is let
+    // through).
+    expectParseError(replaced(kSimple, "-40 -50 -60\n", "-40 -50\n"), 20, "expected 9 values, found 8");
+}
+
+void ReadBvhTest::tooManyValuesOnRow() {
+    expectParseError(replaced(kSimple, "1 2 3 10 20 30 40 50 60", "1 2 3 10 20 30 40 50 60 70"), 19,
+                     "expected 9 values, found 10");
+}
+
+void ReadBvhTest::nonNumericValue() {
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 abc"), 20,
+                     "expected a number, found \"abc\" (value 5 of 9)");
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 -20x"), 20,
+                     "expected a number, found \"-20x\"");
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 1,5"), 20,
+                     "expected a number, found \"1,5\"");
+}
+
+void ReadBvhTest::nonFiniteValue() {
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 nan"), 20, "value 5 is not a finite number");
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 1e999"), 20,
+                     "expected a number, found \"1e999\"");
+}
+
+void ReadBvhTest::fewerRowsThanDeclared() {
+    const auto result = bvh::readBvh(replaced(kSimple, "Frames: 2", "Frames: 5"));
+    QVERIFY(result);
+    QCOMPARE(result->clip.frameCount(), size_t(2));
+    QCOMPARE(result->warnings.size(), size_t(1));
+    QCOMPARE(QString::fromStdString(result->warnings[0]),
+             QString("line 17: the file declares 5 frames but has 2; the 2 present are used"));
+}
+
+void ReadBvhTest::moreRowsThanDeclared() {
+    const auto result = bvh::readBvh(replaced(kSimple, "Frames: 2", "Frames: 1"));
+    QVERIFY(result);
+    QCOMPARE(result->clip.frameCount(), size_t(2));
+    QCOMPARE(result->warnings.size(), size_t(1));
+    QVERIFY(QString::fromStdString(result->warnings[0]).contains("declares 1 frames but has 2"));
+}
+
+void ReadBvhTest::fileCutOffMidRow() {
+    // Cut inside the last row, no line break after it: the partial frame is dropped.
+    const std::string cut = kSimple.substr(0, kSimple.find("-30 -40"));
+    const auto result = bvh::readBvh(cut);
+    QVERIFY(result);
+    QCOMPARE(result->clip.frameCount(), size_t(1));
+    QCOMPARE(result->warnings.size(), size_t(2));
+    QCOMPARE(QString::fromStdString(result->warnings[0]),
+             QString("line 20: the file ends in the middle of frame 2 (5 of 9 values); that frame "
+                     "was dropped"));
+    QVERIFY(QString::fromStdString(result->warnings[1]).contains("declares 2 frames but has 1"));
+    QCOMPARE(QString::fromStdString(result->clip.validate()), QString());
+}
+
+void ReadBvhTest::truncatedAnywhere() {
+    // Every prefix of a real file either loads (a valid clip) or fails with a parse error.
+    QFile file(bvhDir() + "/bvhanim_test_mocapbank.bvh");
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = file.read(6000);
+    int accepted = 0, rejected = 0;
+    for (qsizetype length = 0; length < bytes.size(); ++length) {
+        const auto result = bvh::readBvh(std::string_view(bytes.constData(), size_t(length)));
+        if (result) {
+            ++accepted;
+            QCOMPARE(QString::fromStdString(result->clip.validate()), QString());
+            QVERIFY(!result->warnings.empty());  // fewer frames than declared, at least
+        } else {
+            ++rejected;
+            QCOMPARE(result.error().code, ErrorCode::ParseError);
+            QVERIFY(!result.error().message.empty());
+        }
+    }
+    QVERIFY(accepted > 0 && rejected > 0);
+}
+
+void ReadBvhTest::missingFile() {
+    const auto result = bvh::readBvhFile("/nonexistent/walk.bvh");
+    QVERIFY(!result);
+    QCOMPARE(result.error().code, ErrorCode::FileNotFound);
+    QVERIFY(QString::fromStdString(result.error().message).startsWith("walk.bvh: "));
+}
+
+QTEST_APPLESS_MAIN(ReadBvhTest)
+#include "tst_read_bvh.moc"
