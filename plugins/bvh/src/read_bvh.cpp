@@ -64,9 +64,12 @@ class Tokens {
 public:
     explicit Tokens(std::string_view text) : m_text(text) {}
 
-    // The next token (empty at the end of the text); m_tokenLine is its line.
+    // The next token (empty at the end of the text); m_tokenLine is its line (at the end of the
+    // text, the line of the last token: errors there name a line the user can see).
     std::string_view next() {
         skipSpace();
+        if (m_pos >= m_text.size())
+            return {};
         m_tokenLine = m_line;
         const size_t start = m_pos;
         if (m_pos < m_text.size() && (m_text[m_pos] == '{' || m_text[m_pos] == '}'))
