@@ -417,6 +417,15 @@ void ReadBvhTest::crlfTabsAndBlankLines() {
     std::string cr = replaced(kSimple, "Yrotation\n  JOINT", "Wrotation\n  JOINT");
     std::replace(cr.begin(), cr.end(), '\n', '\r');
     expectParseError(cr, 5, "unknown channel \"Wrotation\"");
+    // ... in the motion rows too, with blank lines between them.
+    std::string crRows = replaced(kSimple, "-10 -20", "-10 x20");
+    crRows = replaced(crRows, "Frame Time: 0.04\n", "Frame Time: 0.04\n\n \n");
+    std::replace(crRows.begin(), crRows.end(), '\n', '\r');
+    expectParseError(crRows, 22, "expected a number, found \"x20\"");
+    std::string mixed = replaced(kSimple, "-10 -20", "-10 x20");
+    mixed = replaced(mixed, "Frame Time: 0.04\n", "Frame Time: 0.04\r\n\r\r\n\t\n");
+    mixed = replaced(mixed, "40 50 60\n", "40 50 60\r");
+    expectParseError(mixed, 23, "expected a number, found \"x20\"");
 }
 
 void ReadBvhTest::scientificNotation() {
