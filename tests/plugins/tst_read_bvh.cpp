@@ -1,4 +1,7 @@
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <random>
 #include <map>
 #include <numbers>
 #include <string>
@@ -134,6 +137,8 @@ private slots:
     void crlfTabsAndBlankLines();
     void scientificNotation();
     void numberForms();
+    void numbersAsFromChars();
+    void anglesAsLibraryTrig();
     void probe();
 
     void emptyFile();
@@ -447,6 +452,66 @@ void ReadBvhTest::numberForms() {
     QVERIFY2(result, result ? "" : result.error().message.c_str());
     QCOMPARE(result->clip.translation(0, 0), Vector3d(0.5, -0.25, 3.0));
     QCOMPARE(result->clip.framesPerSecond, 25.0);
+}
+
+void ReadBvhTest::numbersAsFromChars() {
+    // The reader's decimal shortcut must give exactly the double std::from_chars gives.
+    std::mt19937_64 random(11);
+    std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition "
+                       "Zposition\n}\nMOTION\nFrames: 3000\nFrame Time: 0.01\n";
+    std::vector<std::string> numbers;
+    for (int i = 0; i < 9000; ++i) {
+        const int kind = int(random() % 4);
+        const int decimals = int(random() % 25);
+        std::string digits = std::to_string(random() >> (random() % 64));
+        if (kind == 0)
+            digits = digits.substr(0, size_t(1 + random() % 8));  // short, like mocap values
+        if (decimals > 0 && size_t(decimals) < digits.size())
+            digits.insert(digits.size() - size_t(decimals), ".");
+        else if (kind == 1)
+            digits.insert(0, "0." + std::string(size_t(decimals), '0'));
+        if (kind == 2)
+            digits.insert(0, 1, '-');
+        if (kind == 3 && i % 7 == 0)
+            digits += "e-" + std::to_string(random() % 30);
+        numbers.push_back(digits);
+        text += digits + ((i % 3 == 2) ? "\n" : " ");
+    }
+    const auto result = bvh::readBvh(text);
+    QVERIFY2(result, result ? "" : result.error().message.c_str());
+    QCOMPARE(result->clip.frameCount(), size_t(3000));
+    for (size_t i = 0; i < numbers.size(); ++i) {
+        double expected = 0.0;
+        std::from_chars(numbers[i].data(), numbers[i].data() + numbers[i].size(), expected);
+        const double actual = result->clip.translation(i / 3, 0)[int(i % 3)];
+        QVERIFY2(std::bit_cast<uint64_t>(actual) == std::bit_cast<uint64_t>(expected),
+                 qPrintable(QString::fromStdString(numbers[i])));
+    }
+}
+
+void ReadBvhTest::anglesAsLibraryTrig() {
+    // One Zrotation channel: the quaternion is (cos h, 0, 0, sin h) for half the angle h.
+    std::mt19937_64 random(12);
+    std::uniform_real_distribution<double> degrees(-400.0, 400.0);
+    std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n}\nMOTION\n"
+                       "Frames: 4000\nFrame Time: 0.01\n";
+    std::vector<double> angles;
+    for (int i = 0; i < 4000; ++i) {
+        angles.push_back(i < 3000 ? degrees(random) / 2.2 : degrees(random));
+        char buffer[64];
+        text.append(buffer, std::to_chars(buffer, buffer + 64, angles.back()).ptr);
+        text += '\n';
+    }
+    const auto result = bvh::readBvh(text);
+    QVERIFY(result);
+    double worst = 0.0;
+    for (size_t f = 0; f < angles.size(); ++f) {
+        const double half = angles[f] * std::numbers::pi / 360.0;
+        const Quaterniond& q = result->clip.rotation(f, 0);
+        worst = std::max({worst, std::abs(q.w() - std::cos(half)), std::abs(q.z() - std::sin(half))});
+        QCOMPARE(q.x(), 0.0);
+    }
+    QVERIFY2(worst < 1e-15, qPrintable(QString::number(worst)));
 }
 
 void ReadBvhTest::probe() {
