@@ -1,10 +1,12 @@
 #include "inkrig/bvh/read_bvh.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <new>
 #include <numbers>
 #include <string>
@@ -61,6 +63,47 @@ constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7
 // correctly rounded IEEE division, so it is the double std::from_chars gives (Clinger's fast
 // path), at a third of its cost. Everything else (exponents, long mantissas, inf, nan) goes
 // to std::from_chars.
+// Reads the run of decimal digits at `p` into `mantissa` (mantissa · 10^n + the digits),
+// adding the run's length to `digits`. Eight bytes at a time where the text allows: find the
+// first byte that is not a digit, then combine the digits before it with three multiplies.
+[[gnu::always_inline]] inline const char* readDigits(const char* p, const char* end,
+                                                     uint64_t& mantissa, int& digits) {
+    static constexpr uint64_t kPowers[] = {1,      10,      100,      1000,     10000,
+                                           100000, 1000000, 10000000, 100000000};
+    while (end - p >= 8) {
+        uint64_t chunk;
+        std::memcpy(&chunk, p, 8);
+        chunk ^= 0x3030303030303030u;  // '0'..'9' become 0..9, every other byte 10 or more
+        const uint64_t nonDigit = ((chunk + 0x7676767676767676u) | chunk) & 0x8080808080808080u;
+        const int count = nonDigit ? std::countr_zero(nonDigit) >> 3 : 8;
+        if (count == 0)
+            return p;
+        uint64_t value = chunk << (8 * (8 - count));  // drop the bytes after the digits
+        value = ((value & 0x0F0F0F0F0F0F0F0Fu) * 2561) >> 8;
+        value = ((value & 0x00FF00FF00FF00FFu) * 6553601) >> 16;
+        value = ((value & 0x0000FFFF0000FFFFu) * 42949672960001u) >> 32;
+        mantissa = mantissa * kPowers[count] + value;  // wraps past 19 digits: rejected then
+        digits += count;
+        p += count;
+        if (count < 8)
+            return p;
+    }
+    while (p != end && unsigned(*p - '0') < 10u) {
+        mantissa = mantissa * 10 + unsigned(*p - '0');
+        ++p;
+        ++digits;
+    }
+    return p;
+}
+
+// Parses one number at `p`: the token must end at whitespace or the end of the text.
+// Returns the end of the number, or nullptr when the token is not a number.
+//
+// Plain decimals ("-12.345678") with at most 19 digits, a value of at most 2^53 without the
+// point and at most 22 decimals take an exact shortcut: m / 10^k with both exact doubles is one
+// correctly rounded IEEE division, so it is the double std::from_chars gives (Clinger's fast
+// path), at a fraction of its cost. Everything else (exponents, long mantissas, inf, nan)
+// goes to std::from_chars.
 [[gnu::always_inline]] inline const char* parseNumber(const char* p, const char* end,
                                                      double& value) {
     const char* q = p;
@@ -68,20 +111,14 @@ constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7
     if (q != end && (*q == '-' || *q == '+'))
         ++q;
     uint64_t mantissa = 0;
-    int digits = 0, decimals = 0;
-    while (q != end && unsigned(*q - '0') < 10u) {
-        mantissa = mantissa * 10 + unsigned(*q - '0');
-        ++q;
-        ++digits;
-    }
+    int digits = 0;
+    q = readDigits(q, end, mantissa, digits);
+    int decimals = 0;
     if (q != end && *q == '.') {
         ++q;
-        while (q != end && unsigned(*q - '0') < 10u) {
-            mantissa = mantissa * 10 + unsigned(*q - '0');
-            ++q;
-            ++digits;
-            ++decimals;
-        }
+        const int before = digits;
+        q = readDigits(q, end, mantissa, digits);
+        decimals = digits - before;
     }
     if (digits > 0 && digits <= 19 && mantissa <= (uint64_t(1) << 53) && decimals <= 22 &&
         (q == end || isSpace(*q))) {
@@ -574,6 +611,10 @@ Result<MotionImport> parse(std::string_view text) {
                                         std::to_string(count));
         }
 
+        clip.rotations.resize(clip.rotations.size() + jointCount);
+        clip.translations.resize(clip.translations.size() + jointCount);
+        Eigen::Quaterniond* rotations = clip.rotations.data() + frames * jointCount;
+        Eigen::Vector3d* translations = clip.translations.data() + frames * jointCount;
         for (size_t j = 0; j < jointCount; ++j) {
             const JointPlan& plan = plans[j];
             Eigen::Vector3d translation = clip.joints[j].offset;
@@ -589,8 +630,8 @@ Result<MotionImport> parse(std::string_view text) {
                     rotateAbout(kind, cosine, sine, w, x, y, z);
                 }
             }
-            clip.rotations.emplace_back(w, x, y, z);
-            clip.translations.push_back(translation);
+            rotations[j] = Eigen::Quaterniond(w, x, y, z);
+            translations[j] = translation;
         }
         ++frames;
         if (p != end)
