@@ -418,6 +418,10 @@ void ReadBvhTest::crlfTabsAndBlankLines() {
         QCOMPARE(crlf->clip.translations[i], plain->clip.translations[i]);
     }
     QVERIFY(crlf->warnings.empty());
+    // A byte order mark is not part of the first keyword.
+    const auto bom = bvh::readBvh("\xEF\xBB\xBF" + kSimple);
+    QVERIFY2(bom, bom ? "" : bom.error().message.c_str());
+    QCOMPARE(bom->clip.joints.size(), size_t(3));
     // Old Mac line ends (CR only) count lines too: an error names the right line.
     std::string cr = replaced(kSimple, "Yrotation\n  JOINT", "Wrotation\n  JOINT");
     std::replace(cr.begin(), cr.end(), '\n', '\r');

@@ -457,6 +457,8 @@ struct JointPlan {
 };
 
 Result<MotionImport> parse(std::string_view text) {
+    if (text.starts_with("\xEF\xBB\xBF"))  // a UTF-8 byte order mark
+        text.remove_prefix(3);
     MotionImport result;
     Tokens tokens(text);
     auto hierarchy = readHierarchy(tokens, result.warnings);

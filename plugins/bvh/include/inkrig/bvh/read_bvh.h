@@ -10,7 +10,8 @@ namespace inkrig::bvh {
 
 /// Reads a Biovision Hierarchy (BVH) motion file from memory.
 ///
-/// Accepted: any whitespace layout (spaces, tabs, blank lines, LF, CRLF, lone CR, mixed);
+/// Accepted: any whitespace layout (spaces, tabs, blank lines, LF, CRLF, lone CR, mixed), a
+/// UTF-8 byte order mark;
 /// joint names are the rest of their line, so "mixamorig:Hips" and names with spaces work;
 /// CHANNELS with any subset of the six channels in any order, on any joint. The rotation of a
 /// joint whose channels list e.g. `Zrotation Xrotation Yrotation` is Rz·Rx·Ry (angles in
