@@ -1,5 +1,7 @@
 #include "inkrig/bvh/read_bvh.h"
 
+#include "half_angle_sin_cos.h"
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -409,47 +411,6 @@ inline void rotateAbout(ChannelKind kind, double c, double s, double& w, double&
     }
 }
 
-// Sine and cosine of half of `degrees` (the quaternion of a rotation by `degrees`), about 3×
-// faster than the library's sincos. For |degrees| <= 180 (nearly every mocap angle) the half
-// angle is brought into [−π/4, π/4] exactly — above 90°, sin(h) = cos(h') and cos(h) = sin(h')
-// with h' half of 180° − |degrees|, a subtraction without rounding error — where Taylor series
-// to x^15 and x^16 are accurate to 5e-17, plus an ulp or two of rounding. Other angles use
-// the library.
-[[gnu::always_inline]] inline void halfAngleSinCos(double degrees, double& s, double& c) {
-    constexpr double kHalfDegree = std::numbers::pi / 360.0;
-    const double magnitude = std::abs(degrees);
-    if (!(magnitude <= 180.0)) {
-        s = std::sin(degrees * kHalfDegree);
-        c = std::cos(degrees * kHalfDegree);
-        return;
-    }
-    const bool complement = magnitude > 90.0;
-    const double x = (complement ? 180.0 - magnitude : magnitude) * kHalfDegree;
-    const double x2 = x * x;
-    double sp = 1.0 / 355687428096000.0;        // 1/17!
-    sp = sp * x2 - 1.0 / 1307674368000.0;       // 1/15!
-    sp = sp * x2 + 1.0 / 6227020800.0;          // 1/13!
-    sp = sp * x2 - 1.0 / 39916800.0;            // 1/11!
-    sp = sp * x2 + 1.0 / 362880.0;              // 1/9!
-    sp = sp * x2 - 1.0 / 5040.0;                // 1/7!
-    sp = sp * x2 + 1.0 / 120.0;                 // 1/5!
-    sp = sp * x2 - 1.0 / 6.0;                   // 1/3!
-    const double sinX = x + x * x2 * sp;
-    double cp = 1.0 / 6402373705728000.0;       // 1/18!
-    cp = cp * x2 - 1.0 / 20922789888000.0;      // 1/16!
-    cp = cp * x2 + 1.0 / 87178291200.0;         // 1/14!
-    cp = cp * x2 - 1.0 / 479001600.0;           // 1/12!
-    cp = cp * x2 + 1.0 / 3628800.0;             // 1/10!
-    cp = cp * x2 - 1.0 / 40320.0;               // 1/8!
-    cp = cp * x2 + 1.0 / 720.0;                 // 1/6!
-    cp = cp * x2 - 1.0 / 24.0;                  // 1/4!
-    cp = cp * x2 + 0.5;                         // 1/2!
-    const double cosX = 1.0 - x2 * cp;
-    const double sinH = complement ? cosX : sinX;
-    c = complement ? sinX : cosX;
-    s = degrees < 0.0 ? -sinH : sinH;
-}
-
 // The motion reader's per-joint plan: which row values drive which channel.
 struct JointPlan {
     int firstChannel = 0;  // index into the flat channel list
@@ -551,6 +512,13 @@ Result<MotionImport> parse(std::string_view text) {
     std::vector<ChannelKind> kinds(valueCount);
     for (size_t c = 0; c < valueCount; ++c)
         kinds[c] = channels[size_t(channelOrder[c])].kind;
+    // The row's angles, in the grouped order, gathered for one pass of halfAngleSinCos().
+    std::vector<int> angleValues;
+    for (size_t c = 0; c < valueCount; ++c)
+        if (kinds[c] >= ChannelKind::RotationX)
+            angleValues.push_back(channelOrder[c]);
+    std::vector<double> angles(angleValues.size()), sines(angleValues.size()),
+        cosines(angleValues.size());
 
     // Never trust the declared count for the allocation: a row has at least 2 bytes a value.
     const size_t remaining = text.size() - std::min(text.size(), tokens.position());
@@ -613,6 +581,10 @@ Result<MotionImport> parse(std::string_view text) {
                                         std::to_string(count));
         }
 
+        for (size_t a = 0; a < angleValues.size(); ++a)
+            angles[a] = values[size_t(angleValues[a])];
+        halfAngleSinCos(angles.data(), sines.data(), cosines.data(), angles.size());
+        size_t angle = 0;
         clip.rotations.resize(clip.rotations.size() + jointCount);
         clip.translations.resize(clip.translations.size() + jointCount);
         Eigen::Quaterniond* rotations = clip.rotations.data() + frames * jointCount;
@@ -627,9 +599,8 @@ Result<MotionImport> parse(std::string_view text) {
                 if (kind <= ChannelKind::PositionZ) {
                     translation[int(kind)] = value;
                 } else {
-                    double sine, cosine;
-                    halfAngleSinCos(value, sine, cosine);
-                    rotateAbout(kind, cosine, sine, w, x, y, z);
+                    rotateAbout(kind, cosines[angle], sines[angle], w, x, y, z);
+                    ++angle;
                 }
             }
             rotations[j] = Eigen::Quaterniond(w, x, y, z);
