@@ -42,6 +42,7 @@ add_subdirectory(libs/anim)
 add_subdirectory(libs/io)
 add_subdirectory(libs/document)
 add_subdirectory(plugins)
+add_subdirectory(tools/make-motions)
 add_subdirectory(libs/viewport)
 add_subdirectory(app)
 

@@ -9,6 +9,7 @@
 #include "mesh_command.h"
 #include "project_commands.h"
 #include "qt_environment.h"
+#include "retarget_command.h"
 #include "rig_command.h"
 
 namespace {
@@ -20,6 +21,11 @@ void printUsage(std::FILE* to) {
         "commands:\n"
         "  mesh <input> -o <out.obj|ply|stl|glb>   inflate an outline into a mesh\n"
         "  rig  <input> -o <out.glb>               inflate, rig and skin it; write glTF\n"
+        "  new  <input> -o <project.inkrig>        make a project from an outline\n"
+        "  export <project> -o <out.glb>           export a project\n"
+        "  info <project>                          describe a project\n"
+        "  retarget <input> <clip.bvh> -o <out.glb|project.inkrig>\n"
+        "                                          make a drawing perform a mocap clip\n"
         "\n"
         "Run 'inkrig <command> --help' for a command's options.\n",
         to);
@@ -52,6 +58,8 @@ int main(int argc, char** argv) {
             return inkrig::cli::runExportCommand(arguments);
         if (command == "info")
             return inkrig::cli::runInfoCommand(arguments);
+        if (command == "retarget")
+            return inkrig::cli::runRetargetCommand(arguments);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return inkrig::cli::kExitOk;

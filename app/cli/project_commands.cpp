@@ -72,7 +72,8 @@ struct Summary {
     }
 };
 
-// A project file opened into a document, or the exit code of the error already printed.
+}  // namespace
+
 std::expected<int, int> openProject(document::Document& doc, const QString& path) {
     auto file = document::loadProjectFile(path);
     if (!file) {
@@ -90,7 +91,27 @@ std::expected<int, int> openProject(document::Document& doc, const QString& path
     return file->version;
 }
 
-}  // namespace
+std::expected<size_t, int> openOutlines(document::Document& doc, const QString& path,
+                                        const geometry::InflationParams& inflation,
+                                        const rig::RigParams& rig) {
+    auto file = io::readOutlines(path);
+    if (!file) {
+        printError(file.error());
+        return std::unexpected(kExitBadInput);
+    }
+    printWarnings(file->warnings);
+    document::Project project;
+    for (size_t i = 0; i < file->outlines.size(); ++i)
+        project.strokes.push_back({static_cast<document::StrokeId>(i + 1), file->outlines[i]});
+    project.inflation = inflation;
+    project.rig = rig;
+    if (auto loaded = doc.resetTo(project); !loaded) {
+        printError(loaded.error());
+        return std::unexpected(kExitBadInput);
+    }
+    printWarnings(doc.model().warnings);
+    return file->outlines.size();
+}
 
 int runNewCommand(const QStringList& arguments) {
     QCommandLineParser parser;
@@ -118,25 +139,11 @@ int runNewCommand(const QStringList& arguments) {
     if (!rigParams)
         return usageError("new", rigParams.error());
 
-    auto file = io::readOutlines(paths->input);
-    if (!file) {
-        printError(file.error());
-        return kExitBadInput;
-    }
-    printWarnings(file->warnings);
     const auto start = std::chrono::steady_clock::now();
-    document::Project project;
-    for (size_t i = 0; i < file->outlines.size(); ++i)
-        project.strokes.push_back({static_cast<document::StrokeId>(i + 1), file->outlines[i]});
-    project.inflation = *inflationParams;
-    project.rig = *rigParams;
     document::Document doc;
-    auto loaded = doc.resetTo(project);
-    if (!loaded) {
-        printError(loaded.error());
-        return kExitBadInput;
-    }
-    printWarnings(doc.model().warnings);
+    const auto outlines = openOutlines(doc, paths->input, *inflationParams, *rigParams);
+    if (!outlines)
+        return outlines.error();
     if (parser.isSet(demoMotion) && !doc.rigs().empty()) {
         if (auto set = doc.setAnimation(
                 anim::keyEveryFrame(rig::makeDemoMotion(doc.rigs().front().skeleton)));
@@ -150,8 +157,8 @@ int runNewCommand(const QStringList& arguments) {
         printError(saved.error());
         return kExitFailure;
     }
-    std::printf("input            %s (%zu outline%s)\n", qPrintable(paths->input),
-                file->outlines.size(), file->outlines.size() == 1 ? "" : "s");
+    std::printf("input            %s (%zu outline%s)\n", qPrintable(paths->input), *outlines,
+                *outlines == 1 ? "" : "s");
     Summary(doc).print();
     std::printf("time             %.2f ms (outline to rig)\n", milliseconds);
     std::printf("wrote            %s\n", qPrintable(paths->output));

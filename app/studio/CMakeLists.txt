@@ -2,13 +2,16 @@
 add_library(inkrig_studio STATIC
   command_runner.h
   main_window.cpp main_window.h
+  motion_panel.cpp motion_panel.h
   properties_panel.cpp properties_panel.h
   studio_benchmark.cpp studio_benchmark.h
   timeline_widget.cpp timeline_widget.h
   viewport_widget.cpp viewport_widget.h)
 target_include_directories(inkrig_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(inkrig_studio PUBLIC inkrig::document inkrig::viewport inkrig::io Qt6::Widgets
-  PRIVATE Qt6::Concurrent)
+target_link_libraries(inkrig_studio PUBLIC inkrig::document inkrig::viewport inkrig::io
+  inkrig::plugins Qt6::Widgets PRIVATE Qt6::Concurrent)
+# Motion files are read by plugins: the studio builds the bundled ones.
+add_dependencies(inkrig_studio inkrig_bvh_plugin)
 target_compile_definitions(inkrig_studio PRIVATE INKRIG_RESOURCES_DIR="${INKRIG_RESOURCES_DIR}")
 set_target_properties(inkrig_studio PROPERTIES AUTOMOC ON)
 inkrig_set_warnings(inkrig_studio)

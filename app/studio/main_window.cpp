@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressDialog>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -27,6 +28,7 @@
 #include "inkrig/document/write_mesh_file.h"
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/io/read_outlines.h"
+#include "motion_panel.h"
 #include "properties_panel.h"
 #include "timeline_widget.h"
 
@@ -67,6 +69,8 @@ Result<document::DocumentState> loadProject(const QString& path) {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setWindowTitle(tr("Inkrig Studio"));
     setAcceptDrops(true);
+    // Motion importers come from plugins; one that does not load is reported and skipped.
+    m_plugins = std::make_unique<plugins::PluginRegistry>();
     m_viewport = new ViewportWidget(m_document, m_runner, this);
     setCentralWidget(m_viewport);
     createActions();
@@ -113,13 +117,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         // A first start: room for a dozen timeline rows, once the window has its size.
         QTimer::singleShot(0, this, [this] {
             if (auto* timeline = findChild<QDockWidget*>("timeline"))
-                resizeDocks({timeline}, {m_timeline->sizeHint().height()}, Qt::Vertical);
+                resizeDocks({timeline}, {std::min(m_timeline->sizeHint().height(), height() / 3)},
+                            Qt::Vertical);
+
         });
     }
     m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
     setTool(static_cast<Tool>(settings.value("tools/current", int(Tool::Sketch)).toInt()));
     if (!m_viewport->has3D())
         statusBar()->showMessage(tr("No display: the 3D view is off; everything else works."));
+    if (!m_plugins->failures().empty()) {
+        QStringList failures;
+        for (const auto& failure : m_plugins->failures())
+            failures << failure.message;
+        statusBar()->showMessage(tr("Plugins not loaded: %1").arg(failures.join("; ")), 15000);
+    }
     updateTitle();
     updateActions();
 }
@@ -139,6 +151,8 @@ void MainWindow::createActions() {
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     file->addAction(tr("&Import Outline…"), QKeySequence(tr("Ctrl+I")), this,
                     &MainWindow::importDialog);
+    file->addAction(tr("Import &Motion…"), QKeySequence(tr("Ctrl+M")), this,
+                    &MainWindow::importMotionDialog);
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
     file->addAction(tr("Save &As…"), QKeySequence(tr("Ctrl+Shift+S")), this,
@@ -224,7 +238,13 @@ void MainWindow::createDocks() {
     auto* properties = new QDockWidget(tr("Properties"), this);
     properties->setObjectName("properties");
     m_properties = new PropertiesPanel(m_document, m_runner, properties);
-    properties->setWidget(m_properties);
+    // Scrolled, so that the window fits a laptop's screen whatever the panels hold.
+    auto* propertiesScroll = new QScrollArea(properties);
+    propertiesScroll->setWidget(m_properties);
+    propertiesScroll->setWidgetResizable(true);
+    propertiesScroll->setFrameShape(QFrame::NoFrame);
+    propertiesScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    properties->setWidget(propertiesScroll);
     addDockWidget(Qt::RightDockWidgetArea, properties);
 
     auto* history = new QDockWidget(tr("History"), this);
@@ -263,7 +283,24 @@ void MainWindow::createDocks() {
         return document::PoseTime{m_timeline->keys().currentTime(), m_timeline->autoKey()};
     });
 
+    auto* motion = new QDockWidget(tr("Motion"), this);
+    motion->setObjectName("motion");
+    m_motion = new MotionPanel(m_document, m_runner, *m_plugins, motion);
+    motion->setWidget(m_motion);
+    addDockWidget(Qt::RightDockWidgetArea, motion);
+    // One column of tabs, each with the window's full height: on a laptop's screen the
+    // parameters, the mapping table and the history all stay usable.
+    tabifyDockWidget(properties, motion);
+    tabifyDockWidget(properties, history);
+    properties->raise();
+    connect(m_motion, &MotionPanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+    connect(m_motion, &MotionPanel::previewChanged, this, &MainWindow::updateMotionPreview);
+    connect(m_timeline, &TimelineWidget::currentTimeChanged, this,
+            &MainWindow::updateMotionPreview);
+
     m_viewMenu->addAction(properties->toggleViewAction());
+    m_viewMenu->addAction(motion->toggleViewAction());
     m_viewMenu->addAction(history->toggleViewAction());
     m_viewMenu->addAction(timeline->toggleViewAction());
 }
@@ -515,9 +552,53 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
         event->acceptProposedAction();
 }
 
+void MainWindow::updateMotionPreview() {
+    m_viewport->setMotionPreview(m_motion->previewBones(m_timeline->keys().currentTime()));
+}
+
+Result<void> MainWindow::importMotion(const QString& path) {
+    if (auto loaded = m_motion->loadMotion(path); !loaded)
+        return loaded;
+    if (auto* dock = findChild<QDockWidget*>("motion")) {
+        dock->show();
+        dock->raise();
+    }
+    statusBar()->showMessage(
+        tr("Imported %1: check the mapping, then Retarget").arg(QFileInfo(path).fileName()), 8000);
+    return {};
+}
+
+void MainWindow::importMotionDialog() {
+    if (m_plugins->motionImporters().empty()) {
+        QMessageBox::warning(this, tr("Import Motion"),
+                             tr("No motion plugin is loaded (looked in %1).")
+                                 .arg(m_plugins->searchPaths().join(", ")));
+        return;
+    }
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import Motion"), settings.value("paths/motion").toString(),
+        m_plugins->motionFileFilter());
+    if (path.isEmpty())
+        return;
+    settings.setValue("paths/motion", QFileInfo(path).absolutePath());
+    if (auto imported = importMotion(path); !imported)
+        QMessageBox::warning(this, tr("Import Motion"), errorText(imported.error()));
+}
+
 void MainWindow::dropEvent(QDropEvent* event) {
     const QList<QUrl> urls = event->mimeData()->urls();
-    if (urls.isEmpty() || !urls.front().isLocalFile() || !maybeSave())
+    if (urls.isEmpty() || !urls.front().isLocalFile())
+        return;
+    // A motion file goes to the Motion panel; anything else is opened as a drawing.
+    const QString dropped = urls.front().toLocalFile();
+    if (m_plugins->findMotionImporter(dropped)) {
+        if (auto imported = importMotion(dropped); !imported)
+            QMessageBox::warning(this, tr("Import Motion"), errorText(imported.error()));
+        event->acceptProposedAction();
+        return;
+    }
+    if (!maybeSave())
         return;
     if (auto opened = openFile(urls.front().toLocalFile()); !opened)
         QMessageBox::warning(this, tr("Open"), errorText(opened.error()));

@@ -8,6 +8,7 @@
 #include "command_runner.h"
 #include "inkrig/document/autosave.h"
 #include "inkrig/document/document.h"
+#include "inkrig/plugins/plugin_registry.h"
 #include "viewport_widget.h"
 
 class QAction;
@@ -17,6 +18,7 @@ class QMenu;
 
 namespace inkrig::studio {
 
+class MotionPanel;
 class PropertiesPanel;
 class TimelineWidget;
 
@@ -34,6 +36,10 @@ public:
     ViewportWidget& viewport() { return *m_viewport; }
     CommandRunner& runner() { return m_runner; }
     TimelineWidget& timeline() { return *m_timeline; }
+    MotionPanel& motionPanel() { return *m_motion; }
+    const plugins::PluginRegistry& plugins() const { return *m_plugins; }
+    /// Imports a motion-capture file into the Motion panel (through the plugins) and shows it.
+    Result<void> importMotion(const QString& path);
 
     /// Opens a project (.inkrig) or imports an outline file, SVG or image as a new project.
     /// The work runs on a worker thread with a progress dialog; the window stays responsive.
@@ -68,12 +74,16 @@ private:
     bool save();
     bool saveAsDialog();
     void exportDialog();
+    void importMotionDialog();
+    void updateMotionPreview();
     void setTool(Tool tool);
     template <class Work>
     auto runInBackground(const QString& label, Work work);
 
     document::Document m_document;
     CommandRunner m_runner;
+    std::unique_ptr<plugins::PluginRegistry> m_plugins;
+    MotionPanel* m_motion = nullptr;
     ViewportWidget* m_viewport = nullptr;
     PropertiesPanel* m_properties = nullptr;
     TimelineWidget* m_timeline = nullptr;

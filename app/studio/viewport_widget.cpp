@@ -32,6 +32,7 @@ const QColor kStrokeColour(230, 200, 120), kStrokeDrawing(255, 214, 102);
 const QColor kRefused(235, 80, 70), kEraseHover(235, 80, 70);
 const QColor kHinge(255, 153, 51), kBall(70, 170, 255), kRoot(245, 245, 245);
 const QColor kBone(255, 255, 255, 200), kSelected(255, 230, 0);
+const QColor kMotionPreview(120, 230, 140, 220);
 
 geometry::Vec3 lift(const geometry::Vec2& p) {
     return geometry::Vec3(p.x(), p.y(), 0.0);
@@ -643,6 +644,7 @@ void ViewportWidget::paintEvent(QPaintEvent*) {
     paintStrokes(painter);
     if (m_skeletonVisible)
         paintSkeleton(painter);
+    paintMotionPreview(painter);
     paintHints(painter);
 }
 
@@ -745,6 +747,23 @@ const QPixmap& ViewportWidget::jointSprite(const QColor& fill, bool root, bool s
         painter.drawEllipse(centre, radius + 3, radius + 3);
     }
     return m_jointSprites.emplace(key, std::move(sprite)).first->second;
+}
+
+void ViewportWidget::setMotionPreview(std::vector<std::array<geometry::Vec3, 2>> bones) {
+    if (bones.empty() && m_motionPreview.empty())
+        return;
+    m_motionPreview = std::move(bones);
+    update();
+}
+
+void ViewportWidget::paintMotionPreview(QPainter& painter) const {
+    if (m_motionPreview.empty())
+        return;
+    QPen pen(kMotionPreview, 2.0, Qt::SolidLine, Qt::RoundCap);
+    pen.setCosmetic(true);
+    painter.setPen(pen);
+    for (const auto& [from, to] : m_motionPreview)
+        painter.drawLine(toScreen(from), toScreen(to));
 }
 
 void ViewportWidget::paintHints(QPainter& painter) const {

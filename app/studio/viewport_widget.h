@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <functional>
 #include <map>
@@ -80,6 +81,11 @@ public:
     /// Shows this pose of the first shape instead of the document's (the animation at the
     /// timeline's time); nothing goes back to the document's pose. Posing clears it.
     void setDisplayedPose(std::optional<rig::Pose> pose);
+    /// Bones drawn as a stick figure over the picture (the motion clip's preview), model space.
+    void setMotionPreview(std::vector<std::array<geometry::Vec3, 2>> bones);
+    const std::vector<std::array<geometry::Vec3, 2>>& motionPreview() const {
+        return m_motionPreview;
+    }
     /// Where posing happens on the timeline (its time and auto-key), asked at every pose step;
     /// none (the default) poses the document's pose alone.
     void setPoseTimeSource(std::function<std::optional<document::PoseTime>()> source) {
@@ -129,6 +135,7 @@ private:
     rig::Pose shownPose(int shape) const;
     /// Whether the picture is moving (a drag, scrubbing, playing): it renders faster then.
     bool interactive() const;
+    void paintMotionPreview(QPainter& painter) const;
     const QPixmap& jointSprite(const QColor& fill, bool root, bool selected) const;
     void scheduleRender();
 
@@ -153,6 +160,7 @@ private:
     // The scene, as the renderer and the overlay need it.
     std::optional<rig::Pose> m_displayedPose;
     std::function<std::optional<document::PoseTime>()> m_poseTime;
+    std::vector<std::array<geometry::Vec3, 2>> m_motionPreview;
     std::vector<rig::SkinningMesh> m_skins;
     std::vector<std::vector<float>> m_posedPositions, m_posedNormals;
     std::vector<std::vector<geometry::Vec3>> m_posedJoints;  // per shape

@@ -199,13 +199,13 @@ private slots:
         const Run info = inkrig({"info", project, "--json"});
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
-        QCOMPARE(facts["formatVersion"].toInt(), 2);
+        QCOMPARE(facts["formatVersion"].toInt(), 3);
         QCOMPARE(facts["strokes"].toInt(), 1);
         QVERIFY(facts["vertices"].toInt() > 1000);
         QVERIFY(facts["joints"].toInt() >= 6);  // head, arms, legs and the root
         QVERIFY(facts["animationSeconds"].toDouble() > 3.9);
         const Run text = inkrig({"info", project});
-        QVERIFY(text.out.contains("format version 2"));
+        QVERIFY(text.out.contains("format version 3"));
 
         const QString glb = m_dir.filePath("doll-export.glb");
         const Run exported = inkrig({"export", project, "-o", glb});
@@ -245,6 +245,72 @@ private slots:
         QCOMPARE(run.exitCode, 2);
         QVERIFY2(run.err.contains(words), qPrintable(run.err));
         QVERIFY(!QFile::exists(m_dir.filePath("x.inkrig")));
+        QVERIFY(!QFile::exists(m_dir.filePath("x.glb")));
+    }
+
+    // The README's showcase: a bundled sketch performs a bundled clip, with no mapping file;
+    // the mapping it writes, passed back, gives the same animation.
+    void retargetsABundledClip() {
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const QString glb = m_dir.filePath("doll-walk.glb");
+        const QString map = m_dir.filePath("walk-map.json");
+        const Run run = inkrig({"retarget", sample("doll.json"), walk, "-o", glb,
+                                "--write-mapping", map});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        QVERIFY2(run.out.contains("121 frames, 11 joints moved"), qPrintable(run.out));
+        QVERIFY(run.out.contains("root             <- Hips"));
+        QVERIFY(run.out.contains("direction error"));
+        QVERIFY(QFileInfo(glb).size() > 10000);
+        QVERIFY(QFileInfo(map).size() > 100);
+        // Into a project, with the written mapping and in 3D: the keys land on its timeline.
+        const QString project = m_dir.filePath("doll-walk.inkrig");
+        const Run again = inkrig({"retarget", sample("doll.json"), walk, "-o", project,
+                                  "--mapping", map, "--plane", "3d"});
+        QVERIFY2(again.exitCode == 0, qPrintable(again.err));
+        QVERIFY(again.out.contains("plane 3d"));
+        const Run info = inkrig({"info", project, "--json"});
+        const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
+        QCOMPARE(facts["animationFrames"].toInt(), 121);
+    }
+
+    void retargetRefusesBadInput_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("words");
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        QFile file(walk);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray text = file.readAll();
+        // Cut inside the hierarchy: the reader says where it stopped.
+        const QString truncated = write("truncated.bvh", text.left(text.indexOf("LeftLeg")));
+        const QString badMap = write("bad-map.json", "{\"format\": \"inkrig-mapping\", "
+                                                     "\"version\": 1, \"mapping\": [{}]}");
+        const QString out = m_dir.filePath("x.glb");
+        QTest::newRow("truncated clip") << QStringList{"retarget", sample("doll.json"), truncated,
+                                                       "-o", out}
+                                        << "line ";
+        QTest::newRow("no clip file")
+            << QStringList{"retarget", sample("doll.json"), m_dir.filePath("none.bvh"), "-o", out}
+            << "none.bvh";
+        QTest::newRow("not a motion file")
+            << QStringList{"retarget", sample("doll.json"), sample("doll.json"), "-o", out}
+            << "doll.json";
+        QTest::newRow("bad mapping") << QStringList{"retarget", sample("doll.json"), walk, "-o",
+                                                    out, "--mapping", badMap}
+                                     << "mapping[0]";
+        QTest::newRow("bad plane") << QStringList{"retarget", sample("doll.json"), walk, "-o", out,
+                                                  "--plane", "sideways"}
+                                   << "sketch or 3d";
+        QTest::newRow("bad output") << QStringList{"retarget", sample("doll.json"), walk, "-o",
+                                                   m_dir.filePath("x.obj")}
+                                    << ".glb or .inkrig";
+        QTest::newRow("one file") << QStringList{"retarget", walk, "-o", out} << "got 1";
+    }
+    void retargetRefusesBadInput() {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, words);
+        const Run run = inkrig(arguments);
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains(words), qPrintable(run.err));
         QVERIFY(!QFile::exists(m_dir.filePath("x.glb")));
     }
 

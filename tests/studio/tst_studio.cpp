@@ -2,6 +2,7 @@
 #include <numbers>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -11,6 +12,7 @@
 #include <QPointingDevice>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTabletEvent>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,6 +22,7 @@
 #include "figure_strokes.h"
 #include "inkrig/document/project_file.h"
 #include "main_window.h"
+#include "motion_panel.h"
 #include "timeline_widget.h"
 
 using namespace inkrig;
@@ -557,6 +560,63 @@ private slots:
         timeline.keys().setCurrentTime(1.0);
         dragJointRound(joint);
         QCOMPARE(doc().animation().rotations[joint].size(), size_t(1));
+    }
+
+    void motionImportMapRetargetAndPlay() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::MotionPanel& motion = window().motionPanel();
+        // A file no plugin reads is refused and the panel keeps nothing.
+        const auto refused = window().importMotion(sample("doll"));
+        QVERIFY(!refused);
+        QVERIFY(!motion.hasMotion());
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const auto imported = window().importMotion(walk);
+        QVERIFY2(imported, imported ? "" : imported.error().message.c_str());
+        QVERIFY(motion.hasMotion());
+        // The table has a row per joint; the automatic mapping drives the limbs and the root.
+        const auto& skeleton = doc().rigs()[0].skeleton;
+        QCOMPARE(motion.table().rowCount(), int(skeleton.joints.size()));
+        QVERIFY(motion.mapping().joints.size() >= 5);
+        QVERIFY(motion.mapping().find("root"));
+        // The stick figure stands beside the character and moves with the time.
+        QVERIFY(!view().motionPreview().empty());
+        const auto before = view().motionPreview();
+        window().timeline().keys().setCurrentTime(0.5);
+        QVERIFY(view().motionPreview() != before);
+
+        // A joint set to stay at rest in the table is not driven.
+        const std::string limb = skeleton.joints[1].name;
+        auto* follows = qobject_cast<QComboBox*>(motion.table().cellWidget(1, 1));
+        QVERIFY(follows);
+        follows->setCurrentIndex(0);  // (rest)
+        QVERIFY(!motion.mapping().find(limb));
+
+        const int steps = doc().undoStack().count();
+        QVERIFY(motion.retarget());
+        QCOMPARE(doc().undoStack().count(), steps + 1);
+        QCOMPARE(doc().undoStack().undoText(), QString("Retarget walk.bvh"));
+        QCOMPARE(doc().animation().rotations[1].size(), motion.motion().frameCount());
+        for (const auto& key : doc().animation().rotations[1].keys())
+            QVERIFY(key.value.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
+        QVERIFY(!doc().motionSource().mapping.find(limb));
+
+        // Play: the character moves.
+        studio::TimelineWidget& timeline = window().timeline();
+        timeline.keys().setCurrentTime(0.0);
+        const auto start = view().posedJointPositions(0);
+        timeline.setPlaying(true);
+        QTest::qWait(300);
+        timeline.setPlaying(false);
+        const auto now = view().posedJointPositions(0);
+        double change = 0.0;
+        for (size_t j = 0; j < now.size(); ++j)
+            change = std::max(change, (now[j] - start[j]).norm());
+        QVERIFY2(change > 1.0, qPrintable(QString::number(change)));
+
+        // Undo takes the whole retarget back.
+        doc().undoStack().undo();
+        QVERIFY(doc().motionSource().empty());
+        QVERIFY(doc().animation().rotations.empty() || doc().animation().rotations[1].empty());
     }
 
     void parametersPanelChangesAreUndoable() {

@@ -1,0 +1,218 @@
+#include "retarget_command.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <QCommandLineParser>
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+
+#include "cli_common.h"
+#include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/measure_retarget_quality.h"
+#include "inkrig/document/project_file.h"
+#include "inkrig/document/write_rigged_gltf.h"
+#include "inkrig/plugins/plugin_registry.h"
+#include "project_commands.h"
+
+namespace inkrig::cli {
+namespace {
+
+const char* kCommand = "retarget";
+
+Result<anim::MotionMapping> readMappingFile(const QString& path) {
+    QFile file(path);
+    if (!file.exists())
+        return std::unexpected(Error{ErrorCode::FileNotFound,
+                                     QFileInfo(path).fileName().toStdString() + ": no such file"});
+    if (!file.open(QIODevice::ReadOnly))
+        return std::unexpected(Error{ErrorCode::FileUnreadable,
+                                     QFileInfo(path).fileName().toStdString() + ": " +
+                                         file.errorString().toStdString()});
+    auto mapping = document::readMotionMapping(file.readAll());
+    if (!mapping)
+        mapping.error().message =
+            QFileInfo(path).fileName().toStdString() + ": " + mapping.error().message;
+    return mapping;
+}
+
+Result<void> writeFile(const QString& path, const QByteArray& data) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit())
+        return std::unexpected(Error{ErrorCode::WriteFailed, "cannot write " +
+                                                                 path.toStdString() + ": " +
+                                                                 file.errorString().toStdString()});
+    return {};
+}
+
+void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton) {
+    std::printf("mapping          %zu of %zu joints follow the motion\n", mapping.joints.size(),
+                skeleton.joints.size());
+    for (const anim::MappedJoint& m : mapping.joints)
+        std::printf("  %-16s <- %s%s%s%s\n", m.joint.c_str(), m.motionJoint.c_str(),
+                    m.motionEndJoint.empty() ? "" : " -> ", m.motionEndJoint.c_str(),
+                    m.mirrored ? " (mirrored)" : "");
+}
+
+}  // namespace
+
+int runRetargetCommand(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Retargets a motion-capture clip onto a drawn character: the clip's chains (spine,\n"
+        "head, arms, legs, tail) are matched to the character's limbs by topology and by their\n"
+        "direction in the drawing (or taken from --mapping), and the motion is baked into a key\n"
+        "at every frame. The input is an outline file, SVG or image, or an .inkrig project; the\n"
+        "output is a rigged, animated .glb or a project with the animation on its timeline.");
+    parser.addPositionalArgument("input", "Outline file, SVG, image or .inkrig project.");
+    parser.addPositionalArgument("clip", "Motion file (BVH, or a format a plugin adds).");
+    const QCommandLineOption output({"o", "output"}, "The .glb or .inkrig to write.", "file");
+    const QCommandLineOption plane(
+        "plane", "sketch (default): the motion stays in the drawing's plane; 3d: it keeps depth.",
+        "sketch|3d", "sketch");
+    const QCommandLineOption mapping("mapping", "Take the mapping from this file (see README).",
+                                     "map.json");
+    const QCommandLineOption writeMapping(
+        "write-mapping", "Also write the mapping used, to edit and pass back with --mapping.",
+        "map.json");
+    const QCommandLineOption keepRoot("keep-root",
+                                      "Keep the root where it is drawn (no root motion).");
+    parser.addOptions({output, plane, mapping, writeMapping, keepRoot});
+    const RigOptions rigOptions(parser);
+    const InflationOptions inflation(parser);
+    if (auto done = parseCommandLine(parser, kCommand, "<input> <clip> -o <out.glb|out.inkrig>",
+                                     arguments))
+        return *done;
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() != 2)
+        return usageError(kCommand, "give an input and a motion clip, got " +
+                                        QString::number(positional.size()) + " file(s)");
+    if (!parser.isSet(output))
+        return usageError(kCommand, "no output given (-o out.glb)");
+    const QString outputPath = parser.value(output);
+    const QString outputSuffix = QFileInfo(outputPath).suffix().toLower();
+    if (outputSuffix != "glb" && outputSuffix != "inkrig")
+        return usageError(kCommand, "cannot write '" + outputPath + "': use .glb or .inkrig");
+    anim::RetargetParams params;
+    if (parser.value(plane) == "3d")
+        params.plane = anim::RetargetPlane::Full3D;
+    else if (parser.value(plane) != "sketch")
+        return usageError(kCommand, "--plane is sketch or 3d, not '" + parser.value(plane) + "'");
+    params.moveRoot = !parser.isSet(keepRoot);
+
+    // The character.
+    const auto start = std::chrono::steady_clock::now();
+    document::Document doc;
+    const QString input = positional[0];
+    if (QFileInfo(input).suffix().toLower() == "inkrig") {
+        if (auto opened = openProject(doc, input); !opened)
+            return opened.error();
+    } else {
+        const auto inflationParams = inflation.read(parser);
+        if (!inflationParams)
+            return usageError(kCommand, inflationParams.error());
+        const auto rigParams = rigOptions.read(parser);
+        if (!rigParams)
+            return usageError(kCommand, rigParams.error());
+        if (auto opened = openOutlines(doc, input, *inflationParams, *rigParams); !opened)
+            return opened.error();
+    }
+    if (doc.rigs().empty()) {
+        printError({ErrorCode::EmptyInput, input.toStdString() + " has no drawing to animate"});
+        return kExitBadInput;
+    }
+    const rig::Skeleton& skeleton = doc.rigs().front().skeleton;
+
+    // The motion, through the plugins.
+    const plugins::PluginRegistry registry;
+    for (const plugins::PluginFailure& failure : registry.failures())
+        std::fprintf(stderr, "inkrig: warning: plugin not loaded: %s\n",
+                     qPrintable(failure.message));
+    const QString clipPath = positional[1];
+    auto imported = registry.importMotion(clipPath);
+    if (!imported) {
+        Error error = imported.error();
+        if (error.code == ErrorCode::UnsupportedFormat && registry.motionImporters().empty())
+            error.message += " (no motion plugin was found in " +
+                             registry.searchPaths().join(", ").toStdString() + ")";
+        printError(error);
+        return kExitBadInput;
+    }
+    for (const std::string& warning : imported->warnings)
+        std::fprintf(stderr, "inkrig: warning: %s: %s\n", qPrintable(QFileInfo(clipPath).fileName()),
+                     warning.c_str());
+    const anim::MotionClip& clip = imported->clip;
+
+    document::MotionSource source;
+    source.clipPath = clipPath.toStdString();
+    source.params = params;
+    if (parser.isSet(mapping)) {
+        auto read = readMappingFile(parser.value(mapping));
+        if (!read) {
+            printError(read.error());
+            return kExitBadInput;
+        }
+        source.mapping = std::move(*read);
+    } else {
+        auto automatic = anim::mapMotionToSkeleton(clip, skeleton);
+        if (!automatic) {
+            printError(automatic.error());
+            return kExitBadInput;
+        }
+        source.mapping = std::move(*automatic);
+    }
+    const anim::MotionMapping used = source.mapping;
+    auto tally = doc.retargetMotion(clip, std::move(source));
+    if (!tally) {
+        printError(tally.error());
+        return kExitBadInput;
+    }
+    const double milliseconds = millisecondsSince(start);
+    const auto quality =
+        anim::measureRetargetQuality(clip, skeleton, used, doc.animation(), params);
+
+    if (outputSuffix == "glb") {
+        const rig::SampledClip baked = document::bakedAnimation(doc.state());
+        if (auto written = document::writeRiggedGltf(doc.model(), doc.rigs(), &baked, outputPath);
+            !written) {
+            printError(written.error());
+            return kExitFailure;
+        }
+    } else if (auto saved = doc.save(outputPath); !saved) {
+        printError(saved.error());
+        return kExitFailure;
+    }
+    if (parser.isSet(writeMapping))
+        if (auto written = writeFile(parser.value(writeMapping), document::writeMotionMapping(used));
+            !written) {
+            printError(written.error());
+            return kExitFailure;
+        }
+
+    std::printf("character        %s: %zu joints\n", qPrintable(input), skeleton.joints.size());
+    std::printf("motion           %s: %zu joints, %zu frames at %g fps (%.2f s)\n",
+                qPrintable(clipPath), clip.joints.size(), clip.frameCount(),
+                clip.framesPerSecond, clip.durationSeconds());
+    printMapping(used, skeleton);
+    std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s\n",
+                tally->frames, tally->mappedJoints, tally->unmappedJoints,
+                params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");
+    std::printf("limits           %zu samples clamped, %zu held (bone pointing at the viewer)\n",
+                tally->clampedSamples, tally->heldSamples);
+    std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
+    for (const std::string& note : tally->notes)
+        std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());
+    if (quality)
+        std::printf("quality          direction error %.2f° mean (%.1f° max), foot sliding %.3g "
+                    "leg lengths/s over %zu contact samples\n",
+                    quality->meanDirectionErrorDegrees, quality->maxDirectionErrorDegrees,
+                    quality->footSlideLegsPerSecond, quality->contactSamples);
+    std::printf("time             %.1f ms (input to keys)\n", milliseconds);
+    std::printf("wrote            %s\n", qPrintable(outputPath));
+    if (parser.isSet(writeMapping))
+        std::printf("wrote            %s\n", qPrintable(parser.value(writeMapping)));
+    return kExitOk;
+}
+
+}  // namespace inkrig::cli

@@ -1,0 +1,336 @@
+#include "motion_panel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "command_runner.h"
+#include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/plugins/plugin_registry.h"
+
+namespace inkrig::studio {
+
+namespace {
+
+enum Column { kJointColumn, kFollowsColumn, kTowardsColumn, kMirrorColumn, kColumns };
+
+// Whether mocap joint `joint` lies below `ancestor`.
+bool descends(const anim::MotionClip& clip, int joint, int ancestor) {
+    for (int j = clip.joints[joint].parent; j >= 0; j = clip.joints[j].parent)
+        if (j == ancestor)
+            return true;
+    return false;
+}
+
+int motionJointIndex(const anim::MotionClip& clip, const std::string& name) {
+    for (size_t j = 0; j < clip.joints.size(); ++j)
+        if (clip.joints[j].name == name)
+            return int(j);
+    return -1;
+}
+
+}  // namespace
+
+MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
+                         const plugins::PluginRegistry& plugins, QWidget* parent)
+    : QWidget(parent), m_document(document), m_runner(runner), m_plugins(plugins) {
+    auto* layout = new QVBoxLayout(this);
+    m_info = new QLabel(tr("No motion loaded: File ▸ Import Motion, or drop a motion file "
+                           "on the window."));
+    m_info->setWordWrap(true);
+    layout->addWidget(m_info);
+    auto* form = new QFormLayout;
+    m_plane = new QComboBox;
+    m_plane->addItem(tr("In the sketch plane"));
+    m_plane->addItem(tr("Full 3D"));
+    m_plane->setToolTip(tr("A drawn character is flat: in the sketch plane its bones never turn "
+                           "towards the viewer"));
+    form->addRow(tr("Motion"), m_plane);
+    m_moveRoot = new QCheckBox(tr("Move the root (scaled by leg length)"));
+    m_moveRoot->setChecked(true);
+    form->addRow(QString(), m_moveRoot);
+    m_preview = new QCheckBox(tr("Show the clip beside the character"));
+    m_preview->setChecked(true);
+    form->addRow(QString(), m_preview);
+    layout->addLayout(form);
+
+    m_table = new QTableWidget(0, kColumns);
+    m_table->setHorizontalHeaderLabels({tr("Joint"), tr("Follows"), tr("Towards"), tr("Mirror")});
+    m_table->verticalHeader()->hide();
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->setSelectionMode(QAbstractItemView::NoSelection);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setMinimumHeight(60);
+    layout->addWidget(m_table, 1);
+
+    auto* buttons = new QHBoxLayout;
+    auto* automatic = new QPushButton(tr("Map Automatically"));
+    m_retarget = new QPushButton(tr("Retarget"));
+    m_retarget->setDefault(true);
+    buttons->addWidget(automatic);
+    buttons->addStretch();
+    buttons->addWidget(m_retarget);
+    layout->addLayout(buttons);
+
+    connect(automatic, &QPushButton::clicked, this, &MotionPanel::resetMapping);
+    connect(m_retarget, &QPushButton::clicked, this, &MotionPanel::retarget);
+    connect(m_preview, &QCheckBox::toggled, this, &MotionPanel::previewChanged);
+    connect(&m_document, &document::Document::changed, this, &MotionPanel::documentChanged);
+    adoptDocumentSource();
+    rebuildTable();
+}
+
+Result<void> MotionPanel::loadMotion(const QString& path) {
+    auto imported = m_plugins.importMotion(path);
+    if (!imported)
+        return std::unexpected(imported.error());
+    auto chains = anim::findMotionChains(imported->clip);
+    if (!chains)
+        return std::unexpected(chains.error());
+    m_clip = std::move(imported->clip);
+    m_chains = std::move(*chains);
+    m_restPositions = anim::motionRestPositions(*m_clip);
+    m_path = path;
+    m_mappingEdited = false;
+    resetMapping();
+    showClipInfo();
+    for (const std::string& warning : imported->warnings)
+        emit statusMessage(QFileInfo(path).fileName() + ": " + QString::fromStdString(warning));
+    emit previewChanged();
+    return {};
+}
+
+void MotionPanel::showClipInfo() {
+    if (!m_clip)
+        return;
+    m_info->setText(tr("<b>%1</b>: %2 joints, %3 frames at %4 fps (%5 s)")
+                        .arg(QFileInfo(m_path).fileName().toHtmlEscaped())
+                        .arg(m_clip->joints.size())
+                        .arg(m_clip->frameCount())
+                        .arg(m_clip->framesPerSecond, 0, 'g', 4)
+                        .arg(m_clip->durationSeconds(), 0, 'f', 2));
+}
+
+void MotionPanel::resetMapping() {
+    m_mappingEdited = false;
+    m_mapping = {};
+    if (m_clip && !m_document.rigs().empty()) {
+        if (auto mapping = anim::mapMotionToSkeleton(*m_clip, m_document.rigs().front().skeleton))
+            m_mapping = std::move(*mapping);
+        else
+            emit statusMessage(tr("No automatic mapping: %1")
+                                   .arg(QString::fromStdString(mapping.error().message)));
+    }
+    rebuildTable();
+}
+
+void MotionPanel::setMappingEntry(const std::string& joint,
+                                  std::optional<anim::MappedJoint> entry) {
+    auto& joints = m_mapping.joints;
+    const auto it =
+        std::ranges::find_if(joints, [&](const anim::MappedJoint& m) { return m.joint == joint; });
+    if (entry) {
+        entry->joint = joint;
+        if (it != joints.end())
+            *it = *entry;
+        else
+            joints.push_back(*entry);
+    } else if (it != joints.end()) {
+        joints.erase(it);
+    }
+    m_mappingEdited = true;
+    rebuildTable();
+}
+
+void MotionPanel::adoptDocumentSource() {
+    // A project keeps the mapping it was retargeted with: show it, and the clip when its file
+    // is still there.
+    const document::MotionSource& source = m_document.motionSource();
+    if (source.empty())
+        return;
+    const QString path = QString::fromStdString(source.clipPath);
+    if ((!m_clip || m_path != path) && QFileInfo::exists(path))
+        (void)loadMotion(path);
+    m_mapping = source.mapping;
+    m_mappingEdited = true;
+    const QSignalBlocker a(m_plane), b(m_moveRoot);
+    m_plane->setCurrentIndex(source.params.plane == anim::RetargetPlane::Sketch ? 0 : 1);
+    m_moveRoot->setChecked(source.params.moveRoot);
+    rebuildTable();
+}
+
+void MotionPanel::documentChanged(document::Changes changes) {
+    if (changes & document::Change::Motion)
+        adoptDocumentSource();
+    if (changes & document::Change::Skeleton) {
+        // New joints: an automatic mapping follows them; an edited one keeps its entries.
+        if (m_mappingEdited)
+            rebuildTable();
+        else
+            resetMapping();
+    }
+    if (changes & (document::Change::Surface | document::Change::Skeleton))
+        emit previewChanged();
+}
+
+void MotionPanel::rebuildTable() {
+    m_rebuilding = true;
+    m_table->setRowCount(0);
+    const auto& rigs = m_document.rigs();
+    m_retarget->setEnabled(m_clip && !rigs.empty());
+    if (rigs.empty()) {
+        m_rebuilding = false;
+        return;
+    }
+    const auto& joints = rigs.front().skeleton.joints;
+    m_table->setRowCount(int(joints.size()));
+    for (int row = 0; row < int(joints.size()); ++row) {
+        const std::string& name = joints[row].name;
+        m_table->setItem(row, kJointColumn, new QTableWidgetItem(QString::fromStdString(name)));
+        const anim::MappedJoint* entry = m_mapping.find(name);
+        auto* follows = new QComboBox;
+        auto* towards = new QComboBox;
+        auto* mirror = new QCheckBox;
+        follows->addItem(tr("(rest)"), -1);
+        if (m_clip)
+            for (int j = 0; j < int(m_clip->joints.size()); ++j)
+                if (!m_clip->joints[j].endSite)
+                    follows->addItem(QString::fromStdString(m_clip->joints[j].name), j);
+        const int from = entry && m_clip ? motionJointIndex(*m_clip, entry->motionJoint) : -1;
+        follows->setCurrentIndex(std::max(0, follows->findData(from)));
+        const bool root = joints[row].parent < 0;
+        if (from >= 0 && !root) {
+            for (int j = from + 1; j < int(m_clip->joints.size()); ++j)
+                if (descends(*m_clip, j, from))
+                    towards->addItem(QString::fromStdString(m_clip->joints[j].name), j);
+            towards->setCurrentIndex(std::max(
+                0, towards->findData(motionJointIndex(*m_clip, entry->motionEndJoint))));
+        }
+        towards->setEnabled(from >= 0 && !root);
+        mirror->setChecked(entry && entry->mirrored);
+        mirror->setEnabled(from >= 0 && !root);
+        m_table->setCellWidget(row, kFollowsColumn, follows);
+        m_table->setCellWidget(row, kTowardsColumn, towards);
+        m_table->setCellWidget(row, kMirrorColumn, mirror);
+
+        // A change in a row becomes that joint's entry.
+        auto apply = [this, name, follows, towards, mirror, root](bool newStart) {
+            if (m_rebuilding || !m_clip)
+                return;
+            const int start = follows->currentData().toInt();
+            if (start < 0) {
+                setMappingEntry(name, std::nullopt);
+                return;
+            }
+            anim::MappedJoint mapped;
+            mapped.motionJoint = m_clip->joints[start].name;
+            if (!root) {
+                int end = newStart ? -1 : towards->currentData().toInt();
+                if (end < 0)  // towards its first child (or End Site)
+                    for (int j = start + 1; j < int(m_clip->joints.size()) && end < 0; ++j)
+                        if (m_clip->joints[j].parent == start)
+                            end = j;
+                if (end >= 0)
+                    mapped.motionEndJoint = m_clip->joints[end].name;
+                mapped.mirrored = mirror->isChecked();
+            }
+            setMappingEntry(name, mapped);
+        };
+        connect(follows, &QComboBox::currentIndexChanged, this, [apply] { apply(true); });
+        connect(towards, &QComboBox::currentIndexChanged, this, [apply] { apply(false); });
+        connect(mirror, &QCheckBox::toggled, this, [apply] { apply(false); });
+    }
+    m_rebuilding = false;
+}
+
+bool MotionPanel::retarget() {
+    if (!m_clip) {
+        emit statusMessage(tr("Import a motion first (File ▸ Import Motion)"));
+        return false;
+    }
+    document::MotionSource source;
+    source.clipPath = m_path.toStdString();
+    source.mapping = m_mapping;
+    source.params.plane =
+        m_plane->currentIndex() == 0 ? anim::RetargetPlane::Sketch : anim::RetargetPlane::Full3D;
+    source.params.moveRoot = m_moveRoot->isChecked();
+    std::optional<anim::RetargetTally> tally;
+    const bool done = m_runner.run(tr("Retarget"), [&]() -> Result<void> {
+        auto result = m_document.retargetMotion(*m_clip, std::move(source));
+        if (!result)
+            return std::unexpected(result.error());
+        tally = std::move(*result);
+        return {};
+    });
+    if (done && tally) {
+        QString text = tr("Retargeted %1 frames: %2 joints follow the motion, %3 stay at rest")
+                           .arg(tally->frames)
+                           .arg(tally->mappedJoints)
+                           .arg(tally->unmappedJoints);
+        if (tally->clampedSamples > 0)
+            text += tr("; %1 samples held at a joint's limits").arg(tally->clampedSamples);
+        if (!tally->notes.empty())
+            text += tr("; skipped: %1").arg(QString::fromStdString(tally->notes.front()));
+        emit statusMessage(text);
+    }
+    return done;
+}
+
+bool MotionPanel::previewShown() const {
+    return m_clip && m_chains && m_preview->isChecked() && !m_document.model().shapes.empty();
+}
+
+std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double timeSeconds) const {
+    if (!previewShown() || m_clip->frameCount() == 0)
+        return {};
+    // The character's box in the sketch plane.
+    double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+    for (const auto& shape : m_document.model().shapes)
+        for (const auto& p : shape.surface.positions) {
+            minX = std::min(minX, p.x());
+            maxX = std::max(maxX, p.x());
+            minY = std::min(minY, p.y());
+            maxY = std::max(maxY, p.y());
+        }
+    const Eigen::Matrix3d& toSketch = m_chains->toSketch;
+    double lowest = 1e300, left = 1e300;
+    for (const auto& p : m_restPositions) {
+        const geometry::Vec3 s = toSketch * p;
+        lowest = std::min(lowest, s.y());
+        left = std::min(left, s.x());
+    }
+    const double scale = m_chains->height > 0 ? (maxY - minY) / m_chains->height : 1.0;
+    const size_t frames = m_clip->frameCount();
+    const size_t frame = size_t(std::clamp<double>(
+        std::round(std::max(0.0, timeSeconds) * m_clip->framesPerSecond), 0.0, double(frames - 1)));
+    const std::vector<geometry::Vec3> start = anim::motionJointPositions(*m_clip, 0);
+    const std::vector<geometry::Vec3> now = anim::motionJointPositions(*m_clip, frame);
+    // Standing on the character's lowest point, a little to its right; moving as the clip's
+    // root moves from its first frame.
+    const geometry::Vec3 origin = toSketch * start[0];
+    const geometry::Vec3 anchor(maxX + 0.15 * (maxX - minX) - scale * (left - origin.x()), minY,
+                                0.0);
+    auto place = [&](const geometry::Vec3& p) {
+        const geometry::Vec3 s = toSketch * p;
+        return geometry::Vec3(anchor.x() + scale * (s.x() - origin.x()),
+                              anchor.y() + scale * (s.y() - lowest),
+                              scale * (s.z() - origin.z()));
+    };
+    std::vector<std::array<geometry::Vec3, 2>> bones;
+    for (size_t j = 1; j < m_clip->joints.size(); ++j)
+        bones.push_back({place(now[size_t(m_clip->joints[j].parent)]), place(now[j])});
+    return bones;
+}
+
+}  // namespace inkrig::studio

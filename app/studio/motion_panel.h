@@ -1,0 +1,91 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <QWidget>
+
+#include "inkrig/anim/find_motion_chains.h"
+#include "inkrig/document/document.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QTableWidget;
+
+namespace inkrig::plugins {
+class PluginRegistry;
+}
+
+namespace inkrig::studio {
+
+class CommandRunner;
+
+/// The Motion dock: a motion-capture clip imported through the plugins, the mapping of the
+/// character's joints onto it as a table the user can change (each joint follows a segment of
+/// the mocap skeleton, from one joint towards a later one, or stays at rest), the transfer's
+/// options and the Retarget button, which puts the result on the timeline as one undo step.
+/// The clip is previewed as a stick figure beside the character, at the timeline's time.
+class MotionPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    MotionPanel(document::Document& document, CommandRunner& runner,
+                const plugins::PluginRegistry& plugins, QWidget* parent = nullptr);
+
+    /// Imports a motion file through the plugins and maps it automatically onto the character.
+    /// On failure the panel keeps what it had.
+    Result<void> loadMotion(const QString& path);
+    bool hasMotion() const { return m_clip.has_value(); }
+    const anim::MotionClip& motion() const { return *m_clip; }
+    QString motionPath() const { return m_path; }
+    /// The mapping the table shows.
+    const anim::MotionMapping& mapping() const { return m_mapping; }
+    /// Sets a character joint's entry (nullopt: it stays at rest), as the table's combo boxes do.
+    void setMappingEntry(const std::string& joint, std::optional<anim::MappedJoint> entry);
+    /// The automatic mapping again.
+    void resetMapping();
+    /// Retargets the clip with the table's mapping: one undo step. False (with the reason in
+    /// the status) when it was refused.
+    bool retarget();
+
+    /// The clip's bones at `timeSeconds`, model space, as a figure beside the character: its
+    /// size the character's height, standing on the character's lowest point, right of it.
+    std::vector<std::array<geometry::Vec3, 2>> previewBones(double timeSeconds) const;
+    bool previewShown() const;
+
+    QTableWidget& table() { return *m_table; }
+
+signals:
+    /// The clip or the preview setting changed: the viewport's figure must be drawn again.
+    void previewChanged();
+    void statusMessage(const QString& text);
+
+private:
+    void documentChanged(document::Changes changes);
+    void rebuildTable();
+    void showClipInfo();
+    void adoptDocumentSource();
+
+    document::Document& m_document;
+    CommandRunner& m_runner;
+    const plugins::PluginRegistry& m_plugins;
+    std::optional<anim::MotionClip> m_clip;
+    std::optional<anim::MotionChains> m_chains;
+    std::vector<geometry::Vec3> m_restPositions;  ///< of the clip, file space
+    QString m_path;
+    anim::MotionMapping m_mapping;
+    bool m_mappingEdited = false;
+    bool m_rebuilding = false;
+
+    QLabel* m_info;
+    QComboBox* m_plane;
+    QCheckBox* m_moveRoot;
+    QCheckBox* m_preview;
+    QTableWidget* m_table;
+    QPushButton* m_retarget;
+};
+
+}  // namespace inkrig::studio

@@ -1,0 +1,87 @@
+#include <QDir>
+#include <QFileInfo>
+#include <QTest>
+
+#include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/measure_retarget_quality.h"
+#include "inkrig/bvh/read_bvh.h"
+#include "rig_fixtures.h"
+
+using namespace inkrig;
+
+// Every real clip in ../shared/data/bvh retargeted onto the doll, in both planes, with the
+// automatic mapping: the quality measures, printed as a table (the README quotes it)
+// and held to limits. Real clips are varied (Y-up and Z-up, T- and A-poses, CMU, Bandai,
+// Mixamo-style names, fingers), so this is where the mapping meets the world.
+class RetargetCorpusTest : public QObject {
+    Q_OBJECT
+
+    test::Rigged m_doll;
+    struct Totals {
+        double direction = 0, raw = 0, slide = 0;
+        int files = 0;
+    } m_totals[2];
+
+private slots:
+    void initTestCase() { m_doll = test::rigFile(test::samplePath("doll")); }
+
+    void realClipsOntoTheDoll_data() {
+        QTest::addColumn<QString>("path");
+        QTest::addColumn<bool>("sketch");
+        const QDir folder(QString(INKRIG_SHARED_DATA_DIR) + "/bvh");
+        const QStringList files = folder.entryList({"*.bvh"}, QDir::Files, QDir::Name);
+        QVERIFY2(files.size() >= 10, qPrintable(folder.path()));
+        for (const QString& file : files) {
+            QTest::addRow("%s, sketch", qPrintable(file)) << folder.filePath(file) << true;
+            QTest::addRow("%s, 3d", qPrintable(file)) << folder.filePath(file) << false;
+        }
+    }
+    void realClipsOntoTheDoll() {
+        QFETCH(QString, path);
+        QFETCH(bool, sketch);
+        const auto imported = bvh::readBvhFile(path.toStdString());
+        QVERIFY2(imported, imported ? "" : imported.error().message.c_str());
+        const anim::MotionClip& clip = imported->clip;
+        const rig::Skeleton& skeleton = m_doll.rigs[0].skeleton;
+        const auto mapping = anim::mapMotionToSkeleton(clip, skeleton);
+        QVERIFY2(mapping, mapping ? "" : mapping.error().message.c_str());
+        // Head, two arms, two legs and the root, whatever the file calls them.
+        QVERIFY2(mapping->joints.size() >= 6, qPrintable(QString::number(mapping->joints.size())));
+        anim::RetargetParams params;
+        params.plane = sketch ? anim::RetargetPlane::Sketch : anim::RetargetPlane::Full3D;
+        const auto result = anim::retargetMotion(clip, skeleton, *mapping, params);
+        QVERIFY2(result, result ? "" : result.error().message.c_str());
+        QCOMPARE(result->clip.validate(skeleton.joints.size()), std::string());
+        QCOMPARE(result->tally.frames, clip.frameCount());
+        const auto quality =
+            anim::measureRetargetQuality(clip, skeleton, *mapping, result->clip, params);
+        QVERIFY2(quality, quality ? "" : quality.error().message.c_str());
+        qInfo("| %s | %s | %zu | %.2f° | %.1f° | %.1f° | %.3f |",
+              qPrintable(QFileInfo(path).fileName()), sketch ? "sketch" : "3d",
+              clip.frameCount(), quality->meanDirectionErrorDegrees,
+              quality->maxDirectionErrorDegrees, quality->meanRawAngleDegrees,
+              quality->footSlideLegsPerSecond);
+        QVERIFY(std::isfinite(quality->meanDirectionErrorDegrees));
+        // Against the rest-aligned target the character follows closely: what is left is what
+        // hinges, limits and (in sketch mode) flattening cost.
+        QVERIFY2(quality->meanDirectionErrorDegrees < (sketch ? 5.0 : 15.0),
+                 qPrintable(QString::number(quality->meanDirectionErrorDegrees)));
+        Totals& totals = m_totals[sketch ? 0 : 1];
+        totals.direction += quality->meanDirectionErrorDegrees;
+        totals.raw += quality->meanRawAngleDegrees;
+        totals.slide += quality->footSlideLegsPerSecond;
+        ++totals.files;
+    }
+
+    void cleanupTestCase() {
+        for (int plane = 0; plane < 2; ++plane)
+            if (m_totals[plane].files > 0)
+                qInfo("| mean of %d files | %s | | %.2f° | | %.1f° | %.3f |", m_totals[plane].files,
+                      plane == 0 ? "sketch" : "3d", m_totals[plane].direction / m_totals[plane].files,
+                      m_totals[plane].raw / m_totals[plane].files,
+                      m_totals[plane].slide / m_totals[plane].files);
+    }
+};
+
+QTEST_APPLESS_MAIN(RetargetCorpusTest)
+#include "tst_retarget_corpus.moc"
