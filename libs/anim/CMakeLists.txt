@@ -1,10 +1,13 @@
 inkrig_add_library(anim SOURCES
   src/clip.cpp
+  src/face_motion_forward.cpp
   src/find_motion_chains.cpp
   src/make_procedural_motion.cpp
   src/map_motion_to_skeleton.cpp
   src/measure_retarget_quality.cpp
   src/motion.cpp
+  src/prepare_motion_for_retarget.cpp
+  src/rebase_on_standing_frame.cpp
   src/retarget_motion.cpp
   src/retarget_plan.cpp
   src/track.cpp)

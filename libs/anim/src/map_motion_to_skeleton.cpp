@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "inkrig/anim/rebase_on_standing_frame.h"
+
 namespace inkrig::anim {
 namespace {
 
@@ -124,7 +126,7 @@ std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
     return limbs;
 }
 
-Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Skeleton& skeleton,
+static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip& clip, const rig::Skeleton& skeleton,
                                           const MappingParams& params) {
     if (std::string problem = skeleton.validate(); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
@@ -225,6 +227,12 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Ske
         if (follow[l].first)
             mapLimb(clip, limbs[l], skeleton, follow[l].first->joints, follow[l].second, mapping);
     return mapping;
+}
+
+Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                          const MappingParams& params) {
+    const std::optional<MotionClip> standing = rebaseOnStandingFrame(clip);
+    return mapMotionToSkeletonOfStandingClip(standing ? *standing : clip, skeleton, params);
 }
 
 }  // namespace inkrig::anim

@@ -23,7 +23,7 @@ double planarAngleDegrees(Vector3d a, Vector3d b) {
 
 }  // namespace
 
-Result<RetargetQuality> measureRetargetQuality(const MotionClip& clip,
+static Result<RetargetQuality> measureRetargetQualityOfStandingClip(const MotionClip& clip,
                                                const rig::Skeleton& skeleton,
                                                const MotionMapping& mapping, const Clip& result,
                                                const RetargetParams& params) {
@@ -109,6 +109,15 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& clip,
             quality.footSlideLegsPerSecond = quality.footSlideSpeed / plan.characterLegLength;
     }
     return quality;
+}
+
+Result<RetargetQuality> measureRetargetQuality(const MotionClip& clip,
+                                               const rig::Skeleton& skeleton,
+                                               const MotionMapping& mapping, const Clip& result,
+                                               const RetargetParams& params) {
+    const std::optional<MotionClip> prepared = prepareMotionForRetarget(clip, params);
+    return measureRetargetQualityOfStandingClip(prepared ? *prepared : clip, skeleton, mapping,
+                                                result, params);
 }
 
 }  // namespace inkrig::anim

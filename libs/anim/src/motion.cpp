@@ -52,4 +52,30 @@ std::vector<Eigen::Vector3d> motionJointPositions(const MotionClip& clip, size_t
     return positions;
 }
 
+MotionClip rebaseMotion(const MotionClip& clip, size_t frame) {
+    // With G_j joint j's world rotation in `frame`, r'_j = G_parent · r_j · G_j⁻¹ and
+    // t'_j = G_parent · t_j keep every world transform and make `frame` the identity.
+    const size_t count = clip.joints.size();
+    std::vector<Eigen::Quaterniond> reference(count);
+    for (size_t j = 0; j < count; ++j) {
+        const int parent = clip.joints[j].parent;
+        const Eigen::Quaterniond& local = clip.rotation(frame, j);
+        reference[j] = (parent < 0 ? local : reference[size_t(parent)] * local).normalized();
+    }
+    MotionClip rebased = clip;
+    for (size_t j = 0; j < count; ++j) {
+        const int parent = clip.joints[j].parent;
+        const Eigen::Quaterniond above =
+            parent < 0 ? Eigen::Quaterniond::Identity() : reference[size_t(parent)];
+        rebased.joints[j].offset = above * clip.translation(frame, j);
+        const Eigen::Quaterniond below = reference[j].conjugate();
+        for (size_t f = 0; f < clip.frameCount(); ++f) {
+            const size_t k = f * count + j;
+            rebased.rotations[k] = (above * clip.rotations[k] * below).normalized();
+            rebased.translations[k] = above * clip.translations[k];
+        }
+    }
+    return rebased;
+}
+
 }  // namespace inkrig::anim

@@ -169,7 +169,7 @@ void retargetPlanarFrame(const detail::RetargetPlan& plan, const rig::Skeleton& 
 
 }  // namespace
 
-Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleton& skeleton,
+static Result<RetargetResult> retargetMotionOfStandingClip(const MotionClip& clip, const rig::Skeleton& skeleton,
                                       const MotionMapping& mapping,
                                       const RetargetParams& params) {
     Result<detail::RetargetPlan> planned = detail::planRetarget(clip, skeleton, mapping, params);
@@ -271,6 +271,13 @@ Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleto
     }
     result.clip.rootTranslation.assign(std::move(translations));
     return result;
+}
+
+Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleton& skeleton,
+                                      const MotionMapping& mapping,
+                                      const RetargetParams& params) {
+    const std::optional<MotionClip> prepared = prepareMotionForRetarget(clip, params);
+    return retargetMotionOfStandingClip(prepared ? *prepared : clip, skeleton, mapping, params);
 }
 
 }  // namespace inkrig::anim

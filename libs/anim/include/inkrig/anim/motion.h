@@ -56,4 +56,10 @@ struct MotionClip {
 /// end give the rest pose.
 std::vector<Eigen::Vector3d> motionJointPositions(const MotionClip& clip, size_t frame);
 
+/// The same motion with frame `frame`'s pose as the rest pose: every joint's world transform
+/// in every frame is unchanged (to rounding), the offsets become the frame's local
+/// translations in world axes, and that frame's rotations become the identity. `frame` must
+/// be a frame of the clip.
+MotionClip rebaseMotion(const MotionClip& clip, size_t frame);
+
 }  // namespace inkrig::anim

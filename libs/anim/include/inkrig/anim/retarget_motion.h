@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,13 @@ struct RetargetResult {
     Clip clip;
     RetargetTally tally;
 };
+
+/// The clip as retargetMotion() and measureRetargetQuality() use it: rebased on its most
+/// upright frame when its rest pose lies down (rebaseOnStandingFrame()), and in the sketch
+/// plane turned to face forward in every frame (faceMotionForward()). Nothing when neither
+/// applies (the clip is used as it is).
+std::optional<MotionClip> prepareMotionForRetarget(const MotionClip& clip,
+                                                   const RetargetParams& params);
 
 /// Transfers a motion-capture clip onto a sketched character's skeleton, as an anim::Clip with
 /// a Linear key at every mocap frame on every joint (rotations relative to each joint's rest
