@@ -501,7 +501,10 @@ void ReadBvhTest::anglesAsLibraryTrig() {
                        "Frames: 4000\nFrame Time: 0.01\n";
     std::vector<double> angles;
     for (int i = 0; i < 4000; ++i) {
-        angles.push_back(i < 3000 ? degrees(random) / 2.2 : degrees(random));
+        // Mostly within ±180° (the polynomial), many near ±90° and ±180° (the ends of its
+        // ranges), some beyond (the library).
+        const double near = (i % 4 == 0 ? 90.0 : 180.0) * (i % 8 < 4 ? 1 : -1) + degrees(random) / 400.0;
+        angles.push_back(i < 2000 ? degrees(random) / 2.2 : i < 3000 ? near : degrees(random));
         char buffer[64];
         text.append(buffer, std::to_chars(buffer, buffer + 64, angles.back()).ptr);
         text += '\n';
@@ -515,7 +518,8 @@ void ReadBvhTest::anglesAsLibraryTrig() {
         worst = std::max({worst, std::abs(q.w() - std::cos(half)), std::abs(q.z() - std::sin(half))});
         QCOMPARE(q.x(), 0.0);
     }
-    QVERIFY2(worst < 1e-15, qPrintable(QString::number(worst)));
+    qInfo("largest difference from std::cos / std::sin: %.3g", worst);
+    QVERIFY2(worst < 5e-16, qPrintable(QString::number(worst)));
 }
 
 void ReadBvhTest::probe() {
