@@ -5,8 +5,8 @@
 #include <random>
 #include <string>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "inkrig/bvh/read_bvh.h"
 #include "inkrig/bvh/write_bvh.h"
@@ -18,8 +18,8 @@ using Eigen::AngleAxisd;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-constexpr int kJoints = 60;      // joints with channels: the root (6) and 59 others (3 each)
-constexpr int kFrames = 20000;   // 2 min 47 s at 120 fps
+constexpr int kJoints = 60;     // joints with channels: the root (6) and 59 others (3 each)
+constexpr int kFrames = 20000;  // 2 min 47 s at 120 fps
 
 // A 60-joint skeleton (root plus five chains of 11–12 joints, each ending in an End Site) with
 // 20 000 frames of smooth, varied motion: every joint swings about all three axes with its own
@@ -35,8 +35,9 @@ anim::MotionClip makeClip() {
         int parent = 0;
         for (int k = 0; k < chainLengths[chain]; ++k) {
             const Vector3d offset(unit(random) * 3.0, 4.0 + unit(random) * 3.0, unit(random) * 2.0);
-            clip.joints.push_back({"mixamorig:Chain" + std::to_string(chain + 1) + "_" + std::to_string(k + 1),
-                                   parent, offset, false});
+            clip.joints.push_back(
+                {"mixamorig:Chain" + std::to_string(chain + 1) + "_" + std::to_string(k + 1),
+                 parent, offset, false});
             parent = int(clip.joints.size()) - 1;
         }
         clip.joints.push_back({clip.joints.back().name + "_End", parent, Vector3d(0, 3, 0), true});

@@ -12,7 +12,9 @@ using namespace inkrig::plugins;
 
 namespace {
 
-QString bvhFile(const char* name) { return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh/") + name; }
+QString bvhFile(const char* name) {
+    return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh/") + name;
+}
 
 bool writeFile(const QString& path, const QByteArray& bytes) {
     QFile file(path);
@@ -41,7 +43,8 @@ void PluginRegistryTest::loaderLoadsBvhPlugin() {
     QPluginLoader loader(QStringLiteral(INKRIG_BVH_PLUGIN_FILE));
     QVERIFY2(loader.load(), qPrintable(loader.errorString()));
     QCOMPARE(loader.metaData().value("IID").toString(), QString(INKRIG_MOTION_IMPORTER_IID));
-    QCOMPARE(loader.metaData().value("MetaData").toObject().value("name").toString(), QString("BVH"));
+    QCOMPARE(loader.metaData().value("MetaData").toObject().value("name").toString(),
+             QString("BVH"));
     auto* importer = qobject_cast<MotionImporter*>(loader.instance());
     QVERIFY(importer);
     QCOMPARE(importer->name(), QString("BVH"));
@@ -137,8 +140,9 @@ void PluginRegistryTest::defaultSearchPaths() {
 }
 
 void PluginRegistryTest::folderListedTwiceLoadsOnce() {
-    const PluginRegistry registry(
-        {INKRIG_PLUGIN_OUTPUT_DIR, QString(INKRIG_PLUGIN_OUTPUT_DIR) + "/../plugins", "/nonexistent"});
+    const PluginRegistry registry({INKRIG_PLUGIN_OUTPUT_DIR,
+                                   QString(INKRIG_PLUGIN_OUTPUT_DIR) + "/../plugins",
+                                   "/nonexistent"});
     QCOMPARE(registry.loadedFiles().size(), 1);
     QCOMPARE(registry.motionImporters().size(), size_t(1));
     QVERIFY(registry.failures().empty());

@@ -1,16 +1,16 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
-#include <random>
 #include <map>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include <QDir>
 #include <QTest>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "inkrig/bvh/read_bvh.h"
 
@@ -20,30 +20,32 @@ using Eigen::Vector3d;
 
 namespace {
 
-QString bvhDir() { return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh"); }
+QString bvhDir() {
+    return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh");
+}
 
 // A small valid file; lines numbered in the comments.
 const std::string kSimple =
-    "HIERARCHY\n"                                                                      // 1
-    "ROOT Hips\n"                                                                      // 2
-    "{\n"                                                                              // 3
-    "  OFFSET 0 0 0\n"                                                                 // 4
-    "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"      // 5
-    "  JOINT Spine\n"                                                                  // 6
-    "  {\n"                                                                            // 7
-    "    OFFSET 0 10 0\n"                                                              // 8
-    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"                                   // 9
-    "    End Site\n"                                                                   // 10
-    "    {\n"                                                                          // 11
-    "      OFFSET 0 5 0\n"                                                             // 12
-    "    }\n"                                                                          // 13
-    "  }\n"                                                                            // 14
-    "}\n"                                                                              // 15
-    "MOTION\n"                                                                         // 16
-    "Frames: 2\n"                                                                      // 17
-    "Frame Time: 0.04\n"                                                               // 18
-    "1 2 3 10 20 30 40 50 60\n"                                                        // 19
-    "4 5 6 -10 -20 -30 -40 -50 -60\n";                                                 // 20
+    "HIERARCHY\n"                                                                 // 1
+    "ROOT Hips\n"                                                                 // 2
+    "{\n"                                                                         // 3
+    "  OFFSET 0 0 0\n"                                                            // 4
+    "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"  // 5
+    "  JOINT Spine\n"                                                             // 6
+    "  {\n"                                                                       // 7
+    "    OFFSET 0 10 0\n"                                                         // 8
+    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"                              // 9
+    "    End Site\n"                                                              // 10
+    "    {\n"                                                                     // 11
+    "      OFFSET 0 5 0\n"                                                        // 12
+    "    }\n"                                                                     // 13
+    "  }\n"                                                                       // 14
+    "}\n"                                                                         // 15
+    "MOTION\n"                                                                    // 16
+    "Frames: 2\n"                                                                 // 17
+    "Frame Time: 0.04\n"                                                          // 18
+    "1 2 3 10 20 30 40 50 60\n"                                                   // 19
+    "4 5 6 -10 -20 -30 -40 -50 -60\n";                                            // 20
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
     const size_t at = text.find(from);
@@ -53,7 +55,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 Quaterniond about(char axis, double degrees) {
     const double radians = degrees * std::numbers::pi / 180.0;
-    const Vector3d unit = axis == 'X' ? Vector3d::UnitX()
+    const Vector3d unit = axis == 'X'   ? Vector3d::UnitX()
                           : axis == 'Y' ? Vector3d::UnitY()
                                         : Vector3d::UnitZ();
     return Quaterniond(Eigen::AngleAxisd(radians, unit));
@@ -240,7 +242,8 @@ void ReadBvhTest::corpusFacts() {
     const plugins::MotionImport boxing = read("assimp_Boxing_Toes.bvh");
     QCOMPARE(boxing.clip.frameCount(), size_t(3070));
     QCOMPARE(boxing.warnings.size(), size_t(1));
-    QVERIFY(QString::fromStdString(boxing.warnings[0]).contains("declares 3069 frames but has 3070"));
+    QVERIFY(
+        QString::fromStdString(boxing.warnings[0]).contains("declares 3069 frames but has 3070"));
     QCOMPARE(boxing.clip.framesPerSecond, 100.0);
 
     // CRLF throughout.
@@ -297,8 +300,10 @@ void ReadBvhTest::simpleFile() {
     QVERIFY(rotationDistance(clip.rotation(1, 2), Quaterniond::Identity()) < 1e-15);
 
     // The End Site's world position, composed by hand.
-    const Eigen::Matrix3d r0 = (about('Z', 10) * about('X', 20) * about('Y', 30)).toRotationMatrix();
-    const Eigen::Matrix3d r1 = (about('Z', 40) * about('X', 50) * about('Y', 60)).toRotationMatrix();
+    const Eigen::Matrix3d r0 =
+        (about('Z', 10) * about('X', 20) * about('Y', 30)).toRotationMatrix();
+    const Eigen::Matrix3d r1 =
+        (about('Z', 40) * about('X', 50) * about('Y', 60)).toRotationMatrix();
     const Vector3d end = Vector3d(1, 2, 3) + r0 * (Vector3d(0, 10, 0) + r1 * Vector3d(0, 5, 0));
     QVERIFY((anim::motionJointPositions(clip, 0)[2] - end).norm() < 1e-12);
 }
@@ -315,13 +320,14 @@ void ReadBvhTest::channelOrders() {
     std::string channels;
     for (char axis : o)
         channels += std::string(" ") + axis + "rotation";
-    std::string text = replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation",
-                                "CHANNELS 3" + channels);
+    std::string text =
+        replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3" + channels);
     text = replaced(text, "Zposition Zrotation Xrotation Yrotation", "Zposition" + channels);
     const auto result = bvh::readBvh(text);
     QVERIFY(result);
     const double first[3] = {10, 20, 30}, second[3] = {-40, -50, -60};
-    const Quaterniond expectedRoot = about(o[0], first[0]) * about(o[1], first[1]) * about(o[2], first[2]);
+    const Quaterniond expectedRoot =
+        about(o[0], first[0]) * about(o[1], first[1]) * about(o[2], first[2]);
     const Quaterniond expectedSpine =
         about(o[0], second[0]) * about(o[1], second[1]) * about(o[2], second[2]);
     QVERIFY(rotationDistance(result->clip.rotation(0, 0), expectedRoot) < 1e-14);
@@ -332,9 +338,9 @@ void ReadBvhTest::channelOrders() {
 }
 
 void ReadBvhTest::interleavedPositions() {
-    const std::string text = replaced(
-        kSimple, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
-        "CHANNELS 6 Yrotation Zposition Xrotation Xposition Zrotation Yposition");
+    const std::string text =
+        replaced(kSimple, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+                 "CHANNELS 6 Yrotation Zposition Xrotation Xposition Zrotation Yposition");
     const auto result = bvh::readBvh(text);
     QVERIFY(result);
     // Row "1 2 3 10 20 30": Yrot 1, Zpos 2, Xrot 3, Xpos 10, Zrot 20, Ypos 30.
@@ -344,10 +350,12 @@ void ReadBvhTest::interleavedPositions() {
 }
 
 void ReadBvhTest::sixChannelsOnChild() {
-    std::string text = replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation",
-                                "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
+    std::string text =
+        replaced(kSimple, "CHANNELS 3 Zrotation Xrotation Yrotation",
+                 "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
     text = replaced(text, "1 2 3 10 20 30 40 50 60\n", "1 2 3 10 20 30 7 8 9 40 50 60\n");
-    text = replaced(text, "4 5 6 -10 -20 -30 -40 -50 -60\n", "4 5 6 -10 -20 -30 0 10 0 -40 -50 -60\n");
+    text =
+        replaced(text, "4 5 6 -10 -20 -30 -40 -50 -60\n", "4 5 6 -10 -20 -30 0 10 0 -40 -50 -60\n");
     const auto result = bvh::readBvh(text);
     QVERIFY2(result, result ? "" : result.error().message.c_str());
     const anim::MotionClip& clip = result->clip;
@@ -355,8 +363,8 @@ void ReadBvhTest::sixChannelsOnChild() {
     QCOMPARE(clip.translation(0, 1), Vector3d(7, 8, 9));
     QCOMPARE(clip.translation(1, 1), Vector3d(0, 10, 0));
     QCOMPARE(clip.joints[1].offset, Vector3d(0, 10, 0));
-    QVERIFY(rotationDistance(clip.rotation(0, 1), about('Z', 40) * about('X', 50) * about('Y', 60)) <
-            1e-14);
+    QVERIFY(rotationDistance(clip.rotation(0, 1),
+                             about('Z', 40) * about('X', 50) * about('Y', 60)) < 1e-14);
 }
 
 void ReadBvhTest::partialPositions() {
@@ -387,8 +395,9 @@ void ReadBvhTest::namesWithColonsAndSpaces() {
 
 void ReadBvhTest::endSiteNames() {
     // Two End Sites under one joint, and a joint already named like an End Site.
-    std::string text = replaced(kSimple, "      OFFSET 0 5 0\n    }\n",
-                                "      OFFSET 0 5 0\n    }\n    End Site\n    {\n      OFFSET 1 0 0\n    }\n");
+    std::string text =
+        replaced(kSimple, "      OFFSET 0 5 0\n    }\n",
+                 "      OFFSET 0 5 0\n    }\n    End Site\n    {\n      OFFSET 1 0 0\n    }\n");
     const auto result = bvh::readBvh(text);
     QVERIFY(result);
     QCOMPARE(result->clip.joints.size(), size_t(4));
@@ -438,8 +447,8 @@ void ReadBvhTest::crlfTabsAndBlankLines() {
 }
 
 void ReadBvhTest::scientificNotation() {
-    const std::string text =
-        replaced(kSimple, "1 2 3 10 20 30 40 50 60", "1e0 2.5E+1 -3e-2 1.87007e-05 20 30 4E1 50 6e1");
+    const std::string text = replaced(kSimple, "1 2 3 10 20 30 40 50 60",
+                                      "1e0 2.5E+1 -3e-2 1.87007e-05 20 30 4E1 50 6e1");
     const auto result = bvh::readBvh(text);
     QVERIFY(result);
     QCOMPARE(result->clip.translation(0, 0), Vector3d(1.0, 25.0, -0.03));
@@ -461,8 +470,9 @@ void ReadBvhTest::numberForms() {
 void ReadBvhTest::numbersAsFromChars() {
     // The reader's decimal shortcut must give exactly the double std::from_chars gives.
     std::mt19937_64 random(11);
-    std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition "
-                       "Zposition\n}\nMOTION\nFrames: 3000\nFrame Time: 0.01\n";
+    std::string text =
+        "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition "
+        "Zposition\n}\nMOTION\nFrames: 3000\nFrame Time: 0.01\n";
     std::vector<std::string> numbers;
     for (int i = 0; i < 9000; ++i) {
         const int kind = int(random() % 4);
@@ -497,13 +507,15 @@ void ReadBvhTest::anglesAsLibraryTrig() {
     // One Zrotation channel: the quaternion is (cos h, 0, 0, sin h) for half the angle h.
     std::mt19937_64 random(12);
     std::uniform_real_distribution<double> degrees(-400.0, 400.0);
-    std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n}\nMOTION\n"
-                       "Frames: 4000\nFrame Time: 0.01\n";
+    std::string text =
+        "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n}\nMOTION\n"
+        "Frames: 4000\nFrame Time: 0.01\n";
     std::vector<double> angles;
     for (int i = 0; i < 4000; ++i) {
         // Mostly within ±180° (the polynomial), many near ±90° and ±180° (the ends of its
         // ranges), some beyond (the library).
-        const double near = (i % 4 == 0 ? 90.0 : 180.0) * (i % 8 < 4 ? 1 : -1) + degrees(random) / 400.0;
+        const double near =
+            (i % 4 == 0 ? 90.0 : 180.0) * (i % 8 < 4 ? 1 : -1) + degrees(random) / 400.0;
         angles.push_back(i < 2000 ? degrees(random) / 2.2 : i < 3000 ? near : degrees(random));
         char buffer[64];
         text.append(buffer, std::to_chars(buffer, buffer + 64, angles.back()).ptr);
@@ -515,7 +527,8 @@ void ReadBvhTest::anglesAsLibraryTrig() {
     for (size_t f = 0; f < angles.size(); ++f) {
         const double half = angles[f] * std::numbers::pi / 360.0;
         const Quaterniond& q = result->clip.rotation(f, 0);
-        worst = std::max({worst, std::abs(q.w() - std::cos(half)), std::abs(q.z() - std::sin(half))});
+        worst =
+            std::max({worst, std::abs(q.w() - std::cos(half)), std::abs(q.z() - std::sin(half))});
         QCOMPARE(q.x(), 0.0);
     }
     qInfo("largest difference from std::cos / std::sin: %.3g", worst);
@@ -551,7 +564,8 @@ void ReadBvhTest::noJoints() {
 }
 
 void ReadBvhTest::missingJointName() {
-    expectParseError(replaced(kSimple, "JOINT Spine", "JOINT"), 6, "expected a joint name after JOINT");
+    expectParseError(replaced(kSimple, "JOINT Spine", "JOINT"), 6,
+                     "expected a joint name after JOINT");
 }
 
 void ReadBvhTest::missingOpeningBrace() {
@@ -563,21 +577,25 @@ void ReadBvhTest::missingOpeningBrace() {
 
 void ReadBvhTest::missingClosingBrace() {
     // Without the root's '}', MOTION is read as a keyword inside the root.
-    expectParseError(replaced(kSimple, "  }\n}\nMOTION", "  }\nMOTION"), 15,
-                     "expected OFFSET, CHANNELS, JOINT, End Site or '}' in \"Hips\", found \"MOTION\"");
-    expectParseError(kSimple.substr(0, kSimple.find("  }\n}\n")), 13,
-                     "the file ends inside the hierarchy: expected '}' closing \"Spine\" (opened on line 6)");
+    expectParseError(
+        replaced(kSimple, "  }\n}\nMOTION", "  }\nMOTION"), 15,
+        "expected OFFSET, CHANNELS, JOINT, End Site or '}' in \"Hips\", found \"MOTION\"");
+    expectParseError(
+        kSimple.substr(0, kSimple.find("  }\n}\n")), 13,
+        "the file ends inside the hierarchy: expected '}' closing \"Spine\" (opened on line 6)");
 }
 
 void ReadBvhTest::unknownKeyword() {
-    expectParseError(replaced(kSimple, "    OFFSET 0 10 0", "    OFFSETS 0 10 0"), 8, "found \"OFFSETS\"");
+    expectParseError(replaced(kSimple, "    OFFSET 0 10 0", "    OFFSETS 0 10 0"), 8,
+                     "found \"OFFSETS\"");
     expectParseError(replaced(kSimple, "    OFFSET 0 10 0", "    OFFSET 0 ten 0"), 8,
                      "expected 3 numbers after OFFSET, found \"ten\"");
 }
 
 void ReadBvhTest::unknownChannel() {
-    expectParseError(replaced(kSimple, "3 Zrotation Xrotation Yrotation", "3 Zrotation Xrotation Wrotation"),
-                     9, "unknown channel \"Wrotation\"");
+    expectParseError(
+        replaced(kSimple, "3 Zrotation Xrotation Yrotation", "3 Zrotation Xrotation Wrotation"), 9,
+        "unknown channel \"Wrotation\"");
 }
 
 void ReadBvhTest::channelCountMismatch() {
@@ -590,8 +608,9 @@ void ReadBvhTest::channelCountMismatch() {
 }
 
 void ReadBvhTest::repeatedChannel() {
-    expectParseError(replaced(kSimple, "3 Zrotation Xrotation Yrotation", "3 Zrotation Xrotation Zrotation"),
-                     9, "channel \"Zrotation\" is listed twice");
+    expectParseError(
+        replaced(kSimple, "3 Zrotation Xrotation Yrotation", "3 Zrotation Xrotation Zrotation"), 9,
+        "channel \"Zrotation\" is listed twice");
 }
 
 void ReadBvhTest::repeatedJointName() {
@@ -634,7 +653,8 @@ void ReadBvhTest::tooFewValuesOnRow() {
                      "expected 9 values, found 8");
     // A short last row that ends with a line break is an error too (only a cut-off file is let
     // through).
-    expectParseError(replaced(kSimple, "-40 -50 -60\n", "-40 -50\n"), 20, "expected 9 values, found 8");
+    expectParseError(replaced(kSimple, "-40 -50 -60\n", "-40 -50\n"), 20,
+                     "expected 9 values, found 8");
 }
 
 void ReadBvhTest::tooManyValuesOnRow() {
@@ -652,7 +672,8 @@ void ReadBvhTest::nonNumericValue() {
 }
 
 void ReadBvhTest::nonFiniteValue() {
-    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 nan"), 20, "value 5 is not a finite number");
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 nan"), 20,
+                     "value 5 is not a finite number");
     expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 1e999"), 20,
                      "expected a number, found \"1e999\"");
 }

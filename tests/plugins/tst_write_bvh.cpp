@@ -14,7 +14,9 @@ using Eigen::Vector3d;
 
 namespace {
 
-QString bvhDir() { return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh"); }
+QString bvhDir() {
+    return QStringLiteral(INKRIG_SHARED_DATA_DIR "/bvh");
+}
 
 double rotationDistance(const Quaterniond& a, const Quaterniond& b) {
     return std::min((a.coeffs() - b.coeffs()).norm(), (a.coeffs() + b.coeffs()).norm());
@@ -47,12 +49,13 @@ anim::MotionClip randomClip(unsigned seed) {
     for (int f = 0; f < 50; ++f) {
         for (size_t j = 0; j < clip.joints.size(); ++j) {
             const bool end = clip.joints[j].endSite;
-            clip.rotations.push_back(end ? Quaterniond::Identity()
-                                         : Quaterniond(unit(random), unit(random), unit(random),
-                                                       unit(random))
-                                               .normalized());
-            clip.translations.push_back(j == 0 ? Vector3d(unit(random), unit(random), unit(random)) * 100
-                                               : clip.joints[j].offset);
+            clip.rotations.push_back(
+                end ? Quaterniond::Identity()
+                    : Quaterniond(unit(random), unit(random), unit(random), unit(random))
+                          .normalized());
+            clip.translations.push_back(
+                j == 0 ? Vector3d(unit(random), unit(random), unit(random)) * 100
+                       : clip.joints[j].offset);
         }
     }
     return clip;
@@ -123,7 +126,10 @@ void WriteBvhTest::everyOrderRoundTrip() {
     const auto text = bvh::writeBvh(clip, options);
     QVERIFY(text);
     QVERIFY(QString::fromStdString(*text).contains(
-        QString("CHANNELS 3 %1rotation %2rotation %3rotation").arg(order[0]).arg(order[1]).arg(order[2])));
+        QString("CHANNELS 3 %1rotation %2rotation %3rotation")
+            .arg(order[0])
+            .arg(order[1])
+            .arg(order[2])));
     const auto again = bvh::readBvh(*text);
     QVERIFY(again);
     const Difference d = compare(clip, again->clip);

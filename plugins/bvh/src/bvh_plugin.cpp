@@ -6,9 +6,13 @@
 
 namespace inkrig::bvh {
 
-QString BvhPlugin::name() const { return QStringLiteral("BVH"); }
+QString BvhPlugin::name() const {
+    return QStringLiteral("BVH");
+}
 
-QStringList BvhPlugin::extensions() const { return {QStringLiteral("bvh")}; }
+QStringList BvhPlugin::extensions() const {
+    return {QStringLiteral("bvh")};
+}
 
 bool BvhPlugin::probe(QByteArrayView head, const QString&) const {
     return looksLikeBvh(std::string_view(head.data(), size_t(head.size())));

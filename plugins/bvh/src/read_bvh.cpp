@@ -11,8 +11,8 @@
 #include <cstring>
 #include <new>
 #include <numbers>
-#include <string>
 #include <optional>
+#include <string>
 #include <unordered_set>
 
 namespace inkrig::bvh {
@@ -24,15 +24,26 @@ using plugins::MotionImport;
 namespace {
 
 // One channel of one joint: which joint, what it drives.
-enum class ChannelKind : unsigned char { PositionX, PositionY, PositionZ, RotationX, RotationY, RotationZ };
+enum class ChannelKind : unsigned char {
+    PositionX,
+    PositionY,
+    PositionZ,
+    RotationX,
+    RotationY,
+    RotationZ
+};
 
 struct Channel {
     int joint;
     ChannelKind kind;
 };
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
-bool isSpace(char c) { return isBlank(c) || c == '\n' || c == '\r'; }
+bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\f' || c == '\v';
+}
+bool isSpace(char c) {
+    return isBlank(c) || c == '\n' || c == '\r';
+}
 
 std::string quoted(std::string_view token) {
     if (token.empty())
@@ -107,7 +118,7 @@ constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7
 // path), at a fraction of its cost. Everything else (exponents, long mantissas, inf, nan)
 // goes to std::from_chars.
 [[gnu::always_inline]] inline const char* parseNumber(const char* p, const char* end,
-                                                     double& value) {
+                                                      double& value) {
     const char* q = p;
     const bool negative = q != end && *q == '-';
     if (q != end && (*q == '-' || *q == '+'))
@@ -238,11 +249,11 @@ Result<double> readNumber(Tokens& tokens, std::string_view what) {
     const std::string_view token = tokens.next();
     double value = 0.0;
     if (token.empty() || !parseNumber(token.data(), token.data() + token.size(), value))
-        return parseError(tokens.tokenLine(), "expected " + std::string(what) + ", found " +
-                                                  quoted(token));
+        return parseError(tokens.tokenLine(),
+                          "expected " + std::string(what) + ", found " + quoted(token));
     if (!std::isfinite(value))
-        return parseError(tokens.tokenLine(), std::string(what) + " is not finite: " +
-                                                  quoted(token));
+        return parseError(tokens.tokenLine(),
+                          std::string(what) + " is not finite: " + quoted(token));
     return value;
 }
 
@@ -265,8 +276,8 @@ Result<Hierarchy> readHierarchy(Tokens& tokens, std::vector<std::string>& warnin
                           "expected HIERARCHY at the start of a BVH file, found " + quoted(token));
     token = tokens.next();
     if (token != "ROOT")
-        return parseError(tokens.tokenLine(), "expected ROOT after HIERARCHY, found " +
-                                                  quoted(token));
+        return parseError(tokens.tokenLine(),
+                          "expected ROOT after HIERARCHY, found " + quoted(token));
 
     std::unordered_set<std::string> names;
     struct Open {
@@ -285,8 +296,8 @@ Result<Hierarchy> readHierarchy(Tokens& tokens, std::vector<std::string>& warnin
         if (!names.insert(std::string(name)).second)
             return parseError(line, "joint name \"" + std::string(name) + "\" is used twice");
         if (tokens.next() != "{")
-            return parseError(tokens.tokenLine(), "expected '{' after joint name \"" +
-                                                      std::string(name) + "\"");
+            return parseError(tokens.tokenLine(),
+                              "expected '{' after joint name \"" + std::string(name) + "\"");
         MotionJoint joint;
         joint.name = std::string(name);
         joint.parent = parent;
@@ -322,8 +333,10 @@ Result<Hierarchy> readHierarchy(Tokens& tokens, std::vector<std::string>& warnin
                 std::from_chars(countToken.data(), countToken.data() + countToken.size(), count);
             if (countToken.empty() || error != std::errc() ||
                 next != countToken.data() + countToken.size() || count < 0 || count > 6)
-                return parseError(line, "expected a channel count from 0 to 6 after CHANNELS, "
-                                        "found " + quoted(countToken));
+                return parseError(line,
+                                  "expected a channel count from 0 to 6 after CHANNELS, "
+                                  "found " +
+                                      quoted(countToken));
             unsigned char seen = 0;
             for (int c = 0; c < count; ++c) {
                 const std::string_view name = tokens.nextOnLine();
@@ -428,17 +441,18 @@ Result<MotionImport> parse(std::string_view text) {
 
     std::string_view token = tokens.next();
     if (token.empty())
-        return parseError(tokens.tokenLine(), "missing MOTION section (the file ends after the "
-                                              "hierarchy)");
+        return parseError(tokens.tokenLine(),
+                          "missing MOTION section (the file ends after the "
+                          "hierarchy)");
     if (token != "MOTION")
-        return parseError(tokens.tokenLine(), "expected MOTION after the hierarchy, found " +
-                                                  quoted(token));
+        return parseError(tokens.tokenLine(),
+                          "expected MOTION after the hierarchy, found " + quoted(token));
 
     // "Frames: 125" (also "Frames:125").
     token = tokens.next();
     if (!token.starts_with("Frames:"))
-        return parseError(tokens.tokenLine(), "expected \"Frames:\" after MOTION, found " +
-                                                  quoted(token));
+        return parseError(tokens.tokenLine(),
+                          "expected \"Frames:\" after MOTION, found " + quoted(token));
     std::string_view countToken = token.substr(7);
     if (countToken.empty())
         countToken = tokens.nextOnLine();
@@ -448,8 +462,10 @@ Result<MotionImport> parse(std::string_view text) {
                                              countToken.data() + countToken.size(), declaredFrames);
         if (countToken.empty() || error != std::errc() ||
             next != countToken.data() + countToken.size() || declaredFrames < 0)
-            return parseError(tokens.tokenLine(), "expected a frame count after \"Frames:\", "
-                                                  "found " + quoted(countToken));
+            return parseError(tokens.tokenLine(),
+                              "expected a frame count after \"Frames:\", "
+                              "found " +
+                                  quoted(countToken));
     }
     const int framesLine = tokens.tokenLine();
 
@@ -473,14 +489,18 @@ Result<MotionImport> parse(std::string_view text) {
     double frameTime = 0.0;
     if (timeToken.empty() ||
         !parseNumber(timeToken.data(), timeToken.data() + timeToken.size(), frameTime))
-        return parseError(tokens.tokenLine(), "expected a number of seconds after \"Frame "
-                                              "Time:\", found " + quoted(timeToken));
+        return parseError(tokens.tokenLine(),
+                          "expected a number of seconds after \"Frame "
+                          "Time:\", found " +
+                              quoted(timeToken));
     if (!(frameTime > 0.0) || !std::isfinite(1.0 / frameTime))
-        return parseError(tokens.tokenLine(), "Frame Time must be a positive number of seconds, "
-                                              "found " + quoted(timeToken));
+        return parseError(tokens.tokenLine(),
+                          "Frame Time must be a positive number of seconds, "
+                          "found " +
+                              quoted(timeToken));
     if (const std::string_view extra = tokens.nextOnLine(); !extra.empty())
-        return parseError(tokens.tokenLine(), "unexpected " + quoted(extra) +
-                                                  " after the frame time");
+        return parseError(tokens.tokenLine(),
+                          "unexpected " + quoted(extra) + " after the frame time");
     tokens.skipLine();
 
     MotionClip& clip = result.clip;
@@ -560,8 +580,8 @@ Result<MotionImport> parse(std::string_view text) {
                                                 std::to_string(valueCount) + ")");
                 }
                 if (!std::isfinite(values[count])) [[unlikely]]
-                    return parseError(line, "value " + std::to_string(count + 1) +
-                                                " is not a finite number");
+                    return parseError(
+                        line, "value " + std::to_string(count + 1) + " is not a finite number");
                 p = next;
             } else {
                 while (p != end && !isSpace(*p))

@@ -15,8 +15,8 @@ namespace {
 
 void appendNumber(std::string& out, double value, int decimals) {
     char buffer[64];
-    auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value,
-                                      std::chars_format::fixed, decimals);
+    auto [end, error] =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
     if (error != std::errc())  // beyond 1e40 or so: only scientific fits
         end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
     out.append(buffer, end);
@@ -99,8 +99,8 @@ Result<std::string> writeBvh(const MotionClip& clip, const WriteBvhOptions& opti
         out += '\n';
         if (!joint.endSite) {
             out += indent + "\tCHANNELS " +
-                   (hasPositions(j) ? "6 Xposition Yposition Zposition" : "3") +
-                   channelsRotation + "\n";
+                   (hasPositions(j) ? "6 Xposition Yposition Zposition" : "3") + channelsRotation +
+                   "\n";
         }
         stack.push_back({j, true});
         for (auto child = children[j].rbegin(); child != children[j].rend(); ++child) {
@@ -112,7 +112,8 @@ Result<std::string> writeBvh(const MotionClip& clip, const WriteBvhOptions& opti
     out += "MOTION\nFrames: " + std::to_string(clip.frameCount()) + "\nFrame Time: ";
     {
         char buffer[64];
-        const auto end = std::to_chars(buffer, buffer + sizeof buffer, 1.0 / clip.framesPerSecond).ptr;
+        const auto end =
+            std::to_chars(buffer, buffer + sizeof buffer, 1.0 / clip.framesPerSecond).ptr;
         out.append(buffer, end);
         out += '\n';
     }
