@@ -45,10 +45,13 @@ std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip) {
     mean.normalize();
     if (restUp.dot(mean) >= std::cos(45.0 * M_PI / 180.0))
         return std::nullopt;
+    // The first frame, when it stands (a clip usually starts standing still, limbs at ease);
+    // otherwise the most upright one.
     size_t best = 0;
-    for (size_t s = 1; s < ups.size(); ++s)
-        if (ups[s].dot(mean) > ups[best].dot(mean))
-            best = s;
+    if (ups[0].dot(mean) < std::cos(30.0 * M_PI / 180.0))
+        for (size_t s = 1; s < ups.size(); ++s)
+            if (ups[s].dot(mean) > ups[best].dot(mean))
+                best = s;
     return rebaseMotion(clip, sampled[best]);
 }
 

@@ -12,8 +12,10 @@ namespace inkrig::anim {
 /// (Bandai's clips rest along +x and stand along +y). This finds such a clip: the rest pose's
 /// hips-to-head direction (the hips: the joint the legs branch from) more than 45° from the
 /// motion's mean hips-to-head direction (over up to 64 frames spread over the clip). It
-/// returns the clip rebased (rebaseMotion()) on its most upright frame, the one whose
-/// hips-to-head direction is nearest that mean; nothing when the rest pose already stands, or
+/// returns the clip rebased (rebaseMotion()) on its first frame when that one stands (within
+/// 30° of the mean: clips usually start standing at ease), else on its most upright frame,
+/// the one whose hips-to-head direction is nearest the mean; nothing when the rest pose
+/// already stands, or
 /// when the clip has no frames or no spine and head (findMotionChains() decides).
 /// mapMotionToSkeleton(), retargetMotion() and measureRetargetQuality() apply it themselves.
 std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip);
