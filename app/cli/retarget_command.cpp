@@ -50,9 +50,9 @@ void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skele
     std::printf("mapping          %zu of %zu joints follow the motion\n", mapping.joints.size(),
                 skeleton.joints.size());
     for (const anim::MappedJoint& m : mapping.joints)
-        std::printf("  %-16s <- %s%s%s%s\n", m.joint.c_str(), m.motionJoint.c_str(),
+        std::printf("  %-16s <- %s%s%s%s%s\n", m.joint.c_str(), m.motionJoint.c_str(),
                     m.motionEndJoint.empty() ? "" : " -> ", m.motionEndJoint.c_str(),
-                    m.mirrored ? " (mirrored)" : "");
+                    m.mirrored ? " (mirrored)" : "", m.relative ? " (relative)" : "");
 }
 
 }  // namespace
@@ -145,7 +145,7 @@ int runRetargetCommand(const QStringList& arguments) {
     const anim::MotionClip& clip = imported->clip;
 
     document::MotionSource source;
-    source.clipPath = clipPath.toStdString();
+    source.clipPath = QFileInfo(clipPath).absoluteFilePath().toStdString();
     source.params = params;
     if (parser.isSet(mapping)) {
         auto read = readMappingFile(parser.value(mapping));

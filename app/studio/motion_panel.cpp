@@ -17,13 +17,21 @@
 
 #include "command_runner.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/rebase_on_standing_frame.h"
 #include "inkrig/plugins/plugin_registry.h"
 
 namespace inkrig::studio {
 
 namespace {
 
-enum Column { kJointColumn, kFollowsColumn, kTowardsColumn, kMirrorColumn, kColumns };
+enum Column {
+    kJointColumn,
+    kFollowsColumn,
+    kTowardsColumn,
+    kMirrorColumn,
+    kRelativeColumn,
+    kColumns
+};
 
 // Whether mocap joint `joint` lies below `ancestor`.
 bool descends(const anim::MotionClip& clip, int joint, int ancestor) {
@@ -66,7 +74,11 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     layout->addLayout(form);
 
     m_table = new QTableWidget(0, kColumns);
-    m_table->setHorizontalHeaderLabels({tr("Joint"), tr("Follows"), tr("Towards"), tr("Mirror")});
+    m_table->setHorizontalHeaderLabels(
+        {tr("Joint"), tr("Follows"), tr("Towards"), tr("Mirror"), tr("Relative")});
+    m_table->horizontalHeaderItem(kRelativeColumn)
+        ->setToolTip(tr("Off: the bone points where the mocap bone points. On: it turns as the "
+                        "mocap bone turns, keeping the angle it was drawn at."));
     m_table->verticalHeader()->hide();
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->setSelectionMode(QAbstractItemView::NoSelection);
@@ -95,12 +107,16 @@ Result<void> MotionPanel::loadMotion(const QString& path) {
     auto imported = m_plugins.importMotion(path);
     if (!imported)
         return std::unexpected(imported.error());
-    auto chains = anim::findMotionChains(imported->clip);
+    // The figure stands as retargeting sees it: a clip resting lying down is shown from its
+    // standing frame (the motion is the same; only its rest pose and axes change).
+    const std::optional<anim::MotionClip> standing = anim::rebaseOnStandingFrame(imported->clip);
+    const anim::MotionClip& upright = standing ? *standing : imported->clip;
+    auto chains = anim::findMotionChains(upright);
     if (!chains)
         return std::unexpected(chains.error());
-    m_clip = std::move(imported->clip);
     m_chains = std::move(*chains);
-    m_restPositions = anim::motionRestPositions(*m_clip);
+    m_restPositions = anim::motionRestPositions(upright);
+    m_clip = std::move(imported->clip);
     m_path = path;
     m_mappingEdited = false;
     resetMapping();
@@ -202,6 +218,7 @@ void MotionPanel::rebuildTable() {
         auto* follows = new QComboBox;
         auto* towards = new QComboBox;
         auto* mirror = new QCheckBox;
+        auto* relative = new QCheckBox;
         follows->addItem(tr("(rest)"), -1);
         if (m_clip)
             for (int j = 0; j < int(m_clip->joints.size()); ++j)
@@ -220,12 +237,15 @@ void MotionPanel::rebuildTable() {
         towards->setEnabled(from >= 0 && !root);
         mirror->setChecked(entry && entry->mirrored);
         mirror->setEnabled(from >= 0 && !root);
+        relative->setChecked(entry && entry->relative);
+        relative->setEnabled(from >= 0 && !root);
         m_table->setCellWidget(row, kFollowsColumn, follows);
         m_table->setCellWidget(row, kTowardsColumn, towards);
         m_table->setCellWidget(row, kMirrorColumn, mirror);
+        m_table->setCellWidget(row, kRelativeColumn, relative);
 
         // A change in a row becomes that joint's entry.
-        auto apply = [this, name, follows, towards, mirror, root](bool newStart) {
+        auto apply = [this, name, follows, towards, mirror, relative, root](bool newStart) {
             if (m_rebuilding || !m_clip)
                 return;
             const int start = follows->currentData().toInt();
@@ -244,12 +264,14 @@ void MotionPanel::rebuildTable() {
                 if (end >= 0)
                     mapped.motionEndJoint = m_clip->joints[end].name;
                 mapped.mirrored = mirror->isChecked();
+                mapped.relative = relative->isChecked();
             }
             setMappingEntry(name, mapped);
         };
         connect(follows, &QComboBox::currentIndexChanged, this, [apply] { apply(true); });
         connect(towards, &QComboBox::currentIndexChanged, this, [apply] { apply(false); });
         connect(mirror, &QCheckBox::toggled, this, [apply] { apply(false); });
+        connect(relative, &QCheckBox::toggled, this, [apply] { apply(false); });
     }
     m_rebuilding = false;
 }
@@ -318,7 +340,8 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
     const std::vector<geometry::Vec3> now = anim::motionJointPositions(*m_clip, frame);
     // Standing on the character's lowest point, a little to its right; moving as the clip's
     // root moves from its first frame.
-    const geometry::Vec3 origin = toSketch * start[0];
+    const int hips = anim::findHipsJoint(*m_clip, *m_chains);
+    const geometry::Vec3 origin = toSketch * start[size_t(hips)];
     const geometry::Vec3 anchor(maxX + 0.15 * (maxX - minX) - scale * (left - origin.x()), minY,
                                 0.0);
     auto place = [&](const geometry::Vec3& p) {
@@ -328,8 +351,10 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
                               scale * (s.z() - origin.z()));
     };
     std::vector<std::array<geometry::Vec3, 2>> bones;
-    for (size_t j = 1; j < m_clip->joints.size(); ++j)
-        bones.push_back({place(now[size_t(m_clip->joints[j].parent)]), place(now[j])});
+    // The body from the hips down (a file's root joint on the ground below them is no bone).
+    for (size_t j = size_t(hips) + 1; j < m_clip->joints.size(); ++j)
+        if (m_clip->joints[j].parent >= hips)
+            bones.push_back({place(now[size_t(m_clip->joints[j].parent)]), place(now[j])});
     return bones;
 }
 

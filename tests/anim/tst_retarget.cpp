@@ -397,11 +397,26 @@ private slots:
         QVERIFY(quality->contactSamples > 0);
     }
 
+    // A still clip in its rest pose: relative entries keep the drawing as it is drawn, absolute
+    // ones (the automatic mapping's arms, legs and head) take the performer's T-pose.
     void restFramesGiveIdentity() {
         const MotionClip clip = stillClip(makeProceduralMotion());
         const rig::Skeleton& doll = dollSkeleton();
-        const auto mapping = mapMotionToSkeleton(clip, doll);
+        auto mapping = mapMotionToSkeleton(clip, doll);
         QVERIFY(mapping);
+        for (RetargetPlane plane : {RetargetPlane::Sketch, RetargetPlane::Full3D}) {
+            RetargetParams rp;
+            rp.plane = plane;
+            const auto absolute = retargetMotion(clip, doll, *mapping, rp);
+            QVERIFY(absolute);
+            const auto quality =
+                measureRetargetQuality(clip, doll, *mapping, absolute->clip, rp);
+            QVERIFY(quality);
+            QVERIFY2(quality->meanRawAngleDegrees < 1.0,
+                     qPrintable(QString::number(quality->meanRawAngleDegrees)));
+        }
+        for (MappedJoint& entry : mapping->joints)
+            entry.relative = true;
         for (RetargetPlane plane : {RetargetPlane::Sketch, RetargetPlane::Full3D}) {
             RetargetParams rp;
             rp.plane = plane;

@@ -281,9 +281,12 @@ Result<MotionChains> findMotionChains(const MotionClip& clip) {
                 others.push_back(b);
     }
 
-    // 5: the axes. Up: hips → head tip.
+    // 5: the axes. Up: hips (the hub, where the legs branch; not a root joint a file may keep
+    // on the ground below them) → head tip.
     const int headTip = headBranch >= 0 ? followChain(t, headBranch).back() : spine.back();
-    Vector3d upVector = rest[size_t(headTip)] - rest[0];
+    Vector3d upVector = rest[size_t(headTip)] - rest[size_t(hub)];
+    if (upVector.squaredNorm() < 1e-12)
+        upVector = rest[size_t(headTip)] - rest[0];
     if (upVector.squaredNorm() < 1e-12)
         upVector = box.diagonal();
     result.up = snapToAxis(upVector);
@@ -413,6 +416,16 @@ Result<MotionChains> findMotionChains(const MotionClip& clip) {
     }
     result.height = high - low;
     return result;
+}
+
+int findHipsJoint(const MotionClip& clip, const MotionChains& chains) {
+    for (ChainKind kind : {ChainKind::LeftLeg, ChainKind::RightLeg})
+        if (const MotionChain* leg = chains.find(kind); leg && !leg->joints.empty())
+            if (const int parent = clip.joints[size_t(leg->joints.front())].parent; parent >= 0)
+                return parent;
+    if (const MotionChain* spine = chains.find(ChainKind::Spine); spine && !spine->joints.empty())
+        return spine->joints.front();
+    return 0;
 }
 
 }  // namespace inkrig::anim

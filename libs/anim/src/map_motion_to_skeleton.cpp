@@ -58,7 +58,7 @@ size_t nearest(const std::vector<double>& s, double t, size_t from, size_t to) {
 
 // Entries for a limb following a mocap joint list.
 void mapLimb(const MotionClip& clip, const CharacterLimb& limb, const rig::Skeleton& skeleton,
-             const std::vector<int>& chain, bool mirrored, MotionMapping& mapping) {
+             const std::vector<int>& chain, bool mirrored, bool relative, MotionMapping& mapping) {
     if (chain.size() < 2)
         return;
     const std::vector<double> s = fractions(clip, chain);
@@ -72,7 +72,7 @@ void mapLimb(const MotionClip& clip, const CharacterLimb& limb, const rig::Skele
         previous = start;
         mapping.joints.push_back({skeleton.joints[size_t(limb.joints[i])].name,
                                   clip.joints[size_t(chain[start])].name,
-                                  clip.joints[size_t(chain[end])].name, mirrored});
+                                  clip.joints[size_t(chain[end])].name, mirrored, relative});
     }
 }
 
@@ -138,7 +138,10 @@ static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip&
     MotionMapping mapping;
     if (limbs.empty())
         return mapping;
-    mapping.joints.push_back({skeleton.joints[0].name, clip.joints[0].name, "", false});
+    // The root turns and moves with the hips (not a file's root joint on the ground below).
+    mapping.joints.push_back(
+        {skeleton.joints[0].name, clip.joints[size_t(findHipsJoint(clip, chains))].name, "", false,
+         false});
 
     const MotionChain* spine = chains.find(ChainKind::Spine);
     const MotionChain* head = chains.find(ChainKind::Head);
@@ -154,7 +157,7 @@ static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip&
         if (body.size() < 2)
             body = spine->joints;
         for (const CharacterLimb& limb : limbs)
-            mapLimb(clip, limb, skeleton, body, false, mapping);
+            mapLimb(clip, limb, skeleton, body, false, true, mapping);
         return mapping;
     }
 
@@ -191,26 +194,31 @@ static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip&
         assigned[size_t(bestLimb)] = bestTemplate;
         used[size_t(bestTemplate)] = true;
     }
-    std::vector<std::pair<const MotionChain*, bool>> follow(limbs.size(), {nullptr, false});
+    struct Follow {
+        const MotionChain* chain = nullptr;
+        bool mirrored = false;
+        bool relative = false;
+    };
+    std::vector<Follow> follow(limbs.size());
     for (size_t l = 0; l < limbs.size(); ++l)
         if (assigned[l] >= 0)
-            follow[l] = {chains.find(templates[size_t(assigned[l])].kind), false};
+            follow[l] = {chains.find(templates[size_t(assigned[l])].kind), false, false};
 
     // 2: a tail.
     if (const MotionChain* tail = chains.find(ChainKind::Tail)) {
         int longest = -1;
         for (size_t l = 0; l < limbs.size(); ++l)
-            if (!follow[l].first && limbs[l].directionDegrees < 0.0 &&
+            if (!follow[l].chain && limbs[l].directionDegrees < 0.0 &&
                 (longest < 0 || limbs[l].length > limbs[size_t(longest)].length))
                 longest = int(l);
         if (longest >= 0)
-            follow[size_t(longest)] = {tail, false};
+            follow[size_t(longest)] = {tail, false, true};
     }
 
     // 3: copies of the nearest chain, alternately mirrored.
     std::vector<int> copies(size_t(ChainKind::Other) + 1, 0);
     for (size_t l = 0; l < limbs.size(); ++l) {
-        if (follow[l].first || templates.empty())
+        if (follow[l].chain || templates.empty())
             continue;
         size_t nearestTemplate = 0;
         for (size_t k = 1; k < templates.size(); ++k)
@@ -221,11 +229,12 @@ static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip&
         const ChainKind mirror = otherSide(kind);
         const bool mirrored = mirror != kind && chains.find(mirror) && copies[size_t(kind)] % 2 == 0;
         ++copies[size_t(kind)];
-        follow[l] = {mirrored ? chains.find(mirror) : chains.find(kind), mirrored};
+        follow[l] = {mirrored ? chains.find(mirror) : chains.find(kind), mirrored, true};
     }
     for (size_t l = 0; l < limbs.size(); ++l)
-        if (follow[l].first)
-            mapLimb(clip, limbs[l], skeleton, follow[l].first->joints, follow[l].second, mapping);
+        if (follow[l].chain)
+            mapLimb(clip, limbs[l], skeleton, follow[l].chain->joints, follow[l].mirrored,
+                    follow[l].relative, mapping);
     return mapping;
 }
 

@@ -18,10 +18,7 @@ std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip) {
     const MotionChain* head = chains->find(ChainKind::Head);
     if (!spine || !head || spine->joints.empty() || head->joints.empty())
         return std::nullopt;
-    // The hips: where the legs branch off (a file may put a root joint on the ground below).
-    size_t hips = size_t(spine->joints.front());
-    if (const MotionChain* leg = chains->find(ChainKind::LeftLeg); leg && !leg->joints.empty())
-        hips = size_t(std::max(0, clip.joints[size_t(leg->joints.front())].parent));
+    const size_t hips = size_t(findHipsJoint(clip, *chains));
     const size_t top = size_t(head->joints.back());
     auto upOf = [&](const std::vector<Eigen::Vector3d>& positions) -> Eigen::Vector3d {
         const Eigen::Vector3d up = positions[top] - positions[hips];

@@ -156,8 +156,10 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         p.mirrored = entry.mirrored;
         double full = 0.0;
         const Vector3d d = segmentDirection(plan, p, rest, &full);
+        // A relative entry turns from the segment's rest direction, which must then show in
+        // the sketch plane; an absolute one only needs the segment to have a length.
         if (!(full > 1e-9 * std::max(plan.chains.height, 1e-300)) ||
-            d.norm() < 0.5 * params.flatThreshold * full) {
+            (entry.relative && d.norm() < 0.5 * params.flatThreshold * full)) {
             p.start = p.end = -1;
             skip(entry, full > 0.0 ? "the segment points at the viewer at rest"
                                    : "the segment has no length at rest");
@@ -172,7 +174,8 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
             skip(entry, "the character bone points at the viewer");
             continue;
         }
-        p.align = turnBetween(d.normalized(), bone.normalized(), plan.flatten);
+        p.align = entry.relative ? turnBetween(d.normalized(), bone.normalized(), plan.flatten)
+                                 : Quaterniond::Identity();
         p.alignCos = p.align.w() * p.align.w() - p.align.z() * p.align.z();
         p.alignSin = 2.0 * p.align.w() * p.align.z();
         seen[j] = true;
@@ -225,7 +228,9 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     double lowest = 1e300;
     for (const Vector3d& p : rest)
         lowest = std::min(lowest, p.dot(plan.chains.up));
-    plan.restRootHeight = rest[0].dot(plan.chains.up) - lowest;
+    // The height of the joint the root follows (the hips), as the frames measure it.
+    const size_t rootMotion = plan.rootMotionJoint >= 0 ? size_t(plan.rootMotionJoint) : 0;
+    plan.restRootHeight = rest[rootMotion].dot(plan.chains.up) - lowest;
     return plan;
 }
 

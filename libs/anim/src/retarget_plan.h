@@ -39,7 +39,8 @@ struct RetargetPlan {
     std::vector<int> motionParents;
     int rootMotionJoint = -1;  // the mocap joint the root follows, -1: the root stays
     double rootScale = 0.0;
-    double restRootHeight = 0.0;  // mocap rest: root height above the lowest joint, file units
+    double restRootHeight = 0.0;  // mocap rest: the followed joint's height above the lowest
+                                  // joint, file units
     size_t mapped = 0, skipped = 0;
     std::vector<std::string> notes;
     std::vector<int> legLimbTips;       // character joints whose bone tip is a foot

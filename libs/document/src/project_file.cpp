@@ -195,6 +195,8 @@ void writeMappingEntries(Writer& w, const anim::MotionMapping& mapping, const ch
             w.string(QString::fromStdString(m.motionEndJoint));
             w.field("mirrored");
             w.boolean(m.mirrored);
+            w.field("relative");
+            w.boolean(m.relative);
         });
         w.raw(i + 1 < mapping.joints.size() ? ",\n" : "\n");
     }
@@ -406,6 +408,7 @@ Result<anim::MappedJoint> readMappedJoint(const QJsonValue& value, const std::st
     INKRIG_TRY(fields.text("source", m.motionJoint));
     INKRIG_TRY(fields.text("end", m.motionEndJoint));
     INKRIG_TRY(fields.boolean("mirrored", m.mirrored));
+    INKRIG_TRY(fields.boolean("relative", m.relative));
     if (m.joint.empty())
         return fail(ErrorCode::ParseError, fields.at("joint") + ": must name a joint");
     return m;

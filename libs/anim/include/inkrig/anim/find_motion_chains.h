@@ -90,6 +90,10 @@ Result<MotionChains> findMotionChains(const MotionClip& clip);
 /// "namespace:" prefix.
 int sideFromName(std::string_view name);
 
+/// The performer's hips: the joint the legs branch from (a file may have a root joint on the
+/// ground below them, as Bandai's joint_Root), else the spine's first joint, else the root.
+int findHipsJoint(const MotionClip& clip, const MotionChains& chains);
+
 /// Rest positions of every joint (file units and axes): the offsets summed from the root.
 std::vector<Eigen::Vector3d> motionRestPositions(const MotionClip& clip);
 

@@ -21,6 +21,12 @@ struct MappedJoint {
     /// The motion mirrored left ↔ right (the sketch's x negated): an extra limb copying the
     /// other side's chain, so that it moves in the opposite phase.
     bool mirrored = false;
+    /// How the bone follows the segment. false: it points where the segment points (in the
+    /// sketch frame), so the character takes the performer's pose whatever either was drawn or
+    /// captured in: a T-pose clip and an A-pose clip give the same result. true: it turns as
+    /// the segment turns from its rest direction, keeping the angle it was drawn at (an extra
+    /// limb copying a chain, a tail, a snake's body following a spine).
+    bool relative = false;
 
     bool operator==(const MappedJoint&) const = default;
 };
@@ -64,13 +70,15 @@ struct MappingParams {
 ///    direction, the closest pair first, each template and each limb used once, none more
 ///    than maxAngleDegrees off;
 /// 2. if the mocap has a tail, the longest remaining limb pointing downward takes it;
-/// 3. every other limb copies the human chain nearest in direction. Copies of a sided chain
+///    These point where their chain points (MappedJoint::relative is false);
+/// 3. every other limb copies the human chain nearest in direction, turning as it turns from
+///    its rest (relative), so that it keeps the direction it was drawn in. Copies of a sided chain
 ///    alternate, counting the limb that took it in step 1 as the first: the first copy takes
 ///    the other side's chain mirrored (it points the same way but moves in the opposite
 ///    phase), the next the chain itself, and so on, so that an octopus's extra arms swing in
 ///    both phases. The head has no other side: its copies all copy it.
-/// With one limb, or two pointing apart (more than 120°; a snake, a worm), every limb follows
-/// the mocap spine from above the hips to the head tip. A skeleton without limbs (an egg, a
+/// Tails follow relatively too. With one limb, or two pointing apart (more than 120°; a snake,
+/// a worm), every limb follows the mocap spine from above the hips to the head tip, relatively. A skeleton without limbs (an egg, a
 /// stone) gets an empty mapping. The root follows the hips whenever the mapping has a limb.
 ///
 /// Joints along a limb. A character joint at arc-length fraction t of its limb (its bone

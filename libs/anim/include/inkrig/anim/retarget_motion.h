@@ -66,10 +66,12 @@ std::optional<MotionClip> prepareMotionForRetarget(const MotionClip& clip,
 /// The method, per frame, from the root down (directions in the sketch frame: the mocap's axes
 /// converted by MotionChains::toSketch, flattened onto the sketch plane in Sketch mode):
 /// 1. the mapped mocap segment's direction d (MappedJoint: motionJoint → motionEndJoint,
-///    mirrored when asked) is carried into the character by the fixed rotation A that takes the
-///    segment's rest direction to the character bone's rest direction (x axis of its rest
-///    orientation): the target is A·d, so the bone's change from its rest is the mocap
-///    segment's change from its own rest, whatever the two rest poses (T-pose, A-pose, drawn);
+///    mirrored when asked) is the bone's target. A relative entry (MappedJoint::relative)
+///    carries it into the character first by the fixed rotation A that takes the segment's
+///    rest direction to the character bone's rest direction (x axis of its rest orientation):
+///    the target is A·d, so the bone's change from its rest is the mocap segment's change from
+///    its own rest, whatever the two rest poses. An absolute entry (A the identity) points the
+///    bone where the segment points, so the character takes the performer's pose;
 /// 2. the joint's rotation is the shortest arc that turns its x axis, under its parent's posed
 ///    frame, onto the target; a hinge keeps only the turn about its local z; both are then
 ///    clamped to the joint's limits (rig::clampToLimits' rule);
@@ -80,8 +82,8 @@ std::optional<MotionClip> prepareMotionForRetarget(const MotionClip& clip,
 ///
 /// Fails with EmptyInput when the clip has no frames, InvalidParameter when the clip or the
 /// skeleton breaks its invariants or a parameter is out of range. Entries naming unknown
-/// joints or segments of zero length (or, in Sketch mode, perpendicular to the sketch plane at
-/// rest) are skipped and noted in the tally. The keys are always finite.
+/// joints or segments of zero length (or, relative ones in Sketch mode, perpendicular to the
+/// sketch plane at rest) are skipped and noted in the tally. The keys are always finite.
 Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleton& skeleton,
                                       const MotionMapping& mapping,
                                       const RetargetParams& params = {});
