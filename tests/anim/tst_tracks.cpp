@@ -234,6 +234,37 @@ private slots:
         }
     }
 
+    void aLinearTrackMadeSmoothSamplesAsOneKeyedSmooth() {
+        // A track of Linear keys keeps no cubic data; making a key Smooth must build it.
+        const std::vector<double> angles{0.0, 0.9, 1.4, -0.3, 0.5};
+        RotationTrack linear, keyed;
+        std::vector<RotationKey> keys;
+        for (size_t i = 0; i < angles.size(); ++i)
+            keys.push_back({0.25 * i, aboutZ(angles[i]), Interpolation::Linear});
+        linear.assign(keys);
+        keys[2].interpolation = Interpolation::Smooth;
+        keyed.assign(keys);
+        linear.setInterpolation(2, Interpolation::Smooth);
+        QCOMPARE(QString::fromStdString(linear.validate()), QString());
+        for (int s = 0; s <= 40; ++s)
+            for (bool hinge : {false, true}) {
+                const double t = 0.025 * s;
+                QVERIFY(linear.sample(t, hinge).coeffs() == keyed.sample(t, hinge).coeffs());
+            }
+        TranslationTrack line;
+        std::vector<TranslationKey> points;
+        for (int i = 0; i < 4; ++i)
+            points.push_back({0.5 * i, Vector3d(i, i * i, 0), Interpolation::Linear});
+        line.assign(points);
+        points[1].interpolation = Interpolation::Smooth;
+        TranslationTrack curve;
+        curve.assign(points);
+        line.setInterpolation(1, Interpolation::Smooth);
+        QCOMPARE(QString::fromStdString(line.validate()), QString());
+        QCOMPARE(line.sample(0.75), curve.sample(0.75));
+        QVERIFY((line.sample(0.75) - Vector3d(1.5, 2.25, 0)).norm() < 1e-12);
+    }
+
     // ---- Clips
 
     void clipsLoopOrClamp() {

@@ -58,13 +58,20 @@ Quaternion slerpShorter(const Quaternion& a, const Quaternion& b, double u) {
 
 template <class T>
 void Track<T>::normalise() {
-    auto earlier = [](const Key<T>& a, const Key<T>& b) { return a.time < b.time; };
-    // Keys made in order (a retargeted clip, a bake) need neither the sort nor the copy.
-    if (!std::is_sorted(m_keys.begin(), m_keys.end(), earlier))
-        std::stable_sort(m_keys.begin(), m_keys.end(), earlier);
-    bool duplicates = false;
-    for (size_t i = 1; i < m_keys.size() && !duplicates; ++i)
-        duplicates = m_keys[i].time - m_keys[i - 1].time <= kSameTime;
+    // Keys made in order (a retargeted clip, a bake) need neither the sort nor the copy: one
+    // pass over the times finds both whether they are in order and whether any repeats.
+    bool sorted = true, duplicates = false;
+    for (size_t i = 1; i < m_keys.size(); ++i) {
+        sorted = sorted && !(m_keys[i].time < m_keys[i - 1].time);
+        duplicates = duplicates || m_keys[i].time - m_keys[i - 1].time <= kSameTime;
+    }
+    if (!sorted) {
+        std::stable_sort(m_keys.begin(), m_keys.end(),
+                         [](const Key<T>& a, const Key<T>& b) { return a.time < b.time; });
+        duplicates = false;
+        for (size_t i = 1; i < m_keys.size() && !duplicates; ++i)
+            duplicates = m_keys[i].time - m_keys[i - 1].time <= kSameTime;
+    }
     if (duplicates) {
         // Later duplicates win: keep the last of each run of equal times.
         std::vector<Key<T>> unique;
@@ -77,15 +84,47 @@ void Track<T>::normalise() {
         m_keys = std::move(unique);
     }
     const size_t n = m_keys.size();
-    m_tangents.assign(n, T{});
+    bool smooth = false;
     if constexpr (std::is_same_v<T, Quaternion>) {
+        // One pass: each key made a unit quaternion on the previous key's side, and the arc of
+        // the segment that ends at it (its angle's cosine, and 1 / its sine) for slerp.
+        m_arcs.resize(n);
         for (size_t i = 0; i < n; ++i) {
             Quaternion& q = m_keys[i].value;
             q.normalize();
             const bool flip = i == 0 ? q.w() < 0.0 : q.dot(m_keys[i - 1].value) < 0.0;
             if (flip)
                 q.coeffs() = -q.coeffs();
+            smooth = smooth || m_keys[i].interpolation == Interpolation::Smooth;
+            if (i == 0)
+                continue;
+            const double dot = std::clamp(m_keys[i - 1].value.dot(q), -1.0, 1.0);
+            const double theta = std::acos(dot);
+            // sin(acos(dot)) without the sine: the arc's sine from its cosine.
+            m_arcs[i - 1] = {dot, theta, theta > 1e-6 ? 1.0 / std::sqrt(1.0 - dot * dot) : 0.0};
         }
+        if (n > 0)
+            m_arcs[n - 1] = {1.0, 0.0, 0.0};
+    } else {
+        for (const Key<T>& key : m_keys)
+            smooth = smooth || key.interpolation == Interpolation::Smooth;
+    }
+    // Only Smooth segments read the cubic data: a track of Linear and Constant keys (a
+    // retargeted clip, a bake) goes without it until setInterpolation() makes a key Smooth.
+    if (smooth) {
+        buildCubics();
+    } else {
+        m_tangents.clear();
+        m_angles.clear();
+        m_slopes.clear();
+    }
+}
+
+template <class T>
+void Track<T>::buildCubics() {
+    const size_t n = m_keys.size();
+    m_tangents.assign(n, T{});
+    if constexpr (std::is_same_v<T, Quaternion>) {
         // Tangents of the cubic through the keys, on the quaternions' components (the keys are
         // on one side of each other, so this is the shorter way): Catmull-Rom for uneven times,
         // one-sided at the ends. The curve is normalised when sampled.
@@ -99,14 +138,6 @@ void Track<T>::normalise() {
                 : i + 1 == n ? secant(n - 2)
                              : Eigen::Vector4d(0.5 * (secant(i - 1) + secant(i)));
             m_tangents[i].coeffs() = tangent;
-        }
-        // Each segment's arc for slerp: its angle's cosine, and 1 / its sine.
-        m_arcs.assign(n, {1.0, 0.0, 0.0});
-        for (size_t i = 0; i + 1 < n; ++i) {
-            const double dot = std::clamp(m_keys[i].value.dot(m_keys[i + 1].value), -1.0, 1.0);
-            const double theta = std::acos(dot);
-            // sin(acos(dot)) without the sine: the arc's sine from its cosine.
-            m_arcs[i] = {dot, theta, theta > 1e-6 ? 1.0 / std::sqrt(1.0 - dot * dot) : 0.0};
         }
         // Hinge angles and their monotone (Fritsch–Butland) slopes: zero at a turning point, so
         // that no segment goes past its keys (and so past the joint's limits).
@@ -214,8 +245,11 @@ void Track<T>::scaleTime(double pivot, double factor) {
 
 template <class T>
 void Track<T>::setInterpolation(size_t index, Interpolation interpolation) {
-    if (index < m_keys.size())
-        m_keys[index].interpolation = interpolation;
+    if (index >= m_keys.size())
+        return;
+    m_keys[index].interpolation = interpolation;
+    if (interpolation == Interpolation::Smooth && m_tangents.size() != m_keys.size())
+        buildCubics();  // the track's first Smooth key
 }
 
 template <class T>
@@ -264,7 +298,14 @@ std::string Track<T>::validate() const {
                 return at + ": rotation is not on the shorter arc from the previous key";
         }
     }
-    if (m_tangents.size() != m_keys.size())
+    const bool smooth = std::any_of(m_keys.begin(), m_keys.end(), [](const Key<T>& key) {
+        return key.interpolation == Interpolation::Smooth;
+    });
+    bool cached = !smooth || m_tangents.size() == m_keys.size();
+    if constexpr (std::is_same_v<T, Quaternion>)
+        cached = cached && m_arcs.size() == m_keys.size() &&
+                 (!smooth || (m_angles.size() == m_keys.size() && m_slopes.size() == m_keys.size()));
+    if (!cached)
         return "the interpolation cache does not match the keys";
     return {};
 }

@@ -35,7 +35,9 @@ using TranslationKey = Key<Eigen::Vector3d>;
 /// 2. values are finite; rotations are unit quaternions (|q| = 1 within 1e-9) with w ≥ 0 for
 ///    the first key and each key on the same side as the previous one (q·p ≥ 0), so that
 ///    interpolation always takes the shorter arc;
-/// 3. the cached interpolation data (tangents, arcs, hinge angles) belongs to the keys.
+/// 3. the cached interpolation data belongs to the keys: rotations' arcs (for Linear segments)
+///    always; the cubic data (tangents, hinge angles and slopes) whenever any key is Smooth,
+///    as only Smooth segments read it (a track of Linear and Constant keys goes without).
 template <class T>
 class Track {
 public:
@@ -69,11 +71,13 @@ public:
     T sample(double time, bool hinge = false) const;
 
 private:
-    void normalise();  // sorts, merges duplicates, fixes signs, rebuilds the cache
+    void normalise();    // sorts, merges duplicates, fixes signs, rebuilds the cache
+    void buildCubics();  // the Smooth segments' cache, from the (normalised) keys
     std::vector<Key<T>> m_keys;
     struct Arc {
         double cosine, angle, inverseSine;  // of the segment from a key to the next
     };
+    // The cubic data is empty while no key is Smooth.
     std::vector<T> m_tangents;     // cubic tangents (a rotation's as 4 components)
     std::vector<Arc> m_arcs;       // rotations: each segment's arc, for slerp
     std::vector<double> m_angles;  // rotations: the angle about z of each key, in (−π, π]
