@@ -104,66 +104,146 @@ Half planarRotation(const detail::JointPlan& joint, double vx, double vy, bool& 
     return {w, z};
 }
 
-// One frame of a planar plan (RetargetPlan::planar): the same steps as the general loop in
-// retargetMotion(), with every rotation a turn about z.
-void retargetPlanarFrame(const detail::RetargetPlan& plan, const rig::Skeleton& skeleton,
-                         const std::vector<Quaterniond>& motionRotations,
-                         const std::vector<Vector3d>& positions, const RetargetParams& params,
-                         double time, std::vector<Half>& posed,
-                         std::vector<std::vector<RotationKey>>& keys, RetargetTally& tally) {
+// Frames are retargeted in blocks, joint by joint within a block: a frame's joints wait on
+// their parents, but the frames of a block are independent of each other.
+constexpr size_t kBlock = 16;
+
+// What a block of frames shares: the mocap's world rotations and positions (joint j of frame
+// first + b at [j · kBlock + b]), and where the keys go.
+struct Block {
+    size_t first = 0, count = 0;
+    double framesPerSecond = 30.0;
+    const std::vector<Quaterniond>* motionRotations = nullptr;
+    const std::vector<Vector3d>* positions = nullptr;
+    std::vector<std::vector<RotationKey>>* keys = nullptr;
+
+    const Vector3d& position(int joint, size_t b) const {
+        return (*positions)[size_t(joint) * kBlock + b];
+    }
+    const Quaterniond& motionRotation(int joint, size_t b) const {
+        return (*motionRotations)[size_t(joint) * kBlock + b];
+    }
+    double time(size_t b) const { return double(first + b) / framesPerSecond; }
+};
+
+// A block of a planar plan (RetargetPlan::planar): the same steps as retargetBlock(), with
+// every rotation a turn about z. `posed`: each joint's posed frame, joint j of frame b at
+// [j · kBlock + b].
+void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skeleton,
+                         const RetargetParams& params, const Block& block,
+                         std::vector<Half>& posed, RetargetTally& tally) {
     const double blendStart = 0.5 * params.flatThreshold, blendWidth = 0.5 * params.flatThreshold;
     const double fullWeight2 = params.flatThreshold * params.flatThreshold;
-    for (size_t j = 0; j < posed.size(); ++j) {
+    for (size_t j = 0; j < plan.joints.size(); ++j) {
         const detail::JointPlan& p = plan.joints[j];
         const int parent = skeleton.joints[j].parent;
-        Half rotation;
-        if (parent < 0) {
-            if (plan.rootMotionJoint >= 0) {
-                const Quaterniond turn = detail::rootTurn(
-                    plan, motionRotations[size_t(plan.rootMotionJoint)], p.restWorld);
-                rotation = {turn.w(), turn.z()};
-            }
-            posed[j] = times({p.restWorld.w(), p.restWorld.z()}, rotation);
-        } else {
-            const Half frame = times(posed[size_t(parent)], {p.restLocal.w(), p.restLocal.z()});
-            if (p.start >= 0) {
-                // The segment in the sketch frame; its flattened part decides the weight, with
-                // no square root unless the bone points at the viewer.
-                Vector3d d = plan.chains.toSketch *
-                             (positions[size_t(p.end)] - positions[size_t(p.start)]);
-                if (p.mirrored)
-                    d.x() = -d.x();
-                const double full2 = d.squaredNorm(), length2 = d.x() * d.x() + d.y() * d.y();
-                double weight = 1.0;
-                if (!(length2 >= fullWeight2 * full2))
-                    weight = full2 > 0.0 ? std::clamp((std::sqrt(length2 / full2) - blendStart) /
-                                                          blendWidth,
-                                                      0.0, 1.0)
-                                         : 0.0;
-                if (weight > 0.0) {
-                    const double inverse = 1.0 / std::sqrt(length2);
-                    const double tx = (p.alignCos * d.x() - p.alignSin * d.y()) * inverse;
-                    const double ty = (p.alignSin * d.x() + p.alignCos * d.y()) * inverse;
-                    // Full-angle cosine and sine of the frame, to carry the target into it.
-                    const double fc = frame.w * frame.w - frame.z * frame.z;
-                    const double fs = 2.0 * frame.w * frame.z;
-                    bool clamped = false;
-                    rotation = planarRotation(p, fc * tx + fs * ty, -fs * tx + fc * ty, clamped);
-                    tally.clampedSamples += clamped;
-                    if (weight < 1.0) {
-                        const Quaterniond q = Quaterniond::Identity().slerp(
-                            weight, Quaterniond(rotation.w, 0.0, 0.0, rotation.z));
-                        rotation = {q.w(), q.z()};
-                    }
+        Half* out = posed.data() + j * kBlock;
+        const Half* parentPosed = parent < 0 ? nullptr : posed.data() + size_t(parent) * kBlock;
+        std::vector<RotationKey>& keys = (*block.keys)[j];
+        for (size_t b = 0; b < block.count; ++b) {
+            Half rotation;
+            if (parent < 0) {
+                if (plan.rootMotionJoint >= 0) {
+                    const Quaterniond turn = detail::rootTurn(
+                        plan, block.motionRotation(plan.rootMotionJoint, b), p.restWorld);
+                    rotation = {turn.w(), turn.z()};
                 }
-                tally.heldSamples += weight < 1.0;
+                out[b] = times({p.restWorld.w(), p.restWorld.z()}, rotation);
+            } else {
+                const Half frame = times(parentPosed[b], {p.restLocal.w(), p.restLocal.z()});
+                if (p.start >= 0) {
+                    // The segment in the sketch frame; its flattened part decides the weight,
+                    // with no square root unless the bone points at the viewer.
+                    Vector3d d =
+                        plan.chains.toSketch * (block.position(p.end, b) - block.position(p.start, b));
+                    if (p.mirrored)
+                        d.x() = -d.x();
+                    const double full2 = d.squaredNorm(), length2 = d.x() * d.x() + d.y() * d.y();
+                    double weight = 1.0;
+                    if (!(length2 >= fullWeight2 * full2))
+                        weight = full2 > 0.0 ? std::clamp((std::sqrt(length2 / full2) - blendStart) /
+                                                              blendWidth,
+                                                          0.0, 1.0)
+                                             : 0.0;
+                    if (weight > 0.0) {
+                        const double inverse = 1.0 / std::sqrt(length2);
+                        const double tx = (p.alignCos * d.x() - p.alignSin * d.y()) * inverse;
+                        const double ty = (p.alignSin * d.x() + p.alignCos * d.y()) * inverse;
+                        // Full-angle cosine and sine of the frame, to carry the target into it.
+                        const double fc = frame.w * frame.w - frame.z * frame.z;
+                        const double fs = 2.0 * frame.w * frame.z;
+                        bool clamped = false;
+                        rotation =
+                            planarRotation(p, fc * tx + fs * ty, -fs * tx + fc * ty, clamped);
+                        tally.clampedSamples += clamped;
+                        if (weight < 1.0) {
+                            const Quaterniond q = Quaterniond::Identity().slerp(
+                                weight, Quaterniond(rotation.w, 0.0, 0.0, rotation.z));
+                            rotation = {q.w(), q.z()};
+                        }
+                    }
+                    tally.heldSamples += weight < 1.0;
+                }
+                out[b] = times(frame, rotation);
             }
-            posed[j] = times(frame, rotation);
+            Quaterniond key(rotation.w, 0.0, 0.0, rotation.z);
+            if (!key.coeffs().allFinite())
+                key = Quaterniond::Identity();
+            keys.push_back({block.time(b), key, Interpolation::Linear});
         }
-        Quaterniond key(rotation.w, 0.0, 0.0, rotation.z);
-        if (!key.coeffs().allFinite())
-            key = Quaterniond::Identity();
-        keys[j].push_back({time, key, Interpolation::Linear});
+    }
+}
+
+// A block of frames of any plan, from the root down (retargetMotion()'s method).
+void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skeleton,
+                   const RetargetParams& params, const Block& block,
+                   std::vector<Quaterniond>& posed, RetargetTally& tally) {
+    const double blendStart = 0.5 * params.flatThreshold, blendWidth = 0.5 * params.flatThreshold;
+    for (size_t j = 0; j < plan.joints.size(); ++j) {
+        const detail::JointPlan& p = plan.joints[j];
+        const int parent = skeleton.joints[j].parent;
+        Quaterniond* out = posed.data() + j * kBlock;
+        const Quaterniond* parentPosed =
+            parent < 0 ? nullptr : posed.data() + size_t(parent) * kBlock;
+        std::vector<RotationKey>& keys = (*block.keys)[j];
+        for (size_t b = 0; b < block.count; ++b) {
+            Quaterniond rotation = Quaterniond::Identity();
+            if (parent < 0) {
+                if (plan.rootMotionJoint >= 0)
+                    rotation = detail::rootTurn(
+                        plan, block.motionRotation(plan.rootMotionJoint, b), p.restWorld);
+                out[b] = p.restWorld * rotation;
+            } else {
+                const Quaterniond frame = parentPosed[b] * p.restLocal;
+                if (p.start >= 0) {
+                    // detail::segmentDirection(), on the block's positions.
+                    Vector3d d =
+                        plan.chains.toSketch * (block.position(p.end, b) - block.position(p.start, b));
+                    if (p.mirrored)
+                        d.x() = -d.x();
+                    const double full = d.norm();
+                    if (plan.flatten)
+                        d.z() = 0.0;
+                    const double length = plan.flatten ? d.norm() : full;
+                    const double weight =
+                        full > 0.0 ? std::clamp((length / full - blendStart) / blendWidth, 0.0, 1.0)
+                                   : 0.0;
+                    if (weight > 0.0) {
+                        const Vector3d local = frame.conjugate() * (p.align * (d / length));
+                        bool clamped = false;
+                        rotation = jointRotation(p, local, clamped);
+                        tally.clampedSamples += clamped;
+                        if (weight < 1.0)
+                            rotation = Quaterniond::Identity().slerp(weight, rotation);
+                    }
+                    tally.heldSamples += weight < 1.0;
+                }
+                out[b] = frame * rotation;
+            }
+            if (!rotation.coeffs().allFinite())
+                rotation = Quaterniond::Identity();
+            keys.push_back({block.time(b), rotation, Interpolation::Linear});
+        }
     }
 }
 
@@ -196,57 +276,33 @@ Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleto
     std::vector<Vector3d> rootPositions(frames);
     double ground = 1e300;
 
-    std::vector<Quaterniond> motionRotations, posed(joints);
-    std::vector<Half> planar(joints);
+    std::vector<Quaterniond> motionRotations;
     std::vector<Vector3d> positions;
-    const double blendStart = 0.5 * params.flatThreshold, blendWidth = 0.5 * params.flatThreshold;
+    std::vector<Quaterniond> posed(plan.planar ? 0 : joints * kBlock);
+    std::vector<Half> planar(plan.planar ? joints * kBlock : 0);
     const Vector3d up = plan.chains.up;
-    for (size_t f = 0; f < frames; ++f) {
-        detail::motionPositions(plan, clip, f, motionRotations, positions);
-        for (const Vector3d& p : positions)
-            ground = std::min(ground, p.dot(up));
-        rootPositions[f] = plan.rootMotionJoint >= 0 ? positions[size_t(plan.rootMotionJoint)]
-                                                     : Vector3d::Zero();
-        const double time = double(f) / fps;
-        if (plan.planar) {
-            retargetPlanarFrame(plan, skeleton, motionRotations, positions, params, time, planar,
-                                keys, tally);
-            continue;
-        }
-        for (size_t j = 0; j < joints; ++j) {
-            const detail::JointPlan& p = plan.joints[j];
-            const int parent = skeleton.joints[j].parent;
-            Quaterniond rotation = Quaterniond::Identity();
-            if (parent < 0) {
-                if (plan.rootMotionJoint >= 0)
-                    rotation = detail::rootTurn(
-                        plan, motionRotations[size_t(plan.rootMotionJoint)], p.restWorld);
-                posed[j] = p.restWorld * rotation;
-            } else {
-                const Quaterniond frame = posed[size_t(parent)] * p.restLocal;
-                if (p.start >= 0) {
-                    double full = 0.0;
-                    const Vector3d d = detail::segmentDirection(plan, p, positions, &full);
-                    const double length = d.norm();
-                    const double weight =
-                        full > 0.0 ? std::clamp((length / full - blendStart) / blendWidth, 0.0, 1.0)
-                                   : 0.0;
-                    if (weight > 0.0) {
-                        const Vector3d local = frame.conjugate() * (p.align * (d / length));
-                        bool clamped = false;
-                        rotation = jointRotation(p, local, clamped);
-                        tally.clampedSamples += clamped;
-                        if (weight < 1.0)
-                            rotation = Quaterniond::Identity().slerp(weight, rotation);
-                    }
-                    tally.heldSamples += weight < 1.0;
-                }
-                posed[j] = frame * rotation;
-            }
-            if (!rotation.coeffs().allFinite())
-                rotation = Quaterniond::Identity();
-            keys[j].push_back({time, rotation, Interpolation::Linear});
-        }
+    const size_t motionJoints = clip.joints.size();
+    Block block;
+    block.framesPerSecond = fps;
+    block.motionRotations = &motionRotations;
+    block.positions = &positions;
+    block.keys = &keys;
+    for (size_t first = 0; first < frames; first += kBlock) {
+        block.first = first;
+        block.count = std::min(kBlock, frames - first);
+        detail::motionPositionsBlock(plan, clip, first, block.count, kBlock, motionRotations,
+                                     positions);
+        for (size_t m = 0; m < motionJoints; ++m)
+            for (size_t b = 0; b < block.count; ++b)
+                ground = std::min(ground, positions[m * kBlock + b].dot(up));
+        for (size_t b = 0; b < block.count; ++b)
+            rootPositions[first + b] = plan.rootMotionJoint >= 0
+                                           ? block.position(plan.rootMotionJoint, b)
+                                           : Vector3d::Zero();
+        if (plan.planar)
+            retargetPlanarBlock(plan, skeleton, params, block, planar, tally);
+        else
+            retargetBlock(plan, skeleton, params, block, posed, tally);
     }
     for (size_t j = 0; j < joints; ++j)
         result.clip.rotations[j].assign(std::move(keys[j]));

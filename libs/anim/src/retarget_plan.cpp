@@ -51,6 +51,31 @@ void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t fr
     }
 }
 
+void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size_t first,
+                          size_t count, size_t stride, std::vector<Quaterniond>& rotations,
+                          std::vector<Vector3d>& positions) {
+    const size_t n = clip.joints.size();
+    rotations.resize(n * stride);
+    positions.resize(n * stride);
+    // Frame by frame, reading the clip in order; the block's scratch stays in the cache.
+    for (size_t b = 0; b < count; ++b) {
+        const Quaterniond* r = clip.rotations.data() + (first + b) * n;
+        const Vector3d* t = clip.translations.data() + (first + b) * n;
+        for (size_t j = 0; j < n; ++j) {
+            const int parent = plan.motionParents[j];
+            if (parent < 0) {
+                rotations[j * stride + b] = r[j];
+                positions[j * stride + b] = t[j];
+                continue;
+            }
+            const Quaterniond& parentRotation = rotations[size_t(parent) * stride + b];
+            positions[j * stride + b] = positions[size_t(parent) * stride + b] + parentRotation * t[j];
+            if (plan.motionRotationNeeded[j])
+                rotations[j * stride + b] = parentRotation * r[j];
+        }
+    }
+}
+
 Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
                           const std::vector<Vector3d>& positions, double* full) {
     Vector3d d = plan.chains.toSketch * (positions[size_t(joint.end)] - positions[size_t(joint.start)]);
@@ -178,6 +203,13 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         seen[j] = true;
         ++plan.mapped;
     }
+
+    plan.motionRotationNeeded.assign(clip.joints.size(), false);
+    for (size_t j = 0; j < clip.joints.size(); ++j)
+        if (plan.motionParents[j] >= 0)
+            plan.motionRotationNeeded[size_t(plan.motionParents[j])] = true;
+    if (plan.rootMotionJoint >= 0)
+        plan.motionRotationNeeded[size_t(plan.rootMotionJoint)] = true;
 
     auto aboutZ = [](const Quaterniond& q) {
         return std::abs(q.x()) < 1e-12 && std::abs(q.y()) < 1e-12;

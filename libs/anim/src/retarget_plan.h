@@ -37,6 +37,9 @@ struct RetargetPlan {
     bool planar = false;
     std::vector<JointPlan> joints;  // one per character joint
     std::vector<int> motionParents;
+    // The mocap joints whose world rotation a frame needs: those with children, and the joint
+    // the root follows.
+    std::vector<bool> motionRotationNeeded;
     int rootMotionJoint = -1;  // the mocap joint the root follows, -1: the root stays
     double rootScale = 0.0;
     double restRootHeight = 0.0;  // mocap rest: root height above the lowest joint, file units
@@ -54,6 +57,12 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
 void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t frame,
                      std::vector<Eigen::Quaterniond>& rotations,
                      std::vector<Eigen::Vector3d>& positions);
+
+// motionPositions() for the `count` ≤ `stride` frames from `first`, joint by joint: joint j of
+// frame first + b at [j · stride + b]. World rotations only where motionRotationNeeded.
+void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size_t first,
+                          size_t count, size_t stride, std::vector<Eigen::Quaterniond>& rotations,
+                          std::vector<Eigen::Vector3d>& positions);
 
 // A mapped joint's mocap segment in the sketch frame (mirrored, flattened as planned), not
 // normalised; `full` receives the unflattened length.
