@@ -12,28 +12,30 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-// The rotation that turns x onto the unit vector v, within the joint's limits, by
-// rig::clampToLimits' rule: a hinge keeps its turn about z, clamped; a ball swings (no twist),
-// its swing angle clamped to the cone. Half-angle quaternions throughout: no trigonometry.
-Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, bool& clamped) {
+// The rotation that turns x onto the direction of v (of length `length` > 0), within the
+// joint's limits, by rig::clampToLimits' rule: a hinge keeps its turn about z, clamped; a ball
+// swings (no twist), its swing angle clamped to the cone. Half-angle quaternions throughout: no
+// trigonometry, and v is not normalised first (each result is normalised once).
+Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, double length,
+                          bool& clamped) {
     clamped = false;
     if (joint.hinge) {
-        // The turn about z that takes x to (v.x, v.y): (1 + cos, sin) normalised is its half
-        // angle; within (−π, π], its angle grows with z / w.
+        // The turn about z that takes x to (v.x, v.y): (|(v.x, v.y)| + v.x, v.y) normalised is
+        // its half angle; within (−π, π], its angle grows with z / w.
         const double c = v.x(), s = v.y();
         const double n = std::sqrt(c * c + s * s);
-        if (n < 1e-12)
+        if (n < 1e-12 * length)
             return Quaterniond::Identity();
-        double w = 1.0 + c / n, z = s / n;
-        if (w < 1e-12) {  // straight back: a half turn, past either limit
+        double w = n + c, z = s;
+        if (w < 1e-12 * n) {  // straight back: a half turn, past either limit
             clamped = true;
             return std::abs(joint.limits.maxAngle) >= std::abs(joint.limits.minAngle)
                        ? joint.maxTurn
                        : joint.minTurn;
         }
-        const double norm = std::sqrt(w * w + z * z);
-        w /= norm;
-        z /= norm;
+        const double inverse = 1.0 / std::sqrt(w * w + z * z);
+        w *= inverse;
+        z *= inverse;
         if (z * joint.maxTurn.w() > w * joint.maxTurn.z()) {
             clamped = true;
             return joint.maxTurn;
@@ -45,16 +47,18 @@ Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, boo
         return Quaterniond(w, 0.0, 0.0, z);
     }
     // Swing about x × v = (0, −v.z, v.y).
-    const double s = std::sqrt(v.y() * v.y() + v.z() * v.z());
-    if (v.x() < joint.cosSwing) {
+    if (v.x() < joint.cosSwing * length) {
         clamped = true;
-        if (s < 1e-12)  // straight back: swing about z
+        const double s = std::sqrt(v.y() * v.y() + v.z() * v.z());
+        if (s < 1e-12 * length)  // straight back: swing about z
             return Quaterniond(joint.cosHalfSwing, 0.0, 0.0, joint.sinHalfSwing);
         const double k = joint.sinHalfSwing / s;
         return Quaterniond(joint.cosHalfSwing, 0.0, -v.z() * k, v.y() * k);
     }
-    const Quaterniond q(1.0 + v.x(), 0.0, -v.z(), v.y());
-    return q.coeffs().squaredNorm() > 1e-24 ? q.normalized() : Quaterniond::Identity();
+    const Quaterniond q(length + v.x(), 0.0, -v.z(), v.y());
+    const double norm2 = q.coeffs().squaredNorm();
+    return norm2 > 1e-24 * length * length ? Quaterniond(q.coeffs() * (1.0 / std::sqrt(norm2)))
+                                           : Quaterniond::Identity();
 }
 
 // A turn about z as the unit complex number cos(θ/2) + i sin(θ/2): the quaternion's w and z.
@@ -225,13 +229,16 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
                     if (plan.flatten)
                         d.z() = 0.0;
                     const double length = plan.flatten ? d.norm() : full;
-                    const double weight =
-                        full > 0.0 ? std::clamp((length / full - blendStart) / blendWidth, 0.0, 1.0)
-                                   : 0.0;
+                    // Unflattened, length / full is 1 (unless full overflowed): full weight.
+                    double weight = full > 0.0 ? 1.0 : 0.0;
+                    if (plan.flatten || !std::isfinite(full))
+                        weight = full > 0.0 ? std::clamp((length / full - blendStart) / blendWidth,
+                                                         0.0, 1.0)
+                                            : 0.0;
                     if (weight > 0.0) {
-                        const Vector3d local = frame.conjugate() * (p.align * (d / length));
+                        const Vector3d local = frame.conjugate() * (p.align * d);
                         bool clamped = false;
-                        rotation = jointRotation(p, local, clamped);
+                        rotation = jointRotation(p, local, length, clamped);
                         tally.clampedSamples += clamped;
                         if (weight < 1.0)
                             rotation = Quaterniond::Identity().slerp(weight, rotation);
