@@ -42,6 +42,41 @@ struct Hermite {
     }
 };
 
+// A key made a unit quaternion. Keys made by code are unit to within rounding: there
+// 1/√(1 + e) = 1 − e/2 + 3e²/8 (the next term is below 1e-24), with no root or division.
+void normalizeKey(Quaternion& q) {
+    const double e = q.squaredNorm() - 1.0;
+    if (std::abs(e) < 1e-8)
+        q.coeffs() *= 1.0 - e * (0.5 - 0.375 * e);
+    else
+        q.normalize();
+}
+
+// Linear interpolation data of the segment from the unit quaternion a to b (on its side).
+struct ArcData {
+    double cosine, angle, inverseSine;
+};
+ArcData arcBetween(const Quaternion& a, const Quaternion& b) {
+    const double dot = std::clamp(a.dot(b), -1.0, 1.0);
+    // A short arc (a key every frame) from its chord, x = sin(θ/2) = |b − a| / 2, which is also
+    // more accurate there than acos(a·b): for θ < 0.1, θ = 2 asin x and sin θ = 2x √(1 − x²) by
+    // series in x² to rounding, in Estrin's form (short dependency chains, so that the keys'
+    // arcs overlap).
+    const double x2 = 0.25 * (b.coeffs() - a.coeffs()).squaredNorm();
+    if (x2 < 0.0025) {
+        const double x = std::sqrt(x2), y2 = x2 * x2, y4 = y2 * y2;
+        const double asinOverX = (1.0 + x2 * (1.0 / 6)) + y2 * (3.0 / 40 + x2 * (5.0 / 112)) +
+                                 y4 * (35.0 / 1152 + x2 * (63.0 / 2816));
+        const double cosHalf = (1.0 - x2 * 0.5) - y2 * (1.0 / 8 + x2 * (1.0 / 16)) -
+                               y4 * (5.0 / 128 + x2 * (7.0 / 256));
+        const double theta = 2.0 * x * asinOverX;
+        return {dot, theta, theta > 1e-6 ? 1.0 / (2.0 * x * cosHalf) : 0.0};
+    }
+    const double theta = std::acos(dot);
+    // sin(acos(dot)) without the sine: the arc's sine from its cosine.
+    return {dot, theta, theta > 1e-6 ? 1.0 / std::sqrt(1.0 - dot * dot) : 0.0};
+}
+
 template <class T>
 bool finite(const T& value) {
     if constexpr (std::is_same_v<T, Quaternion>)
@@ -91,17 +126,15 @@ void Track<T>::normalise() {
         m_arcs.resize(n);
         for (size_t i = 0; i < n; ++i) {
             Quaternion& q = m_keys[i].value;
-            q.normalize();
+            normalizeKey(q);
             const bool flip = i == 0 ? q.w() < 0.0 : q.dot(m_keys[i - 1].value) < 0.0;
             if (flip)
                 q.coeffs() = -q.coeffs();
             smooth = smooth || m_keys[i].interpolation == Interpolation::Smooth;
             if (i == 0)
                 continue;
-            const double dot = std::clamp(m_keys[i - 1].value.dot(q), -1.0, 1.0);
-            const double theta = std::acos(dot);
-            // sin(acos(dot)) without the sine: the arc's sine from its cosine.
-            m_arcs[i - 1] = {dot, theta, theta > 1e-6 ? 1.0 / std::sqrt(1.0 - dot * dot) : 0.0};
+            const ArcData arc = arcBetween(m_keys[i - 1].value, q);
+            m_arcs[i - 1] = {arc.cosine, arc.angle, arc.inverseSine};
         }
         if (n > 0)
             m_arcs[n - 1] = {1.0, 0.0, 0.0};
