@@ -70,11 +70,13 @@ Half times(Half a, Half b) {
     return {a.w * b.w - a.z * b.z, a.w * b.z + a.z * b.w};
 }
 
-// jointRotation() for a unit vector (vx, vy) in the joint's xy plane: a turn about z, as a Half.
-Half planarRotation(const detail::JointPlan& joint, double vx, double vy, bool& clamped) {
+// jointRotation() for a vector (vx, vy) of length `length` > 0 in the joint's xy plane: a
+// turn about z, as a Half.
+Half planarRotation(const detail::JointPlan& joint, double vx, double vy, double length,
+                    bool& clamped) {
     clamped = false;
-    double w = 1.0 + vx, z = vy;
-    if (w < 1e-12) {  // straight back: a half turn, past any limit below π
+    double w = length + vx, z = vy;
+    if (w < 1e-12 * length) {  // straight back: a half turn, past any limit below π
         if (joint.hinge) {
             clamped = true;
             const Quaterniond& limit = std::abs(joint.limits.maxAngle) >=
@@ -101,11 +103,19 @@ Half planarRotation(const detail::JointPlan& joint, double vx, double vy, bool& 
             clamped = true;
             return {joint.minTurn.w(), joint.minTurn.z()};
         }
-    } else if (vx < joint.cosSwing) {
+    } else if (vx < joint.cosSwing * length) {
         clamped = true;
         return {joint.cosHalfSwing, z >= 0.0 ? joint.sinHalfSwing : -joint.sinHalfSwing};
     }
     return {w, z};
+}
+
+// The slerp from the identity to the unit turn r by `weight` in [0, 1] (as Eigen's, on the
+// shorter arc), for a turn about z: the turn by weight · its angle.
+Half planarBlend(Half r, double weight) {
+    const double angle = weight * std::atan2(std::abs(r.z), std::abs(r.w));
+    const double s = std::sin(angle);
+    return {std::cos(angle), r.z * r.w < 0.0 ? -s : s};
 }
 
 // Frames are retargeted in blocks, joint by joint within a block: a frame's joints wait on
@@ -170,21 +180,19 @@ void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& 
                                                           0.0, 1.0)
                                              : 0.0;
                     if (weight > 0.0) {
-                        const double inverse = 1.0 / std::sqrt(length2);
-                        const double tx = (p.alignCos * d.x() - p.alignSin * d.y()) * inverse;
-                        const double ty = (p.alignSin * d.x() + p.alignCos * d.y()) * inverse;
+                        // The target, not normalised (its length's root is off the chain).
+                        const double length = std::sqrt(length2);
+                        const double tx = p.alignCos * d.x() - p.alignSin * d.y();
+                        const double ty = p.alignSin * d.x() + p.alignCos * d.y();
                         // Full-angle cosine and sine of the frame, to carry the target into it.
                         const double fc = frame.w * frame.w - frame.z * frame.z;
                         const double fs = 2.0 * frame.w * frame.z;
                         bool clamped = false;
-                        rotation =
-                            planarRotation(p, fc * tx + fs * ty, -fs * tx + fc * ty, clamped);
+                        rotation = planarRotation(p, fc * tx + fs * ty, -fs * tx + fc * ty,
+                                                  length, clamped);
                         tally.clampedSamples += clamped;
-                        if (weight < 1.0) {
-                            const Quaterniond q = Quaterniond::Identity().slerp(
-                                weight, Quaterniond(rotation.w, 0.0, 0.0, rotation.z));
-                            rotation = {q.w(), q.z()};
-                        }
+                        if (weight < 1.0)
+                            rotation = planarBlend(rotation, weight);
                     }
                     tally.heldSamples += weight < 1.0;
                 }
