@@ -227,7 +227,22 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
                 out[b] = p.restWorld * rotation;
             } else {
                 const Quaterniond frame = parentPosed[b] * p.restLocal;
-                if (p.start >= 0) {
+                if (p.start >= 0 && !plan.flatten) {
+                    // Unflattened, the target is the segment turned by one matrix, and as long:
+                    // full weight (unless its length overflowed).
+                    const Vector3d target =
+                        p.segmentToTarget * (block.position(p.end, b) - block.position(p.start, b));
+                    const double full = target.norm();
+                    double weight = full > 0.0 ? 1.0 : 0.0;
+                    if (!std::isfinite(full))
+                        weight = std::clamp((full / full - blendStart) / blendWidth, 0.0, 1.0);
+                    if (weight > 0.0) {
+                        bool clamped = false;
+                        rotation = jointRotation(p, frame.conjugate() * target, full, clamped);
+                        tally.clampedSamples += clamped;
+                    }
+                    tally.heldSamples += weight < 1.0;
+                } else if (p.start >= 0) {
                     // detail::segmentDirection(), on the block's positions.
                     Vector3d d =
                         plan.chains.toSketch * (block.position(p.end, b) - block.position(p.start, b));
