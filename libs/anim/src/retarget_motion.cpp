@@ -227,41 +227,38 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
                 out[b] = p.restWorld * rotation;
             } else {
                 const Quaterniond frame = parentPosed[b] * p.restLocal;
-                if (p.start >= 0 && !plan.flatten) {
-                    // Unflattened, the target is the segment turned by one matrix, and as long:
-                    // full weight (unless its length overflowed).
-                    const Vector3d target =
-                        p.segmentToTarget * (block.position(p.end, b) - block.position(p.start, b));
-                    const double full = target.norm();
-                    double weight = full > 0.0 ? 1.0 : 0.0;
-                    if (!std::isfinite(full))
-                        weight = std::clamp((full / full - blendStart) / blendWidth, 0.0, 1.0);
-                    if (weight > 0.0) {
-                        bool clamped = false;
-                        rotation = jointRotation(p, frame.conjugate() * target, full, clamped);
-                        tally.clampedSamples += clamped;
-                    }
-                    tally.heldSamples += weight < 1.0;
-                } else if (p.start >= 0) {
-                    // detail::segmentDirection(), on the block's positions.
-                    Vector3d d =
-                        plan.chains.toSketch * (block.position(p.end, b) - block.position(p.start, b));
-                    if (p.mirrored)
-                        d.x() = -d.x();
-                    const double full = d.norm();
-                    if (plan.flatten)
+                if (p.start >= 0) {
+                    // The target (the segment aligned, in the sketch frame), its length, and
+                    // its weight.
+                    Vector3d target;
+                    double length = 0.0, weight = 0.0;
+                    if (!plan.flatten) {
+                        // Unflattened, the segment goes to its target by one matrix, and the
+                        // target is as long: full weight (unless the length overflowed).
+                        target = p.segmentToTarget *
+                                 (block.position(p.end, b) - block.position(p.start, b));
+                        length = target.norm();
+                        weight = length > 0.0 ? 1.0 : 0.0;
+                        if (!std::isfinite(length))
+                            weight =
+                                std::clamp((length / length - blendStart) / blendWidth, 0.0, 1.0);
+                    } else {
+                        // detail::segmentDirection(), on the block's positions.
+                        Vector3d d = plan.chains.toSketch *
+                                     (block.position(p.end, b) - block.position(p.start, b));
+                        if (p.mirrored)
+                            d.x() = -d.x();
+                        const double full = d.norm();
                         d.z() = 0.0;
-                    const double length = plan.flatten ? d.norm() : full;
-                    // Unflattened, length / full is 1 (unless full overflowed): full weight.
-                    double weight = full > 0.0 ? 1.0 : 0.0;
-                    if (plan.flatten || !std::isfinite(full))
+                        length = d.norm();
                         weight = full > 0.0 ? std::clamp((length / full - blendStart) / blendWidth,
                                                          0.0, 1.0)
                                             : 0.0;
+                        target = p.align * d;
+                    }
                     if (weight > 0.0) {
-                        const Vector3d local = frame.conjugate() * (p.align * d);
                         bool clamped = false;
-                        rotation = jointRotation(p, local, length, clamped);
+                        rotation = jointRotation(p, frame.conjugate() * target, length, clamped);
                         tally.clampedSamples += clamped;
                         if (weight < 1.0)
                             rotation = Quaterniond::Identity().slerp(weight, rotation);
