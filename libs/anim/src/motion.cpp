@@ -26,11 +26,12 @@ std::string MotionClip::validate() const {
         return "the frame rate must be finite and > 0";
     if (rotations.size() % joints.size() != 0 || translations.size() != rotations.size())
         return "rotations and translations must hold frames × joints entries";
+    // One comparison a rotation: a NaN or infinite component fails it too.
     for (const Eigen::Quaterniond& q : rotations)
-        if (!q.coeffs().allFinite() || std::abs(q.squaredNorm() - 1.0) > 1e-6)
+        if (!(std::abs(q.squaredNorm() - 1.0) <= 1e-6))
             return "a rotation is not a finite unit quaternion";
     for (const Eigen::Vector3d& t : translations)
-        if (!t.allFinite())
+        if (!(std::isfinite(t.x()) && std::isfinite(t.y()) && std::isfinite(t.z())))
             return "a translation is not finite";
     return {};
 }

@@ -92,11 +92,18 @@ Quaternion slerpShorter(const Quaternion& a, const Quaternion& b, double u) {
 }
 
 template <class T>
-void Track<T>::normalise() {
+void Track<T>::normalise(bool clampTimes) {
     // Keys made in order (a retargeted clip, a bake) need neither the sort nor the copy: one
-    // pass over the times finds both whether they are in order and whether any repeats.
+    // pass over the times (clamping them first if asked) finds both whether they are in order
+    // and whether any repeats.
     bool sorted = true, duplicates = false;
-    for (size_t i = 1; i < m_keys.size(); ++i) {
+    for (size_t i = 0; i < m_keys.size(); ++i) {
+        if (clampTimes) {
+            double& time = m_keys[i].time;
+            time = std::isfinite(time) ? std::max(time, 0.0) : 0.0;
+        }
+        if (i == 0)
+            continue;
         sorted = sorted && !(m_keys[i].time < m_keys[i - 1].time);
         duplicates = duplicates || m_keys[i].time - m_keys[i - 1].time <= kSameTime;
     }
@@ -308,9 +315,7 @@ void Track<T>::paste(std::span<const Key<T>> keys, double time) {
 template <class T>
 void Track<T>::assign(std::vector<Key<T>> keys) {
     m_keys = std::move(keys);
-    for (Key<T>& key : m_keys)
-        key.time = std::isfinite(key.time) ? std::max(key.time, 0.0) : 0.0;
-    normalise();
+    normalise(true);
 }
 
 template <class T>

@@ -71,7 +71,9 @@ public:
     T sample(double time, bool hinge = false) const;
 
 private:
-    void normalise();    // sorts, merges duplicates, fixes signs, rebuilds the cache
+    // Sorts, merges duplicates, fixes signs, rebuilds the cache; `clampTimes`: first makes
+    // every time finite and ≥ 0 (non-finite ones 0).
+    void normalise(bool clampTimes = false);
     void buildCubics();  // the Smooth segments' cache, from the (normalised) keys
     std::vector<Key<T>> m_keys;
     struct Arc {
