@@ -12,30 +12,29 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-// The rotation that turns x onto the direction of v (of length `length` > 0), within the
-// joint's limits, by rig::clampToLimits' rule: a hinge keeps its turn about z, clamped; a ball
-// swings (no twist), its swing angle clamped to the cone. Half-angle quaternions throughout: no
-// trigonometry, and v is not normalised first (each result is normalised once).
-Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, double length,
-                          bool& clamped) {
+// The rotation that turns x onto the unit vector v, within the joint's limits, by
+// rig::clampToLimits' rule: a hinge keeps its turn about z, clamped; a ball swings (no twist),
+// its swing angle clamped to the cone. Half-angle quaternions throughout: no trigonometry.
+// (Its arithmetic is kept as it was, to the last bit: saved projects hold its keys.)
+Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, bool& clamped) {
     clamped = false;
     if (joint.hinge) {
-        // The turn about z that takes x to (v.x, v.y): (|(v.x, v.y)| + v.x, v.y) normalised is
-        // its half angle; within (−π, π], its angle grows with z / w.
+        // The turn about z that takes x to (v.x, v.y): (1 + cos, sin) normalised is its half
+        // angle; within (−π, π], its angle grows with z / w.
         const double c = v.x(), s = v.y();
         const double n = std::sqrt(c * c + s * s);
-        if (n < 1e-12 * length)
+        if (n < 1e-12)
             return Quaterniond::Identity();
-        double w = n + c, z = s;
-        if (w < 1e-12 * n) {  // straight back: a half turn, past either limit
+        double w = 1.0 + c / n, z = s / n;
+        if (w < 1e-12) {  // straight back: a half turn, past either limit
             clamped = true;
             return std::abs(joint.limits.maxAngle) >= std::abs(joint.limits.minAngle)
                        ? joint.maxTurn
                        : joint.minTurn;
         }
-        const double inverse = 1.0 / std::sqrt(w * w + z * z);
-        w *= inverse;
-        z *= inverse;
+        const double norm = std::sqrt(w * w + z * z);
+        w /= norm;
+        z /= norm;
         if (z * joint.maxTurn.w() > w * joint.maxTurn.z()) {
             clamped = true;
             return joint.maxTurn;
@@ -47,18 +46,16 @@ Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, dou
         return Quaterniond(w, 0.0, 0.0, z);
     }
     // Swing about x × v = (0, −v.z, v.y).
-    if (v.x() < joint.cosSwing * length) {
+    if (v.x() < joint.cosSwing) {
         clamped = true;
-        const double s = std::sqrt(v.y() * v.y() + v.z() * v.z());
-        if (s < 1e-12 * length)  // straight back: swing about z
+        const double s = std::sqrt(v.y() * v.y() + v.z() * v.z());  // only clamped swings
+        if (s < 1e-12)  // straight back: swing about z
             return Quaterniond(joint.cosHalfSwing, 0.0, 0.0, joint.sinHalfSwing);
         const double k = joint.sinHalfSwing / s;
         return Quaterniond(joint.cosHalfSwing, 0.0, -v.z() * k, v.y() * k);
     }
-    const Quaterniond q(length + v.x(), 0.0, -v.z(), v.y());
-    const double norm2 = q.coeffs().squaredNorm();
-    return norm2 > 1e-24 * length * length ? Quaterniond(q.coeffs() * (1.0 / std::sqrt(norm2)))
-                                           : Quaterniond::Identity();
+    const Quaterniond q(1.0 + v.x(), 0.0, -v.z(), v.y());
+    return q.coeffs().squaredNorm() > 1e-24 ? q.normalized() : Quaterniond::Identity();
 }
 
 // A turn about z as the unit complex number cos(θ/2) + i sin(θ/2): the quaternion's w and z.
@@ -228,37 +225,26 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
             } else {
                 const Quaterniond frame = parentPosed[b] * p.restLocal;
                 if (p.start >= 0) {
-                    // The target (the segment aligned, in the sketch frame), its length, and
-                    // its weight.
-                    Vector3d target;
-                    double length = 0.0, weight = 0.0;
-                    if (!plan.flatten) {
-                        // Unflattened, the segment goes to its target by one matrix, and the
-                        // target is as long: full weight (unless the length overflowed).
-                        target = p.segmentToTarget *
+                    // detail::segmentDirection(), on the block's positions.
+                    Vector3d d = plan.chains.toSketch *
                                  (block.position(p.end, b) - block.position(p.start, b));
-                        length = target.norm();
-                        weight = length > 0.0 ? 1.0 : 0.0;
-                        if (!std::isfinite(length))
-                            weight =
-                                std::clamp((length / length - blendStart) / blendWidth, 0.0, 1.0);
-                    } else {
-                        // detail::segmentDirection(), on the block's positions.
-                        Vector3d d = plan.chains.toSketch *
-                                     (block.position(p.end, b) - block.position(p.start, b));
-                        if (p.mirrored)
-                            d.x() = -d.x();
-                        const double full = d.norm();
+                    if (p.mirrored)
+                        d.x() = -d.x();
+                    const double full = d.norm();
+                    if (plan.flatten)
                         d.z() = 0.0;
-                        length = d.norm();
+                    const double length = plan.flatten ? d.norm() : full;
+                    // Unflattened, length / full is exactly 1 (unless full overflowed) and
+                    // (1 − blendStart) / blendWidth ≥ 1: full weight, without the divisions.
+                    double weight = full > 0.0 ? 1.0 : 0.0;
+                    if (plan.flatten || !std::isfinite(full))
                         weight = full > 0.0 ? std::clamp((length / full - blendStart) / blendWidth,
                                                          0.0, 1.0)
                                             : 0.0;
-                        target = p.align * d;
-                    }
                     if (weight > 0.0) {
+                        const Vector3d local = frame.conjugate() * (p.align * (d / length));
                         bool clamped = false;
-                        rotation = jointRotation(p, frame.conjugate() * target, length, clamped);
+                        rotation = jointRotation(p, local, clamped);
                         tally.clampedSamples += clamped;
                         if (weight < 1.0)
                             rotation = Quaterniond::Identity().slerp(weight, rotation);

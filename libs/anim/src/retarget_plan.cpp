@@ -200,10 +200,6 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         p.align = turnBetween(d.normalized(), bone.normalized(), plan.flatten);
         p.alignCos = p.align.w() * p.align.w() - p.align.z() * p.align.z();
         p.alignSin = 2.0 * p.align.w() * p.align.z();
-        Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity();
-        if (p.mirrored)
-            mirror(0, 0) = -1.0;
-        p.segmentToTarget = p.align.toRotationMatrix() * mirror * plan.chains.toSketch;
         seen[j] = true;
         ++plan.mapped;
     }

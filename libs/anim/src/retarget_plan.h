@@ -26,8 +26,6 @@ struct JointPlan {
     Eigen::Quaterniond maxTurn = Eigen::Quaterniond::Identity();
     double cosSwing = 1.0, cosHalfSwing = 1.0, sinHalfSwing = 0.0;
     double alignCos = 1.0, alignSin = 0.0;  // planar plans: the alignment's full angle
-    // Unflattened plans: a mocap segment (file axes) straight to its target, A · mirror · toSketch.
-    Eigen::Matrix3d segmentToTarget = Eigen::Matrix3d::Identity();
 };
 
 struct RetargetPlan {

@@ -42,16 +42,6 @@ struct Hermite {
     }
 };
 
-// A key made a unit quaternion. Keys made by code are unit to within rounding: there
-// 1/√(1 + e) = 1 − e/2 + 3e²/8 (the next term is below 1e-24), with no root or division.
-void normalizeKey(Quaternion& q) {
-    const double e = q.squaredNorm() - 1.0;
-    if (std::abs(e) < 1e-8)
-        q.coeffs() *= 1.0 - e * (0.5 - 0.375 * e);
-    else
-        q.normalize();
-}
-
 // Linear interpolation data of the segment from the unit quaternion a to b (on its side).
 struct ArcData {
     double cosine, angle, inverseSine;
@@ -133,7 +123,7 @@ void Track<T>::normalise(bool clampTimes) {
         m_arcs.resize(n);
         for (size_t i = 0; i < n; ++i) {
             Quaternion& q = m_keys[i].value;
-            normalizeKey(q);
+            q.normalize();
             const bool flip = i == 0 ? q.w() < 0.0 : q.dot(m_keys[i - 1].value) < 0.0;
             if (flip)
                 q.coeffs() = -q.coeffs();
