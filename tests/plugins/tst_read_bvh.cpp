@@ -1,6 +1,7 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <random>
@@ -13,6 +14,7 @@
 #include <assimp/Importer.hpp>
 
 #include "inkrig/bvh/read_bvh.h"
+#include "inkrig/bvh/write_bvh.h"
 
 using namespace inkrig;
 using Eigen::Quaterniond;
@@ -116,6 +118,82 @@ std::map<std::string, Vector3d> assimpPositions(const aiScene* scene, unsigned f
     return positions;
 }
 
+// A 31-joint clip (a chain of 30 with an End Site) of `frames` frames of varied motion, as
+// writeBvh() text: 93 values a row, about 950 bytes, so 3000 frames are 2.8 MB, past the
+// default threshold for reading on several threads.
+std::string bigBvhText(int frames) {
+    anim::MotionClip clip;
+    clip.framesPerSecond = 120.0;
+    std::mt19937 random(31);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    clip.joints.push_back({"Hips", -1, Vector3d(0.0, 94.0, 0.0), false});
+    for (int j = 1; j < 30; ++j)
+        clip.joints.push_back({"Joint" + std::to_string(j), j - 1,
+                               Vector3d(unit(random), 4.0 + unit(random), unit(random)), false});
+    clip.joints.push_back({"Joint29_End", 29, Vector3d(0.0, 3.0, 0.0), true});
+    for (int f = 0; f < frames; ++f)
+        for (const anim::MotionJoint& joint : clip.joints) {
+            clip.rotations.push_back(
+                joint.endSite
+                    ? Quaterniond::Identity()
+                    : Quaterniond(Eigen::AngleAxisd(
+                          3.0 * unit(random),
+                          Vector3d(unit(random), unit(random), unit(random)).normalized())));
+            clip.translations.push_back(joint.parent < 0
+                                            ? Vector3d(100.0 * unit(random), 94.0, unit(random))
+                                            : joint.offset);
+        }
+    auto text = bvh::writeBvh(clip);
+    Q_ASSERT(text);
+    return *text;
+}
+
+// Reads `text` on one thread and on four (whatever the size, in pieces of at least 16 KiB), and
+// checks that both give the same: the same clip bit for bit and the same warnings, or the same
+// error. Returns the one-thread result.
+Result<plugins::MotionImport> readBothWays(const std::string& text) {
+    auto one = bvh::readBvh(text, {.threads = 1});
+    const auto four = bvh::readBvh(text, {.threadThresholdBytes = 0, .threads = 4});
+    [&] {
+        QCOMPARE(bool(four), bool(one));
+        if (!one) {
+            QCOMPARE(four.error().code, one.error().code);
+            QCOMPARE(QString::fromStdString(four.error().message),
+                     QString::fromStdString(one.error().message));
+            return;
+        }
+        QCOMPARE(four->warnings, one->warnings);
+        const anim::MotionClip &a = one->clip, &b = four->clip;
+        QCOMPARE(b.joints.size(), a.joints.size());
+        QCOMPARE(b.framesPerSecond, a.framesPerSecond);
+        QCOMPARE(b.rotations.size(), a.rotations.size());
+        QCOMPARE(b.translations.size(), a.translations.size());
+        QVERIFY(std::memcmp(b.rotations.data(), a.rotations.data(),
+                            a.rotations.size() * sizeof(Quaterniond)) == 0);
+        QVERIFY(std::memcmp(b.translations.data(), a.translations.data(),
+                            a.translations.size() * sizeof(Vector3d)) == 0);
+    }();
+    return one;
+}
+
+// The line `at` is on (1-based), counting LF, CRLF and lone CR as one line break each.
+int lineAt(const std::string& text, size_t at) {
+    int line = 1;
+    for (size_t i = 0; i < at; ++i)
+        if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')))
+            ++line;
+    return line;
+}
+
+// The start of the row of frame `frame` (0-based) in writeBvh() text (one row a line).
+size_t rowStart(const std::string& text, int frame) {
+    size_t at = text.find("Frame Time:");
+    at = text.find('\n', at) + 1;
+    for (int f = 0; f < frame; ++f)
+        at = text.find('\n', at) + 1;
+    return at;
+}
+
 }  // namespace
 
 class ReadBvhTest : public QObject {
@@ -168,6 +246,12 @@ private slots:
     void fileCutOffMidRow();
     void truncatedAnywhere();
     void missingFile();
+
+    void threadedMatchesOneThread();
+    void threadedLineBreaksAndBlankLines();
+    void threadedErrorNamesItsLine();
+    void threadedEarliestErrorWins();
+    void threadedWarnings();
 };
 
 void ReadBvhTest::corpusImports_data() {
@@ -735,6 +819,124 @@ void ReadBvhTest::missingFile() {
     QVERIFY(!result);
     QCOMPARE(result.error().code, ErrorCode::FileNotFound);
     QVERIFY(QString::fromStdString(result.error().message).startsWith("walk.bvh: "));
+}
+
+void ReadBvhTest::threadedMatchesOneThread() {
+    const std::string text = bigBvhText(3000);
+    QVERIFY(text.size() > (size_t(1) << 20));
+    const auto one = readBothWays(text);
+    QVERIFY(one);
+    QCOMPARE(one->clip.frameCount(), size_t(3000));
+    QVERIFY(one->warnings.empty());
+    // The defaults (several threads on a machine that has them) give the same clip too.
+    const auto defaults = bvh::readBvh(text);
+    QVERIFY(defaults);
+    QVERIFY(std::memcmp(defaults->clip.rotations.data(), one->clip.rotations.data(),
+                        one->clip.rotations.size() * sizeof(Quaterniond)) == 0);
+    // Each piece is at least 16 KiB: a file much smaller than that is read on one thread, the
+    // same way.
+    QVERIFY(readBothWays(kSimple));
+}
+
+void ReadBvhTest::threadedLineBreaksAndBlankLines() {
+    // CRLF, lone CR, and blank lines (also of blanks only) between rows, wherever the pieces
+    // are cut; an error afterwards still names its line.
+    const std::string text = bigBvhText(1500);
+    const size_t motion = rowStart(text, 0);
+    for (const std::string lineBreak : {"\r\n", "\r"}) {
+        std::string converted = text.substr(0, motion);
+        int row = 0;
+        for (size_t at = motion; at < text.size();) {
+            const size_t next = text.find('\n', at);
+            QVERIFY(next != std::string::npos);  // writeBvh() ends every row with a line break
+            converted.append(text, at, next - at).append(lineBreak);
+            if (++row % 97 == 0)
+                converted.append(" \t").append(lineBreak).append(lineBreak);
+            at = next + 1;
+        }
+        const auto one = readBothWays(converted);
+        QVERIFY(one);
+        QCOMPARE(one->clip.frameCount(), size_t(1500));
+        const size_t bad =
+            converted.rfind(lineBreak + "-", converted.size() - 5000) + lineBreak.size();
+        std::string broken = converted;
+        broken.insert(bad, "x");
+        const auto failed = readBothWays(broken);
+        QVERIFY(!failed);
+        QVERIFY2(QString::fromStdString(failed.error().message)
+                     .startsWith(QStringLiteral("line %1: expected a number, found \"x-")
+                                     .arg(lineAt(broken, bad))),
+                 qPrintable(QString::fromStdString(failed.error().message)));
+    }
+}
+
+void ReadBvhTest::threadedErrorNamesItsLine() {
+    // A row with a value missing near the end: in the last pieces of the threaded reader.
+    std::string text = bigBvhText(3000);
+    const size_t row = rowStart(text, 2950);
+    const size_t space = text.find(' ', row);
+    text.erase(row, space + 1 - row);  // drops the row's first value
+    const int line = lineAt(text, row);
+    QVERIFY(line > 2950);
+    const auto result = readBothWays(text);
+    QVERIFY(!result);
+    QCOMPARE(QString::fromStdString(result.error().message),
+             QStringLiteral("line %1: expected 93 values, found 92").arg(line));
+}
+
+void ReadBvhTest::threadedEarliestErrorWins() {
+    // Errors in an early, a middle and a late piece: the earliest is the one reported.
+    std::string text = bigBvhText(3000);
+    text.insert(rowStart(text, 2900), "nan ");  // a value too many, late
+    text.insert(rowStart(text, 1700), "abc ");  // not a number, in the middle
+    const size_t early = rowStart(text, 200);
+    text.insert(early, "inf ");  // not finite, early
+    const auto result = readBothWays(text);
+    QVERIFY(!result);
+    QCOMPARE(QString::fromStdString(result.error().message),
+             QStringLiteral("line %1: value 1 is not a finite number").arg(lineAt(text, early)));
+}
+
+void ReadBvhTest::threadedWarnings() {
+    const std::string text = bigBvhText(3000);
+    const size_t framesAt = text.find("Frames: 3000");
+    QVERIFY(framesAt != std::string::npos);
+    const int framesLine = lineAt(text, framesAt);
+    // A declared count that differs from the rows present.
+    {
+        const auto result = readBothWays(replaced(text, "Frames: 3000", "Frames: 3100"));
+        QVERIFY(result);
+        QCOMPARE(result->clip.frameCount(), size_t(3000));
+        QCOMPARE(result->warnings.size(), size_t(1));
+        QCOMPARE(QString::fromStdString(result->warnings[0]),
+                 QStringLiteral("line %1: the file declares 3100 frames but has 3000; the 3000 "
+                                "present are used")
+                     .arg(framesLine));
+    }
+    // A file cut off in its last row: that frame is dropped, then the count differs.
+    {
+        const size_t last = rowStart(text, 2999);
+        const std::string cut = text.substr(0, last + 40);
+        const auto result = readBothWays(cut);
+        QVERIFY(result);
+        QCOMPARE(result->clip.frameCount(), size_t(2999));
+        QCOMPARE(result->warnings.size(), size_t(2));
+        QVERIFY2(QString::fromStdString(result->warnings[0])
+                     .startsWith(QStringLiteral("line %1: the file ends in the middle of frame "
+                                                "3000 (")
+                                     .arg(lineAt(cut, last))),
+                 qPrintable(QString::fromStdString(result->warnings[0])));
+        QVERIFY(QString::fromStdString(result->warnings[1])
+                    .contains("declares 3000 frames but has 2999"));
+    }
+    // The last row complete but without a line break: read.
+    {
+        const std::string unterminated = text.substr(0, text.size() - 1);
+        const auto result = readBothWays(unterminated);
+        QVERIFY(result);
+        QCOMPARE(result->clip.frameCount(), size_t(3000));
+        QVERIFY(result->warnings.empty());
+    }
 }
 
 QTEST_APPLESS_MAIN(ReadBvhTest)

@@ -3,17 +3,26 @@
 #include "half_angle_sin_cos.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <new>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <unordered_set>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace inkrig::bvh {
 
@@ -430,7 +439,254 @@ struct JointPlan {
     int channelCount = 0;
 };
 
-Result<MotionImport> parse(std::string_view text) {
+// What the row reader needs to know of the skeleton; the same for every row and every thread.
+struct MotionPlan {
+    const std::vector<MotionJoint>* joints = nullptr;  // their offsets
+    size_t valueCount = 0;                             // values a row
+    std::vector<JointPlan> plans;                      // a joint's channels in channelOrder
+    std::vector<int> channelOrder;                     // value indices grouped by joint
+    std::vector<ChannelKind> kinds;                    // the kind of each of channelOrder
+    std::vector<int> angleValues;  // the row's angles, in the grouped order, for halfAngleSinCos()
+};
+
+// Where readRows() puts its frames, from frame `first` of `clip` on. With a `capacity` the
+// vectors already hold those frames (a piece read on a thread: at most `capacity` rows, written
+// in place); without one they grow by a frame a row (the single-thread reader).
+struct FrameTarget {
+    MotionClip* clip = nullptr;
+    size_t first = 0;
+    std::optional<size_t> capacity;
+};
+
+// What readRows() found: the frames read, the first error (reading stops there) and the
+// warning about a last row that the end of the text cuts short (that row is not read).
+struct RowsRead {
+    size_t frames = 0;
+    std::optional<Error> error;
+    std::optional<std::string> warning;
+};
+
+Error rowError(int line, const std::string& message) {
+    return parseError(line, message).error();
+}
+
+// Reads the motion rows of [p, end), which starts at the beginning of line `line`: blank lines
+// are skipped, every other line is one frame of exactly plan.valueCount values. The one row
+// reader, for the whole motion section or for a piece of it (pieces end after a line break,
+// so only the last one can end in the middle of a row).
+RowsRead readRows(const MotionPlan& plan, const char* p, const char* const end, int line,
+                  const FrameTarget& target) {
+    RowsRead read;
+    MotionClip& clip = *target.clip;
+    const std::vector<MotionJoint>& joints = *plan.joints;
+    const size_t jointCount = joints.size();
+    const size_t valueCount = plan.valueCount;
+    const size_t angleCount = plan.angleValues.size();
+    std::vector<double> values(valueCount), angles(angleCount), sines(angleCount),
+        cosines(angleCount);
+    size_t& frames = read.frames;
+    while (p != end) {
+        while (p != end && isBlank(*p))
+            ++p;
+        if (p == end)
+            break;
+        if (*p == '\n' || *p == '\r') {
+            p += (*p == '\r' && p + 1 != end && p[1] == '\n') ? 2 : 1;
+            ++line;
+            continue;
+        }
+        size_t count = 0;
+        while (true) {
+            while (p != end && isBlank(*p))
+                ++p;
+            if (p == end || *p == '\n' || *p == '\r')
+                break;
+            if (count < valueCount) {
+                const char* next = parseNumber(p, end, values[count]);
+                if (!next) {
+                    const char* stop = p;
+                    while (stop != end && !isSpace(*stop))
+                        ++stop;
+                    read.error = rowError(line, "expected a number, found " +
+                                                    quoted(std::string_view(p, size_t(stop - p))) +
+                                                    " (value " + std::to_string(count + 1) +
+                                                    " of " + std::to_string(valueCount) + ")");
+                    return read;
+                }
+                if (!std::isfinite(values[count])) [[unlikely]] {
+                    read.error = rowError(
+                        line, "value " + std::to_string(count + 1) + " is not a finite number");
+                    return read;
+                }
+                p = next;
+            } else {
+                while (p != end && !isSpace(*p))
+                    ++p;
+            }
+            ++count;
+        }
+        if (count != valueCount) {
+            if (p == end && count < valueCount) {
+                read.warning =
+                    "line " + std::to_string(line) + ": the file ends in the middle of frame " +
+                    std::to_string(target.first + frames + 1) + " (" + std::to_string(count) +
+                    " of " + std::to_string(valueCount) + " values); that frame was dropped";
+                break;
+            }
+            read.error = rowError(line, "expected " + std::to_string(valueCount) +
+                                            " values, found " + std::to_string(count));
+            return read;
+        }
+
+        for (size_t a = 0; a < angleCount; ++a)
+            angles[a] = values[size_t(plan.angleValues[a])];
+        halfAngleSinCos(angles.data(), sines.data(), cosines.data(), angleCount);
+        size_t angle = 0;
+        if (!target.capacity) {
+            clip.rotations.resize(clip.rotations.size() + jointCount);
+            clip.translations.resize(clip.translations.size() + jointCount);
+        } else if (frames == *target.capacity) [[unlikely]] {  // the rows were miscounted
+            read.error = rowError(line, "internal error: more motion rows than counted");
+            return read;
+        }
+        Eigen::Quaterniond* rotations =
+            clip.rotations.data() + (target.first + frames) * jointCount;
+        Eigen::Vector3d* translations =
+            clip.translations.data() + (target.first + frames) * jointCount;
+        for (size_t j = 0; j < jointCount; ++j) {
+            const JointPlan& jointPlan = plan.plans[j];
+            Eigen::Vector3d translation = joints[j].offset;
+            double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
+            for (int c = jointPlan.firstChannel;
+                 c < jointPlan.firstChannel + jointPlan.channelCount; ++c) {
+                const double value = values[size_t(plan.channelOrder[size_t(c)])];
+                const ChannelKind kind = plan.kinds[size_t(c)];
+                if (kind <= ChannelKind::PositionZ) {
+                    translation[int(kind)] = value;
+                } else {
+                    rotateAbout(kind, cosines[angle], sines[angle], w, x, y, z);
+                    ++angle;
+                }
+            }
+            rotations[j] = Eigen::Quaterniond(w, x, y, z);
+            translations[j] = translation;
+        }
+        ++frames;
+        if (p != end)
+            p += (*p == '\r' && p + 1 != end && p[1] == '\n') ? 2 : 1;
+        ++line;
+    }
+    return read;
+}
+
+// The first line break ('\n' or '\r') in [p, end), or end.
+const char* findLineBreak(const char* p, const char* const end) {
+#if defined(__SSE2__)
+    const __m128i lf = _mm_set1_epi8('\n');
+    const __m128i cr = _mm_set1_epi8('\r');
+    while (end - p >= 16) {
+        const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const unsigned mask = unsigned(
+            _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(bytes, lf), _mm_cmpeq_epi8(bytes, cr))));
+        if (mask != 0)
+            return p + std::countr_zero(mask);
+        p += 16;
+    }
+#endif
+    while (p != end && *p != '\n' && *p != '\r')
+        ++p;
+    return p;
+}
+
+// Past the line break at `p` (CRLF is one).
+const char* afterLineBreak(const char* p, const char* const end) {
+    return p + ((*p == '\r' && p + 1 != end && p[1] == '\n') ? 2 : 1);
+}
+
+// The rows (lines that are not blank, as readRows() sees them) and the line breaks in a piece.
+struct PieceCount {
+    size_t rows = 0;
+    int lineBreaks = 0;
+};
+
+PieceCount countRows(const char* p, const char* const end) {
+    PieceCount count;
+    while (p != end) {
+        while (p != end && isBlank(*p))
+            ++p;
+        if (p == end)
+            break;
+        if (*p != '\n' && *p != '\r') {
+            ++count.rows;
+            p = findLineBreak(p, end);
+            if (p == end)
+                break;
+        }
+        p = afterLineBreak(p, end);
+        ++count.lineBreaks;
+    }
+    return count;
+}
+
+// Splits [begin, end) into at most `count` pieces of about the same size, each but the last
+// ending just after a line break: the bounds, begin first and end last.
+std::vector<const char*> splitAtLines(const char* const begin, const char* const end,
+                                      size_t count) {
+    std::vector<const char*> bounds{begin};
+    const size_t size = size_t(end - begin);
+    for (size_t k = 1; k < count; ++k) {
+        const char* lineBreak =
+            findLineBreak(std::max(bounds.back(), begin + size / count * k), end);
+        if (lineBreak == end)
+            break;
+        const char* next = afterLineBreak(lineBreak, end);
+        if (next == end)
+            break;
+        bounds.push_back(next);
+    }
+    bounds.push_back(end);
+    return bounds;
+}
+
+// Runs work(i) for every i < count on up to `threads` threads, this one included, each taking
+// the next undone i when it is free (a thread that the machine slows down takes fewer). An
+// exception from work(i) is thrown here once all are done (the lowest i's, if several).
+template <class Work>
+void forEachPiece(size_t count, unsigned threads, const Work& work) {
+    std::vector<std::exception_ptr> failures(count);
+    std::atomic<size_t> next{0};
+    const auto run = [&] {
+        for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < count;) {
+            try {
+                work(i);
+            } catch (...) {
+                failures[i] = std::current_exception();
+            }
+        }
+    };
+    {
+        std::vector<std::jthread> helpers;
+        helpers.reserve(threads);
+        for (unsigned t = 1; t < threads && t < count; ++t) {
+            try {
+                helpers.emplace_back(run);
+            } catch (const std::system_error&) {
+                break;  // no more threads to be had: fewer do the work
+            }
+        }
+        run();
+    }  // joins the helpers
+    for (const std::exception_ptr& failure : failures)
+        if (failure)
+            std::rethrow_exception(failure);
+}
+
+// Pieces of the motion section per thread: more than one, so that a thread the machine holds
+// up leaves its share to the others; and no smaller than kMinPieceBytes.
+constexpr size_t kPiecesPerThread = 4;
+constexpr size_t kMinPieceBytes = 16 * 1024;
+
+Result<MotionImport> parse(std::string_view text, const ReadBvhOptions& options) {
     if (text.starts_with("\xEF\xBB\xBF"))  // a UTF-8 byte order mark
         text.remove_prefix(3);
     MotionImport result;
@@ -513,123 +769,91 @@ Result<MotionImport> parse(std::string_view text) {
         return parseError(framesLine, "no joint has CHANNELS: there is no motion to read");
 
     // Group the channels by joint, keeping each joint's listed order (the composition order).
-    std::vector<JointPlan> plans(jointCount);
-    std::vector<int> channelOrder(valueCount);  // value indices grouped by joint
+    MotionPlan plan;
+    plan.joints = &clip.joints;
+    plan.valueCount = valueCount;
+    plan.plans.resize(jointCount);
+    plan.channelOrder.resize(valueCount);
     {
         std::vector<int> counts(jointCount, 0);
         for (const Channel& channel : channels)
             ++counts[size_t(channel.joint)];
         int first = 0;
         for (size_t j = 0; j < jointCount; ++j) {
-            plans[j] = {first, 0};
+            plan.plans[j] = {first, 0};
             first += counts[j];
         }
         for (size_t v = 0; v < valueCount; ++v) {
-            JointPlan& plan = plans[size_t(channels[v].joint)];
-            channelOrder[size_t(plan.firstChannel + plan.channelCount++)] = int(v);
+            JointPlan& jointPlan = plan.plans[size_t(channels[v].joint)];
+            plan.channelOrder[size_t(jointPlan.firstChannel + jointPlan.channelCount++)] = int(v);
         }
     }
-    std::vector<ChannelKind> kinds(valueCount);
+    plan.kinds.resize(valueCount);
     for (size_t c = 0; c < valueCount; ++c)
-        kinds[c] = channels[size_t(channelOrder[c])].kind;
-    // The row's angles, in the grouped order, gathered for one pass of halfAngleSinCos().
-    std::vector<int> angleValues;
+        plan.kinds[c] = channels[size_t(plan.channelOrder[c])].kind;
     for (size_t c = 0; c < valueCount; ++c)
-        if (kinds[c] >= ChannelKind::RotationX)
-            angleValues.push_back(channelOrder[c]);
-    std::vector<double> angles(angleValues.size()), sines(angleValues.size()),
-        cosines(angleValues.size());
+        if (plan.kinds[c] >= ChannelKind::RotationX)
+            plan.angleValues.push_back(plan.channelOrder[c]);
 
-    // Never trust the declared count for the allocation: a row has at least 2 bytes a value.
-    const size_t remaining = text.size() - std::min(text.size(), tokens.position());
-    const size_t reserveFrames =
-        std::min<size_t>(size_t(declaredFrames), remaining / (2 * valueCount) + 1);
-    clip.rotations.reserve(reserveFrames * jointCount);
-    clip.translations.reserve(reserveFrames * jointCount);
-
-    std::vector<double> values(valueCount);
-    const char* p = text.data() + std::min(text.size(), tokens.position());
+    const char* const begin = text.data() + std::min(text.size(), tokens.position());
     const char* const end = text.data() + text.size();
-    int line = tokens.line();
+    const size_t motionBytes = size_t(end - begin);
+    // Several threads for a large section only (and at least two pieces of kMinPieceBytes).
+    unsigned threads = 1;
+    if (motionBytes >= options.threadThresholdBytes && motionBytes >= 2 * kMinPieceBytes)
+        threads = options.threads != 0 ? options.threads
+                                       : std::max(1u, std::thread::hardware_concurrency());
+    const size_t pieces =
+        std::min<size_t>(size_t(threads) * kPiecesPerThread, motionBytes / kMinPieceBytes);
     size_t frames = 0;
-    while (p != end) {
-        while (p != end && isBlank(*p))
-            ++p;
-        if (p == end)
-            break;
-        if (*p == '\n' || *p == '\r') {
-            p += (*p == '\r' && p + 1 != end && p[1] == '\n') ? 2 : 1;
-            ++line;
-            continue;
+    if (threads < 2) {
+        // One thread. Never trust the declared count for the allocation: a row has at least 2
+        // bytes a value.
+        const size_t reserveFrames =
+            std::min<size_t>(size_t(declaredFrames), motionBytes / (2 * valueCount) + 1);
+        clip.rotations.reserve(reserveFrames * jointCount);
+        clip.translations.reserve(reserveFrames * jointCount);
+        RowsRead read = readRows(plan, begin, end, tokens.line(), {&clip, 0, std::nullopt});
+        if (read.error)
+            return std::unexpected(*std::move(read.error));
+        if (read.warning)
+            result.warnings.push_back(*std::move(read.warning));
+        frames = read.frames;
+    } else {
+        // Several threads: split the rows into pieces at line breaks, count each piece's rows
+        // and lines (its first frame and line), then read the pieces into their frames.
+        const std::vector<const char*> bounds = splitAtLines(begin, end, pieces);
+        const size_t count = bounds.size() - 1;
+        std::vector<PieceCount> counts(count);
+        forEachPiece(count, threads,
+                     [&](size_t i) { counts[i] = countRows(bounds[i], bounds[i + 1]); });
+        std::vector<int> firstLines(count);
+        std::vector<size_t> firstFrames(count);
+        size_t rows = 0;
+        int line = tokens.line();
+        for (size_t i = 0; i < count; ++i) {
+            firstLines[i] = line;
+            firstFrames[i] = rows;
+            line += counts[i].lineBreaks;
+            rows += counts[i].rows;
         }
-        size_t count = 0;
-        while (true) {
-            while (p != end && isBlank(*p))
-                ++p;
-            if (p == end || *p == '\n' || *p == '\r')
-                break;
-            if (count < valueCount) {
-                const char* next = parseNumber(p, end, values[count]);
-                if (!next) {
-                    const char* stop = p;
-                    while (stop != end && !isSpace(*stop))
-                        ++stop;
-                    return parseError(line, "expected a number, found " +
-                                                quoted(std::string_view(p, size_t(stop - p))) +
-                                                " (value " + std::to_string(count + 1) + " of " +
-                                                std::to_string(valueCount) + ")");
-                }
-                if (!std::isfinite(values[count])) [[unlikely]]
-                    return parseError(
-                        line, "value " + std::to_string(count + 1) + " is not a finite number");
-                p = next;
-            } else {
-                while (p != end && !isSpace(*p))
-                    ++p;
-            }
-            ++count;
+        clip.rotations.resize(rows * jointCount);
+        clip.translations.resize(rows * jointCount);
+        std::vector<RowsRead> reads(count);
+        forEachPiece(count, threads, [&](size_t i) {
+            reads[i] = readRows(plan, bounds[i], bounds[i + 1], firstLines[i],
+                                {&clip, firstFrames[i], counts[i].rows});
+        });
+        // As one thread would have stopped: at the first error, the earliest piece's.
+        for (size_t i = 0; i < count; ++i) {
+            if (reads[i].error)
+                return std::unexpected(*std::move(reads[i].error));
+            if (reads[i].warning)
+                result.warnings.push_back(*std::move(reads[i].warning));
+            frames += reads[i].frames;
         }
-        if (count != valueCount) {
-            if (p == end && count < valueCount) {
-                result.warnings.push_back(
-                    "line " + std::to_string(line) + ": the file ends in the middle of frame " +
-                    std::to_string(frames + 1) + " (" + std::to_string(count) + " of " +
-                    std::to_string(valueCount) + " values); that frame was dropped");
-                break;
-            }
-            return parseError(line, "expected " + std::to_string(valueCount) + " values, found " +
-                                        std::to_string(count));
-        }
-
-        for (size_t a = 0; a < angleValues.size(); ++a)
-            angles[a] = values[size_t(angleValues[a])];
-        halfAngleSinCos(angles.data(), sines.data(), cosines.data(), angles.size());
-        size_t angle = 0;
-        clip.rotations.resize(clip.rotations.size() + jointCount);
-        clip.translations.resize(clip.translations.size() + jointCount);
-        Eigen::Quaterniond* rotations = clip.rotations.data() + frames * jointCount;
-        Eigen::Vector3d* translations = clip.translations.data() + frames * jointCount;
-        for (size_t j = 0; j < jointCount; ++j) {
-            const JointPlan& plan = plans[j];
-            Eigen::Vector3d translation = clip.joints[j].offset;
-            double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
-            for (int c = plan.firstChannel; c < plan.firstChannel + plan.channelCount; ++c) {
-                const double value = values[size_t(channelOrder[size_t(c)])];
-                const ChannelKind kind = kinds[size_t(c)];
-                if (kind <= ChannelKind::PositionZ) {
-                    translation[int(kind)] = value;
-                } else {
-                    rotateAbout(kind, cosines[angle], sines[angle], w, x, y, z);
-                    ++angle;
-                }
-            }
-            rotations[j] = Eigen::Quaterniond(w, x, y, z);
-            translations[j] = translation;
-        }
-        ++frames;
-        if (p != end)
-            p += (*p == '\r' && p + 1 != end && p[1] == '\n') ? 2 : 1;
-        ++line;
+        clip.rotations.resize(frames * jointCount);  // less a last row cut short
+        clip.translations.resize(frames * jointCount);
     }
 
     if (frames != size_t(declaredFrames))
@@ -639,18 +863,17 @@ Result<MotionImport> parse(std::string_view text) {
                                   " present are used");
     return result;
 }
-
 }  // namespace
 
-Result<MotionImport> readBvh(std::string_view text) {
+Result<MotionImport> readBvh(std::string_view text, const ReadBvhOptions& options) {
     try {
-        return parse(text);
+        return parse(text, options);
     } catch (const std::bad_alloc&) {
         return fail(ErrorCode::ParseError, "the motion is too large to fit in memory");
     }
 }
 
-Result<MotionImport> readBvhFile(const std::filesystem::path& path) {
+Result<MotionImport> readBvhFile(const std::filesystem::path& path, const ReadBvhOptions& options) {
     const std::string name = path.filename().string();
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error))
@@ -670,7 +893,7 @@ Result<MotionImport> readBvhFile(const std::filesystem::path& path) {
         if (failed)
             return fail(ErrorCode::FileUnreadable, name + ": cannot read the file");
     }
-    auto result = readBvh(text);
+    auto result = readBvh(text, options);
     if (!result)
         return fail(result.error().code, name + ": " + result.error().message);
     return result;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string_view>
 
@@ -7,6 +8,19 @@
 #include "inkrig/plugins/motion_import.h"
 
 namespace inkrig::bvh {
+
+/// How readBvh() spreads the work; the defaults suit every caller (tests set them to compare
+/// the threaded and the single-thread reader). The result, warnings and errors do not depend
+/// on them: the motion rows read on several threads give the same clip, bit for bit, the same
+/// warnings and the same (earliest) error as one thread.
+struct ReadBvhOptions {
+    /// A motion section (the text after "Frame Time:") of at least this many bytes is read on
+    /// several threads; a smaller one on the calling thread. Default 1 MiB.
+    size_t threadThresholdBytes = size_t(1) << 20;
+    /// The most threads to read with, the calling one included; 0 (the default) means
+    /// std::thread::hardware_concurrency(), 1 the calling thread only.
+    unsigned threads = 0;
+};
 
 /// Reads a Biovision Hierarchy (BVH) motion file from memory.
 ///
@@ -31,11 +45,14 @@ namespace inkrig::bvh {
 /// (the rows present are used); a last row that the end of the file cuts short — no line
 /// break after it and fewer values than a frame has — is dropped (a file cut off mid-row
 /// still loads); position channels on only some axes of a joint.
-Result<plugins::MotionImport> readBvh(std::string_view text);
+///
+/// A large motion section is read on several threads (see ReadBvhOptions).
+Result<plugins::MotionImport> readBvh(std::string_view text, const ReadBvhOptions& options = {});
 
 /// Reads the BVH file at `path` (see readBvh()). Fails with FileNotFound or FileUnreadable
 /// when the file cannot be read; error messages start with the file name.
-Result<plugins::MotionImport> readBvhFile(const std::filesystem::path& path);
+Result<plugins::MotionImport> readBvhFile(const std::filesystem::path& path,
+                                          const ReadBvhOptions& options = {});
 
 /// Whether `head`, the first bytes of a file, looks like BVH: after an optional UTF-8 byte
 /// order mark and whitespace it starts with the keyword HIERARCHY.
