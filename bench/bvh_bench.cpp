@@ -93,11 +93,14 @@ const std::string& bigBvh() {
     return text;
 }
 
-void BM_ReadBvh60x20000(benchmark::State& state) {
+// Reads the big file with `options`. readBvh() reads a big motion section on several threads,
+// so the BVH read benchmarks report real (wall) time, and CPU time of the whole process: the
+// default CPU time counts the benchmark's thread only.
+void readBigBvh(benchmark::State& state, const bvh::ReadBvhOptions& options) {
     const std::string& text = bigBvh();
     size_t frames = 0;
     for (auto _ : state) {
-        auto result = bvh::readBvh(text);
+        auto result = bvh::readBvh(text, options);
         if (!result) {
             state.SkipWithError(result.error().message.c_str());
             return;
@@ -108,9 +111,25 @@ void BM_ReadBvh60x20000(benchmark::State& state) {
     state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(text.size()));
     state.counters["frames"] = double(frames);
     state.counters["MB"] = double(text.size()) / 1e6;
+}
+
+void BM_ReadBvh60x20000(benchmark::State& state) {
+    readBigBvh(state, {});  // the defaults: as many threads as the machine has
     state.SetLabel("our parser: 60 joints x 20000 frames, 183 values a row");
 }
-BENCHMARK(BM_ReadBvh60x20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadBvh60x20000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_ReadBvhOneThread60x20000(benchmark::State& state) {
+    readBigBvh(state, {.threads = 1});
+    state.SetLabel("our parser on one thread, same text");
+}
+BENCHMARK(BM_ReadBvhOneThread60x20000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 void BM_AssimpReadBvh60x20000(benchmark::State& state) {
     const std::string& text = bigBvh();
@@ -129,7 +148,10 @@ void BM_AssimpReadBvh60x20000(benchmark::State& state) {
     state.counters["frames"] = double(frames);
     state.SetLabel("Assimp 5.2 ReadFileFromMemory(\"bvh\"), same text");
 }
-BENCHMARK(BM_AssimpReadBvh60x20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AssimpReadBvh60x20000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 void BM_WriteBvh60x20000(benchmark::State& state) {
     const anim::MotionClip clip = makeClip();
