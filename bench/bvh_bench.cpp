@@ -122,11 +122,11 @@ BENCHMARK(BM_ReadBvh60x20000)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
-void BM_ReadBvhOneThread60x20000(benchmark::State& state) {
+void BM_ReadBvh60x20000OneThread(benchmark::State& state) {
     readBigBvh(state, {.threads = 1});
     state.SetLabel("our parser on one thread, same text");
 }
-BENCHMARK(BM_ReadBvhOneThread60x20000)
+BENCHMARK(BM_ReadBvh60x20000OneThread)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
