@@ -23,13 +23,17 @@ double planarAngleDegrees(Vector3d a, Vector3d b) {
 
 }  // namespace
 
-static Result<RetargetQuality> measureRetargetQualityOfStandingClip(const MotionClip& clip,
-                                               const rig::Skeleton& skeleton,
-                                               const MotionMapping& mapping, const Clip& result,
-                                               const RetargetParams& params) {
+static Result<RetargetQuality> measurePreparedMotion(const MotionClip& clip,
+                                                     const ForwardRoot& root,
+                                                     const rig::Skeleton& skeleton,
+                                                     const MotionMapping& mapping,
+                                                     const Clip& result,
+                                                     const RetargetParams& params) {
     Result<detail::RetargetPlan> planned = detail::planRetarget(clip, skeleton, mapping, params);
     if (!planned)
         return std::unexpected(planned.error());
+    if (!root.rotations.empty())
+        planned->root = &root;
     const detail::RetargetPlan& plan = *planned;
     if (std::string problem = result.validate(skeleton.joints.size()); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "retargeted clip: " + problem);
@@ -115,9 +119,9 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& clip,
                                                const rig::Skeleton& skeleton,
                                                const MotionMapping& mapping, const Clip& result,
                                                const RetargetParams& params) {
-    const std::optional<MotionClip> prepared = prepareMotionForRetarget(clip, params);
-    return measureRetargetQualityOfStandingClip(prepared ? *prepared : clip, skeleton, mapping,
-                                                result, params);
+    const detail::PreparedMotion prepared = detail::prepareMotion(clip, params);
+    return measurePreparedMotion(prepared.standing ? *prepared.standing : clip, prepared.root,
+                                 skeleton, mapping, result, params);
 }
 
 }  // namespace inkrig::anim

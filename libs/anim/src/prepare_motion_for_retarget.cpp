@@ -1,19 +1,18 @@
 #include "inkrig/anim/face_motion_forward.h"
 #include "inkrig/anim/rebase_on_standing_frame.h"
-#include "inkrig/anim/retarget_motion.h"
+#include "retarget_plan.h"
 
-namespace inkrig::anim {
+namespace inkrig::anim::detail {
 
-std::optional<MotionClip> prepareMotionForRetarget(const MotionClip& clip,
-                                                   const RetargetParams& params) {
-    std::optional<MotionClip> prepared = rebaseOnStandingFrame(clip);
+PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params) {
+    PreparedMotion prepared;
+    prepared.standing = rebaseOnStandingFrame(clip);
     if (params.plane != RetargetPlane::Sketch)
         return prepared;
-    const MotionClip& standing = prepared ? *prepared : clip;
-    auto chains = findMotionChains(standing);
-    if (!chains)
-        return prepared;  // retargetMotion() reports why
-    return faceMotionForward(standing, *chains);
+    const MotionClip& standing = prepared.standing ? *prepared.standing : clip;
+    if (auto chains = findMotionChains(standing))  // else planRetarget() reports why
+        prepared.root = faceRootForward(standing, *chains);
+    return prepared;
 }
 
-}  // namespace inkrig::anim
+}  // namespace inkrig::anim::detail

@@ -262,12 +262,16 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
 
 }  // namespace
 
-static Result<RetargetResult> retargetMotionOfStandingClip(const MotionClip& clip, const rig::Skeleton& skeleton,
-                                      const MotionMapping& mapping,
-                                      const RetargetParams& params) {
+static Result<RetargetResult> retargetPreparedMotion(const MotionClip& clip,
+                                                     const ForwardRoot& root,
+                                                     const rig::Skeleton& skeleton,
+                                                     const MotionMapping& mapping,
+                                                     const RetargetParams& params) {
     Result<detail::RetargetPlan> planned = detail::planRetarget(clip, skeleton, mapping, params);
     if (!planned)
         return std::unexpected(planned.error());
+    if (!root.rotations.empty())
+        planned->root = &root;
     const detail::RetargetPlan& plan = *planned;
     const size_t frames = clip.frameCount();
     const size_t joints = skeleton.joints.size();
@@ -345,8 +349,9 @@ static Result<RetargetResult> retargetMotionOfStandingClip(const MotionClip& cli
 Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleton& skeleton,
                                       const MotionMapping& mapping,
                                       const RetargetParams& params) {
-    const std::optional<MotionClip> prepared = prepareMotionForRetarget(clip, params);
-    return retargetMotionOfStandingClip(prepared ? *prepared : clip, skeleton, mapping, params);
+    const detail::PreparedMotion prepared = detail::prepareMotion(clip, params);
+    return retargetPreparedMotion(prepared.standing ? *prepared.standing : clip, prepared.root,
+                                  skeleton, mapping, params);
 }
 
 }  // namespace inkrig::anim

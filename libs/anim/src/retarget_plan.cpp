@@ -42,8 +42,8 @@ void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t fr
     for (size_t j = 0; j < n; ++j) {
         const int parent = plan.motionParents[j];
         if (parent < 0) {
-            rotations[j] = r[j];
-            positions[j] = t[j];
+            rotations[j] = plan.root ? plan.root->rotations[frame] : r[j];
+            positions[j] = plan.root ? plan.root->translations[frame] : t[j];
         } else {
             rotations[j] = rotations[size_t(parent)] * r[j];
             positions[j] = positions[size_t(parent)] + rotations[size_t(parent)] * t[j];
@@ -64,8 +64,8 @@ void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size
         for (size_t j = 0; j < n; ++j) {
             const int parent = plan.motionParents[j];
             if (parent < 0) {
-                rotations[j * stride + b] = r[j];
-                positions[j * stride + b] = t[j];
+                rotations[j * stride + b] = plan.root ? plan.root->rotations[first + b] : r[j];
+                positions[j * stride + b] = plan.root ? plan.root->translations[first + b] : t[j];
                 continue;
             }
             const Quaterniond& parentRotation = rotations[size_t(parent) * stride + b];

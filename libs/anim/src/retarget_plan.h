@@ -1,10 +1,12 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "inkrig/anim/face_motion_forward.h"
 #include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/retarget_motion.h"
 
@@ -28,8 +30,19 @@ struct JointPlan {
     double alignCos = 1.0, alignSin = 0.0;  // planar plans: the alignment's full angle
 };
 
+// The clip as retargeting uses it (see retargetMotion()): `standing` when the clip had to be
+// rebased (use it instead of the clip), `root` the faced-forward root (empty: the clip's own).
+struct PreparedMotion {
+    std::optional<MotionClip> standing;
+    ForwardRoot root;
+};
+PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params);
+
 struct RetargetPlan {
     MotionChains chains;
+    // When set, the root joint's rotation and translation in every frame, replacing the
+    // clip's (faceRootForward(): the performer turned to face forward).
+    const ForwardRoot* root = nullptr;
     Eigen::Quaterniond toSketch = Eigen::Quaterniond::Identity();
     bool flatten = true;
     // Flattened and every rest frame and alignment a turn about z: every rotation of every

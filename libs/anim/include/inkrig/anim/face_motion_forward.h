@@ -15,4 +15,13 @@ namespace inkrig::anim {
 /// heading of the frame before. `chains` is findMotionChains(clip).
 MotionClip faceMotionForward(const MotionClip& clip, const MotionChains& chains);
 
+/// What faceMotionForward() changes: the root joint's rotation and translation in every frame
+/// (the other joints keep theirs), without copying the clip. Empty when nothing changes (no
+/// spine or no frames).
+struct ForwardRoot {
+    std::vector<Eigen::Quaterniond> rotations;  ///< one per frame
+    std::vector<Eigen::Vector3d> translations;  ///< one per frame
+};
+ForwardRoot faceRootForward(const MotionClip& clip, const MotionChains& chains);
+
 }  // namespace inkrig::anim

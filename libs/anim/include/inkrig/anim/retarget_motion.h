@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,19 +51,16 @@ struct RetargetResult {
     RetargetTally tally;
 };
 
-/// The clip as retargetMotion() and measureRetargetQuality() use it: rebased on its most
-/// upright frame when its rest pose lies down (rebaseOnStandingFrame()), and in the sketch
-/// plane turned to face forward in every frame (faceMotionForward()). Nothing when neither
-/// applies (the clip is used as it is).
-std::optional<MotionClip> prepareMotionForRetarget(const MotionClip& clip,
-                                                   const RetargetParams& params);
-
 /// Transfers a motion-capture clip onto a sketched character's skeleton, as an anim::Clip with
 /// a Linear key at every mocap frame on every joint (rotations relative to each joint's rest
 /// orientation in its rest frame, as rig::Pose) and on the root translation.
 ///
-/// The method, per frame, from the root down (directions in the sketch frame: the mocap's axes
-/// converted by MotionChains::toSketch, flattened onto the sketch plane in Sketch mode):
+/// First the clip is prepared: a clip whose rest pose lies down is rebased on its standing
+/// frame (rebaseOnStandingFrame()), and in Sketch mode the performer is turned to face
+/// forward in every frame (faceRootForward()), so that one who turns round keeps their left
+/// limbs on the drawing's left. Then, per frame, from the root down (directions in the sketch
+/// frame: the mocap's axes converted by MotionChains::toSketch, flattened onto the sketch
+/// plane in Sketch mode):
 /// 1. the mapped mocap segment's direction d (MappedJoint: motionJoint → motionEndJoint,
 ///    mirrored when asked) is the bone's target. A relative entry (MappedJoint::relative)
 ///    carries it into the character first by the fixed rotation A that takes the segment's
