@@ -71,6 +71,11 @@ int runRetargetCommand(const QStringList& arguments) {
     const QCommandLineOption plane(
         "plane", "sketch (default): the motion stays in the drawing's plane; 3d: it keeps depth.",
         "sketch|3d", "sketch");
+    const QCommandLineOption view(
+        "view",
+        "Sketch plane: auto (default: the view in which the limbs move most), front (the "
+        "performer faces the viewer) or side (faces right: a walk crosses the drawing).",
+        "auto|front|side", "auto");
     const QCommandLineOption mapping("mapping", "Take the mapping from this file (see README).",
                                      "map.json");
     const QCommandLineOption writeMapping(
@@ -78,7 +83,7 @@ int runRetargetCommand(const QStringList& arguments) {
         "map.json");
     const QCommandLineOption keepRoot("keep-root",
                                       "Keep the root where it is drawn (no root motion).");
-    parser.addOptions({output, plane, mapping, writeMapping, keepRoot});
+    parser.addOptions({output, plane, view, mapping, writeMapping, keepRoot});
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
     if (auto done = parseCommandLine(parser, kCommand, "<input> <clip> -o <out.glb|out.inkrig>",
@@ -100,6 +105,13 @@ int runRetargetCommand(const QStringList& arguments) {
     else if (parser.value(plane) != "sketch")
         return usageError(kCommand, "--plane is sketch or 3d, not '" + parser.value(plane) + "'");
     params.moveRoot = !parser.isSet(keepRoot);
+    if (parser.value(view) == "front")
+        params.view = anim::SketchView::Front;
+    else if (parser.value(view) == "side")
+        params.view = anim::SketchView::Side;
+    else if (parser.value(view) != "auto")
+        return usageError(kCommand,
+                          "--view is auto, front or side, not '" + parser.value(view) + "'");
 
     // The character.
     const auto start = std::chrono::steady_clock::now();
@@ -195,9 +207,12 @@ int runRetargetCommand(const QStringList& arguments) {
                 qPrintable(clipPath), clip.joints.size(), clip.frameCount(),
                 clip.framesPerSecond, clip.durationSeconds());
     printMapping(used, skeleton);
-    std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s\n",
+    std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s%s\n",
                 tally->frames, tally->mappedJoints, tally->unmappedJoints,
-                params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");
+                params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d",
+                params.plane != anim::RetargetPlane::Sketch    ? ""
+                : tally->view == anim::SketchView::Side ? ", side view"
+                                                        : ", front view");
     std::printf("limits           %zu samples clamped, %zu held (bone pointing at the viewer)\n",
                 tally->clampedSamples, tally->heldSamples);
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);

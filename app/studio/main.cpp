@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include <QApplication>
+#include <QEventLoop>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QTimer>
@@ -10,6 +11,7 @@
 #include "main_window.h"
 #include "qt_environment.h"
 #include "studio_benchmark.h"
+#include "timeline_widget.h"
 
 namespace {
 
@@ -41,12 +43,14 @@ int main(int argc, char** argv) {
         "screenshot", "Open <file>, write a picture of the view to <png> and exit.", "png");
     const QCommandLineOption size("size", "Window size for --screenshot (default 1280x800).", "WxH",
                                   "1280x800");
+    const QCommandLineOption time("time", "With --screenshot: the timeline's time, seconds.",
+                                  "seconds", "0");
     const QCommandLineOption wholeWindow("whole-window",
                                          "With --screenshot: the whole window, not just the view.");
     const QCommandLineOption benchmark("benchmark",
                                        "Measure start-up, stroke-to-view and posing speed, "
                                        "print them and exit.");
-    parser.addOptions({screenshot, size, wholeWindow, benchmark});
+    parser.addOptions({screenshot, size, time, wholeWindow, benchmark});
     parser.process(app);
     const QStringList files = parser.positionalArguments();
 
@@ -66,7 +70,12 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "inkrig-studio: %s\n", opened.error().message.c_str());
             return 2;
         }
-        QApplication::processEvents();
+        // An animated project shows its first frame as scrubbing does (half resolution); the
+        // full picture follows once the time has stayed put.
+        window.timeline().keys().setCurrentTime(parser.value(time).toDouble());
+        QEventLoop settle;
+        QTimer::singleShot(300, &settle, &QEventLoop::quit);
+        settle.exec();
         window.viewport().frameAll();
         window.viewport().renderNow();
         const QPixmap picture =

@@ -359,6 +359,10 @@ Result<void> MainWindow::openFile(const QString& path) {
     }
     m_viewport->setView(viewport::ViewPreset::Front);
     m_viewport->frameAll();
+    // A retargeted project shows its mapping (and its clip beside the character).
+    if (!m_document.motionSource().empty())
+        if (auto* dock = findChild<QDockWidget*>("motion"))
+            dock->raise();
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
     return {};
 }

@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "command_runner.h"
+#include "inkrig/anim/face_motion_forward.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/rebase_on_standing_frame.h"
 #include "inkrig/plugins/plugin_registry.h"
@@ -60,7 +61,9 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     layout->addWidget(m_info);
     auto* form = new QFormLayout;
     m_plane = new QComboBox;
-    m_plane->addItem(tr("In the sketch plane"));
+    m_plane->addItem(tr("Sketch plane, the view it moves most in"));
+    m_plane->addItem(tr("Sketch plane, seen from the front"));
+    m_plane->addItem(tr("Sketch plane, seen from the side"));
     m_plane->addItem(tr("Full 3D"));
     m_plane->setToolTip(tr("A drawn character is flat: in the sketch plane its bones never turn "
                            "towards the viewer"));
@@ -98,6 +101,10 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     connect(automatic, &QPushButton::clicked, this, &MotionPanel::resetMapping);
     connect(m_retarget, &QPushButton::clicked, this, &MotionPanel::retarget);
     connect(m_preview, &QCheckBox::toggled, this, &MotionPanel::previewChanged);
+    connect(m_plane, &QComboBox::currentIndexChanged, this, [this] {
+        preparePreview();
+        emit previewChanged();
+    });
     connect(&m_document, &document::Document::changed, this, &MotionPanel::documentChanged);
     adoptDocumentSource();
     rebuildTable();
@@ -107,16 +114,10 @@ Result<void> MotionPanel::loadMotion(const QString& path) {
     auto imported = m_plugins.importMotion(path);
     if (!imported)
         return std::unexpected(imported.error());
-    // The figure stands as retargeting sees it: a clip resting lying down is shown from its
-    // standing frame (the motion is the same; only its rest pose and axes change).
-    const std::optional<anim::MotionClip> standing = anim::rebaseOnStandingFrame(imported->clip);
-    const anim::MotionClip& upright = standing ? *standing : imported->clip;
-    auto chains = anim::findMotionChains(upright);
-    if (!chains)
+    if (auto chains = anim::findMotionChains(imported->clip); !chains)
         return std::unexpected(chains.error());
-    m_chains = std::move(*chains);
-    m_restPositions = anim::motionRestPositions(upright);
     m_clip = std::move(imported->clip);
+    preparePreview();
     m_path = path;
     m_mappingEdited = false;
     resetMapping();
@@ -125,6 +126,28 @@ Result<void> MotionPanel::loadMotion(const QString& path) {
         emit statusMessage(QFileInfo(path).fileName() + ": " + QString::fromStdString(warning));
     emit previewChanged();
     return {};
+}
+
+void MotionPanel::preparePreview() {
+    m_previewClip.reset();
+    m_chains.reset();
+    if (!m_clip)
+        return;
+    // The figure moves as the retargeting will see it: a clip resting lying down stands on
+    // its standing frame, and in the sketch plane it faces forward, from the chosen side.
+    std::optional<anim::MotionClip> standing = anim::rebaseOnStandingFrame(*m_clip);
+    anim::MotionClip upright = standing ? std::move(*standing) : *m_clip;
+    auto chains = anim::findMotionChains(upright);
+    if (!chains)
+        return;
+    const int choice = m_plane->currentIndex();
+    if (choice != 3) {
+        const bool side = choice == 2 || (choice == 0 && anim::bestSeenFromTheSide(upright, *chains));
+        upright = anim::faceMotionForward(upright, *chains, side);
+    }
+    m_restPositions = anim::motionRestPositions(upright);
+    m_chains = std::move(*chains);
+    m_previewClip = std::move(upright);
 }
 
 void MotionPanel::showClipInfo() {
@@ -181,9 +204,14 @@ void MotionPanel::adoptDocumentSource() {
     m_mapping = source.mapping;
     m_mappingEdited = true;
     const QSignalBlocker a(m_plane), b(m_moveRoot);
-    m_plane->setCurrentIndex(source.params.plane == anim::RetargetPlane::Sketch ? 0 : 1);
+    m_plane->setCurrentIndex(source.params.plane == anim::RetargetPlane::Full3D ? 3
+                             : source.params.view == anim::SketchView::Front ? 1
+                             : source.params.view == anim::SketchView::Side  ? 2
+                                                                             : 0);
     m_moveRoot->setChecked(source.params.moveRoot);
+    preparePreview();
     rebuildTable();
+    emit previewChanged();
 }
 
 void MotionPanel::documentChanged(document::Changes changes) {
@@ -284,8 +312,11 @@ bool MotionPanel::retarget() {
     document::MotionSource source;
     source.clipPath = m_path.toStdString();
     source.mapping = m_mapping;
-    source.params.plane =
-        m_plane->currentIndex() == 0 ? anim::RetargetPlane::Sketch : anim::RetargetPlane::Full3D;
+    const int choice = m_plane->currentIndex();
+    source.params.plane = choice == 3 ? anim::RetargetPlane::Full3D : anim::RetargetPlane::Sketch;
+    source.params.view = choice == 1   ? anim::SketchView::Front
+                         : choice == 2 ? anim::SketchView::Side
+                                       : anim::SketchView::Auto;
     source.params.moveRoot = m_moveRoot->isChecked();
     std::optional<anim::RetargetTally> tally;
     const bool done = m_runner.run(tr("Retarget"), [&]() -> Result<void> {
@@ -300,6 +331,9 @@ bool MotionPanel::retarget() {
                            .arg(tally->frames)
                            .arg(tally->mappedJoints)
                            .arg(tally->unmappedJoints);
+        if (choice != 3)
+            text += tally->view == anim::SketchView::Side ? tr(", seen from the side")
+                                                          : tr(", seen from the front");
         if (tally->clampedSamples > 0)
             text += tr("; %1 samples held at a joint's limits").arg(tally->clampedSamples);
         if (!tally->notes.empty())
@@ -310,11 +344,12 @@ bool MotionPanel::retarget() {
 }
 
 bool MotionPanel::previewShown() const {
-    return m_clip && m_chains && m_preview->isChecked() && !m_document.model().shapes.empty();
+    return m_previewClip && m_chains && m_preview->isChecked() &&
+           !m_document.model().shapes.empty();
 }
 
 std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double timeSeconds) const {
-    if (!previewShown() || m_clip->frameCount() == 0)
+    if (!previewShown() || m_previewClip->frameCount() == 0)
         return {};
     // The character's box in the sketch plane.
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
@@ -333,14 +368,14 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
         left = std::min(left, s.x());
     }
     const double scale = m_chains->height > 0 ? (maxY - minY) / m_chains->height : 1.0;
-    const size_t frames = m_clip->frameCount();
+    const size_t frames = m_previewClip->frameCount();
     const size_t frame = size_t(std::clamp<double>(
-        std::round(std::max(0.0, timeSeconds) * m_clip->framesPerSecond), 0.0, double(frames - 1)));
-    const std::vector<geometry::Vec3> start = anim::motionJointPositions(*m_clip, 0);
-    const std::vector<geometry::Vec3> now = anim::motionJointPositions(*m_clip, frame);
+        std::round(std::max(0.0, timeSeconds) * m_previewClip->framesPerSecond), 0.0, double(frames - 1)));
+    const std::vector<geometry::Vec3> start = anim::motionJointPositions(*m_previewClip, 0);
+    const std::vector<geometry::Vec3> now = anim::motionJointPositions(*m_previewClip, frame);
     // Standing on the character's lowest point, a little to its right; moving as the clip's
     // root moves from its first frame.
-    const int hips = anim::findHipsJoint(*m_clip, *m_chains);
+    const int hips = anim::findHipsJoint(*m_previewClip, *m_chains);
     const geometry::Vec3 origin = toSketch * start[size_t(hips)];
     const geometry::Vec3 anchor(maxX + 0.15 * (maxX - minX) - scale * (left - origin.x()), minY,
                                 0.0);
@@ -352,9 +387,9 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
     };
     std::vector<std::array<geometry::Vec3, 2>> bones;
     // The body from the hips down (a file's root joint on the ground below them is no bone).
-    for (size_t j = size_t(hips) + 1; j < m_clip->joints.size(); ++j)
-        if (m_clip->joints[j].parent >= hips)
-            bones.push_back({place(now[size_t(m_clip->joints[j].parent)]), place(now[j])});
+    for (size_t j = size_t(hips) + 1; j < m_previewClip->joints.size(); ++j)
+        if (m_previewClip->joints[j].parent >= hips)
+            bones.push_back({place(now[size_t(m_previewClip->joints[j].parent)]), place(now[j])});
     return bones;
 }
 

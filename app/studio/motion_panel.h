@@ -68,11 +68,15 @@ private:
     void rebuildTable();
     void showClipInfo();
     void adoptDocumentSource();
+    void preparePreview();
 
     document::Document& m_document;
     CommandRunner& m_runner;
     const plugins::PluginRegistry& m_plugins;
     std::optional<anim::MotionClip> m_clip;
+    /// The clip as the retargeting will see it (standing, turned to the chosen view), shown
+    /// beside the character.
+    std::optional<anim::MotionClip> m_previewClip;
     std::optional<anim::MotionChains> m_chains;
     std::vector<geometry::Vec3> m_restPositions;  ///< of the clip, file space
     QString m_path;

@@ -5,6 +5,7 @@
 #include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/measure_retarget_quality.h"
+#include "inkrig/anim/retarget_motion.h"
 #include "inkrig/bvh/read_bvh.h"
 #include "rig_fixtures.h"
 
@@ -66,18 +67,21 @@ private slots:
         const auto quality =
             anim::measureRetargetQuality(clip, skeleton, *mapping, result->clip, params);
         QVERIFY2(quality, quality ? "" : quality.error().message.c_str());
+        const bool side = result->tally.view == anim::SketchView::Side;
         qInfo("| %s | %s | %zu | %.2f° | %.1f° | %.1f° | %.3f |",
-              qPrintable(QFileInfo(path).fileName()), sketch ? "sketch" : "3d",
+              qPrintable(QFileInfo(path).fileName()),
+              !sketch ? "3d" : side ? "sketch, side" : "sketch, front",
               clip.frameCount(), quality->meanDirectionErrorDegrees,
               quality->maxDirectionErrorDegrees, quality->meanRawAngleDegrees,
               quality->footSlideLegsPerSecond);
         QVERIFY(std::isfinite(quality->meanDirectionErrorDegrees));
-        // Against the rest-aligned target the character follows closely: what is left is what
-        // hinges (which turn in the drawing's plane only), limits and, in the sketch plane,
-        // bones held at rest while they point at the viewer cost. Boxing, with the fists
-        // thrown at the viewer, costs most (15° in the sketch plane); in 3D the knees and
-        // elbows of a drawing cannot bend towards the viewer at all.
-        QVERIFY2(quality->meanDirectionErrorDegrees < (sketch ? 16.0 : 35.0),
+        // What is left is what hinges (which turn in the drawing's plane only), joint limits
+        // and, in the sketch plane, bones held at rest while they point at the viewer cost.
+        // Seen from the front, boxing (fists thrown at the viewer) costs most, 15°; seen from
+        // the side, CMU's forward jumps (deep crouches and leg swings against the doll's
+        // limits), 22°; in 3D a drawing's knees and elbows cannot bend towards the viewer.
+        const double limit = !sketch ? 35.0 : side ? 25.0 : 16.0;
+        QVERIFY2(quality->meanDirectionErrorDegrees < limit,
                  qPrintable(QString::number(quality->meanDirectionErrorDegrees)));
         Totals& totals = m_totals[sketch ? 0 : 1];
         totals.direction += quality->meanDirectionErrorDegrees;
@@ -87,9 +91,9 @@ private slots:
     }
 
     void cleanupTestCase() {
-        // Over the corpus, in the sketch plane (the default), bones follow within 6° on average.
+        // Over the corpus, in the sketch plane (the default), bones follow within 9° on average.
         if (m_totals[0].files > 0)
-            QVERIFY2(m_totals[0].direction / m_totals[0].files < 6.0,
+            QVERIFY2(m_totals[0].direction / m_totals[0].files < 9.0,
                      qPrintable(QString::number(m_totals[0].direction / m_totals[0].files)));
         for (int plane = 0; plane < 2; ++plane)
             if (m_totals[plane].files > 0)

@@ -10,8 +10,13 @@ PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& param
     if (params.plane != RetargetPlane::Sketch)
         return prepared;
     const MotionClip& standing = prepared.standing ? *prepared.standing : clip;
-    if (auto chains = findMotionChains(standing))  // else planRetarget() reports why
-        prepared.root = faceRootForward(standing, *chains);
+    if (auto chains = findMotionChains(standing)) {  // else planRetarget() reports why
+        const bool side = params.view == SketchView::Side ||
+                          (params.view == SketchView::Auto &&
+                           bestSeenFromTheSide(standing, *chains));
+        prepared.view = side ? SketchView::Side : SketchView::Front;
+        prepared.root = faceRootForward(standing, *chains, side);
+    }
     return prepared;
 }
 

@@ -263,7 +263,7 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
 }  // namespace
 
 static Result<RetargetResult> retargetPreparedMotion(const MotionClip& clip,
-                                                     const ForwardRoot& root,
+                                                     const ForwardRoot& root, SketchView view,
                                                      const rig::Skeleton& skeleton,
                                                      const MotionMapping& mapping,
                                                      const RetargetParams& params) {
@@ -284,6 +284,7 @@ static Result<RetargetResult> retargetPreparedMotion(const MotionClip& clip,
     tally.skippedEntries = plan.skipped;
     tally.notes = plan.notes;
     tally.rootScale = plan.rootScale;
+    tally.view = view;
 
     const double fps = clip.framesPerSecond;
     result.clip = Clip::forJoints(joints, fps, double(frames - 1) / fps);
@@ -351,7 +352,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleto
                                       const RetargetParams& params) {
     const detail::PreparedMotion prepared = detail::prepareMotion(clip, params);
     return retargetPreparedMotion(prepared.standing ? *prepared.standing : clip, prepared.root,
-                                  skeleton, mapping, params);
+                                  prepared.view, skeleton, mapping, params);
 }
 
 }  // namespace inkrig::anim

@@ -35,6 +35,7 @@ struct JointPlan {
 struct PreparedMotion {
     std::optional<MotionClip> standing;
     ForwardRoot root;
+    SketchView view = SketchView::Front;  // Auto resolved
 };
 PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params);
 

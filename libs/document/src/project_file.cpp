@@ -449,6 +449,7 @@ Result<MotionSource> readMotion(const Fields& fields) {
     MotionSource motion;
     INKRIG_TRY(fields.text("clip", motion.clipPath));
     INKRIG_TRY(fields.choice("plane", std::array{"sketch", "3d"}, motion.params.plane));
+    INKRIG_TRY(fields.choice("view", std::array{"auto", "front", "side"}, motion.params.view));
     INKRIG_TRY(fields.boolean("moveRoot", motion.params.moveRoot));
     INKRIG_TRY(fields.number("flatThreshold", motion.params.flatThreshold));
     auto mapping = readMapping(fields);
@@ -795,6 +796,10 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.string(QString::fromStdString(motion.clipPath));
         w.raw(", \"plane\": ");
         w.name(motion.params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");
+        w.raw(", \"view\": ");
+        w.name(motion.params.view == anim::SketchView::Auto    ? "auto"
+               : motion.params.view == anim::SketchView::Front ? "front"
+                                                               : "side");
         w.raw(", \"moveRoot\": ");
         w.boolean(motion.params.moveRoot);
         w.raw(", \"flatThreshold\": ");

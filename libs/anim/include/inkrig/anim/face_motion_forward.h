@@ -13,7 +13,8 @@ namespace inkrig::anim {
 /// plane uses this so that a performer who turns around keeps their left limbs on the
 /// drawing's left. A frame in which the hips' forward axis is (nearly) vertical keeps the
 /// heading of the frame before. `chains` is findMotionChains(clip).
-MotionClip faceMotionForward(const MotionClip& clip, const MotionChains& chains);
+MotionClip faceMotionForward(const MotionClip& clip, const MotionChains& chains,
+                             bool side = false);
 
 /// What faceMotionForward() changes: the root joint's rotation and translation in every frame
 /// (the other joints keep theirs), without copying the clip. Empty when nothing changes (no
@@ -22,6 +23,19 @@ struct ForwardRoot {
     std::vector<Eigen::Quaterniond> rotations;  ///< one per frame
     std::vector<Eigen::Vector3d> translations;  ///< one per frame
 };
-ForwardRoot faceRootForward(const MotionClip& clip, const MotionChains& chains);
+/// `side` (here and in faceMotionForward()): every frame is turned a quarter more, so that the
+/// performer faces the viewer's right (their forward along the sketch's +x) and moves across
+/// the drawing.
+ForwardRoot faceRootForward(const MotionClip& clip, const MotionChains& chains,
+                            bool side = false);
+
+/// Whether a drawing shows the clip best from the side: the performer travels (the hips,
+/// turned to face forward, end up at least a leg length ahead of where they start: a walk, a
+/// run, a jump forward) and the arms and legs move more forward and back than side to side
+/// (the variance over up to 64 frames of each limb's root-to-tip direction along the
+/// performer's forward and left axes, summed over the arms and legs, forward over 1.2 times
+/// left). Anything else (a dance, a wave, jumping jacks, a punch on the spot) is seen from
+/// the front, as a drawing is drawn.
+bool bestSeenFromTheSide(const MotionClip& clip, const MotionChains& chains);
 
 }  // namespace inkrig::anim

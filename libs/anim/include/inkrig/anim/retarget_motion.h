@@ -19,9 +19,19 @@ enum class RetargetPlane : std::uint8_t {
     Full3D,  ///< keeps the motion's depth (towards and away from the viewer)
 };
 
+/// Sketch plane: which view of the performer the drawing shows.
+enum class SketchView : std::uint8_t {
+    Auto,   ///< Side for a clip that travels forward (a walk, a run), else Front
+            ///< (bestSeenFromTheSide())
+    Front,  ///< the performer faces the viewer: side-to-side motion shows (jumping jacks)
+    Side,   ///< the performer faces the viewer's right: forward motion shows across the
+            ///< drawing (a walk cycle as in 2D animation) and the root travels to the right
+};
+
 /// Parameters of retargetMotion().
 struct RetargetParams {
     RetargetPlane plane = RetargetPlane::Sketch;
+    SketchView view = SketchView::Auto;  ///< Sketch plane only
     /// Root motion: the hips' motion times (character leg length / mocap leg length), or the
     /// height ratio without legs. false keeps the root where it is drawn.
     bool moveRoot = true;
@@ -42,6 +52,8 @@ struct RetargetTally {
     size_t clampedSamples = 0;  ///< joint samples moved back into the joint's limits
     size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
     double rootScale = 0.0;     ///< sketch units per mocap unit for the root motion
+    /// Sketch plane: the view used (SketchView::Auto resolved); Front in 3D.
+    SketchView view = SketchView::Front;
     std::vector<std::string> notes;  ///< one line per skipped entry, saying why
 };
 
