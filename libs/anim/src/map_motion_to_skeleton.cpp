@@ -126,8 +126,10 @@ std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
     return limbs;
 }
 
-static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip& clip, const rig::Skeleton& skeleton,
+Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig::Skeleton& skeleton,
                                           const MappingParams& params) {
+    const std::optional<MotionClip> standing = rebaseOnStandingFrame(original);
+    const MotionClip& clip = standing ? *standing : original;
     if (std::string problem = skeleton.validate(); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
     Result<MotionChains> found = findMotionChains(clip);
@@ -236,12 +238,6 @@ static Result<MotionMapping> mapMotionToSkeletonOfStandingClip(const MotionClip&
             mapLimb(clip, limbs[l], skeleton, follow[l].chain->joints, follow[l].mirrored,
                     follow[l].relative, mapping);
     return mapping;
-}
-
-Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Skeleton& skeleton,
-                                          const MappingParams& params) {
-    const std::optional<MotionClip> standing = rebaseOnStandingFrame(clip);
-    return mapMotionToSkeletonOfStandingClip(standing ? *standing : clip, skeleton, params);
 }
 
 }  // namespace inkrig::anim

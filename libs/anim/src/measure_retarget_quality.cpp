@@ -23,17 +23,16 @@ double planarAngleDegrees(Vector3d a, Vector3d b) {
 
 }  // namespace
 
-static Result<RetargetQuality> measurePreparedMotion(const MotionClip& clip,
-                                                     const ForwardRoot& root,
-                                                     const rig::Skeleton& skeleton,
-                                                     const MotionMapping& mapping,
-                                                     const Clip& result,
-                                                     const RetargetParams& params) {
-    Result<detail::RetargetPlan> planned = detail::planRetarget(clip, skeleton, mapping, params);
+Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
+                                               const rig::Skeleton& skeleton,
+                                               const MotionMapping& mapping, const Clip& result,
+                                               const RetargetParams& params) {
+    const detail::PreparedMotion prepared = detail::prepareMotion(original, params);
+    const MotionClip& clip = prepared.standing ? *prepared.standing : original;
+    Result<detail::RetargetPlan> planned =
+        detail::planPreparedRetarget(original, prepared, skeleton, mapping, params);
     if (!planned)
         return std::unexpected(planned.error());
-    if (!root.rotations.empty())
-        planned->root = &root;
     const detail::RetargetPlan& plan = *planned;
     if (std::string problem = result.validate(skeleton.joints.size()); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "retargeted clip: " + problem);
@@ -113,15 +112,6 @@ static Result<RetargetQuality> measurePreparedMotion(const MotionClip& clip,
             quality.footSlideLegsPerSecond = quality.footSlideSpeed / plan.characterLegLength;
     }
     return quality;
-}
-
-Result<RetargetQuality> measureRetargetQuality(const MotionClip& clip,
-                                               const rig::Skeleton& skeleton,
-                                               const MotionMapping& mapping, const Clip& result,
-                                               const RetargetParams& params) {
-    const detail::PreparedMotion prepared = detail::prepareMotion(clip, params);
-    return measurePreparedMotion(prepared.standing ? *prepared.standing : clip, prepared.root,
-                                 skeleton, mapping, result, params);
 }
 
 }  // namespace inkrig::anim

@@ -20,4 +20,15 @@ PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& param
     return prepared;
 }
 
+Result<RetargetPlan> planPreparedRetarget(const MotionClip& clip, const PreparedMotion& prepared,
+                                          const rig::Skeleton& skeleton,
+                                          const MotionMapping& mapping,
+                                          const RetargetParams& params) {
+    auto planned = planRetarget(prepared.standing ? *prepared.standing : clip, skeleton, mapping,
+                                params);
+    if (planned && !prepared.root.rotations.empty())
+        planned->root = &prepared.root;
+    return planned;
+}
+
 }  // namespace inkrig::anim::detail

@@ -262,16 +262,16 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
 
 }  // namespace
 
-static Result<RetargetResult> retargetPreparedMotion(const MotionClip& clip,
-                                                     const ForwardRoot& root, SketchView view,
-                                                     const rig::Skeleton& skeleton,
-                                                     const MotionMapping& mapping,
-                                                     const RetargetParams& params) {
-    Result<detail::RetargetPlan> planned = detail::planRetarget(clip, skeleton, mapping, params);
+Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Skeleton& skeleton,
+                                      const MotionMapping& mapping,
+                                      const RetargetParams& params) {
+    const detail::PreparedMotion prepared = detail::prepareMotion(original, params);
+    const MotionClip& clip = prepared.standing ? *prepared.standing : original;
+    const SketchView view = prepared.view;
+    Result<detail::RetargetPlan> planned =
+        detail::planPreparedRetarget(original, prepared, skeleton, mapping, params);
     if (!planned)
         return std::unexpected(planned.error());
-    if (!root.rotations.empty())
-        planned->root = &root;
     const detail::RetargetPlan& plan = *planned;
     const size_t frames = clip.frameCount();
     const size_t joints = skeleton.joints.size();
@@ -345,14 +345,6 @@ static Result<RetargetResult> retargetPreparedMotion(const MotionClip& clip,
     }
     result.clip.rootTranslation.assign(std::move(translations));
     return result;
-}
-
-Result<RetargetResult> retargetMotion(const MotionClip& clip, const rig::Skeleton& skeleton,
-                                      const MotionMapping& mapping,
-                                      const RetargetParams& params) {
-    const detail::PreparedMotion prepared = detail::prepareMotion(clip, params);
-    return retargetPreparedMotion(prepared.standing ? *prepared.standing : clip, prepared.root,
-                                  prepared.view, skeleton, mapping, params);
 }
 
 }  // namespace inkrig::anim

@@ -67,6 +67,13 @@ struct RetargetPlan {
 
 Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
                                   const MotionMapping& mapping, const RetargetParams& params);
+// planRetarget() of a prepared clip (`prepared` is prepareMotion(`clip`)): the standing clip
+// when the clip had to be rebased, with the faced-forward root when there is one. The plan
+// refers to `prepared`, which must outlive it.
+Result<RetargetPlan> planPreparedRetarget(const MotionClip& clip, const PreparedMotion& prepared,
+                                          const rig::Skeleton& skeleton,
+                                          const MotionMapping& mapping,
+                                          const RetargetParams& params);
 
 // World positions (file units and axes) of every mocap joint in a frame; `rotations` is scratch.
 void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t frame,
