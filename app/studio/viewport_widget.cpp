@@ -129,6 +129,12 @@ void ViewportWidget::frameAll() {
         for (const auto& stroke : m_document.strokes())
             for (const auto& p : stroke.outline.points)
                 box.extend(lift(p));
+    // The motion clip's figure beside the character, when it is shown.
+    if (!box.isEmpty())
+        for (const auto& [from, to] : m_motionPreview) {
+            box.extend(from);
+            box.extend(to);
+        }
     if (box.isEmpty())
         box = Eigen::AlignedBox3d(geometry::Vec3(-200, -200, 0), geometry::Vec3(200, 200, 0));
     m_camera.frame(box, {double(width()), double(height())});

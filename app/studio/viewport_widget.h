@@ -62,7 +62,8 @@ public:
     viewport::OrbitCamera& camera() { return m_camera; }
     const viewport::OrbitCamera& camera() const { return m_camera; }
     void setView(viewport::ViewPreset preset);
-    /// Frames every shape of the model (or the sketch area when there is none).
+    /// Frames every shape of the model and the motion preview beside it (or the sketch area
+    /// when there is no model).
     void frameAll();
     bool skeletonVisible() const { return m_skeletonVisible; }
     void setSkeletonVisible(bool visible);

@@ -268,6 +268,12 @@ private slots:
                                   "--mapping", map, "--plane", "3d"});
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
         QVERIFY(again.out.contains("plane 3d"));
+        // The walk travels, so the drawing sees it from the side unless told otherwise.
+        QVERIFY2(run.out.contains("plane sketch, side view"), qPrintable(run.out));
+        const Run front = inkrig({"retarget", sample("doll.json"), walk, "-o",
+                                  m_dir.filePath("front.glb"), "--view", "front"});
+        QVERIFY2(front.exitCode == 0, qPrintable(front.err));
+        QVERIFY(front.out.contains("plane sketch, front view"));
         const Run info = inkrig({"info", project, "--json"});
         const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
         QCOMPARE(facts["animationFrames"].toInt(), 121);
@@ -300,6 +306,9 @@ private slots:
         QTest::newRow("bad plane") << QStringList{"retarget", sample("doll.json"), walk, "-o", out,
                                                   "--plane", "sideways"}
                                    << "sketch or 3d";
+        QTest::newRow("bad view") << QStringList{"retarget", sample("doll.json"), walk, "-o", out,
+                                                 "--view", "top"}
+                                  << "auto, front or side";
         QTest::newRow("bad output") << QStringList{"retarget", sample("doll.json"), walk, "-o",
                                                    m_dir.filePath("x.obj")}
                                     << ".glb or .inkrig";

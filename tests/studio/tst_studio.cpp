@@ -8,6 +8,9 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QUrl>
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QPointingDevice>
 #include <QPushButton>
@@ -617,6 +620,24 @@ private slots:
         doc().undoStack().undo();
         QVERIFY(doc().motionSource().empty());
         QVERIFY(doc().animation().rotations.empty() || doc().animation().rotations[1].empty());
+    }
+
+    void droppingAMotionFileImportsItAndKeepsTheDrawing() {
+        QVERIFY(window().openFile(sample("doll")));
+        const QByteArray before = test::fingerprint(doc().state());
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(QString(INKRIG_RESOURCES_DIR) + "/motions/jump.bvh")});
+        QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &data, Qt::LeftButton,
+                              Qt::NoModifier);
+        QApplication::sendEvent(&window(), &enter);
+        QVERIFY(enter.isAccepted());
+        QApplication::sendEvent(&window(), &drop);
+        QVERIFY(window().motionPanel().hasMotion());
+        QCOMPARE(QFileInfo(window().motionPanel().motionPath()).fileName(), QString("jump.bvh"));
+        // The drawing is still the one open: a motion file is not opened as a project.
+        QCOMPARE(test::fingerprint(doc().state()), before);
+        QVERIFY(!view().motionPreview().empty());
     }
 
     void parametersPanelChangesAreUndoable() {
