@@ -128,11 +128,15 @@ std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
 
 Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig::Skeleton& skeleton,
                                           const MappingParams& params) {
-    const std::optional<MotionClip> standing = rebaseOnStandingFrame(original);
-    const MotionClip& clip = standing ? *standing : original;
     if (std::string problem = skeleton.validate(); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
-    Result<MotionChains> found = findMotionChains(clip);
+    Result<MotionChains> found = findMotionChains(original);
+    if (!found)
+        return std::unexpected(found.error());
+    const std::optional<MotionClip> standing = rebaseOnStandingFrame(original, *found);
+    const MotionClip& clip = standing ? *standing : original;
+    if (standing)
+        found = findMotionChains(clip);
     if (!found)
         return std::unexpected(found.error());
     const MotionChains& chains = *found;

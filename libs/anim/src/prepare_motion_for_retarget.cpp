@@ -6,17 +6,23 @@ namespace inkrig::anim::detail {
 
 PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params) {
     PreparedMotion prepared;
-    prepared.standing = rebaseOnStandingFrame(clip);
+    auto chains = findMotionChains(clip);  // validates the clip, once
+    if (!chains)
+        return prepared;  // planRetarget() reports why
+    prepared.standing = rebaseOnStandingFrame(clip, *chains);
+    if (prepared.standing)
+        chains = findMotionChains(*prepared.standing);
+    if (!chains)
+        return prepared;
+    prepared.chains = std::move(*chains);
     if (params.plane != RetargetPlane::Sketch)
         return prepared;
     const MotionClip& standing = prepared.standing ? *prepared.standing : clip;
-    if (auto chains = findMotionChains(standing)) {  // else planRetarget() reports why
-        const bool side = params.view == SketchView::Side ||
-                          (params.view == SketchView::Auto &&
-                           bestSeenFromTheSide(standing, *chains));
-        prepared.view = side ? SketchView::Side : SketchView::Front;
-        prepared.root = faceRootForward(standing, *chains, side);
-    }
+    const bool side = params.view == SketchView::Side ||
+                      (params.view == SketchView::Auto &&
+                       bestSeenFromTheSide(standing, *prepared.chains));
+    prepared.view = side ? SketchView::Side : SketchView::Front;
+    prepared.root = faceRootForward(standing, *prepared.chains, side);
     return prepared;
 }
 
@@ -25,7 +31,7 @@ Result<RetargetPlan> planPreparedRetarget(const MotionClip& clip, const Prepared
                                           const MotionMapping& mapping,
                                           const RetargetParams& params) {
     auto planned = planRetarget(prepared.standing ? *prepared.standing : clip, skeleton, mapping,
-                                params);
+                                params, prepared.chains ? &*prepared.chains : nullptr);
     if (planned && !prepared.root.rotations.empty())
         planned->root = &prepared.root;
     return planned;

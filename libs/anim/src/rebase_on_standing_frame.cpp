@@ -8,17 +8,22 @@
 namespace inkrig::anim {
 
 std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip) {
-    const size_t frames = clip.frameCount();
-    if (frames == 0)
-        return std::nullopt;
     const auto chains = findMotionChains(clip);
     if (!chains)
         return std::nullopt;
-    const MotionChain* spine = chains->find(ChainKind::Spine);
-    const MotionChain* head = chains->find(ChainKind::Head);
+    return rebaseOnStandingFrame(clip, *chains);
+}
+
+std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip,
+                                                const MotionChains& chains) {
+    const size_t frames = clip.frameCount();
+    if (frames == 0)
+        return std::nullopt;
+    const MotionChain* spine = chains.find(ChainKind::Spine);
+    const MotionChain* head = chains.find(ChainKind::Head);
     if (!spine || !head || spine->joints.empty() || head->joints.empty())
         return std::nullopt;
-    const size_t hips = size_t(findHipsJoint(clip, *chains));
+    const size_t hips = size_t(findHipsJoint(clip, chains));
     const size_t top = size_t(head->joints.back());
     auto upOf = [&](const std::vector<Eigen::Vector3d>& positions) -> Eigen::Vector3d {
         const Eigen::Vector3d up = positions[top] - positions[hips];

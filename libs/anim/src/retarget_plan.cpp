@@ -100,12 +100,15 @@ Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld,
 }
 
 Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
-                                  const MotionMapping& mapping, const RetargetParams& params) {
+                                  const MotionMapping& mapping, const RetargetParams& params,
+                                  const MotionChains* knownChains) {
     if (!(params.flatThreshold > 0.0 && params.flatThreshold < 1.0))
         return fail(ErrorCode::InvalidParameter, "the flat threshold must be in (0, 1)");
     if (std::string problem = skeleton.validate(); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
-    Result<MotionChains> chains = findMotionChains(clip);
+    // Finding the chains validates the clip; chains already found were found on a valid one.
+    Result<MotionChains> chains = knownChains ? Result<MotionChains>(*knownChains)
+                                              : findMotionChains(clip);
     if (!chains)
         return std::unexpected(chains.error());
     if (clip.frameCount() == 0)

@@ -34,6 +34,7 @@ struct JointPlan {
 // rebased (use it instead of the clip), `root` the faced-forward root (empty: the clip's own).
 struct PreparedMotion {
     std::optional<MotionClip> standing;
+    std::optional<MotionChains> chains;  // of the clip as used; none: planRetarget() says why
     ForwardRoot root;
     SketchView view = SketchView::Front;  // Auto resolved
 };
@@ -66,7 +67,8 @@ struct RetargetPlan {
 };
 
 Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
-                                  const MotionMapping& mapping, const RetargetParams& params);
+                                  const MotionMapping& mapping, const RetargetParams& params,
+                                  const MotionChains* knownChains = nullptr);
 // planRetarget() of a prepared clip (`prepared` is prepareMotion(`clip`)): the standing clip
 // when the clip had to be rebased, with the faced-forward root when there is one. The plan
 // refers to `prepared`, which must outlive it.

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/motion.h"
 
 namespace inkrig::anim {
@@ -19,5 +20,7 @@ namespace inkrig::anim {
 /// when the clip has no frames or no spine and head (findMotionChains() decides).
 /// mapMotionToSkeleton(), retargetMotion() and measureRetargetQuality() apply it themselves.
 std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip);
+/// The same with the clip's chains already found (findMotionChains(clip)).
+std::optional<MotionClip> rebaseOnStandingFrame(const MotionClip& clip, const MotionChains& chains);
 
 }  // namespace inkrig::anim
