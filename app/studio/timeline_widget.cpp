@@ -140,16 +140,43 @@ void KeyArea::setScrollOffset(int offset) {
     invalidate();
 }
 
-double KeyArea::visibleLength() const {
+double KeyArea::wholeLength() const {
     return std::max(m_document.animation().length, 2.0);
 }
 
+double KeyArea::visibleLength() const {
+    return m_viewLength > 0.0 ? std::min(m_viewLength, wholeLength()) : wholeLength();
+}
+
+double KeyArea::viewStart() const {
+    return std::clamp(m_viewStart, 0.0, wholeLength() - visibleLength());
+}
+
 double KeyArea::xAt(double time) const {
-    return kNames + 8 + time / visibleLength() * std::max(1, width() - kNames - 16);
+    return kNames + 8 + (time - viewStart()) / visibleLength() * std::max(1, width() - kNames - 16);
 }
 
 double KeyArea::timeAt(double x) const {
-    return std::max(0.0, (x - kNames - 8) / std::max(1, width() - kNames - 16) * visibleLength());
+    return std::max(0.0, viewStart() + (x - kNames - 8) / std::max(1, width() - kNames - 16) *
+                                           visibleLength());
+}
+
+void KeyArea::zoom(double factor, double aroundTime) {
+    const double fps =
+        m_document.animation().rotations.empty() ? 30.0 : m_document.animation().framesPerSecond;
+    // From ten frames across to the whole clip; the time under the pointer stays under it.
+    const double before = visibleLength();
+    const double length = std::clamp(before / factor, 10.0 / fps, wholeLength());
+    const double fraction = (aroundTime - viewStart()) / before;
+    m_viewLength = length >= wholeLength() ? 0.0 : length;
+    m_viewStart = std::clamp(aroundTime - fraction * length, 0.0, wholeLength() - length);
+    invalidate();
+}
+
+void KeyArea::showWholeClip() {
+    m_viewLength = 0.0;
+    m_viewStart = 0.0;
+    invalidate();
 }
 
 double KeyArea::snap(double time) const {
@@ -160,6 +187,12 @@ double KeyArea::snap(double time) const {
 
 void KeyArea::setCurrentTime(double time) {
     m_time = std::max(0.0, time);
+    // Zoomed in, the view pages along so that the cursor (playing, stepping) stays in it.
+    if (m_viewLength > 0.0 && (m_time < viewStart() || m_time > viewStart() + visibleLength())) {
+        m_viewStart = std::clamp(m_time - 0.1 * visibleLength(), 0.0,
+                                 wholeLength() - visibleLength());
+        invalidate();
+    }
     emit currentTimeChanged(m_time);
     update();
 }
@@ -322,6 +355,8 @@ void KeyArea::paintKeys(QPainter& painter) {
         if (y < kRuler - kKeyRadius || y > height() + kKeyRadius)
             return;
         const QPointF c(xAt(time), y);
+        if (c.x() < kNames + kKeyRadius || c.x() > width() + kKeyRadius)
+            return;  // scrolled out of view in time (zoomed), or under the names
         painter.setPen(QColor(20, 20, 20));
         painter.setBrush(isSelected ? QColor(255, 200, 60) : QColor(220, 220, 220));
         const double r = kKeyRadius;
@@ -383,7 +418,9 @@ void KeyArea::paintKeys(QPainter& painter) {
     const double pixelsPerFrame = (xAt(1.0) - xAt(0.0)) / fps;
     const int every =
         std::max(1, static_cast<int>(std::ceil(6.0 / std::max(pixelsPerFrame, 1e-6))));
-    for (int f = 0; f / fps <= visibleLength() + 1e-9; f += every) {
+    const double first = viewStart(), last = viewStart() + visibleLength();
+    for (int f = int(std::ceil(first * fps / every)) * every; f / fps <= last + 1e-9;
+         f += every) {
         const double x = xAt(f / fps);
         const bool second = std::abs(std::fmod(f, fps)) < 1e-6;
         painter.drawLine(QPointF(x, kRuler - (second ? 10 : 4)), QPointF(x, kRuler));
@@ -527,7 +564,20 @@ void KeyArea::release(const QPointF& pos) {
 }
 
 void KeyArea::wheelEvent(QWheelEvent* event) {
-    setScrollOffset(m_scroll - event->angleDelta().y() / 120 * 3 * kRow);
+    const double notches = event->angleDelta().y() / 120.0;
+    if (event->modifiers() & Qt::ControlModifier) {
+        // Ctrl + wheel zooms time about the pointer, as in Blender's dope sheet.
+        zoom(std::pow(1.25, notches), timeAt(event->position().x()));
+    } else if ((event->modifiers() & Qt::ShiftModifier) || event->angleDelta().x() != 0) {
+        // Shift + wheel, or a sideways wheel, pans time.
+        const double pan = event->angleDelta().x() != 0 ? -event->angleDelta().x() / 120.0
+                                                         : -notches;
+        m_viewStart = std::clamp(viewStart() + pan * 0.1 * visibleLength(), 0.0,
+                                 wholeLength() - visibleLength());
+        invalidate();
+    } else {
+        setScrollOffset(m_scroll - int(notches * 3 * kRow));
+    }
     event->accept();
 }
 
@@ -598,6 +648,12 @@ void KeyArea::fillKeyMenu(QMenu& menu) {
         ->setEnabled(hasCopiedKeys());
     menu.addAction(tr("Select All Keys"), QKeySequence(Qt::Key_A), this, &KeyArea::selectAll);
     menu.addSeparator();
+    menu.addAction(tr("Zoom In on the Cursor"), QKeySequence(Qt::Key_Plus), this,
+                   [this] { zoom(2.0, m_time); });
+    menu.addAction(tr("Zoom Out"), QKeySequence(Qt::Key_Minus), this, [this] { zoom(0.5, m_time); });
+    menu.addAction(tr("Show the Whole Clip"), QKeySequence(Qt::Key_Home), this,
+                   &KeyArea::showWholeClip);
+    menu.addSeparator();
     // The interpolation the selection has, checked when all of it agrees.
     std::optional<anim::Interpolation> common;
     bool mixed = false;
@@ -628,6 +684,16 @@ void KeyArea::contextMenuEvent(QContextMenuEvent* event) {
     menu.exec(event->globalPos());
 }
 
+bool KeyArea::event(QEvent* event) {
+    // With the timeline focused, Home shows the whole clip rather than framing the model.
+    if (event->type() == QEvent::ShortcutOverride &&
+        static_cast<QKeyEvent*>(event)->key() == Qt::Key_Home) {
+        event->accept();
+        return true;
+    }
+    return QWidget::event(event);
+}
+
 void KeyArea::keyPressEvent(QKeyEvent* event) {
     if (event->matches(QKeySequence::Copy)) {
         copySelection();
@@ -635,6 +701,12 @@ void KeyArea::keyPressEvent(QKeyEvent* event) {
         paste();
     } else if (event->key() == Qt::Key_I && event->modifiers() == Qt::NoModifier) {
         insertKeys();
+    } else if (event->key() == Qt::Key_Home) {
+        showWholeClip();
+    } else if (event->key() == Qt::Key_Plus || event->key() == Qt::Key_Equal) {
+        zoom(2.0, m_time);
+    } else if (event->key() == Qt::Key_Minus) {
+        zoom(0.5, m_time);
     } else if (event->key() == Qt::Key_A && event->modifiers() == Qt::NoModifier) {
         selectAll();
     } else if (event->key() == Qt::Key_T && event->modifiers() == Qt::NoModifier) {

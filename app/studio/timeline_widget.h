@@ -32,7 +32,8 @@ class CommandRunner;
 /// press a limb's header name to fold it, a joint's name to pick it for keying. Keys: I keys
 /// the picked joint (every joint when none is), Delete removes, Ctrl+C / Ctrl+V copy and paste
 /// at the current time, A selects all, T opens the interpolation menu, which is also the
-/// context menu and the timeline's Keys button.
+/// context menu and the timeline's Keys button. Ctrl + wheel (or + and −) zooms time, Shift +
+/// wheel pans it, Home shows the whole clip; the Keys button has these too.
 class KeyArea : public QWidget {
     Q_OBJECT
 
@@ -61,6 +62,14 @@ public:
     QPointF limbHeaderPosition(int limb) const;
     double timeAt(double x) const;
     double xAt(double time) const;
+    /// The time range in view: all of the clip (at least 2 s) until zoomed.
+    double viewStart() const;
+    double visibleLength() const;
+    /// Zooms time by `factor` (> 1 closer) keeping `aroundTime` where it is on screen; from ten
+    /// frames across to the whole clip. Ctrl + wheel, + and − do it; Shift + wheel pans.
+    void zoom(double factor, double aroundTime);
+    /// The whole clip in view again (Home).
+    void showWholeClip();
 
     /// The height of every row, and the vertical scroll offset of the rows under the ruler.
     int contentHeight() const;
@@ -91,6 +100,7 @@ signals:
     void scrollOffsetChanged(int offset);
 
 protected:
+    bool event(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
@@ -115,7 +125,7 @@ private:
     void rebuildRows();
     void invalidate();
     void paintKeys(QPainter& painter);
-    double visibleLength() const;
+    double wholeLength() const;
     double snap(double time) const;
     int rowTop(int row) const { return kRuler + row * kRow - m_scroll; }
     int rowAt(double y) const;
@@ -141,6 +151,8 @@ private:
     std::vector<Row> m_rows;
     std::vector<int> m_rowOfJoint;  ///< visible row per joint (its header when folded)
     int m_scroll = 0;
+    double m_viewStart = 0.0;   ///< seconds at the left edge when zoomed
+    double m_viewLength = 0.0;  ///< seconds across when zoomed; 0: the whole clip
 
     // Rows and keys change far less often than the time: they are drawn once into a picture,
     // and scrubbing only draws the cursor over it.

@@ -12,6 +12,7 @@
 #include <QUrl>
 #include <QFileInfo>
 #include <QMouseEvent>
+#include <QWheelEvent>
 #include <QPointingDevice>
 #include <QPushButton>
 #include <QStatusBar>
@@ -539,6 +540,40 @@ private slots:
         QTest::mouseClick(&keys, Qt::LeftButton, Qt::NoModifier,
                           QPointF(keys.xAt(0.5), 8).toPoint());
         QVERIFY(std::abs(keys.currentTime() - 0.5) < 0.02);
+    }
+
+    void timelineZoomsAndPansTime() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::KeyArea& keys = window().timeline().keys();
+        keys.resize(900, 20 * studio::KeyArea::kRow);
+        const int joints[] = {1};
+        for (double t : {0.0, 1.0, 3.0})
+            QVERIFY(doc().insertKeys(joints, false, t));
+        const double wide = keys.xAt(1.0) - keys.xAt(0.0);
+        // Ctrl + wheel over 1 s zooms in about it: 1 s stays where it was.
+        const QPointF at(keys.xAt(1.0), studio::KeyArea::kRuler + 30);
+        QWheelEvent wheel(at, keys.mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                          Qt::ControlModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(&keys, &wheel);
+        QVERIFY(keys.xAt(1.0) - keys.xAt(0.0) > 1.5 * wide);
+        QVERIFY(std::abs(keys.xAt(1.0) - at.x()) < 1.0);
+        QVERIFY(keys.visibleLength() < 3.0);
+        // The key at 3 s is out of view; a key in view is still found where it is drawn.
+        QVERIFY(keys.keyPosition({1, 2}).x() > keys.width());
+        QTest::mouseClick(&keys, Qt::LeftButton, Qt::NoModifier,
+                          keys.keyPosition({1, 1}).toPoint());
+        QCOMPARE(keys.selection(), (std::vector<document::KeyRef>{{1, 1}}));
+        // Shift + wheel pans; moving the cursor past the view pages along; Home shows all.
+        const double start = keys.viewStart();
+        QWheelEvent pan(at, keys.mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton,
+                        Qt::ShiftModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(&keys, &pan);
+        QVERIFY(keys.viewStart() > start);
+        keys.setCurrentTime(2.9);
+        QVERIFY(keys.viewStart() <= 2.9 && 2.9 <= keys.viewStart() + keys.visibleLength());
+        QTest::keyClick(&keys, Qt::Key_Home);
+        QCOMPARE(keys.viewStart(), 0.0);
+        QVERIFY(std::abs(keys.xAt(1.0) - keys.xAt(0.0) - wide) < 1e-9);
     }
 
     void autoKeyKeysAPosedJointAtTheCurrentTime() {
