@@ -4,9 +4,7 @@
 #include <cstdio>
 
 #include <QCommandLineParser>
-#include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 #include "cli_common.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
@@ -20,31 +18,6 @@ namespace inkrig::cli {
 namespace {
 
 const char* kCommand = "retarget";
-
-Result<anim::MotionMapping> readMappingFile(const QString& path) {
-    QFile file(path);
-    if (!file.exists())
-        return std::unexpected(Error{ErrorCode::FileNotFound,
-                                     QFileInfo(path).fileName().toStdString() + ": no such file"});
-    if (!file.open(QIODevice::ReadOnly))
-        return std::unexpected(Error{ErrorCode::FileUnreadable,
-                                     QFileInfo(path).fileName().toStdString() + ": " +
-                                         file.errorString().toStdString()});
-    auto mapping = document::readMotionMapping(file.readAll());
-    if (!mapping)
-        mapping.error().message =
-            QFileInfo(path).fileName().toStdString() + ": " + mapping.error().message;
-    return mapping;
-}
-
-Result<void> writeFile(const QString& path, const QByteArray& data) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit())
-        return std::unexpected(Error{ErrorCode::WriteFailed, "cannot write " +
-                                                                 path.toStdString() + ": " +
-                                                                 file.errorString().toStdString()});
-    return {};
-}
 
 void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton) {
     std::printf("mapping          %zu of %zu joints follow the motion\n", mapping.joints.size(),
@@ -160,7 +133,7 @@ int runRetargetCommand(const QStringList& arguments) {
     source.clipPath = QFileInfo(clipPath).absoluteFilePath().toStdString();
     source.params = params;
     if (parser.isSet(mapping)) {
-        auto read = readMappingFile(parser.value(mapping));
+        auto read = document::loadMotionMappingFile(parser.value(mapping));
         if (!read) {
             printError(read.error());
             return kExitBadInput;
@@ -196,7 +169,7 @@ int runRetargetCommand(const QStringList& arguments) {
         return kExitFailure;
     }
     if (parser.isSet(writeMapping))
-        if (auto written = writeFile(parser.value(writeMapping), document::writeMotionMapping(used));
+        if (auto written = document::saveMotionMappingFile(used, parser.value(writeMapping));
             !written) {
             printError(written.error());
             return kExitFailure;

@@ -928,7 +928,11 @@ Result<void> saveProjectFile(const Project& project, const QString& path, bool k
     return {};
 }
 
-Result<ProjectFile> loadProjectFile(const QString& path) {
+namespace {
+
+// A file's bytes parsed by `read`; every message starts with the file's name.
+template <class Read>
+auto loadNamedFile(const QString& path, Read read) -> decltype(read(QByteArray())) {
     const std::string name = fileName(path).toStdString();
     QFile file(path);
     if (!file.exists())
@@ -940,10 +944,30 @@ Result<ProjectFile> loadProjectFile(const QString& path) {
     if (file.error() != QFileDevice::NoError)
         return fail(ErrorCode::FileUnreadable,
                     name + ": reading failed (" + file.errorString().toStdString() + ")");
-    auto project = readProject(data);
-    if (!project)
-        return fail(project.error().code, name + ": " + project.error().message);
-    return project;
+    auto result = read(data);
+    if (!result)
+        return fail(result.error().code, name + ": " + result.error().message);
+    return result;
+}
+
+}  // namespace
+
+Result<ProjectFile> loadProjectFile(const QString& path) {
+    return loadNamedFile(path, readProject);
+}
+
+Result<anim::MotionMapping> loadMotionMappingFile(const QString& path) {
+    return loadNamedFile(path, readMotionMapping);
+}
+
+Result<void> saveMotionMappingFile(const anim::MotionMapping& mapping, const QString& path) {
+    const QByteArray data = writeMotionMapping(mapping);
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit())
+        return fail(ErrorCode::WriteFailed, QStringLiteral("cannot save %1: %2")
+                                                .arg(path, file.errorString())
+                                                .toStdString());
+    return {};
 }
 
 }  // namespace inkrig::document

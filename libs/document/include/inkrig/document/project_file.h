@@ -42,6 +42,11 @@ QByteArray writeMotionMapping(const anim::MotionMapping& mapping);
 /// Reads a mapping file: EmptyInput, ParseError (with the place of the bad value, or a joint
 /// mapped twice) or NewerVersion.
 Result<anim::MotionMapping> readMotionMapping(const QByteArray& data);
+/// Reads a mapping file from disk: FileNotFound, FileUnreadable, or readMotionMapping()'s
+/// errors, each message starting with the file's name.
+Result<anim::MotionMapping> loadMotionMappingFile(const QString& path);
+/// Writes writeMotionMapping()'s text atomically; WriteFailed names the file and the reason.
+Result<void> saveMotionMappingFile(const anim::MotionMapping& mapping, const QString& path);
 
 /// Where saveProjectFile() keeps the previous version: `<path>.bak`.
 QString projectBackupPath(const QString& path);
