@@ -131,6 +131,7 @@ Result<void> MotionPanel::loadMotion(const QString& path) {
 void MotionPanel::preparePreview() {
     m_previewClip.reset();
     m_chains.reset();
+    m_placement.reset();
     if (!m_clip)
         return;
     // The figure moves as the retargeting will see it: a clip resting lying down stands on
@@ -145,9 +146,9 @@ void MotionPanel::preparePreview() {
         const bool side = choice == 2 || (choice == 0 && anim::bestSeenFromTheSide(upright, *chains));
         upright = anim::faceMotionForward(upright, *chains, side);
     }
-    m_restPositions = anim::motionRestPositions(upright);
     m_chains = std::move(*chains);
     m_previewClip = std::move(upright);
+    placePreview();
 }
 
 void MotionPanel::showClipInfo() {
@@ -224,6 +225,8 @@ void MotionPanel::documentChanged(document::Changes changes) {
         else
             resetMapping();
     }
+    if (changes & document::Change::Surface)
+        placePreview();
     if (changes & (document::Change::Surface | document::Change::Skeleton))
         emit previewChanged();
 }
@@ -348,9 +351,11 @@ bool MotionPanel::previewShown() const {
            !m_document.model().shapes.empty();
 }
 
-std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double timeSeconds) const {
-    if (!previewShown() || m_previewClip->frameCount() == 0)
-        return {};
+void MotionPanel::placePreview() {
+    m_placement.reset();
+    if (!m_previewClip || !m_chains || m_previewClip->frameCount() == 0 ||
+        m_document.model().shapes.empty())
+        return;
     // The character's box in the sketch plane.
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
     for (const auto& shape : m_document.model().shapes)
@@ -360,36 +365,46 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
             minY = std::min(minY, p.y());
             maxY = std::max(maxY, p.y());
         }
-    const Eigen::Matrix3d& toSketch = m_chains->toSketch;
-    double lowest = 1e300, left = 1e300;
-    for (const auto& p : m_restPositions) {
-        const geometry::Vec3 s = toSketch * p;
-        lowest = std::min(lowest, s.y());
+    Placement place;
+    place.toSketch = m_chains->toSketch;
+    double left = 1e300;
+    place.lowest = 1e300;
+    for (const auto& p : anim::motionRestPositions(*m_previewClip)) {
+        const geometry::Vec3 s = place.toSketch * p;
+        place.lowest = std::min(place.lowest, s.y());
         left = std::min(left, s.x());
     }
-    const double scale = m_chains->height > 0 ? (maxY - minY) / m_chains->height : 1.0;
+    place.scale = m_chains->height > 0 ? (maxY - minY) / m_chains->height : 1.0;
+    place.hips = anim::findHipsJoint(*m_previewClip, *m_chains);
+    // Standing on the character's lowest point, a little to its right; moving as the clip's
+    // hips move from their first frame.
+    place.origin =
+        place.toSketch * anim::motionJointPositions(*m_previewClip, 0)[size_t(place.hips)];
+    place.anchor = geometry::Vec3(
+        maxX + 0.15 * (maxX - minX) - place.scale * (left - place.origin.x()), minY, 0.0);
+    m_placement = place;
+}
+
+std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double timeSeconds) const {
+    if (!previewShown() || !m_placement)
+        return {};
+    const Placement& place = *m_placement;
     const size_t frames = m_previewClip->frameCount();
     const size_t frame = size_t(std::clamp<double>(
-        std::round(std::max(0.0, timeSeconds) * m_previewClip->framesPerSecond), 0.0, double(frames - 1)));
-    const std::vector<geometry::Vec3> start = anim::motionJointPositions(*m_previewClip, 0);
+        std::round(std::max(0.0, timeSeconds) * m_previewClip->framesPerSecond), 0.0,
+        double(frames - 1)));
     const std::vector<geometry::Vec3> now = anim::motionJointPositions(*m_previewClip, frame);
-    // Standing on the character's lowest point, a little to its right; moving as the clip's
-    // root moves from its first frame.
-    const int hips = anim::findHipsJoint(*m_previewClip, *m_chains);
-    const geometry::Vec3 origin = toSketch * start[size_t(hips)];
-    const geometry::Vec3 anchor(maxX + 0.15 * (maxX - minX) - scale * (left - origin.x()), minY,
-                                0.0);
-    auto place = [&](const geometry::Vec3& p) {
-        const geometry::Vec3 s = toSketch * p;
-        return geometry::Vec3(anchor.x() + scale * (s.x() - origin.x()),
-                              anchor.y() + scale * (s.y() - lowest),
-                              scale * (s.z() - origin.z()));
+    auto at = [&](const geometry::Vec3& p) {
+        const geometry::Vec3 s = place.toSketch * p;
+        return geometry::Vec3(place.anchor.x() + place.scale * (s.x() - place.origin.x()),
+                              place.anchor.y() + place.scale * (s.y() - place.lowest),
+                              place.scale * (s.z() - place.origin.z()));
     };
     std::vector<std::array<geometry::Vec3, 2>> bones;
     // The body from the hips down (a file's root joint on the ground below them is no bone).
-    for (size_t j = size_t(hips) + 1; j < m_previewClip->joints.size(); ++j)
-        if (m_previewClip->joints[j].parent >= hips)
-            bones.push_back({place(now[size_t(m_previewClip->joints[j].parent)]), place(now[j])});
+    for (size_t j = size_t(place.hips) + 1; j < m_previewClip->joints.size(); ++j)
+        if (m_previewClip->joints[j].parent >= place.hips)
+            bones.push_back({at(now[size_t(m_previewClip->joints[j].parent)]), at(now[j])});
     return bones;
 }
 

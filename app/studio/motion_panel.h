@@ -69,6 +69,7 @@ private:
     void showClipInfo();
     void adoptDocumentSource();
     void preparePreview();
+    void placePreview();
 
     document::Document& m_document;
     CommandRunner& m_runner;
@@ -78,7 +79,17 @@ private:
     /// beside the character.
     std::optional<anim::MotionClip> m_previewClip;
     std::optional<anim::MotionChains> m_chains;
-    std::vector<geometry::Vec3> m_restPositions;  ///< of the clip, file space
+    /// Where the figure stands beside the character: from the preview clip and the model's
+    /// box, so worked out when either changes, not at every frame of scrubbing.
+    struct Placement {
+        Eigen::Matrix3d toSketch;
+        double scale = 1.0;
+        double lowest = 0.0;  ///< the rest pose's lowest point, sketch axes, file units
+        int hips = 0;
+        geometry::Vec3 origin;  ///< the hips at frame 0, sketch axes, file units
+        geometry::Vec3 anchor;  ///< model space
+    };
+    std::optional<Placement> m_placement;
     QString m_path;
     anim::MotionMapping m_mapping;
     bool m_mappingEdited = false;

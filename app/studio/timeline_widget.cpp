@@ -53,7 +53,11 @@ KeyArea::KeyArea(document::Document& document, CommandRunner& runner, QWidget* p
     rebuildRows();
 }
 
-void KeyArea::documentChanged() {
+void KeyArea::documentChanged(document::Changes changes) {
+    // Rows follow the skeleton and marks the keys; a pose drag (many steps a second) touches
+    // neither, and must not redraw the whole key area.
+    if (!(changes & (document::Change::Skeleton | document::Change::Animation)))
+        return;
     // Keys may have gone: keep only the selection that still exists.
     const auto& clip = m_document.animation();
     const size_t before = m_selection.size();

@@ -121,7 +121,7 @@ private:
     void press(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void move(const QPointF& pos);
     void release(const QPointF& pos);
-    void documentChanged();
+    void documentChanged(document::Changes changes);
     void rebuildRows();
     void invalidate();
     void paintKeys(QPainter& painter);
