@@ -8,10 +8,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include "cli_common.h"
 #include "inkrig/document/write_rigged_gltf.h"
+#include "inkrig/io/write_file_atomically.h"
 #include "inkrig/rig/build_rig.h"
 #include "inkrig/rig/make_demo_motion.h"
 
@@ -95,14 +95,6 @@ QByteArray rigReport(const std::vector<rig::ShapeRig>& rigs) {
         .toJson(QJsonDocument::Indented);
 }
 
-Result<void> writeAtomically(const QString& path, const QByteArray& content) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(content) != content.size() || !file.commit())
-        return fail(ErrorCode::WriteFailed, "cannot write '" + path.toStdString() +
-                                                "': " + file.errorString().toStdString());
-    return {};
-}
-
 }  // namespace
 
 int runRigCommand(const QStringList& arguments) {
@@ -157,7 +149,7 @@ int runRigCommand(const QStringList& arguments) {
         return kExitFailure;
     }
     if (parser.isSet(report)) {
-        if (auto written = writeAtomically(parser.value(report), rigReport(*rigs)); !written) {
+        if (auto written = io::writeFileAtomically(parser.value(report), rigReport(*rigs)); !written) {
             printError(written.error());
             return kExitFailure;
         }

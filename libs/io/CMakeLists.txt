@@ -8,8 +8,10 @@ inkrig_add_library(io SOURCES
   src/read_outline_json.cpp
   src/read_outlines.cpp
   src/read_svg.cpp
+  src/read_whole_file.cpp
   src/simplify_loops.cpp
   src/trace_image.cpp
+  src/write_file_atomically.cpp
   src/write_outline_json.cpp)
 target_link_libraries(inkrig_io
   PUBLIC inkrig::geometry Qt6::Gui

@@ -6,6 +6,10 @@
 #include <QJsonObject>
 #include <QProcess>
 
+#include <csignal>
+
+#include <sys/resource.h>
+
 // The command line as a user runs it: exit codes, messages, and files written or not.
 class TestCli : public QObject {
     Q_OBJECT
@@ -16,8 +20,16 @@ class TestCli : public QObject {
         int exitCode = -1;
         QString out, err;
     };
-    static Run inkrig(const QStringList& arguments) {
+    // `fileSizeLimit` > 0: no file the command writes may grow past that many bytes, as on a
+    // nearly full disk (a write past it fails with EFBIG after a short write, as ENOSPC does).
+    static Run inkrig(const QStringList& arguments, rlim_t fileSizeLimit = 0) {
         QProcess process;
+        if (fileSizeLimit > 0)
+            process.setChildProcessModifier([fileSizeLimit] {
+                std::signal(SIGXFSZ, SIG_IGN);
+                const rlimit limit{fileSizeLimit, fileSizeLimit};
+                setrlimit(RLIMIT_FSIZE, &limit);
+            });
         process.start(INKRIG_CLI_PATH, arguments);
         if (!process.waitForFinished(60000))
             qFatal("inkrig did not finish");
@@ -321,6 +333,49 @@ private slots:
         QCOMPARE(run.exitCode, 2);
         QVERIFY2(run.err.contains(words), qPrintable(run.err));
         QVERIFY(!QFile::exists(m_dir.filePath("x.glb")));
+    }
+
+    // A full disk: every kind of output fails with exit 1 and says so, and the good file it
+    // would have replaced is still there, whole; no temporary file is left beside it. (The rig
+    // report and the mapping file are written after a larger file, so they are tested where
+    // they are written: io::write_file_atomically, document::project_file.)
+    void fullDiskKeepsTheOldFile_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("output");
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const QString doll = sample("doll.json");
+        for (const char* suffix : {"obj", "ply", "stl", "glb"})
+            QTest::addRow("mesh .%s", suffix) << QStringList{"mesh", doll, "-o"} << suffix;
+        QTest::newRow("rig .glb") << QStringList{"rig", doll, "--demo-motion", "-o"} << "glb";
+        QTest::newRow("new .inkrig") << QStringList{"new", doll, "--demo-motion", "-o"}
+                                     << "inkrig";
+        const QString project = m_dir.filePath("full-disk-source.inkrig");
+        QCOMPARE(inkrig({"new", doll, "--demo-motion", "-o", project}).exitCode, 0);
+        QTest::newRow("export .glb") << QStringList{"export", project, "-o"} << "glb";
+        QTest::newRow("export .obj") << QStringList{"export", project, "-o"} << "obj";
+        QTest::newRow("retarget .glb") << QStringList{"retarget", doll, walk, "-o"} << "glb";
+        QTest::newRow("retarget .inkrig") << QStringList{"retarget", doll, walk, "-o"} << "inkrig";
+    }
+    void fullDiskKeepsTheOldFile() {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, output);
+        QTemporaryDir folder;
+        const QString path = folder.filePath("good." + output);
+        const QByteArray good = "a good file from before";
+        {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(good);
+        }
+        const Run run = inkrig(arguments + QStringList{path}, 4000);
+        QVERIFY2(run.exitCode == 1, qPrintable(run.out + run.err));
+        QVERIFY2(run.err.contains("cannot write") || run.err.contains("cannot save"),
+                 qPrintable(run.err));
+        QVERIFY2(run.err.contains("good." + output), qPrintable(run.err));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), good);
+        QCOMPARE(QDir(folder.path()).entryList(QDir::Files), QStringList{"good." + output});
     }
 
     void helpExitsWithZero() {

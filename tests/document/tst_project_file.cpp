@@ -4,6 +4,7 @@
 #include <QTest>
 
 #include "document_fingerprint.h"
+#include "file_size_limit.h"
 #include "figure_strokes.h"
 #include "inkrig/anim/make_procedural_motion.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
@@ -225,6 +226,35 @@ private slots:
         QCOMPARE(readAll(path("kept.inkrig")), old);
         // No temporary file is left next to it.
         QCOMPARE(QDir(m_dir.path()).entryList({"kept.inkrig*"}, QDir::Files).size(), 1);
+    }
+
+    // A full disk: a project save and a mapping save fail with WriteFailed, say so, and keep
+    // the file they would have replaced (and the project its backup) whole.
+    void fullDiskFailsAndKeepsTheOldFiles() {
+        Document doc;
+        makeRichDocument(doc);
+        QVERIFY(doc.save(path("full.inkrig")));
+        const QByteArray old = readAll(path("full.inkrig"));
+        const anim::MotionMapping mapping = walkSource(doc, shortWalk()).mapping;
+        QVERIFY(document::saveMotionMappingFile(mapping, path("full-map.json")));
+        const QByteArray oldMapping = readAll(path("full-map.json"));
+        QVERIFY(doc.addStroke(test::circle(20, 60, Vec2(200, 0))));
+        {
+            const test::FileSizeLimit limit(64);
+            const auto saved = doc.save(path("full.inkrig"));
+            QVERIFY(!saved);
+            QCOMPARE(saved.error().code, ErrorCode::WriteFailed);
+            QVERIFY2(saved.error().message.starts_with("cannot save"),
+                     saved.error().message.c_str());
+            const auto mapped = document::saveMotionMappingFile(mapping, path("full-map.json"));
+            QVERIFY(!mapped);
+            QCOMPARE(mapped.error().code, ErrorCode::WriteFailed);
+        }
+        QVERIFY(!doc.undoStack().isClean());
+        QCOMPARE(readAll(path("full.inkrig")), old);
+        QCOMPARE(readAll(path("full-map.json")), oldMapping);
+        QCOMPARE(QDir(m_dir.path()).entryList({"full*"}, QDir::Files | QDir::Hidden),
+                 (QStringList{"full-map.json", "full.inkrig"}));
     }
 
     void versionOneFileKeepsLoading() {
@@ -499,7 +529,7 @@ private slots:
 
     void folderInsteadOfFile() {
         QDir(m_dir.path()).mkpath("folder.inkrig");
-        checkRefusedPath(path("folder.inkrig"), ErrorCode::FileUnreadable, "cannot be read");
+        checkRefusedPath(path("folder.inkrig"), ErrorCode::FileUnreadable, "is a folder");
     }
 };
 

@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "file_size_limit.h"
 #include "inkrig/document/write_mesh_file.h"
 #include "synthetic_shapes.h"
 
@@ -119,6 +120,35 @@ private slots:
         QFile file(path);
         QVERIFY(file.open(QIODevice::ReadOnly));
         QCOMPARE(file.readAll(), QByteArray("old"));
+    }
+
+    // A full disk: every format fails with WriteFailed and leaves the old file whole.
+    void fullDiskFailsAndKeepsTheOldFile_data() {
+        QTest::addColumn<QString>("name");
+        for (const char* name : {"full.obj", "full.ply", "full.stl", "full.glb"})
+            QTest::newRow(name) << name;
+    }
+    void fullDiskFailsAndKeepsTheOldFile() {
+        QFETCH(QString, name);
+        QTemporaryDir folder;
+        const QString path = folder.filePath(name);
+        {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("old");
+        }
+        const geometry::Model model = twoShapes();
+        Result<void> written;
+        {
+            const test::FileSizeLimit limit(2000);
+            written = writeMeshFile(model, path);
+        }
+        QVERIFY(!written);
+        QCOMPARE(written.error().code, ErrorCode::WriteFailed);
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), QByteArray("old"));
+        QCOMPARE(QDir(folder.path()).entryList(QDir::Files | QDir::Hidden), QStringList{name});
     }
 };
 

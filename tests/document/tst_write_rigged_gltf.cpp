@@ -7,6 +7,7 @@
 #include <assimp/Importer.hpp>
 
 #include "figure_strokes.h"
+#include "file_size_limit.h"
 #include "inkrig/document/document.h"
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/rig/pose.h"
@@ -100,6 +101,31 @@ private slots:
         QCOMPARE(sample("egg.json").rigs[0].skeleton.joints.size(), size_t(1));  // rigid: one joint
         QCOMPARE(sample("fontawesome_person.svg").model.shapes.size(), size_t(2));
         QVERIFY(sample("doll.json").rigs[0].skeleton.joints.size() > 5);
+    }
+
+    // A full disk: the rigged, animated export fails with WriteFailed and leaves the old
+    // file whole (it used to be replaced by a truncated one and reported as written).
+    void fullDiskFailsAndKeepsTheOldFile() {
+        const RiggedSample& s = sample("doll.json");
+        QTemporaryDir folder;
+        const QString path = folder.filePath("doll.glb");
+        {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("old");
+        }
+        Result<void> written;
+        {
+            const test::FileSizeLimit limit(100000);
+            written = writeRiggedGltf(s.model, s.rigs, &s.clip, path);
+        }
+        QVERIFY(!written);
+        QCOMPARE(written.error().code, ErrorCode::WriteFailed);
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), QByteArray("old"));
+        QCOMPARE(QDir(folder.path()).entryList(QDir::Files | QDir::Hidden),
+                 QStringList{"doll.glb"});
     }
 
     // Meshes, skin and rest pose read back with Assimp as they were written.

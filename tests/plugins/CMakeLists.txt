@@ -1,5 +1,5 @@
 inkrig_add_test(plugins read_bvh SOURCES tst_read_bvh.cpp LIBS inkrig::bvh assimp::assimp)
-inkrig_add_test(plugins write_bvh SOURCES tst_write_bvh.cpp LIBS inkrig::bvh)
+inkrig_add_test(plugins write_bvh SOURCES tst_write_bvh.cpp LIBS inkrig::bvh inkrig::test_support)
 # Loads the built BVH plugin from the build tree's plugin folder.
 inkrig_add_test(plugins plugin_registry SOURCES tst_plugin_registry.cpp LIBS inkrig::plugins)
 add_dependencies(tst_plugins_plugin_registry inkrig_bvh_plugin)

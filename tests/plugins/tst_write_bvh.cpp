@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "file_size_limit.h"
 #include "inkrig/bvh/read_bvh.h"
 #include "inkrig/bvh/write_bvh.h"
 
@@ -182,6 +183,15 @@ void WriteBvhTest::fileRoundTrip() {
     const auto failed = bvh::writeBvhFile(clip, "/nonexistent/folder/clip.bvh");
     QVERIFY(!failed);
     QCOMPARE(failed.error().code, ErrorCode::WriteFailed);
+    // A full disk: the old file stays whole and no temporary file is left.
+    {
+        const test::FileSizeLimit limit(1000);
+        const auto full = bvh::writeBvhFile(randomClip(200), path);
+        QVERIFY(!full);
+        QCOMPARE(full.error().code, ErrorCode::WriteFailed);
+    }
+    QCOMPARE(bvh::readBvhFile(path)->clip.frameCount(), clip.frameCount());
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"clip.bvh"});
 }
 
 void WriteBvhTest::invalidInput() {

@@ -2,9 +2,9 @@
 
 #include <exception>
 
-#include <QSaveFile>
-
 #include <assimp/Exporter.hpp>
+
+#include "inkrig/io/write_file_atomically.h"
 
 namespace inkrig::document {
 
@@ -38,24 +38,18 @@ aiMesh* toAssimpMesh(const geometry::Surface& surface, const std::string& name) 
 }
 
 Result<void> exportScene(const aiScene& scene, const char* formatId, const QString& path) {
-    const std::string where = "cannot write '" + path.toStdString() + "': ";
     try {
         Assimp::Exporter exporter;
         const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, formatId);
         if (!blob)
             return fail(ErrorCode::WriteFailed,
                         std::string("the mesh exporter failed: ") + exporter.GetErrorString());
-        QSaveFile file(path);
-        if (!file.open(QIODevice::WriteOnly))
-            return fail(ErrorCode::WriteFailed, where + file.errorString().toStdString());
-        file.write(static_cast<const char*>(blob->data), static_cast<qint64>(blob->size));
-        if (!file.commit())
-            return fail(ErrorCode::WriteFailed, where + file.errorString().toStdString());
+        return io::writeFileAtomically(
+            path, QByteArrayView(static_cast<const char*>(blob->data), qsizetype(blob->size)));
     } catch (const std::exception& error) {
         return fail(ErrorCode::WriteFailed,
                     std::string("the mesh exporter failed: ") + error.what());
     }
-    return {};
 }
 
 }  // namespace inkrig::document

@@ -8,9 +8,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include "inkrig/io/json_values.h"
+#include "inkrig/io/read_whole_file.h"
+#include "inkrig/io/write_file_atomically.h"
 
 namespace inkrig::document {
 namespace {
@@ -906,26 +907,20 @@ QString projectBackupPath(const QString& path) {
 
 Result<void> saveProjectFile(const Project& project, const QString& path, bool keepBackup,
                              const QString& recoveryOf) {
-    const QByteArray data = writeProject(project, recoveryOf);
-    QSaveFile file(path);
-    auto failed = [&](const QString& why) {
-        return fail(ErrorCode::WriteFailed,
-                    QStringLiteral("cannot save %1: %2").arg(path, why).toStdString());
-    };
-    if (!file.open(QIODevice::WriteOnly))
-        return failed(file.errorString());
-    if (file.write(data) != data.size())
-        return failed(file.errorString());
-    if (keepBackup && QFile::exists(path)) {
+    auto keepPrevious = [&]() -> Result<void> {
+        if (!keepBackup || !QFile::exists(path))
+            return {};
         const QString backup = projectBackupPath(path);
         QFile::remove(backup);
         if (!QFile::copy(path, backup))
-            return failed(QStringLiteral("the previous version could not be kept as %1")
-                              .arg(fileName(backup)));
-    }
-    if (!file.commit())
-        return failed(file.errorString());
-    return {};
+            return fail(ErrorCode::WriteFailed,
+                        "cannot save '" + path.toStdString() +
+                            "': the previous version could not be kept as " +
+                            fileName(backup).toStdString());
+        return {};
+    };
+    return io::writeFileAtomically(path, writeProject(project, recoveryOf),
+                                   {.verb = "save", .beforeReplace = keepPrevious});
 }
 
 namespace {
@@ -934,17 +929,10 @@ namespace {
 template <class Read>
 auto loadNamedFile(const QString& path, Read read) -> decltype(read(QByteArray())) {
     const std::string name = fileName(path).toStdString();
-    QFile file(path);
-    if (!file.exists())
-        return fail(ErrorCode::FileNotFound, name + ": no such file");
-    if (!file.open(QIODevice::ReadOnly))
-        return fail(ErrorCode::FileUnreadable,
-                    name + ": cannot be read (" + file.errorString().toStdString() + ")");
-    const QByteArray data = file.readAll();
-    if (file.error() != QFileDevice::NoError)
-        return fail(ErrorCode::FileUnreadable,
-                    name + ": reading failed (" + file.errorString().toStdString() + ")");
-    auto result = read(data);
+    const Result<QByteArray> data = io::readWholeFile(path, name);
+    if (!data)
+        return std::unexpected(data.error());
+    auto result = read(*data);
     if (!result)
         return fail(result.error().code, name + ": " + result.error().message);
     return result;
@@ -961,13 +949,7 @@ Result<anim::MotionMapping> loadMotionMappingFile(const QString& path) {
 }
 
 Result<void> saveMotionMappingFile(const anim::MotionMapping& mapping, const QString& path) {
-    const QByteArray data = writeMotionMapping(mapping);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit())
-        return fail(ErrorCode::WriteFailed, QStringLiteral("cannot save %1: %2")
-                                                .arg(path, file.errorString())
-                                                .toStdString());
-    return {};
+    return io::writeFileAtomically(path, writeMotionMapping(mapping), {.verb = "save"});
 }
 
 }  // namespace inkrig::document

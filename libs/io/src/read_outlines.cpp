@@ -2,12 +2,11 @@
 
 #include <QBuffer>
 #include <QDir>
-#include <QFile>
-#include <QFileInfo>
 #include <QImageReader>
 
 #include "detect_outline_format.h"
 #include "inkrig/io/read_outline_json.h"
+#include "inkrig/io/read_whole_file.h"
 #include "inkrig/io/read_svg.h"
 #include "inkrig/io/trace_image.h"
 
@@ -51,19 +50,10 @@ const char* supportedOutlineFormats() {
 
 Result<OutlineFile> readOutlines(const QString& path, const ReadOptions& options) {
     const std::string name = QDir::toNativeSeparators(path).toStdString();
-    const QFileInfo info(path);
-    if (path.isEmpty() || !info.exists())
-        return fail(ErrorCode::FileNotFound, name + ": no such file");
-    if (info.isDir())
-        return fail(ErrorCode::FileUnreadable, name + ": is a folder, not a file");
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return fail(ErrorCode::FileUnreadable,
-                    name + ": cannot be read (" + file.errorString().toStdString() + ")");
-    const QByteArray data = file.readAll();
-    if (file.error() != QFileDevice::NoError)
-        return fail(ErrorCode::FileUnreadable,
-                    name + ": reading failed (" + file.errorString().toStdString() + ")");
+    const Result<QByteArray> read = readWholeFile(path, name);
+    if (!read)
+        return std::unexpected(read.error());
+    const QByteArray& data = *read;
     if (data.isEmpty())
         return fail(ErrorCode::EmptyInput, name + ": the file is empty");
 

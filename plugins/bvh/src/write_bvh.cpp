@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace inkrig::bvh {
 
@@ -151,13 +156,37 @@ Result<void> writeBvhFile(const MotionClip& clip, const std::filesystem::path& p
     auto text = writeBvh(clip, options);
     if (!text)
         return std::unexpected(text.error());
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file)
-        return fail(ErrorCode::WriteFailed, "cannot create " + path.string());
-    const bool written = std::fwrite(text->data(), 1, text->size(), file) == text->size();
-    const bool closed = std::fclose(file) == 0;
-    if (!written || !closed)
-        return fail(ErrorCode::WriteFailed, "cannot write " + path.string());
+    // Atomically: a temporary file beside the target replaces it only once complete.
+    const std::string where = "cannot write " + path.string() + ": ";
+    std::string temporary = path.string() + ".XXXXXX";
+    const int descriptor = ::mkstemp(temporary.data());
+    if (descriptor < 0)
+        return fail(ErrorCode::WriteFailed, where + std::strerror(errno));
+    ::fchmod(descriptor, 0644);
+    const char* data = text->data();
+    size_t left = text->size();
+    int error = 0;
+    while (left > 0) {
+        const ssize_t written = ::write(descriptor, data, left);
+        if (written < 0 && errno == EINTR)
+            continue;
+        if (written <= 0) {
+            error = written < 0 ? errno : ENOSPC;
+            break;
+        }
+        data += written;
+        left -= size_t(written);
+    }
+    if (!error && ::fsync(descriptor) != 0 && errno != EINVAL)
+        error = errno;
+    if (::close(descriptor) != 0 && !error)
+        error = errno;
+    if (!error && std::rename(temporary.c_str(), path.c_str()) != 0)
+        error = errno;
+    if (error) {
+        std::remove(temporary.c_str());
+        return fail(ErrorCode::WriteFailed, where + std::strerror(error));
+    }
     return {};
 }
 

@@ -27,7 +27,8 @@ struct WriteBvhOptions {
 /// breaks an invariant (MotionClip::validate()) or the options are out of range.
 Result<std::string> writeBvh(const anim::MotionClip& clip, const WriteBvhOptions& options = {});
 
-/// Writes writeBvh()'s text to `path`. Fails with WriteFailed when the file cannot be written.
+/// Writes writeBvh()'s text to `path`, atomically: an existing file is replaced only by the
+/// complete new one. Fails with WriteFailed when the file cannot be written (a full disk too).
 Result<void> writeBvhFile(const anim::MotionClip& clip, const std::filesystem::path& path,
                           const WriteBvhOptions& options = {});
 
