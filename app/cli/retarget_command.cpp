@@ -191,11 +191,20 @@ int runRetargetCommand(const QStringList& arguments) {
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
     for (const std::string& note : tally->notes)
         std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());
-    if (quality)
-        std::printf("quality          direction error %.2f° mean (%.1f° max), foot sliding %.3g "
-                    "leg lengths/s over %zu contact samples\n",
-                    quality->meanDirectionErrorDegrees, quality->maxDirectionErrorDegrees,
+    if (quality) {
+        std::printf("fidelity         limb direction against the performer's, as seen: "
+                    "%.1f° mean, %.1f° p90, %.0f%% within 30° (%zu limb-frames)\n",
+                    quality->overall.meanDegrees, quality->overall.p90Degrees,
+                    100.0 * quality->overall.within30, quality->overall.frames);
+        for (const anim::LimbFidelity& limb : quality->limbs)
+            std::printf("  %-16s %-10s %5.1f° mean, %5.1f° p90, %3.0f%% within 30°\n",
+                        limb.joint.c_str(), std::string(anim::chainKindName(limb.chain)).c_str(),
+                        limb.meanDegrees, limb.p90Degrees, 100.0 * limb.within30);
+        std::printf("bones            %.2f° mean from their targets (%.1f° max); foot sliding "
+                    "%.3g leg lengths/s over %zu contact samples\n",
+                    quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
                     quality->footSlideLegsPerSecond, quality->contactSamples);
+    }
     std::printf("time             %.1f ms (input to keys)\n", milliseconds);
     std::printf("wrote            %s\n", qPrintable(outputPath));
     if (parser.isSet(writeMapping))

@@ -387,13 +387,13 @@ private slots:
         QVERIFY(quality);
         qInfo("direction error %.2f° mean, %.2f° max; raw %.2f°; foot slide %.2f units/s "
               "(%.3f legs/s, %zu samples); clamped %zu, held %zu of %zu",
-              quality->meanDirectionErrorDegrees, quality->maxDirectionErrorDegrees,
-              quality->meanRawAngleDegrees, quality->footSlideSpeed,
+              quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
+              quality->meanBoneToSegmentDegrees, quality->footSlideSpeed,
               quality->footSlideLegsPerSecond, quality->contactSamples,
               result->tally.clampedSamples, result->tally.heldSamples,
               result->tally.frames * result->tally.mappedJoints);
-        QVERIFY2(quality->meanDirectionErrorDegrees < maxMeanError,
-                 qPrintable(QString::number(quality->meanDirectionErrorDegrees)));
+        QVERIFY2(quality->meanTargetErrorDegrees < maxMeanError,
+                 qPrintable(QString::number(quality->meanTargetErrorDegrees)));
         QVERIFY(quality->contactSamples > 0);
     }
 
@@ -412,8 +412,8 @@ private slots:
             const auto quality =
                 measureRetargetQuality(clip, doll, *mapping, absolute->clip, rp);
             QVERIFY(quality);
-            QVERIFY2(quality->meanRawAngleDegrees < 1.0,
-                     qPrintable(QString::number(quality->meanRawAngleDegrees)));
+            QVERIFY2(quality->meanBoneToSegmentDegrees < 1.0,
+                     qPrintable(QString::number(quality->meanBoneToSegmentDegrees)));
         }
         for (MappedJoint& entry : mapping->joints)
             entry.relative = true;

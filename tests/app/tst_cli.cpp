@@ -271,7 +271,7 @@ private slots:
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         QVERIFY2(run.out.contains("121 frames, 11 joints moved"), qPrintable(run.out));
         QVERIFY(run.out.contains("root             <- Hips"));
-        QVERIFY(run.out.contains("direction error"));
+        QVERIFY(run.out.contains("within 30°"));
         QVERIFY(QFileInfo(glb).size() > 10000);
         QVERIFY(QFileInfo(map).size() > 100);
         // Into a project, with the written mapping and in 3D: the keys land on its timeline.

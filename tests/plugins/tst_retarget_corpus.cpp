@@ -71,21 +71,21 @@ private slots:
         qInfo("| %s | %s | %zu | %.2f° | %.1f° | %.1f° | %.3f |",
               qPrintable(QFileInfo(path).fileName()),
               !sketch ? "3d" : side ? "sketch, side" : "sketch, front",
-              clip.frameCount(), quality->meanDirectionErrorDegrees,
-              quality->maxDirectionErrorDegrees, quality->meanRawAngleDegrees,
+              clip.frameCount(), quality->meanTargetErrorDegrees,
+              quality->maxTargetErrorDegrees, quality->meanBoneToSegmentDegrees,
               quality->footSlideLegsPerSecond);
-        QVERIFY(std::isfinite(quality->meanDirectionErrorDegrees));
+        QVERIFY(std::isfinite(quality->meanTargetErrorDegrees));
         // What is left is what hinges (which turn in the drawing's plane only), joint limits
         // and, in the sketch plane, bones held at rest while they point at the viewer cost.
         // Seen from the front, boxing (fists thrown at the viewer) costs most, 15°; seen from
         // the side, CMU's forward jumps (deep crouches and leg swings against the doll's
         // limits), 22°; in 3D a drawing's knees and elbows cannot bend towards the viewer.
         const double limit = !sketch ? 35.0 : side ? 25.0 : 16.0;
-        QVERIFY2(quality->meanDirectionErrorDegrees < limit,
-                 qPrintable(QString::number(quality->meanDirectionErrorDegrees)));
+        QVERIFY2(quality->meanTargetErrorDegrees < limit,
+                 qPrintable(QString::number(quality->meanTargetErrorDegrees)));
         Totals& totals = m_totals[sketch ? 0 : 1];
-        totals.direction += quality->meanDirectionErrorDegrees;
-        totals.raw += quality->meanRawAngleDegrees;
+        totals.direction += quality->meanTargetErrorDegrees;
+        totals.raw += quality->meanBoneToSegmentDegrees;
         totals.slide += quality->footSlideLegsPerSecond;
         ++totals.files;
     }

@@ -110,6 +110,51 @@ double chainLength(const MotionClip& clip, const std::vector<int>& joints) {
     return length;
 }
 
+// MotionChain::limbStart: the first two segments of positive length, the first of them a
+// collarbone or a hip offset when it is short against the next.
+size_t findLimbStart(const MotionClip& clip, const MotionChain& chain) {
+    const bool arm = chain.kind == ChainKind::LeftArm || chain.kind == ChainKind::RightArm;
+    const bool leg = chain.kind == ChainKind::LeftLeg || chain.kind == ChainKind::RightLeg;
+    if (!arm && !leg)
+        return 0;
+    // Segment k runs from joints[k] to joints[k + 1]; joints at one place make no segment.
+    std::vector<size_t> starts;
+    std::vector<double> lengths;
+    for (size_t k = 0; k + 1 < chain.joints.size() && lengths.size() < 3; ++k) {
+        const double length = clip.joints[size_t(chain.joints[k + 1])].offset.norm();
+        if (length > 0.0) {
+            starts.push_back(k);
+            lengths.push_back(length);
+        }
+    }
+    // A limb needs two segments of its own after the short one (upper arm and forearm, or
+    // thigh and shin), so a chain of two segments is the limb itself.
+    if (lengths.size() < 3)
+        return 0;
+    // Names decide where they are plain: a collar, a clavicle or CMU's hip joint is the short
+    // segment; an upper arm or a thigh is the limb. ("Shoulder" is either: CMU's is the upper
+    // arm, Mixamo's the collarbone.)
+    auto says = [&](size_t k, std::initializer_list<std::string_view> words) {
+        std::string name = lower(clip.joints[size_t(chain.joints[k])].name);
+        if (const size_t colon = name.rfind(':'); colon != std::string::npos)
+            name.erase(0, colon + 1);
+        for (std::string_view word : words)
+            if (name.find(word) != std::string::npos)
+                return true;
+        return false;
+    };
+    auto isLimb = [&](size_t k) {
+        return says(k, {"upperarm", "uparm", "humerus", "upleg", "upperleg", "thigh", "femur"}) ||
+               (says(k, {"arm"}) && !says(k, {"fore", "lower"}));
+    };
+    const size_t first = starts[0], next = starts[0] + 1;
+    if (says(first, {"collar", "clavicle", "hipjoint"}) || (!isLimb(first) && isLimb(next)))
+        return next;
+    if (isLimb(first))
+        return first;
+    return lengths[0] < (arm ? 0.8 : 0.5) * lengths[1] ? next : first;
+}
+
 }  // namespace
 
 std::string_view chainKindName(ChainKind kind) {
@@ -409,6 +454,8 @@ Result<MotionChains> findMotionChains(const MotionClip& clip) {
         }
     }
     result.legLength = legCount > 0 ? legSum / legCount : 0.0;
+    for (MotionChain& chain : chains)
+        chain.limbStart = findLimbStart(clip, chain);
     double low = 1e300, high = -1e300;
     for (const Vector3d& p : rest) {
         low = std::min(low, p.dot(result.up));

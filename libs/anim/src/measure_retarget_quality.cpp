@@ -10,6 +10,7 @@
 namespace inkrig::anim {
 namespace {
 
+using detail::JointPlan;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
@@ -19,6 +20,40 @@ double planarAngleDegrees(Vector3d a, Vector3d b) {
     if (a.norm() < 1e-12 || b.norm() < 1e-12)
         return 0.0;
     return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
+}
+
+// The chain a mocap joint belongs to, or nullptr.
+const MotionChain* chainOf(const MotionChains& chains, int joint) {
+    for (const MotionChain& chain : chains.chains)
+        if (std::find(chain.joints.begin(), chain.joints.end(), joint) != chain.joints.end())
+            return &chain;
+    return nullptr;
+}
+
+// A character limb measured against the performer's limb it points as.
+struct MeasuredLimb {
+    LimbFidelity fidelity;
+    int first = -1, last = -1;   // character joints
+    Vector3d tipLocal;           // the limb's tip in its last joint's rest frame
+    int base = -1, end = -1;     // mocap joints: the limb's real root, the chain's end
+    bool mirrored = false;
+    std::vector<double> angles;  // degrees, one per measured frame
+};
+
+void summarise(std::vector<double>& angles, LimbFidelity& fidelity) {
+    fidelity.frames = angles.size();
+    if (angles.empty())
+        return;
+    std::sort(angles.begin(), angles.end());
+    double sum = 0.0;
+    size_t within = 0;
+    for (double a : angles) {
+        sum += a;
+        within += a <= 30.0;
+    }
+    fidelity.meanDegrees = sum / double(angles.size());
+    fidelity.p90Degrees = angles[std::min(angles.size() - 1, size_t(0.9 * double(angles.size())))];
+    fidelity.within30 = double(within) / double(angles.size());
 }
 
 }  // namespace
@@ -51,6 +86,31 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         tipLocal.push_back(rest[size_t(joint)].inverse() * tip);
     }
 
+    // The limbs that point where an arm, a leg or the head points.
+    std::vector<MeasuredLimb> measured;
+    for (const CharacterLimb& limb : findCharacterLimbs(skeleton)) {
+        const MappedJoint* entry = mapping.find(skeleton.joints[size_t(limb.joints.front())].name);
+        const JointPlan& first = plan.joints[size_t(limb.joints.front())];
+        if (!entry || entry->relative || first.start < 0)
+            continue;
+        const MotionChain* chain = chainOf(plan.chains, first.start);
+        if (!chain || !(chain->kind == ChainKind::Head || chain->kind == ChainKind::LeftArm ||
+                        chain->kind == ChainKind::RightArm || chain->kind == ChainKind::LeftLeg ||
+                        chain->kind == ChainKind::RightLeg))
+            continue;
+        MeasuredLimb m;
+        m.fidelity.joint = entry->joint;
+        m.fidelity.chain = chain->kind;
+        m.first = limb.joints.front();
+        m.last = limb.joints.back();
+        m.tipLocal = rest[size_t(m.last)].inverse() * limb.tip;
+        m.base = chain->joints[chain->limbStart];
+        m.end = chain->joints.back();
+        m.mirrored = entry->mirrored;
+        if (m.base != m.end)
+            measured.push_back(std::move(m));
+    }
+
     const size_t frames = clip.frameCount();
     const std::vector<bool> hinge = hingeJoints(skeleton);
     const double fps = clip.framesPerSecond;
@@ -67,8 +127,21 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         detail::motionPositions(plan, clip, f, scratch, positions);
         samplePose(result, hinge, double(f) / fps, pose);
         const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
+        for (MeasuredLimb& m : measured) {
+            Vector3d performer = plan.chains.toSketch * (positions[size_t(m.end)] -
+                                                         positions[size_t(m.base)]);
+            if (m.mirrored)
+                performer.x() = -performer.x();
+            const double full = performer.norm();
+            performer.z() = 0.0;
+            if (!(performer.norm() >= params.flatThreshold * full) || !(full > 0.0))
+                continue;  // pointing at the viewer
+            const Vector3d character =
+                posed[size_t(m.last)] * m.tipLocal - posed[size_t(m.first)].translation();
+            m.angles.push_back(planarAngleDegrees(character, performer));
+        }
         for (size_t j = 0; j < skeleton.joints.size(); ++j) {
-            const detail::JointPlan& p = plan.joints[j];
+            const JointPlan& p = plan.joints[j];
             if (p.start < 0)
                 continue;
             const Vector3d d = detail::segmentDirection(plan, p, positions, nullptr);
@@ -76,7 +149,7 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
             const double error = planarAngleDegrees(bone, p.align * d);
             errorSum += error;
             rawSum += planarAngleDegrees(bone, d);
-            quality.maxDirectionErrorDegrees = std::max(quality.maxDirectionErrorDegrees, error);
+            quality.maxTargetErrorDegrees = std::max(quality.maxTargetErrorDegrees, error);
             ++samples;
         }
         for (size_t k = 0; k < plan.legLimbTips.size(); ++k) {
@@ -87,9 +160,17 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         }
     }
     if (samples > 0) {
-        quality.meanDirectionErrorDegrees = errorSum / double(samples);
-        quality.meanRawAngleDegrees = rawSum / double(samples);
+        quality.meanTargetErrorDegrees = errorSum / double(samples);
+        quality.meanBoneToSegmentDegrees = rawSum / double(samples);
     }
+    std::vector<double> all;
+    for (MeasuredLimb& m : measured) {
+        all.insert(all.end(), m.angles.begin(), m.angles.end());
+        summarise(m.angles, m.fidelity);
+        quality.limbs.push_back(std::move(m.fidelity));
+    }
+    quality.overall.joint = "all";
+    summarise(all, quality.overall);
 
     const double legLength = plan.chains.legLength;
     double slideSum = 0.0;

@@ -43,6 +43,12 @@ struct MotionChain {
     /// Legs: the joint that touches the ground while standing (the ankle, found as the first
     /// joint of the chain within 15 % of the chain's height above its lowest point); -1 else.
     int contactJoint = -1;
+    /// Arms and legs: the index into `joints` where the limb itself starts, at the upper arm
+    /// or the thigh, past a short segment before it (a collarbone: CMU LeftCollar, Mixamo
+    /// LeftShoulder, Bandai Shoulder_L; a hip offset: CMU LHipJoint). The first segment of
+    /// positive length is that short segment when it is shorter than 0.8 (arms) or 0.5 (legs)
+    /// of the next one; then the limb starts at the joint after it. 0 for every other chain.
+    size_t limbStart = 0;
 };
 
 /// The chains of a motion-capture skeleton and the axes of its file.

@@ -1,19 +1,43 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
+#include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/retarget_motion.h"
 
 namespace inkrig::anim {
 
+/// How closely one limb of the character follows the performer's, as a person watching the
+/// two side by side sees it: per frame, the angle in the sketch plane between the character's
+/// limb (its first joint → its tip) and the performer's limb (the chain's real root, past a
+/// collarbone or a hip offset, → the chain's end), projected into the view retargeting used
+/// for the limb's group. Frames where the performer's limb points at the viewer (its
+/// projection shorter than RetargetParams::flatThreshold of its length) are left out.
+struct LimbFidelity {
+    std::string joint;                ///< the limb's first joint ("limb_2_joint_1"); "all"
+    ChainKind chain = ChainKind::Other;  ///< the performer's chain it follows
+    size_t frames = 0;                ///< limb-frames measured
+    double meanDegrees = 0.0;
+    double p90Degrees = 0.0;   ///< 90th percentile
+    double within30 = 0.0;     ///< share of the limb-frames within 30°, in [0, 1]
+};
+
 /// How closely a retargeted clip follows its mocap clip.
 struct RetargetQuality {
+    /// Per limb that points where its chain points (absolute entries following an arm, a leg
+    /// or the head), in limb order, and over all of them (`overall`, joint "all").
+    std::vector<LimbFidelity> limbs;
+    LimbFidelity overall;
     /// Mean angle over frames and mapped non-root joints between the character bone's
     /// direction and its target A·d (see retargetMotion()), both in the sketch plane, degrees:
-    /// what limits, hinges, flattening and the parents' own errors cost.
-    double meanDirectionErrorDegrees = 0.0;
-    double maxDirectionErrorDegrees = 0.0;
-    /// The same against the raw mocap direction d, without the rest alignment: includes the
-    /// difference between the two rest poses (a drawn A-pose against a T-pose).
-    double meanRawAngleDegrees = 0.0;
+    /// what limits, hinges, flattening and the parents' own errors cost against what
+    /// retargeting aimed at (not against what the performer does; see `limbs` for that).
+    double meanTargetErrorDegrees = 0.0;
+    double maxTargetErrorDegrees = 0.0;
+    /// The same against the raw mocap segment direction d, without the rest alignment:
+    /// includes the difference between the two rest poses (a drawn A-pose against a T-pose).
+    double meanBoneToSegmentDegrees = 0.0;
     /// Foot sliding: the mean horizontal speed of the tips of the character limbs that follow
     /// legs, over the frame pairs in which the mocap foot is in contact (its contact joint
     /// within 10 % of the leg length of its lowest height and moving slower than half a leg
