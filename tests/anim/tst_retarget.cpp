@@ -351,6 +351,7 @@ private slots:
         QVERIFY(mapping);
         RetargetParams rp;
         rp.plane = plane;
+        rp.respectGuessedLimits = true;  // so that every key is within the joint's limits
         const auto result = retargetMotion(clip, doll, *mapping, rp);
         QVERIFY2(result, result ? "" : result.error().message.c_str());
         const Clip& out = result->clip;
@@ -395,6 +396,44 @@ private slots:
         QVERIFY2(quality->meanTargetErrorDegrees < maxMeanError,
                  qPrintable(QString::number(quality->meanTargetErrorDegrees)));
         QVERIFY(quality->contactSamples > 0);
+    }
+
+    // By default retargeting follows the performer's range: the guessed limits do not hold, a
+    // limit the user set does, and respectGuessedLimits brings the guessed ones back.
+    void limitsFollowThePerformerUnlessTheUserSetThem() {
+        const MotionClip clip = makeProceduralMotion();
+        rig::Skeleton doll = dollSkeleton();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        QVERIFY(mapping);
+        // Tight limits everywhere, as if guessed: the performer's range goes past them.
+        for (rig::Joint& joint : doll.joints)
+            joint.limits = joint.type == rig::JointType::Hinge ? rig::JointLimits{-0.1, 0.1, 0, 0}
+                                                               : rig::JointLimits{0, 0, 0.1, 0.1};
+        RetargetParams rp;
+        const auto free = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY(free);
+        QCOMPARE(free->tally.clampedSamples, size_t(0));
+        rp.respectGuessedLimits = true;
+        const auto guessed = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY(guessed);
+        QVERIFY(guessed->tally.clampedSamples > clip.frameCount());
+        // The user's limits on one joint hold either way.
+        rp.respectGuessedLimits = false;
+        const int leg = int(std::find_if(doll.joints.begin(), doll.joints.end(),
+                                         [](const rig::Joint& j) {
+                                             return j.name == "limb_1_joint_1";
+                                         }) -
+                            doll.joints.begin());
+        doll.joints[size_t(leg)].limitsSetByUser = true;
+        const auto user = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY(user);
+        QVERIFY(user->tally.clampedSamples > 0);
+        for (const RotationKey& key : user->clip.rotations[size_t(leg)].keys()) {
+            rig::Pose one = rig::Pose::rest(doll);
+            one.rotations[size_t(leg)] = key.value;
+            const rig::Pose clamped = rig::clampToLimits(doll, one);
+            QVERIFY(angleOf(clamped.rotations[size_t(leg)].conjugate() * key.value) < 1e-7);
+        }
     }
 
     // A still clip in its rest pose: relative entries keep the drawing as it is drawn, absolute

@@ -76,6 +76,26 @@ void mapLimb(const MotionClip& clip, const CharacterLimb& limb, const rig::Skele
     }
 }
 
+// The part of a chain a character limb follows: from the limb's real root (past a collarbone
+// or a hip offset, MotionChain::limbStart), unless the character has a matching short first
+// part there: a first bone under 0.6 of its second one and within a factor of two of the short
+// segment's share of the chain.
+std::vector<int> followedJoints(const MotionClip& clip, const MotionChain& chain,
+                                const CharacterLimb& limb) {
+    if (chain.limbStart == 0)
+        return chain.joints;
+    const std::vector<double> s = fractions(clip, chain.joints);
+    const double shortShare = s[chain.limbStart];
+    if (limb.starts.size() >= 2) {
+        const double first = limb.starts[1];
+        const double second = (limb.starts.size() >= 3 ? limb.starts[2] : 1.0) - first;
+        if (first < 0.6 * second && first > 0.5 * shortShare && first < 2.0 * shortShare)
+            return chain.joints;
+    }
+    return std::vector<int>(chain.joints.begin() + std::ptrdiff_t(chain.limbStart),
+                            chain.joints.end());
+}
+
 }  // namespace
 
 const MappedJoint* MotionMapping::find(std::string_view joint) const {
@@ -93,12 +113,12 @@ std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
         if (p >= 0 && firstChild[size_t(p)] < 0)
             firstChild[size_t(p)] = int(j);
     }
-    // Each joint's longest bone: the one that carries its x axis.
-    std::vector<const rig::Bone*> longest(n, nullptr);
+    // Each joint's longest bone (the one that carries its x axis) ends here.
+    const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
+    std::vector<double> longest(n, 0.0);
     for (const rig::Bone& bone : skeleton.bones)
-        if (bone.joint >= 0 && size_t(bone.joint) < n &&
-            (!longest[size_t(bone.joint)] || bone.length > longest[size_t(bone.joint)]->length))
-            longest[size_t(bone.joint)] = &bone;
+        if (bone.joint >= 0 && size_t(bone.joint) < n)
+            longest[size_t(bone.joint)] = std::max(longest[size_t(bone.joint)], bone.length);
 
     std::vector<CharacterLimb> limbs;
     for (size_t j = 1; j < n; ++j) {
@@ -113,10 +133,8 @@ std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
                                         skeleton.joints[size_t(limb.joints[i])].position)
                                            .norm());
         const int last = limb.joints.back();
-        const rig::Bone* bone = longest[size_t(last)];
-        limb.tip = bone && !bone->frames.empty() ? bone->frames.back().position
-                                                 : skeleton.joints[size_t(last)].position;
-        limb.length = arc.back() + (bone ? bone->length : 0.0);
+        limb.tip = ends[size_t(last)];
+        limb.length = arc.back() + longest[size_t(last)];
         for (double a : arc)
             limb.starts.push_back(limb.length > 0.0 ? a / limb.length : 0.0);
         const rig::Vec3 chord = limb.tip - skeleton.joints[j].position;
@@ -239,8 +257,8 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     }
     for (size_t l = 0; l < limbs.size(); ++l)
         if (follow[l].chain)
-            mapLimb(clip, limbs[l], skeleton, follow[l].chain->joints, follow[l].mirrored,
-                    follow[l].relative, mapping);
+            mapLimb(clip, limbs[l], skeleton, followedJoints(clip, *follow[l].chain, limbs[l]),
+                    follow[l].mirrored, follow[l].relative, mapping);
     return mapping;
 }
 

@@ -74,17 +74,10 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
 
     // Each leg tip's point in its joint's rest frame: the end of the joint's longest bone.
     const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
+    const std::vector<Vector3d> boneEnds = rig::restBoneEnds(skeleton);
     std::vector<Vector3d> tipLocal;
-    for (int joint : plan.legLimbTips) {
-        Vector3d tip = skeleton.joints[size_t(joint)].position;
-        double longest = -1.0;
-        for (const rig::Bone& bone : skeleton.bones)
-            if (bone.joint == joint && bone.length > longest && !bone.frames.empty()) {
-                longest = bone.length;
-                tip = bone.frames.back().position;
-            }
-        tipLocal.push_back(rest[size_t(joint)].inverse() * tip);
-    }
+    for (int joint : plan.legLimbTips)
+        tipLocal.push_back(rest[size_t(joint)].inverse() * boneEnds[size_t(joint)]);
 
     // The limbs that point where an arm, a leg or the head points.
     std::vector<MeasuredLimb> measured;
@@ -110,6 +103,11 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         if (m.base != m.end)
             measured.push_back(std::move(m));
     }
+
+    // Each joint's chord (to the end of its longest bone) in its rest frame.
+    std::vector<Vector3d> chordsLocal(skeleton.joints.size());
+    for (size_t j = 0; j < skeleton.joints.size(); ++j)
+        chordsLocal[j] = rest[j].linear().transpose() * (boneEnds[j] - skeleton.joints[j].position);
 
     const size_t frames = clip.frameCount();
     const std::vector<bool> hinge = hingeJoints(skeleton);
@@ -144,11 +142,14 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
             const JointPlan& p = plan.joints[j];
             if (p.start < 0)
                 continue;
-            const Vector3d d = detail::segmentDirection(plan, p, positions, nullptr);
+            double full = 0.0;
+            const Vector3d d = detail::segmentDirection(plan, p, positions, &full);
+            if (!(Eigen::Vector2d(d.x(), d.y()).norm() >= params.flatThreshold * full))
+                continue;  // pointing at the viewer: no direction in the drawing to compare
             const Vector3d bone = posed[j].linear() * Vector3d::UnitX();
             const double error = planarAngleDegrees(bone, p.align * d);
             errorSum += error;
-            rawSum += planarAngleDegrees(bone, d);
+            rawSum += planarAngleDegrees(posed[j].linear() * chordsLocal[j], d);
             quality.maxTargetErrorDegrees = std::max(quality.maxTargetErrorDegrees, error);
             ++samples;
         }

@@ -12,19 +12,20 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-// The rotation that turns x onto the unit vector v, within the joint's limits, by
-// rig::clampToLimits' rule: a hinge keeps its turn about z, clamped; a ball swings (no twist),
-// its swing angle clamped to the cone. Half-angle quaternions throughout: no trigonometry.
-// (Its arithmetic is kept as it was, to the last bit: saved projects hold its keys.)
+// The rotation that turns the joint's aim (x, or its chord: JointPlan::aim) onto the unit
+// vector v, within the joint's limits, by rig::clampToLimits' rule: a hinge keeps its turn about
+// z, clamped; a ball swings (no twist), its swing angle clamped to the cone. Half-angle
+// quaternions throughout: no trigonometry.
 Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, bool& clamped) {
     clamped = false;
+    const Vector3d& a = joint.aim;
     if (joint.hinge) {
-        // The turn about z that takes x to (v.x, v.y): (1 + cos, sin) normalised is its half
+        // The turn about z that takes a to (v.x, v.y): (1 + cos, sin) normalised is its half
         // angle; within (−π, π], its angle grows with z / w.
-        const double c = v.x(), s = v.y();
-        const double n = std::sqrt(c * c + s * s);
+        const double n = std::sqrt(v.x() * v.x() + v.y() * v.y());
         if (n < 1e-12)
             return Quaterniond::Identity();
+        const double c = a.x() * v.x() + a.y() * v.y(), s = a.x() * v.y() - a.y() * v.x();
         double w = 1.0 + c / n, z = s / n;
         if (w < 1e-12) {  // straight back: a half turn, past either limit
             clamped = true;
@@ -45,16 +46,22 @@ Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, boo
         }
         return Quaterniond(w, 0.0, 0.0, z);
     }
-    // Swing about x × v = (0, −v.z, v.y).
-    if (v.x() < joint.cosSwing) {
+    // Swing about a × v.
+    const Vector3d axis = a.cross(v);
+    const double cosine = a.dot(v);
+    if (cosine < joint.cosSwing) {
         clamped = true;
-        const double s = std::sqrt(v.y() * v.y() + v.z() * v.z());  // only clamped swings
-        if (s < 1e-12)  // straight back: swing about z
-            return Quaterniond(joint.cosHalfSwing, 0.0, 0.0, joint.sinHalfSwing);
-        const double k = joint.sinHalfSwing / s;
-        return Quaterniond(joint.cosHalfSwing, 0.0, -v.z() * k, v.y() * k);
+        const double s = axis.norm();  // only clamped swings
+        if (s < 1e-12) {  // straight back: swing about z (or y, for an aim along z)
+            const Vector3d about = std::abs(a.z()) < 0.9 ? Vector3d(a.cross(Vector3d::UnitZ()).cross(a))
+                                                          : Vector3d::UnitY();
+            const Vector3d u = about.normalized() * joint.sinHalfSwing;
+            return Quaterniond(joint.cosHalfSwing, u.x(), u.y(), u.z());
+        }
+        const Vector3d u = axis * (joint.sinHalfSwing / s);
+        return Quaterniond(joint.cosHalfSwing, u.x(), u.y(), u.z());
     }
-    const Quaterniond q(1.0 + v.x(), 0.0, -v.z(), v.y());
+    const Quaterniond q(1.0 + cosine, axis.x(), axis.y(), axis.z());
     return q.coeffs().squaredNorm() > 1e-24 ? q.normalized() : Quaterniond::Identity();
 }
 

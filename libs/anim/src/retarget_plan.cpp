@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include "inkrig/rig/pose.h"
@@ -138,13 +139,16 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
                           : plan.joints[size_t(joint.parent)].restWorld.conjugate() * p.restWorld;
         p.hinge = joint.parent >= 0 && joint.type == rig::JointType::Hinge;
         p.limits = joint.limits;
-        p.minTurn = Quaterniond(Eigen::AngleAxisd(joint.limits.minAngle, Vector3d::UnitZ()));
-        p.maxTurn = Quaterniond(Eigen::AngleAxisd(joint.limits.maxAngle, Vector3d::UnitZ()));
-        p.cosSwing = std::cos(joint.limits.swing);
-        p.cosHalfSwing = std::cos(0.5 * joint.limits.swing);
-        p.sinHalfSwing = std::sin(0.5 * joint.limits.swing);
+        if (!params.respectGuessedLimits && !joint.limitsSetByUser)
+            p.limits = {-std::numbers::pi, std::numbers::pi, std::numbers::pi, std::numbers::pi};
+        p.minTurn = Quaterniond(Eigen::AngleAxisd(p.limits.minAngle, Vector3d::UnitZ()));
+        p.maxTurn = Quaterniond(Eigen::AngleAxisd(p.limits.maxAngle, Vector3d::UnitZ()));
+        p.cosSwing = std::cos(p.limits.swing);
+        p.cosHalfSwing = std::cos(0.5 * p.limits.swing);
+        p.sinHalfSwing = std::sin(0.5 * p.limits.swing);
     }
 
+    const std::vector<Vector3d> boneEnds = rig::restBoneEnds(skeleton);
     auto skip = [&](const MappedJoint& entry, const std::string& why) {
         ++plan.skipped;
         plan.notes.push_back(entry.joint + " → " + entry.motionJoint + ": " + why);
@@ -202,8 +206,22 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
             skip(entry, "the character bone points at the viewer");
             continue;
         }
-        p.align = entry.relative ? turnBetween(d.normalized(), bone.normalized(), plan.flatten)
-                                 : Quaterniond::Identity();
+        // Relative: the segment's rest direction goes to the bone's. Absolute: the bone's chord
+        // (its joint to its end, which a curved bone's x axis, the tangent at the joint, can
+        // miss by much: a head on a bent neck) goes where the segment points.
+        Vector3d chord = boneEnds[j] - skeleton.joints[j].position;
+        if (plan.flatten)
+            chord.z() = 0.0;
+        // In the plane turns commute, so aiming x at the target turned by the chord's angle
+        // aims the chord at the target; in 3D the chord itself is aimed.
+        if (entry.relative)
+            p.align = turnBetween(d.normalized(), bone.normalized(), plan.flatten);
+        else if (!(chord.norm() > 1e-9 * std::max(bone.norm(), 1.0)))
+            p.align = Quaterniond::Identity();
+        else if (plan.flatten)
+            p.align = turnBetween(chord.normalized(), bone.normalized(), true);
+        else
+            p.aim = (p.restWorld.conjugate() * chord).normalized();
         p.alignCos = p.align.w() * p.align.w() - p.align.z() * p.align.z();
         p.alignSin = 2.0 * p.align.w() * p.align.z();
         seen[j] = true;

@@ -18,6 +18,10 @@ struct JointPlan {
     bool mirrored = false;
     double restSegmentLength = 0.0;           // mocap, file units
     Eigen::Quaterniond align = Eigen::Quaterniond::Identity();  // mocap rest dir → bone rest dir
+    // The unit direction, in the joint's rest frame, that is turned onto the target: x for
+    // relative entries and in planar plans (whose `align` carries the chord), the bone's chord
+    // for absolute entries otherwise.
+    Eigen::Vector3d aim = Eigen::Vector3d::UnitX();
     Eigen::Quaterniond restLocal = Eigen::Quaterniond::Identity();  // parent rest⁻¹ · own rest
     Eigen::Quaterniond restWorld = Eigen::Quaterniond::Identity();
     bool hinge = false;

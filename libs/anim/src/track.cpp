@@ -123,7 +123,15 @@ void Track<T>::normalise(bool clampTimes) {
         m_arcs.resize(n);
         for (size_t i = 0; i < n; ++i) {
             Quaternion& q = m_keys[i].value;
-            q.normalize();
+            // Normalising once is not idempotent in floating point (a normalised key can
+            // normalise to another last bit), so it is repeated until the norm is exactly 1:
+            // a saved and reloaded clip then keeps every key to the bit.
+            for (int pass = 0; pass < 4; ++pass) {
+                const double norm = std::sqrt(q.squaredNorm());
+                if (norm == 1.0 || !(norm > 0.0))
+                    break;
+                q.coeffs() /= norm;
+            }
             const bool flip = i == 0 ? q.w() < 0.0 : q.dot(m_keys[i - 1].value) < 0.0;
             if (flip)
                 q.coeffs() = -q.coeffs();

@@ -1,6 +1,7 @@
 #include "inkrig/rig/build_skeleton.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace inkrig::rig {
@@ -38,8 +39,61 @@ std::vector<BoneFrame> framesAlong(const geometry::PrunedAxis& axis,
         f.normal = kSketchNormal;
         f.binormal = f.normal.cross(f.tangent);
         f.arcLength = arc[i];
+        f.radius = axis.radius[nodes[i]];
     }
     return frames;
+}
+
+// Each frame's thickness: the highest surface point over the frame's point, within half the
+// part's radius of it (the surface is symmetric about the sketch plane). Vertices are binned
+// on a grid so that each frame looks at a few cells only.
+void measureThickness(const geometry::Surface& surface, std::vector<Bone>& bones) {
+    double cell = 0.0;
+    size_t count = 0;
+    for (const Bone& bone : bones)
+        for (const BoneFrame& f : bone.frames) {
+            cell += f.radius;
+            ++count;
+        }
+    if (count == 0 || surface.positions.empty() || !(cell > 0.0))
+        return;
+    cell /= double(count);
+    Eigen::AlignedBox2d box;
+    for (const Vec3& p : surface.positions)
+        box.extend(Vec2(p.x(), p.y()));
+    const int columns = std::max(1, int(std::ceil(box.sizes().x() / cell)) + 1);
+    const int rows = std::max(1, int(std::ceil(box.sizes().y() / cell)) + 1);
+    if (double(columns) * rows > 4e6)  // a degenerate spread: no thickness rather than a huge grid
+        return;
+    auto cellOf = [&](double x, double y) {
+        const int c = std::clamp(int((x - box.min().x()) / cell), 0, columns - 1);
+        const int r = std::clamp(int((y - box.min().y()) / cell), 0, rows - 1);
+        return std::pair{c, r};
+    };
+    std::vector<std::vector<int>> grid(size_t(columns) * size_t(rows));
+    for (int v = 0; v < int(surface.positions.size()); ++v) {
+        const Vec3& p = surface.positions[v];
+        if (p.z() <= 0.0)
+            continue;
+        const auto [c, r] = cellOf(p.x(), p.y());
+        grid[size_t(r) * size_t(columns) + size_t(c)].push_back(v);
+    }
+    for (Bone& bone : bones)
+        for (BoneFrame& f : bone.frames) {
+            const double reach = std::max(0.5 * f.radius, 1e-9);
+            const auto [c0, r0] = cellOf(f.position.x() - reach, f.position.y() - reach);
+            const auto [c1, r1] = cellOf(f.position.x() + reach, f.position.y() + reach);
+            double highest = 0.0;
+            for (int r = r0; r <= r1; ++r)
+                for (int c = c0; c <= c1; ++c)
+                    for (int v : grid[size_t(r) * size_t(columns) + size_t(c)]) {
+                        const Vec3& p = surface.positions[v];
+                        if ((Vec2(p.x(), p.y()) - Vec2(f.position.x(), f.position.y())).norm() <=
+                            reach)
+                            highest = std::max(highest, p.z());
+                    }
+            f.thickness = highest > 0.0 ? highest : f.radius;
+        }
 }
 
 }  // namespace
@@ -92,6 +146,7 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
         }
     }
 
+    measureThickness(shape.surface, skeleton.bones);
     // Orientation: x along the joint's longest bone, z the sketch normal. The root keeps the
     // model's axes.
     std::vector<double> longest(skeleton.joints.size(), -1.0);
@@ -168,6 +223,20 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
     return skeleton;
 }
 
+std::vector<Vec3> restBoneEnds(const Skeleton& skeleton) {
+    std::vector<Vec3> ends(skeleton.joints.size());
+    std::vector<double> longest(skeleton.joints.size(), -1.0);
+    for (size_t j = 0; j < skeleton.joints.size(); ++j)
+        ends[j] = skeleton.joints[j].position;
+    for (const Bone& bone : skeleton.bones)
+        if (bone.joint >= 0 && size_t(bone.joint) < ends.size() && !bone.frames.empty() &&
+            bone.length > longest[size_t(bone.joint)]) {
+            longest[size_t(bone.joint)] = bone.length;
+            ends[size_t(bone.joint)] = bone.frames.back().position;
+        }
+    return ends;
+}
+
 std::string Skeleton::validate() const {
     if (joints.empty())
         return "the skeleton has no joint";
@@ -202,6 +271,9 @@ std::string Skeleton::validate() const {
                                     std::abs(f.tangent.dot(f.binormal)) < 1e-9;
             if (!unit || !orthogonal)
                 return "a bone frame is not orthonormal";
+            if (!(f.radius >= 0.0 && f.thickness >= 0.0) || !std::isfinite(f.radius) ||
+                !std::isfinite(f.thickness))
+                return "a bone frame's radius or thickness is negative or not finite";
         }
     }
     return {};

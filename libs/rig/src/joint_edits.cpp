@@ -170,6 +170,7 @@ void applyTypeEdits(const geometry::ShapeModel& shape, Skeleton& skeleton,
         }
         skeleton.joints[joint].type = edit.type;
         skeleton.joints[joint].limits = edit.limits;
+        skeleton.joints[joint].limitsSetByUser = true;
     }
 }
 

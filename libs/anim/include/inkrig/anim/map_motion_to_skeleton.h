@@ -81,9 +81,14 @@ struct MappingParams {
 /// a worm), every limb follows the mocap spine from above the hips to the head tip, relatively. A skeleton without limbs (an egg, a
 /// stone) gets an empty mapping. The root follows the hips whenever the mapping has a limb.
 ///
-/// Joints along a limb. A character joint at arc-length fraction t of its limb (its bone
+/// Joints along a limb. An arm or a leg is followed from where the performer's limb itself
+/// starts, at the upper arm or the thigh (MotionChain::limbStart: past a collarbone or a hip
+/// offset, which hardly move), unless the character has a matching short first part: a first
+/// bone shorter than 0.6 of its second and within a factor of two of the short segment's
+/// share of the chain. A character joint at arc-length fraction t of its limb (its bone
 /// spanning [t, t′]) follows the mocap segment from the chain joint nearest fraction t to the
-/// one nearest t′ (later than the first), fractions measured along the mocap chain at rest.
+/// one nearest t′ (later than the first), fractions measured along the followed part of the
+/// mocap chain at rest.
 ///
 /// Fails with InvalidParameter when the clip breaks its invariants (findMotionChains()) or the
 /// skeleton breaks its own.

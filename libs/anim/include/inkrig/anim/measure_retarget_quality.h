@@ -29,14 +29,17 @@ struct RetargetQuality {
     /// or the head), in limb order, and over all of them (`overall`, joint "all").
     std::vector<LimbFidelity> limbs;
     LimbFidelity overall;
-    /// Mean angle over frames and mapped non-root joints between the character bone's
-    /// direction and its target A·d (see retargetMotion()), both in the sketch plane, degrees:
+    /// Mean angle over frames and mapped non-root joints (leaving out samples whose segment
+    /// points at the viewer, as LimbFidelity does) between the character bone's direction and
+    /// its target A·d (see retargetMotion()), both in the sketch plane, degrees:
     /// what limits, hinges, flattening and the parents' own errors cost against what
     /// retargeting aimed at (not against what the performer does; see `limbs` for that).
     double meanTargetErrorDegrees = 0.0;
     double maxTargetErrorDegrees = 0.0;
-    /// The same against the raw mocap segment direction d, without the rest alignment:
-    /// includes the difference between the two rest poses (a drawn A-pose against a T-pose).
+    /// The angle between the bone's chord (its joint to the end of the bone) and the raw mocap
+    /// segment direction d: 0 where the bone points as the segment does (absolute entries),
+    /// the difference between the two rest poses where it turns as the segment turns
+    /// (relative ones: a drawn A-pose against a T-pose).
     double meanBoneToSegmentDegrees = 0.0;
     /// Foot sliding: the mean horizontal speed of the tips of the character limbs that follow
     /// legs, over the frame pairs in which the mocap foot is in contact (its contact joint

@@ -39,6 +39,10 @@ struct RetargetParams {
     /// length (it points at the viewer) blends towards holding its rest pose relative to its
     /// parent, fully at half this fraction. In (0, 1).
     double flatThreshold = 0.3;
+    /// The limits guessed from the drawing serve hand posing; by default retargeting follows
+    /// the performer's range instead (an arm rises above the head), and only limits the user
+    /// set (rig::Joint::limitsSetByUser) hold. true holds the guessed ones too.
+    bool respectGuessedLimits = false;
 
     bool operator==(const RetargetParams&) const = default;
 };
@@ -78,11 +82,14 @@ struct RetargetResult {
 ///    carries it into the character first by the fixed rotation A that takes the segment's
 ///    rest direction to the character bone's rest direction (x axis of its rest orientation):
 ///    the target is A·d, so the bone's change from its rest is the mocap segment's change from
-///    its own rest, whatever the two rest poses. An absolute entry (A the identity) points the
-///    bone where the segment points, so the character takes the performer's pose;
+///    its own rest, whatever the two rest poses. An absolute entry points the bone's chord
+///    (from its joint to the end of the bone, which on a curved bone can differ much from the
+///    x axis, the tangent at the joint) where the segment points, so the character takes the
+///    performer's pose: A takes the chord's rest direction to the x axis;
 /// 2. the joint's rotation is the shortest arc that turns its x axis, under its parent's posed
 ///    frame, onto the target; a hinge keeps only the turn about its local z; both are then
-///    clamped to the joint's limits (rig::clampToLimits' rule);
+///    clamped to the joint's limits (rig::clampToLimits' rule) where the user set them, or
+///    where RetargetParams::respectGuessedLimits asks for the guessed ones too;
 /// 3. the root turns as the hips turn (only about the sketch normal in Sketch mode) and moves
 ///    as the hips move, scaled (RetargetTally::rootScale), horizontally from frame 0 and
 ///    vertically from the rest height above the lowest point any joint reaches in the clip.

@@ -47,6 +47,9 @@ struct Joint {
     JointOrigin origin = JointOrigin::Root;
     JointType type = JointType::Ball;
     JointLimits limits;
+    /// The type and limits are the user's (a SetType joint edit), not guessed from the drawing:
+    /// retargeting keeps them even when it follows the performer's range.
+    bool limitsSetByUser = false;
     Vec3 position = Vec3::Zero();  ///< rest position
     /// Rest orientation: x along the joint's bone, z the sketch-plane normal, y = z × x.
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
@@ -59,6 +62,11 @@ struct BoneFrame {
     Vec3 normal;
     Vec3 binormal;
     double arcLength = 0.0;  ///< from the bone's start, sketch units
+    /// The part's half-width there: the axis node's distance to the contour, sketch units.
+    double radius = 0.0;
+    /// The part's half-depth there: the surface's height above the sketch plane over the
+    /// point (the inflation makes it close to `radius` on round limbs), sketch units.
+    double thickness = 0.0;
 };
 
 /// A section of the spine tree between a joint and the next joint or a leaf: the paper's
@@ -80,6 +88,7 @@ struct Bone {
 /// 3. Every bone names a valid start joint; endJoint is a child of it or -1; its frames have
 ///    one entry per node, with unit, orthogonal tangent, normal and binormal.
 /// 4. Hinge limits satisfy minAngle ≤ 0 ≤ maxAngle; ball limits are ≥ 0.
+/// 5. Bone frames' radius and thickness are finite and ≥ 0.
 struct Skeleton {
     std::vector<Joint> joints;
     std::vector<Bone> bones;
@@ -87,5 +96,10 @@ struct Skeleton {
     /// The first broken invariant, or an empty string.
     std::string validate() const;
 };
+
+/// #J points, model space, at rest: where each joint's longest bone ends (the bone its x axis
+/// follows: the next joint along a limb, or the tip of a part). A joint without bones gives its
+/// own position.
+std::vector<Vec3> restBoneEnds(const Skeleton& skeleton);
 
 }  // namespace inkrig::rig
