@@ -180,12 +180,20 @@ int runRetargetCommand(const QStringList& arguments) {
                 qPrintable(clipPath), clip.joints.size(), clip.frameCount(),
                 clip.framesPerSecond, clip.durationSeconds());
     printMapping(used, skeleton);
-    std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s%s\n",
+    std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s\n",
                 tally->frames, tally->mappedJoints, tally->unmappedJoints,
-                params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d",
-                params.plane != anim::RetargetPlane::Sketch    ? ""
-                : tally->view == anim::SketchView::Side ? ", side view"
-                                                        : ", front view");
+                params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");
+    if (params.plane == anim::RetargetPlane::Sketch) {
+        const anim::SketchViewChoice& why = tally->viewChoice;
+        std::printf("views            body %s, arms %s, legs %s\n",
+                    std::string(anim::sketchViewName(tally->views[anim::LimbGroup::Body])).c_str(),
+                    std::string(anim::sketchViewName(tally->views[anim::LimbGroup::Arms])).c_str(),
+                    std::string(anim::sketchViewName(tally->views[anim::LimbGroup::Legs])).c_str());
+        std::printf("  because        the hips travel %.1f leg lengths; forward/side variance: arms "
+                    "%.3f/%.3f (reaching %.2f forward), legs %.3f/%.3f\n",
+                    why.travelLegLengths, why.arms.forwardVariance, why.arms.sideVariance,
+                    why.arms.meanForward, why.legs.forwardVariance, why.legs.sideVariance);
+    }
     std::printf("limits           %zu samples clamped, %zu held (bone pointing at the viewer)\n",
                 tally->clampedSamples, tally->heldSamples);
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);

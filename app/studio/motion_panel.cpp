@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "command_runner.h"
+#include "inkrig/anim/choose_sketch_views.h"
 #include "inkrig/anim/face_motion_forward.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/rebase_on_standing_frame.h"
@@ -143,7 +144,10 @@ void MotionPanel::preparePreview() {
         return;
     const int choice = m_plane->currentIndex();
     if (choice != 3) {
-        const bool side = choice == 2 || (choice == 0 && anim::bestSeenFromTheSide(upright, *chains));
+        const bool side =
+            choice == 2 ||
+            (choice == 0 && anim::chooseSketchViews(upright, *chains).views[anim::LimbGroup::Legs] ==
+                                anim::SketchView::Side);
         upright = anim::faceMotionForward(upright, *chains, side);
     }
     m_chains = std::move(*chains);
@@ -335,7 +339,7 @@ bool MotionPanel::retarget() {
                            .arg(tally->mappedJoints)
                            .arg(tally->unmappedJoints);
         if (choice != 3)
-            text += tally->view == anim::SketchView::Side ? tr(", seen from the side")
+            text += tally->views[anim::LimbGroup::Legs] == anim::SketchView::Side ? tr(", seen from the side")
                                                           : tr(", seen from the front");
         if (tally->clampedSamples > 0)
             text += tr("; %1 samples held at a joint's limits").arg(tally->clampedSamples);

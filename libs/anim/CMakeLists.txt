@@ -1,4 +1,5 @@
 inkrig_add_library(anim SOURCES
+  src/choose_sketch_views.cpp
   src/clip.cpp
   src/face_motion_forward.cpp
   src/find_motion_chains.cpp
@@ -10,5 +11,6 @@ inkrig_add_library(anim SOURCES
   src/rebase_on_standing_frame.cpp
   src/retarget_motion.cpp
   src/retarget_plan.cpp
+  src/sketch_views.cpp
   src/track.cpp)
 target_link_libraries(inkrig_anim PUBLIC inkrig::rig)

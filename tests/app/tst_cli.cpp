@@ -211,13 +211,13 @@ private slots:
         const Run info = inkrig({"info", project, "--json"});
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
-        QCOMPARE(facts["formatVersion"].toInt(), 3);
+        QCOMPARE(facts["formatVersion"].toInt(), 4);
         QCOMPARE(facts["strokes"].toInt(), 1);
         QVERIFY(facts["vertices"].toInt() > 1000);
         QVERIFY(facts["joints"].toInt() >= 6);  // head, arms, legs and the root
         QVERIFY(facts["animationSeconds"].toDouble() > 3.9);
         const Run text = inkrig({"info", project});
-        QVERIFY(text.out.contains("format version 3"));
+        QVERIFY(text.out.contains("format version 4"));
 
         const QString glb = m_dir.filePath("doll-export.glb");
         const Run exported = inkrig({"export", project, "-o", glb});
@@ -281,11 +281,11 @@ private slots:
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
         QVERIFY(again.out.contains("plane 3d"));
         // The walk travels, so the drawing sees it from the side unless told otherwise.
-        QVERIFY2(run.out.contains("plane sketch, side view"), qPrintable(run.out));
+        QVERIFY2(run.out.contains("body side, arms front, legs side"), qPrintable(run.out));
         const Run front = inkrig({"retarget", sample("doll.json"), walk, "-o",
                                   m_dir.filePath("front.glb"), "--view", "front"});
         QVERIFY2(front.exitCode == 0, qPrintable(front.err));
-        QVERIFY(front.out.contains("plane sketch, front view"));
+        QVERIFY(front.out.contains("body front, arms front, legs front"));
         const Run info = inkrig({"info", project, "--json"});
         const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
         QCOMPARE(facts["animationFrames"].toInt(), 121);

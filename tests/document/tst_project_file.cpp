@@ -81,6 +81,9 @@ document::MotionSource walkSource(const Document& doc, const anim::MotionClip& w
     source.mapping = std::move(*mapping);
     source.params.plane = anim::RetargetPlane::Full3D;
     source.params.flatThreshold = 0.25;
+    // Version 4's fields, not at their defaults.
+    source.mapping.views[anim::LimbGroup::Arms] = anim::SketchView::Side;
+    source.params.respectGuessedLimits = true;
     return source;
 }
 
@@ -304,16 +307,44 @@ private slots:
         const auto opened = doc.open(fixture("project-v3.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
         QVERIFY(opened->empty());
-        // The motion source: file, parameters and the mapping with its hand-changed entry.
+        // The motion source: file, parameters and the mapping with its hand-changed entry;
+        // version 3 had no per-group views and held the guessed limits' defaults of then.
+        Document made;
+        makeRetargetedDocument(made);
+        document::MotionSource expected = made.motionSource();
+        expected.mapping.views = {};
+        expected.params.respectGuessedLimits = false;
+        QCOMPARE(doc.motionSource(), expected);
+        QCOMPARE(doc.motionSource().clipPath, std::string("motions/walk \"slow\".bvh"));
+        QCOMPARE(doc.motionSource().params.plane, anim::RetargetPlane::Full3D);
+        // Its keys are the ones it holds (retargeting has changed since).
+        QCOMPARE(doc.animation().rotations.size(), made.animation().rotations.size());
+        QCOMPARE(doc.animation().length, made.animation().length);
+        QCOMPARE(doc.strokes().size(), made.strokes().size());
+    }
+
+    // When retargeting changes its arithmetic, INKRIG_WRITE_FIXTURES=1 writes the newest
+    // fixture anew (look at its diff before committing it).
+    void versionFourFileKeepsLoading() {
+        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
+            Document made;
+            makeRetargetedDocument(made);
+            QVERIFY(made.save(fixture("project-v4.inkrig")));
+            QFile::remove(document::projectBackupPath(fixture("project-v4.inkrig")));
+        }
+        Document doc;
+        const auto opened = doc.open(fixture("project-v4.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(opened->empty());
         Document made;
         makeRetargetedDocument(made);
         QCOMPARE(doc.motionSource(), made.motionSource());
-        QCOMPARE(doc.motionSource().clipPath, std::string("motions/walk \"slow\".bvh"));
-        QCOMPARE(doc.motionSource().params.plane, anim::RetargetPlane::Full3D);
+        QCOMPARE(doc.motionSource().mapping.views[anim::LimbGroup::Arms], anim::SketchView::Side);
+        QVERIFY(doc.motionSource().params.respectGuessedLimits);
         QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
-        if (document::kProjectFormatVersion == 3) {
-            QVERIFY(doc.save(path("again3.inkrig")));
-            COMPARE_FILES(readAll(path("again3.inkrig")), readAll(fixture("project-v3.inkrig")));
+        if (document::kProjectFormatVersion == 4) {
+            QVERIFY(doc.save(path("again4.inkrig")));
+            COMPARE_FILES(readAll(path("again4.inkrig")), readAll(fixture("project-v4.inkrig")));
         }
     }
 
@@ -371,6 +402,27 @@ private slots:
         QCOMPARE(twice.error().code, ErrorCode::ParseError);
         QVERIFY2(QString::fromStdString(twice.error().message).contains("mapping[1]"),
                  twice.error().message.c_str());
+        // Per-group views: read back, and an unknown view or group refused with its index.
+        anim::MotionMapping viewed = mapping;
+        viewed.views[anim::LimbGroup::Legs] = anim::SketchView::Side;
+        QCOMPARE(*document::readMotionMapping(document::writeMotionMapping(viewed)), viewed);
+        QVERIFY(document::writeMotionMapping(viewed).contains(
+            "{\"group\": \"legs\", \"view\": \"side\"}"));
+        for (const char* bad : {R"([{"group": "arms", "view": "front"}, {"group": "legs", "view": "top"}])",
+                                R"([{"group": "arms", "view": "front"}, {"group": "tail", "view": "side"}])",
+                                R"([{"group": "arms", "view": "front"}, {"group": "arms", "view": "side"}])",
+                                R"([{"group": "arms", "view": "front"}, {"view": "side"}])"}) {
+            const auto refused = document::readMotionMapping(
+                "{\"format\": \"inkrig-mapping\", \"version\": 2, \"views\": " + QByteArray(bad) +
+                ", \"mapping\": []}");
+            QVERIFY(!refused);
+            QCOMPARE(refused.error().code, ErrorCode::ParseError);
+            QVERIFY2(QString::fromStdString(refused.error().message).contains("views[1]"),
+                     refused.error().message.c_str());
+        }
+        // A version 1 mapping file (no views) still loads.
+        QVERIFY(document::readMotionMapping(
+            "{\"format\": \"inkrig-mapping\", \"version\": 1, \"mapping\": []}"));
         const auto wrongType = document::readMotionMapping(
             "{\"format\": \"inkrig-mapping\", \"version\": 1, \"mapping\": ["
             "{\"joint\": \"root\", \"source\": 3}]}");

@@ -67,7 +67,7 @@ private slots:
         const auto quality =
             anim::measureRetargetQuality(clip, skeleton, *mapping, result->clip, params);
         QVERIFY2(quality, quality ? "" : quality.error().message.c_str());
-        const bool side = result->tally.view == anim::SketchView::Side;
+        const bool side = result->tally.views[anim::LimbGroup::Legs] == anim::SketchView::Side;
         qInfo("| %s | %s | %zu | %.2f° | %.1f° | %.1f° | %.3f |",
               qPrintable(QFileInfo(path).fileName()),
               !sketch ? "3d" : side ? "sketch, side" : "sketch, front",

@@ -355,12 +355,23 @@ Result<MotionChains> findMotionChains(const MotionClip& clip) {
         return members;
     };
     std::vector<Member> armMembers = membersOf(arms), legMembers = membersOf(legs);
+    // Where a limb sits on the body: its first joint away from the joint it branches from (a
+    // hip or a shoulder; CMU's LHipJoint sits on the hips). Sides are told from these, not from
+    // the tips, which a rest pose mid-stride puts ahead and behind rather than left and right.
+    auto rootOf = [&](const Member& m) {
+        const Vector3d branch = rest[size_t(clip.joints[size_t(m.chain.front())].parent)];
+        const double scale = std::max(chainLength(clip, m.chain), 1e-12);
+        for (int j : m.chain)
+            if ((rest[size_t(j)] - branch).norm() > 0.01 * scale)
+                return rest[size_t(j)];
+        return rest[size_t(m.chain.back())];
+    };
 
     Vector3d leftVector = Vector3d::Zero();
     for (const std::vector<Member>* group : {&armMembers, &legMembers})
         if (group->size() == 2 && (*group)[0].side != 0 && (*group)[0].side == -(*group)[1].side)
             for (const Member& m : *group)
-                leftVector += m.side * (rest[size_t(m.chain.back())] - rest[0]);
+                leftVector += m.side * (rootOf(m) - rest[0]);
     leftVector -= leftVector.dot(result.up) * result.up;
     if (leftVector.norm() > 1e-6 * box.diagonal().norm()) {
         result.left = snapToAxis(leftVector);
@@ -396,8 +407,8 @@ Result<MotionChains> findMotionChains(const MotionClip& clip) {
     auto addPair = [&](std::vector<Member>& members, ChainKind leftKind, ChainKind rightKind) {
         if (members.size() != 2)
             return;
-        const double a = (rest[size_t(members[0].chain.back())] - rest[0]).dot(result.left);
-        const double b = (rest[size_t(members[1].chain.back())] - rest[0]).dot(result.left);
+        const double a = (rootOf(members[0]) - rest[0]).dot(result.left);
+        const double b = (rootOf(members[1]) - rest[0]).dot(result.left);
         const bool firstLeft = a >= b;
         for (size_t i = 0; i < 2; ++i) {
             const bool left = (i == 0) == firstLeft;

@@ -37,6 +37,7 @@ struct MeasuredLimb {
     Vector3d tipLocal;           // the limb's tip in its last joint's rest frame
     int base = -1, end = -1;     // mocap joints: the limb's real root, the chain's end
     bool mirrored = false;
+    Eigen::Matrix3d toView;      // the performer as the limb's group sees them
     std::vector<double> angles;  // degrees, one per measured frame
 };
 
@@ -62,7 +63,8 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
                                                const rig::Skeleton& skeleton,
                                                const MotionMapping& mapping, const Clip& result,
                                                const RetargetParams& params) {
-    const detail::PreparedMotion prepared = detail::prepareMotion(original, params);
+    const detail::PreparedMotion prepared =
+        detail::prepareMotion(original, params, mapping.views);
     const MotionClip& clip = prepared.standing ? *prepared.standing : original;
     Result<detail::RetargetPlan> planned =
         detail::planPreparedRetarget(original, prepared, skeleton, mapping, params);
@@ -100,6 +102,7 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         m.base = chain->joints[chain->limbStart];
         m.end = chain->joints.back();
         m.mirrored = entry->mirrored;
+        m.toView = first.toView;
         if (m.base != m.end)
             measured.push_back(std::move(m));
     }
@@ -126,8 +129,8 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         samplePose(result, hinge, double(f) / fps, pose);
         const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
         for (MeasuredLimb& m : measured) {
-            Vector3d performer = plan.chains.toSketch * (positions[size_t(m.end)] -
-                                                         positions[size_t(m.base)]);
+            Vector3d performer =
+                m.toView * (positions[size_t(m.end)] - positions[size_t(m.base)]);
             if (m.mirrored)
                 performer.x() = -performer.x();
             const double full = performer.norm();

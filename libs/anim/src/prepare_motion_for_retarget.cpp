@@ -1,10 +1,12 @@
+#include "inkrig/anim/choose_sketch_views.h"
 #include "inkrig/anim/face_motion_forward.h"
 #include "inkrig/anim/rebase_on_standing_frame.h"
 #include "retarget_plan.h"
 
 namespace inkrig::anim::detail {
 
-PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params) {
+PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params,
+                             const GroupViews& mappingViews) {
     PreparedMotion prepared;
     auto chains = findMotionChains(clip);  // validates the clip, once
     if (!chains)
@@ -18,11 +20,12 @@ PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& param
     if (params.plane != RetargetPlane::Sketch)
         return prepared;
     const MotionClip& standing = prepared.standing ? *prepared.standing : clip;
-    const bool side = params.view == SketchView::Side ||
-                      (params.view == SketchView::Auto &&
-                       bestSeenFromTheSide(standing, *prepared.chains));
-    prepared.view = side ? SketchView::Side : SketchView::Front;
-    prepared.root = faceRootForward(standing, *prepared.chains, side);
+    prepared.choice = chooseSketchViews(standing, *prepared.chains);
+    for (LimbGroup group : kLimbGroups)
+        prepared.views[group] = mappingViews[group] != SketchView::Auto ? mappingViews[group]
+                                : params.view != SketchView::Auto       ? params.view
+                                                                  : prepared.choice.views[group];
+    prepared.root = faceRootForward(standing, *prepared.chains);
     return prepared;
 }
 
@@ -31,7 +34,8 @@ Result<RetargetPlan> planPreparedRetarget(const MotionClip& clip, const Prepared
                                           const MotionMapping& mapping,
                                           const RetargetParams& params) {
     auto planned = planRetarget(prepared.standing ? *prepared.standing : clip, skeleton, mapping,
-                                params, prepared.chains ? &*prepared.chains : nullptr);
+                                params, prepared.views,
+                                prepared.chains ? &*prepared.chains : nullptr);
     if (planned && !prepared.root.rotations.empty())
         planned->root = &prepared.root;
     return planned;

@@ -173,7 +173,7 @@ void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& 
                     // The segment in the sketch frame; its flattened part decides the weight,
                     // with no square root unless the bone points at the viewer.
                     Vector3d d =
-                        plan.chains.toSketch * (block.position(p.end, b) - block.position(p.start, b));
+                        p.toView * (block.position(p.end, b) - block.position(p.start, b));
                     if (p.mirrored)
                         d.x() = -d.x();
                     const double full2 = d.squaredNorm(), length2 = d.x() * d.x() + d.y() * d.y();
@@ -233,7 +233,7 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
                 const Quaterniond frame = parentPosed[b] * p.restLocal;
                 if (p.start >= 0) {
                     // detail::segmentDirection(), on the block's positions.
-                    Vector3d d = plan.chains.toSketch *
+                    Vector3d d = p.toView *
                                  (block.position(p.end, b) - block.position(p.start, b));
                     if (p.mirrored)
                         d.x() = -d.x();
@@ -272,9 +272,9 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
 Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Skeleton& skeleton,
                                       const MotionMapping& mapping,
                                       const RetargetParams& params) {
-    const detail::PreparedMotion prepared = detail::prepareMotion(original, params);
+    const detail::PreparedMotion prepared =
+        detail::prepareMotion(original, params, mapping.views);
     const MotionClip& clip = prepared.standing ? *prepared.standing : original;
-    const SketchView view = prepared.view;
     Result<detail::RetargetPlan> planned =
         detail::planPreparedRetarget(original, prepared, skeleton, mapping, params);
     if (!planned)
@@ -291,7 +291,8 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     tally.skippedEntries = plan.skipped;
     tally.notes = plan.notes;
     tally.rootScale = plan.rootScale;
-    tally.view = view;
+    tally.views = prepared.views;
+    tally.viewChoice = prepared.choice;
 
     const double fps = clip.framesPerSecond;
     result.clip = Clip::forJoints(joints, fps, double(frames - 1) / fps);
@@ -342,7 +343,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             Vector3d delta = rootPositions[f] - origin;
             delta -= delta.dot(up) * up;
             delta += (rootPositions[f].dot(up) - ground - plan.restRootHeight) * up;
-            move = plan.rootScale * (plan.chains.toSketch * delta);
+            move = plan.rootScale * (plan.toView[size_t(LimbGroup::Legs)] * delta);
             if (plan.flatten)
                 move.z() = 0.0;
             if (!move.allFinite())

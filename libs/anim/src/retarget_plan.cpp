@@ -24,6 +24,32 @@ Quaterniond turnBetween(const Vector3d& a, const Vector3d& b, bool planar) {
     return Quaterniond::FromTwoVectors(a, b);
 }
 
+// The group of the chain a mocap joint is in; fingers and toes go with their arm or leg.
+LimbGroup limbGroupOf(const MotionChains& chains, const std::vector<int>& parents, int joint) {
+    for (int depth = 0; joint >= 0 && depth < 64; ++depth) {
+        const MotionChain* owner = nullptr;
+        for (const MotionChain& chain : chains.chains)
+            if (std::find(chain.joints.begin(), chain.joints.end(), joint) != chain.joints.end())
+                owner = &chain;
+        if (!owner)
+            return LimbGroup::Body;
+        switch (owner->kind) {
+            case ChainKind::LeftArm:
+            case ChainKind::RightArm:
+                return LimbGroup::Arms;
+            case ChainKind::LeftLeg:
+            case ChainKind::RightLeg:
+                return LimbGroup::Legs;
+            case ChainKind::Finger:
+                joint = parents[size_t(owner->joints.front())];
+                continue;
+            default:
+                return LimbGroup::Body;
+        }
+    }
+    return LimbGroup::Body;
+}
+
 bool isDescendant(const std::vector<int>& parents, int joint, int ancestor) {
     for (int j = parents[size_t(joint)]; j >= 0; j = parents[size_t(j)])
         if (j == ancestor)
@@ -79,7 +105,7 @@ void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size
 
 Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
                           const std::vector<Vector3d>& positions, double* full) {
-    Vector3d d = plan.chains.toSketch * (positions[size_t(joint.end)] - positions[size_t(joint.start)]);
+    Vector3d d = joint.toView * (positions[size_t(joint.end)] - positions[size_t(joint.start)]);
     if (joint.mirrored)
         d.x() = -d.x();
     if (full)
@@ -91,7 +117,8 @@ Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
 
 Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld,
                      const Quaterniond& rootRest) {
-    Quaterniond turn = plan.toSketch * hipsWorld * plan.toSketch.conjugate();
+    const Quaterniond& toView = plan.toViewRotation[size_t(LimbGroup::Body)];
+    Quaterniond turn = toView * hipsWorld * toView.conjugate();
     if (plan.flatten) {
         // The twist about the sketch normal.
         Quaterniond twist(turn.w(), 0.0, 0.0, turn.z());
@@ -102,7 +129,7 @@ Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld,
 
 Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
                                   const MotionMapping& mapping, const RetargetParams& params,
-                                  const MotionChains* knownChains) {
+                                  const GroupViews& views, const MotionChains* knownChains) {
     if (!(params.flatThreshold > 0.0 && params.flatThreshold < 1.0))
         return fail(ErrorCode::InvalidParameter, "the flat threshold must be in (0, 1)");
     if (std::string problem = skeleton.validate(); !problem.empty())
@@ -117,7 +144,15 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
 
     RetargetPlan plan;
     plan.chains = std::move(*chains);
-    plan.toSketch = Quaterniond(plan.chains.toSketch).normalized();
+    for (LimbGroup group : kLimbGroups) {
+        // Side: a quarter turn about the sketch's up takes the performer's forward (+z, towards
+        // the viewer) to +x and their left to −z (away from the viewer).
+        Eigen::Matrix3d view = Eigen::Matrix3d::Identity();
+        if (views[group] == SketchView::Side)
+            view << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+        plan.toView[size_t(group)] = view * plan.chains.toSketch;
+        plan.toViewRotation[size_t(group)] = Quaterniond(plan.toView[size_t(group)]).normalized();
+    }
     plan.flatten = params.plane == RetargetPlane::Sketch;
     for (const MotionJoint& joint : clip.joints)
         plan.motionParents.push_back(joint.parent);
@@ -186,6 +221,8 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         p.start = start->second;
         p.end = end->second;
         p.mirrored = entry.mirrored;
+        p.group = limbGroupOf(plan.chains, plan.motionParents, p.start);
+        p.toView = plan.toView[size_t(p.group)];
         double full = 0.0;
         const Vector3d d = segmentDirection(plan, p, rest, &full);
         // A relative entry turns from the segment's rest direction, which must then show in

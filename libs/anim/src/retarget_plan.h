@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ namespace inkrig::anim::detail {
 struct JointPlan {
     int start = -1, end = -1;  // mocap segment; -1: unmapped
     bool mirrored = false;
+    LimbGroup group = LimbGroup::Body;  // of the chain it follows
+    // File → sketch for the joint's segment: its group's view of the faced-forward performer.
+    Eigen::Matrix3d toView = Eigen::Matrix3d::Identity();
     double restSegmentLength = 0.0;           // mocap, file units
     Eigen::Quaterniond align = Eigen::Quaterniond::Identity();  // mocap rest dir → bone rest dir
     // The unit direction, in the joint's rest frame, that is turned onto the target: x for
@@ -37,19 +41,26 @@ struct JointPlan {
 // The clip as retargeting uses it (see retargetMotion()): `standing` when the clip had to be
 // rebased (use it instead of the clip), `root` the faced-forward root (empty: the clip's own).
 struct PreparedMotion {
-    std::optional<MotionClip> standing;
     std::optional<MotionChains> chains;  // of the clip as used; none: planRetarget() says why
+    std::optional<MotionClip> standing;
     ForwardRoot root;
-    SketchView view = SketchView::Front;  // Auto resolved
+    // Every group's view, resolved: the mapping's own, else RetargetParams::view, else the
+    // automatic choice (Front everywhere in 3D).
+    GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};
+    SketchViewChoice choice;
 };
-PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params);
+PreparedMotion prepareMotion(const MotionClip& clip, const RetargetParams& params,
+                             const GroupViews& mappingViews);
 
 struct RetargetPlan {
     MotionChains chains;
     // When set, the root joint's rotation and translation in every frame, replacing the
     // clip's (faceRootForward(): the performer turned to face forward).
     const ForwardRoot* root = nullptr;
-    Eigen::Quaterniond toSketch = Eigen::Quaterniond::Identity();
+    // File → sketch per limb group (its view of the faced-forward performer), as matrices and
+    // as rotations; the root turns in the body's view and travels in the legs'.
+    std::array<Eigen::Matrix3d, 3> toView;
+    std::array<Eigen::Quaterniond, 3> toViewRotation;
     bool flatten = true;
     // Flattened and every rest frame and alignment a turn about z: every rotation of every
     // frame is one too, and retargetMotion() works with half-angle unit complex numbers.
@@ -72,7 +83,7 @@ struct RetargetPlan {
 
 Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,
                                   const MotionMapping& mapping, const RetargetParams& params,
-                                  const MotionChains* knownChains = nullptr);
+                                  const GroupViews& views, const MotionChains* knownChains);
 // planRetarget() of a prepared clip (`prepared` is prepareMotion(`clip`)): the standing clip
 // when the clip had to be rebased, with the faced-forward root when there is one. The plan
 // refers to `prepared`, which must outlive it.
@@ -97,8 +108,8 @@ void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size
 Eigen::Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
                                  const std::vector<Eigen::Vector3d>& positions, double* full);
 
-// The mocap root's world rotation, as a turn of the character root (sketch frame, flattened to
-// a turn about z as planned).
+// The mocap root's world rotation, as a turn of the character root (the body's view, flattened
+// to a turn about z as planned).
 Eigen::Quaterniond rootTurn(const RetargetPlan& plan, const Eigen::Quaterniond& hipsWorld,
                             const Eigen::Quaterniond& rootRest);
 

@@ -205,6 +205,22 @@ void writeMappingEntries(Writer& w, const anim::MotionMapping& mapping, const ch
     w.raw("]");
 }
 
+// The mapping's per-group views: [{"group": "body", "view": "auto"}, …], every group.
+void writeGroupViews(Writer& w, const anim::GroupViews& views) {
+    w.raw("[");
+    for (anim::LimbGroup group : anim::kLimbGroups) {
+        if (group != anim::LimbGroup::Body)
+            w.raw(", ");
+        w.inlineObject([&] {
+            w.field("group");
+            w.name(std::string(anim::limbGroupName(group)).c_str());
+            w.field("view");
+            w.name(std::string(anim::sketchViewName(views[group])).c_str());
+        });
+    }
+    w.raw("]");
+}
+
 // ---- Reading
 
 using io::jsonIndexPath;
@@ -436,7 +452,31 @@ Result<anim::MotionMapping> readMapping(const Fields& fields) {
     auto entries = readList<anim::MappedJoint>(fields, "mapping", true, readMappedJoint);
     if (!entries)
         return std::unexpected(entries.error());
-    anim::MotionMapping mapping{std::move(*entries)};
+    anim::MotionMapping mapping;
+    mapping.joints = std::move(*entries);
+    auto views = fields.array("views", false);
+    if (!views)
+        return std::unexpected(views.error());
+    std::array<bool, 3> seen{};
+    for (qsizetype i = 0; i < views->size(); ++i) {
+        const std::string path = jsonIndexPath(fields.at("views"), i);
+        if (!(*views)[i].isObject())
+            return jsonTypeError(path, "a view {\"group\": …, \"view\": …}", (*views)[i]);
+        const Fields entry((*views)[i].toObject(), path);
+        for (const char* key : {"group", "view"})
+            if (!entry.has(key))
+                return std::unexpected(entry.missing(key).error());
+        anim::LimbGroup group = anim::LimbGroup::Body;
+        anim::SketchView view = anim::SketchView::Auto;
+        INKRIG_TRY(entry.choice("group", std::array{"body", "arms", "legs"}, group));
+        INKRIG_TRY(entry.choice("view", std::array{"auto", "front", "side"}, view));
+        if (seen[size_t(group)])
+            return fail(ErrorCode::ParseError,
+                        path + ": the group \"" + std::string(anim::limbGroupName(group)) +
+                            "\" has a view already");
+        seen[size_t(group)] = true;
+        mapping.views[group] = view;
+    }
     for (size_t i = 0; i < mapping.joints.size(); ++i)
         for (size_t k = 0; k < i; ++k)
             if (mapping.joints[k].joint == mapping.joints[i].joint)
@@ -453,6 +493,7 @@ Result<MotionSource> readMotion(const Fields& fields) {
     INKRIG_TRY(fields.choice("view", std::array{"auto", "front", "side"}, motion.params.view));
     INKRIG_TRY(fields.boolean("moveRoot", motion.params.moveRoot));
     INKRIG_TRY(fields.number("flatThreshold", motion.params.flatThreshold));
+    INKRIG_TRY(fields.boolean("respectGuessedLimits", motion.params.respectGuessedLimits));
     auto mapping = readMapping(fields);
     if (!mapping)
         return std::unexpected(mapping.error());
@@ -805,6 +846,10 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.boolean(motion.params.moveRoot);
         w.raw(", \"flatThreshold\": ");
         w.number(motion.params.flatThreshold);
+        w.raw(", \"respectGuessedLimits\": ");
+        w.boolean(motion.params.respectGuessedLimits);
+        w.raw(",\n    \"views\": ");
+        writeGroupViews(w, motion.mapping.views);
         w.raw(",\n    \"mapping\": ");
         writeMappingEntries(w, motion.mapping, "      ");
         w.raw("\n  }");
@@ -815,7 +860,11 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
 
 QByteArray writeMotionMapping(const anim::MotionMapping& mapping) {
     Writer w;
-    w.raw("{\n  \"format\": \"inkrig-mapping\",\n  \"version\": 1,\n  \"mapping\": ");
+    w.raw("{\n  \"format\": \"inkrig-mapping\",\n  \"version\": ");
+    w.integer(kMappingFormatVersion);
+    w.raw(",\n  \"views\": ");
+    writeGroupViews(w, mapping.views);
+    w.raw(",\n  \"mapping\": ");
     writeMappingEntries(w, mapping, "    ");
     w.raw("\n}\n");
     return w.take();
@@ -833,10 +882,11 @@ Result<anim::MotionMapping> readMotionMapping(const QByteArray& data) {
     const Fields root(parsed->object(), "");
     int version = 0;
     INKRIG_TRY(root.integer("version", version));
-    if (version > 1)
+    if (version > kMappingFormatVersion)
         return fail(ErrorCode::NewerVersion,
                     "the mapping was written by a newer Inkrig (version " +
-                        std::to_string(version) + "); this one reads version 1");
+                        std::to_string(version) + "); this one reads versions up to " +
+                        std::to_string(kMappingFormatVersion));
     return readMapping(root);
 }
 

@@ -29,13 +29,4 @@ struct ForwardRoot {
 ForwardRoot faceRootForward(const MotionClip& clip, const MotionChains& chains,
                             bool side = false);
 
-/// Whether a drawing shows the clip best from the side: the performer travels (the hips,
-/// turned to face forward, end up at least a leg length ahead of where they start: a walk, a
-/// run, a jump forward) and the arms and legs move more forward and back than side to side
-/// (the variance over up to 64 frames of each limb's root-to-tip direction along the
-/// performer's forward and left axes, summed over the arms and legs, forward over 1.2 times
-/// left). Anything else (a dance, a wave, jumping jacks, a punch on the spot) is seen from
-/// the front, as a drawing is drawn.
-bool bestSeenFromTheSide(const MotionClip& clip, const MotionChains& chains);
-
 }  // namespace inkrig::anim

@@ -84,8 +84,10 @@ struct MotionChains {
 ///    head, others are Other;
 /// 4. a chain ends where it forks; the forks of an arm or a leg are fingers;
 /// 5. up is hips → head tip (spine tip without a head); the performer's left comes from the
-///    names when they say, else from the toes (forward), else it is assumed (SideEvidence);
-///    each pair is then split into left and right by which side of the hips its tip lies.
+///    names when they say (from where the named limbs sit on the body: their hips and
+///    shoulders, which stay left and right whatever the pose), else from the toes (forward),
+///    else it is assumed (SideEvidence); each pair is then split into left and right by which
+///    side of the body each member sits on.
 /// Fails with InvalidParameter when the clip breaks MotionClip's invariants, or when its rest
 /// pose has no extent (every joint at one point).
 Result<MotionChains> findMotionChains(const MotionClip& clip);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "inkrig/anim/find_motion_chains.h"
+#include "inkrig/anim/sketch_views.h"
 #include "inkrig/base/error.h"
 #include "inkrig/rig/skeleton.h"
 
@@ -36,6 +37,9 @@ struct MappedJoint {
 /// relative to its parent. An empty mapping moves nothing.
 struct MotionMapping {
     std::vector<MappedJoint> joints;
+    /// Sketch plane: the view of a limb group chosen by hand (Front, Side), or Auto to leave it
+    /// to RetargetParams::view and the automatic choice. The automatic mapping leaves all Auto.
+    GroupViews views;
 
     /// The entry of a character joint, or nullptr.
     const MappedJoint* find(std::string_view joint) const;

@@ -6,7 +6,9 @@
 
 #include "inkrig/anim/clip.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/choose_sketch_views.h"
 #include "inkrig/anim/motion.h"
+#include "inkrig/anim/sketch_views.h"
 #include "inkrig/base/error.h"
 #include "inkrig/rig/skeleton.h"
 
@@ -19,19 +21,12 @@ enum class RetargetPlane : std::uint8_t {
     Full3D,  ///< keeps the motion's depth (towards and away from the viewer)
 };
 
-/// Sketch plane: which view of the performer the drawing shows.
-enum class SketchView : std::uint8_t {
-    Auto,   ///< Side for a clip that travels forward (a walk, a run), else Front
-            ///< (bestSeenFromTheSide())
-    Front,  ///< the performer faces the viewer: side-to-side motion shows (jumping jacks)
-    Side,   ///< the performer faces the viewer's right: forward motion shows across the
-            ///< drawing (a walk cycle as in 2D animation) and the root travels to the right
-};
-
 /// Parameters of retargetMotion().
 struct RetargetParams {
     RetargetPlane plane = RetargetPlane::Sketch;
-    SketchView view = SketchView::Auto;  ///< Sketch plane only
+    /// Sketch plane: the view of every limb group (Front, Side), or Auto: each group's own
+    /// (chooseSketchViews()). A mapping's per-group views (MotionMapping::views) win over it.
+    SketchView view = SketchView::Auto;
     /// Root motion: the hips' motion times (character leg length / mocap leg length), or the
     /// height ratio without legs. false keeps the root where it is drawn.
     bool moveRoot = true;
@@ -56,8 +51,10 @@ struct RetargetTally {
     size_t clampedSamples = 0;  ///< joint samples moved back into the joint's limits
     size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
     double rootScale = 0.0;     ///< sketch units per mocap unit for the root motion
-    /// Sketch plane: the view used (SketchView::Auto resolved); Front in 3D.
-    SketchView view = SketchView::Front;
+    /// Sketch plane: the view each limb group was seen from (all resolved); Front in 3D.
+    GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};
+    /// How the automatic choice saw the clip (chooseSketchViews()), for the printout.
+    SketchViewChoice viewChoice;
     std::vector<std::string> notes;  ///< one line per skipped entry, saying why
 };
 

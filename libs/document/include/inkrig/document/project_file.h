@@ -11,8 +11,13 @@ namespace inkrig::document {
 /// The newest project format version this Inkrig reads and the one it writes. Every older
 /// version keeps loading (the tests hold a file of each). Version 2 keeps the animation as
 /// key-framed tracks; version 1 had a pose per frame (read as a linear key per frame). Version 3
-/// adds the motion source (the retargeting's file, mapping and parameters).
-constexpr int kProjectFormatVersion = 3;
+/// adds the motion source (the retargeting's file, mapping and parameters). Version 4 adds the
+/// motion source's per-group views and whether the guessed joint limits hold.
+constexpr int kProjectFormatVersion = 4;
+
+/// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries
+/// only, and still loads.
+constexpr int kMappingFormatVersion = 2;
 
 /// A project file's content.
 struct ProjectFile {
@@ -36,11 +41,12 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf = {});
 Result<ProjectFile> readProject(const QByteArray& data);
 
 /// A motion mapping as its own file (`inkrig retarget --mapping`): JSON with
-/// "format": "inkrig-mapping", "version": 1 and "mapping", the same entries a project's
-/// "motion" holds.
+/// "format": "inkrig-mapping", "version": kMappingFormatVersion, "views" (one entry per limb
+/// group: {"group": "arms", "view": "front"}) and "mapping", as a project's "motion" holds them.
 QByteArray writeMotionMapping(const anim::MotionMapping& mapping);
-/// Reads a mapping file: EmptyInput, ParseError (with the place of the bad value, or a joint
-/// mapped twice) or NewerVersion.
+/// Reads a mapping file: EmptyInput, ParseError (with the place of the bad value, a joint
+/// mapped twice, an unknown group or view, or a group given twice: "views[1].view") or
+/// NewerVersion.
 Result<anim::MotionMapping> readMotionMapping(const QByteArray& data);
 /// Reads a mapping file from disk: FileNotFound, FileUnreadable, or readMotionMapping()'s
 /// errors, each message starting with the file's name.
