@@ -1,6 +1,7 @@
 #include "retarget_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <QCommandLineParser>
@@ -8,6 +9,7 @@
 
 #include "cli_common.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/anim/measure_interpenetration.h"
 #include "inkrig/anim/measure_retarget_quality.h"
 #include "inkrig/document/project_file.h"
 #include "inkrig/document/write_rigged_gltf.h"
@@ -56,7 +58,16 @@ int runRetargetCommand(const QStringList& arguments) {
         "map.json");
     const QCommandLineOption keepRoot("keep-root",
                                       "Keep the root where it is drawn (no root motion).");
-    parser.addOptions({output, plane, view, mapping, writeMapping, keepRoot});
+    const QCommandLineOption respectLimits(
+        "respect-limits",
+        "Hold the joint limits guessed from the drawing too (by default retargeting follows the "
+        "performer's range; limits set by hand always hold).");
+    const QCommandLineOption noLayering(
+        "no-layering",
+        "Sketch plane: leave every limb in the plane, even where it crosses the body (by default "
+        "it passes in front of or behind it).");
+    parser.addOptions({output, plane, view, mapping, writeMapping, keepRoot, respectLimits,
+                       noLayering});
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
     if (auto done = parseCommandLine(parser, kCommand, "<input> <clip> -o <out.glb|out.inkrig>",
@@ -78,6 +89,8 @@ int runRetargetCommand(const QStringList& arguments) {
     else if (parser.value(plane) != "sketch")
         return usageError(kCommand, "--plane is sketch or 3d, not '" + parser.value(plane) + "'");
     params.moveRoot = !parser.isSet(keepRoot);
+    params.respectGuessedLimits = parser.isSet(respectLimits);
+    params.layerLimbs = !parser.isSet(noLayering);
     if (parser.value(view) == "front")
         params.view = anim::SketchView::Front;
     else if (parser.value(view) == "side")
@@ -196,6 +209,10 @@ int runRetargetCommand(const QStringList& arguments) {
     }
     std::printf("limits           %zu samples clamped, %zu held (bone pointing at the viewer)\n",
                 tally->clampedSamples, tally->heldSamples);
+    if (params.plane == anim::RetargetPlane::Sketch)
+        std::printf("depth            %zu limb-frames turned out of the plane to pass the body "
+                    "(at most %.0f°)\n",
+                    tally->layeredSamples, tally->maxLayerTiltDegrees);
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
     for (const std::string& note : tally->notes)
         std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());
@@ -212,6 +229,26 @@ int runRetargetCommand(const QStringList& arguments) {
                     "%.3g leg lengths/s over %zu contact samples\n",
                     quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
                     quality->footSlideLegsPerSecond, quality->contactSamples);
+    }
+    {
+        // Limbs inside the body: up to about 300 frames of the clip.
+        anim::InterpenetrationParams measure;
+        const double frames = doc.animation().length * doc.animation().framesPerSecond + 1.0;
+        measure.frameStride = std::max<size_t>(1, size_t(std::ceil(frames / 300.0)));
+        const auto inside = anim::measureInterpenetration(doc.model().shapes.front().surface,
+                                                          doc.rigs().front(), doc.animation(),
+                                                          measure);
+        if (inside) {
+            std::printf("inside the body  %.2f%% of %zu limb vertices at worst (t = %.2f s), "
+                        "%.2f%% mean, every %zu frames\n",
+                        100.0 * inside->worst, inside->limbVertices, inside->worstTime,
+                        100.0 * inside->mean, measure.frameStride);
+            const auto limbs = anim::findCharacterLimbs(skeleton);
+            for (size_t l = 0; l < limbs.size() && l < inside->limbWorst.size(); ++l)
+                std::printf("  %-16s %.2f%% at worst\n",
+                            skeleton.joints[size_t(limbs[l].joints.front())].name.c_str(),
+                            100.0 * inside->limbWorst[l]);
+        }
     }
     std::printf("time             %.1f ms (input to keys)\n", milliseconds);
     std::printf("wrote            %s\n", qPrintable(outputPath));

@@ -1,6 +1,7 @@
 # The studio's windows and widgets, as a library that the UI tests link too.
 add_library(inkrig_studio STATIC
   command_runner.h
+  filmstrip.cpp filmstrip.h
   main_window.cpp main_window.h
   motion_panel.cpp motion_panel.h
   properties_panel.cpp properties_panel.h

@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QTimer>
 
+#include "filmstrip.h"
 #include "inkrig/base/tune_allocator.h"
 #include "main_window.h"
 #include "qt_environment.h"
@@ -43,20 +44,75 @@ int main(int argc, char** argv) {
         "screenshot", "Open <file>, write a picture of the view to <png> and exit.", "png");
     const QCommandLineOption size("size", "Window size for --screenshot (default 1280x800).", "WxH",
                                   "1280x800");
-    const QCommandLineOption time("time", "With --screenshot: the timeline's time, seconds.",
+    const QCommandLineOption time("time",
+                                  "With --screenshot: the timeline's time, seconds; with "
+                                  "--filmstrip: the first picture's.",
                                   "seconds", "0");
     const QCommandLineOption wholeWindow("whole-window",
                                          "With --screenshot: the whole window, not just the view.");
+    const QCommandLineOption filmstrip(
+        "filmstrip",
+        "Open <file>, write its animation as a strip of pictures side by side to <png> and exit "
+        "(with the motion clip's stick figure when it has one).",
+        "png");
+    const QCommandLineOption frames("frames", "With --filmstrip: how many pictures (default 8).",
+                                    "N", "8");
+    const QCommandLineOption tile("tile", "With --filmstrip: each picture's size (default 360x480).",
+                                  "WxH", "360x480");
+    const QCommandLineOption turn(
+        "turn", "With --screenshot or --filmstrip: look from this yaw and pitch, degrees "
+                "(default 0,0: the drawing from the front).",
+        "yaw,pitch", "0,0");
     const QCommandLineOption benchmark("benchmark",
                                        "Measure start-up, stroke-to-view and posing speed, "
                                        "print them and exit.");
-    parser.addOptions({screenshot, size, time, wholeWindow, benchmark});
+    parser.addOptions(
+        {screenshot, size, time, wholeWindow, filmstrip, frames, tile, turn, benchmark});
     parser.process(app);
+    const QStringList angles = parser.value(turn).split(',');
+    const double yawDegrees = angles.value(0).toDouble(), pitchDegrees = angles.value(1).toDouble();
     const QStringList files = parser.positionalArguments();
 
     inkrig::studio::MainWindow window;
     if (parser.isSet(benchmark))
         return inkrig::studio::runStudioBenchmark(window, sinceStart);
+    if (parser.isSet(filmstrip)) {
+        if (files.size() != 1) {
+            std::fprintf(stderr, "inkrig-studio: --filmstrip needs one file to show\n");
+            return 2;
+        }
+        inkrig::studio::FilmstripParams params;
+        params.yawDegrees = yawDegrees;
+        if (parser.isSet(time))
+            params.from = parser.value(time).toDouble();
+        params.pitchDegrees = pitchDegrees;
+        bool ok = false;
+        params.frames = parser.value(frames).toInt(&ok);
+        const QStringList wh = parser.value(tile).split('x');
+        params.tile = QSize(wh.value(0).toInt(), wh.value(1).toInt());
+        if (!ok || wh.size() != 2) {
+            std::fprintf(stderr, "inkrig-studio: --frames takes a number and --tile WxH\n");
+            return 2;
+        }
+        window.show();
+        if (auto opened = window.openFile(files[0]); !opened) {
+            std::fprintf(stderr, "inkrig-studio: %s\n", opened.error().message.c_str());
+            return 2;
+        }
+        const auto strip = inkrig::studio::renderFilmstrip(window, params);
+        if (!strip) {
+            std::fprintf(stderr, "inkrig-studio: %s\n", strip.error().message.c_str());
+            return 2;
+        }
+        if (!strip->save(parser.value(filmstrip))) {
+            std::fprintf(stderr, "inkrig-studio: cannot write %s\n",
+                         qPrintable(parser.value(filmstrip)));
+            return 1;
+        }
+        std::printf("wrote %s (%d frames, %dx%d)\n", qPrintable(parser.value(filmstrip)),
+                    params.frames, strip->width(), strip->height());
+        return 0;
+    }
     if (parser.isSet(screenshot)) {
         if (files.size() != 1) {
             std::fprintf(stderr, "inkrig-studio: --screenshot needs one file to show\n");
@@ -76,6 +132,8 @@ int main(int argc, char** argv) {
         QEventLoop settle;
         QTimer::singleShot(300, &settle, &QEventLoop::quit);
         settle.exec();
+        window.viewport().camera().yaw = yawDegrees * M_PI / 180.0;
+        window.viewport().camera().pitch = pitchDegrees * M_PI / 180.0;
         window.viewport().frameAll();
         window.viewport().renderNow();
         const QPixmap picture =

@@ -123,6 +123,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         });
     }
     m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
+    m_follow->setChecked(settings.value("view/follow", false).toBool());
     setTool(static_cast<Tool>(settings.value("tools/current", int(Tool::Sketch)).toInt()));
     if (!m_viewport->has3D())
         statusBar()->showMessage(tr("No display: the 3D view is off; everything else works."));
@@ -226,6 +227,11 @@ void MainWindow::createActions() {
         m_viewport->update();
         m_viewport->frameAll();
     });
+    m_follow = view->addAction(tr("F&ollow the Character"));
+    m_follow->setShortcut(QKeySequence(tr("F")));
+    m_follow->setCheckable(true);
+    m_follow->setToolTip(tr("The view moves with the character while it plays"));
+    connect(m_follow, &QAction::toggled, m_viewport, &ViewportWidget::setFollow);
     m_showSkeleton = view->addAction(tr("Show S&keleton"));
     m_showSkeleton->setCheckable(true);
     connect(m_showSkeleton, &QAction::toggled, m_viewport, &ViewportWidget::setSkeletonVisible);
@@ -547,6 +553,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
     settings.setValue("view/skeleton", m_showSkeleton->isChecked());
+    settings.setValue("view/follow", m_follow->isChecked());
     m_autosaver->discard();
     event->accept();
 }

@@ -98,6 +98,7 @@ private:
     QAction* m_liveUpdate = nullptr;
     QAction* m_rebuild = nullptr;
     QAction* m_showSkeleton = nullptr;
+    QAction* m_follow = nullptr;
     QAction* m_orthographic = nullptr;
     std::map<Tool, QAction*> m_toolActions;
 };

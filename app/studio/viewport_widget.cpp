@@ -138,7 +138,29 @@ void ViewportWidget::frameAll() {
     if (box.isEmpty())
         box = Eigen::AlignedBox3d(geometry::Vec3(-200, -200, 0), geometry::Vec3(200, 200, 0));
     m_camera.frame(box, {double(width()), double(height())});
+    m_followAnchor = m_camera.target - rootOffset();
+    followRoot();
     scheduleRender();
+}
+
+void ViewportWidget::setFollow(bool follow) {
+    m_follow = follow;
+    m_followAnchor = m_camera.target - rootOffset();
+    if (!follow)
+        return;
+    followRoot();
+    scheduleRender();
+}
+
+geometry::Vec3 ViewportWidget::rootOffset() const {
+    if (m_posedJoints.empty() || m_posedJoints.front().empty() || m_document.rigs().empty())
+        return geometry::Vec3::Zero();
+    return m_posedJoints.front().front() - m_document.rigs().front().skeleton.joints[0].position;
+}
+
+void ViewportWidget::followRoot() {
+    if (m_follow)
+        m_camera.target = m_followAnchor + rootOffset();
 }
 
 void ViewportWidget::setSkeletonVisible(bool visible) {
@@ -205,6 +227,7 @@ void ViewportWidget::rebuildSkinning() {
 void ViewportWidget::setDisplayedPose(std::optional<rig::Pose> pose) {
     m_displayedPose = std::move(pose);
     updatePosedMeshes();
+    followRoot();
     // Scrubbing or playing: pictures follow fast, so they render as during a drag; the full
     // picture follows once the time stays put.
     if (m_displayedPose) {
@@ -451,6 +474,7 @@ void ViewportWidget::move(const QPointF& pos, double pressure, Qt::KeyboardModif
             break;
         case Drag::Pan:
             m_camera.pan(delta.x(), delta.y(), size);
+            m_followAnchor = m_camera.target - rootOffset();
             scheduleRender();
             break;
         case Drag::Stroke: {

@@ -65,6 +65,10 @@ public:
     /// Frames every shape of the model and the motion preview beside it (or the sketch area
     /// when there is no model).
     void frameAll();
+    /// Follow: the view moves with the character's root while the animation plays or is
+    /// scrubbed (panning and framing still work, relative to it). Off keeps the camera fixed.
+    bool following() const { return m_follow; }
+    void setFollow(bool follow);
     bool skeletonVisible() const { return m_skeletonVisible; }
     void setSkeletonVisible(bool visible);
     /// True when the 3D picture can be drawn (there is a display and OpenGL).
@@ -157,6 +161,11 @@ private:
     viewport::OrbitCamera m_camera;
     Tool m_tool = Tool::Sketch;
     bool m_skeletonVisible = true;
+    // Follow: the camera target is m_followAnchor plus how far the root has moved from rest.
+    bool m_follow = false;
+    geometry::Vec3 m_followAnchor = geometry::Vec3::Zero();
+    geometry::Vec3 rootOffset() const;
+    void followRoot();
 
     // The scene, as the renderer and the overlay need it.
     std::optional<rig::Pose> m_displayedPose;

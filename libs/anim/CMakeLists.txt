@@ -3,8 +3,10 @@ inkrig_add_library(anim SOURCES
   src/clip.cpp
   src/face_motion_forward.cpp
   src/find_motion_chains.cpp
+  src/layer_limbs_in_depth.cpp
   src/make_procedural_motion.cpp
   src/map_motion_to_skeleton.cpp
+  src/measure_interpenetration.cpp
   src/measure_retarget_quality.cpp
   src/motion.cpp
   src/prepare_motion_for_retarget.cpp

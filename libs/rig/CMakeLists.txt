@@ -6,6 +6,7 @@ inkrig_add_library(rig SOURCES
   src/find_joints.cpp
   src/joint_edits.cpp
   src/make_demo_motion.cpp
+  src/measure_body_field.cpp
   src/pose.cpp
   src/skin_mesh.cpp)
 target_link_libraries(inkrig_rig PUBLIC inkrig::geometry)

@@ -352,6 +352,7 @@ private slots:
         RetargetParams rp;
         rp.plane = plane;
         rp.respectGuessedLimits = true;  // so that every key is within the joint's limits
+        rp.layerLimbs = false;           // and in the sketch plane
         const auto result = retargetMotion(clip, doll, *mapping, rp);
         QVERIFY2(result, result ? "" : result.error().message.c_str());
         const Clip& out = result->clip;
@@ -410,6 +411,7 @@ private slots:
             joint.limits = joint.type == rig::JointType::Hinge ? rig::JointLimits{-0.1, 0.1, 0, 0}
                                                                : rig::JointLimits{0, 0, 0.1, 0.1};
         RetargetParams rp;
+        rp.layerLimbs = false;
         const auto free = retargetMotion(clip, doll, *mapping, rp);
         QVERIFY(free);
         QCOMPARE(free->tally.clampedSamples, size_t(0));
@@ -446,6 +448,7 @@ private slots:
         for (RetargetPlane plane : {RetargetPlane::Sketch, RetargetPlane::Full3D}) {
             RetargetParams rp;
             rp.plane = plane;
+            rp.layerLimbs = false;  // a T-pose's limbs cross nothing; the doll's rest legs touch
             const auto absolute = retargetMotion(clip, doll, *mapping, rp);
             QVERIFY(absolute);
             const auto quality =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inkrig/anim/layer_limbs_in_depth.h"
 #include "inkrig/rig/pose.h"
 #include "retarget_plan.h"
 
@@ -302,6 +303,10 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     std::vector<Vector3d> rootPositions(frames);
     double ground = 1e300;
 
+    // Sketch plane: limbs pass in front of or behind the body, by the performer's depths.
+    const bool layer = plan.flatten && params.layerLimbs && plan.chains.height > 0.0;
+    std::vector<std::vector<double>> depths(layer ? plan.limbDepths.size() : 0,
+                                            std::vector<double>(frames, 0.0));
     std::vector<Quaterniond> motionRotations;
     std::vector<Vector3d> positions;
     std::vector<Quaterniond> posed(plan.planar ? 0 : joints * kBlock);
@@ -329,6 +334,29 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             retargetPlanarBlock(plan, skeleton, params, block, planar, tally);
         else
             retargetBlock(plan, skeleton, params, block, posed, tally);
+        if (layer)
+            for (size_t l = 0; l < plan.limbDepths.size(); ++l) {
+                const detail::RetargetPlan::LimbDepth& limb = plan.limbDepths[l];
+                if (limb.base < 0)
+                    continue;
+                for (size_t b = 0; b < block.count; ++b) {
+                    const Vector3d middle =
+                        0.5 * (block.position(limb.base, b) + block.position(limb.end, b));
+                    // In heights of the performer, so that the file's units do not matter.
+                    depths[l][first + b] =
+                        (limb.toView * (middle - block.position(plan.hipsJoint, b))).z() /
+                        plan.chains.height;
+                }
+            }
+    }
+    if (layer) {
+        LayerParams layering;
+        layering.keepHinges = params.respectGuessedLimits;
+        for (int first : plan.limbFirstJoints)
+            layering.spreading.push_back(plan.joints[size_t(first)].group == LimbGroup::Arms);
+        const LayerTally layered = layerLimbsInDepth(skeleton, keys, depths, fps, layering);
+        tally.layeredSamples = layered.tiltedSamples;
+        tally.maxLayerTiltDegrees = layered.maxTiltDegrees;
     }
     for (size_t j = 0; j < joints; ++j)
         result.clip.rotations[j].assign(std::move(keys[j]));

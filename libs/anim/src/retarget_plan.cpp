@@ -281,6 +281,21 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
 
     // Root motion scale: leg lengths, else heights.
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+    plan.hipsJoint = findHipsJoint(clip, plan.chains);
+    for (const CharacterLimb& limb : limbs) {
+        RetargetPlan::LimbDepth depth;
+        const JointPlan& first = plan.joints[size_t(limb.joints.front())];
+        if (first.start >= 0)
+            for (const MotionChain& chain : plan.chains.chains)
+                if (std::find(chain.joints.begin(), chain.joints.end(), first.start) !=
+                    chain.joints.end()) {
+                    depth.base = chain.joints[chain.limbStart];
+                    depth.end = chain.joints.back();
+                    depth.toView = first.toView;
+                }
+        plan.limbDepths.push_back(depth);
+        plan.limbFirstJoints.push_back(limb.joints.front());
+    }
     double legSum = 0.0;
     int legs = 0;
     for (const CharacterLimb& limb : limbs) {

@@ -76,6 +76,16 @@ struct RetargetPlan {
                                   // joint, file units
     size_t mapped = 0, skipped = 0;
     std::vector<std::string> notes;
+    // Per character limb (findCharacterLimbs() order): where the performer's limb it follows
+    // is in depth, for layering. `base`, `end`: the limb's real root and its chain's end (-1:
+    // the limb follows nothing, and passes in front); its group's view.
+    struct LimbDepth {
+        int base = -1, end = -1;
+        Eigen::Matrix3d toView = Eigen::Matrix3d::Identity();
+    };
+    std::vector<LimbDepth> limbDepths;
+    std::vector<int> limbFirstJoints;  // per limb: its first joint
+    int hipsJoint = 0;  // the mocap joint depths are measured from
     std::vector<int> legLimbTips;       // character joints whose bone tip is a foot
     std::vector<int> legContactJoints;  // the mocap contact joint of each
     double characterLegLength = 0.0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inkrig/rig/measure_body_field.h"
+
 namespace inkrig::rig {
 
 std::string validateRigParams(const RigParams& params) {
@@ -22,6 +24,7 @@ std::string validateRigParams(const RigParams& params) {
 void bindSkin(const geometry::ShapeModel& shape, const WeightParams& params, ShapeRig& rig) {
     rig.bindings = bindToSpine(shape, rig.tree, rig.skeleton);
     rig.weights = computeWeights(shape, rig.tree, rig.skeleton, rig.bindings, params);
+    rig.skeleton.body = measureBodyField(shape.surface, rig.bindings);
 }
 
 ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& params,

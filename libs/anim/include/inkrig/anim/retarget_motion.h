@@ -38,6 +38,10 @@ struct RetargetParams {
     /// the performer's range instead (an arm rises above the head), and only limits the user
     /// set (rig::Joint::limitsSetByUser) hold. true holds the guessed ones too.
     bool respectGuessedLimits = false;
+    /// Sketch plane: limbs that cross the body or each other in the drawing pass in front of or
+    /// behind it (the performer's depth order decides), turned out of the plane just enough
+    /// (layerLimbsInDepth()). false leaves every limb in the plane.
+    bool layerLimbs = true;
 
     bool operator==(const RetargetParams&) const = default;
 };
@@ -50,6 +54,8 @@ struct RetargetTally {
     size_t skippedEntries = 0;  ///< mapping entries that could not be used (see notes)
     size_t clampedSamples = 0;  ///< joint samples moved back into the joint's limits
     size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
+    size_t layeredSamples = 0;  ///< limb-frames turned out of the plane to pass the body
+    double maxLayerTiltDegrees = 0.0;
     double rootScale = 0.0;     ///< sketch units per mocap unit for the root motion
     /// Sketch plane: the view each limb group was seen from (all resolved); Front in 3D.
     GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};

@@ -79,6 +79,23 @@ struct Bone {
     double length = 0.0;
 };
 
+/// The body (the part the root's bones carry) as a field over the sketch plane at rest, for
+/// keeping limbs out of it: on a grid of square cells, its height above the plane (0 outside)
+/// and the signed distance to its outline (negative inside), sketch units.
+struct BodyField {
+    Vec2 origin = Vec2::Zero();  ///< the first cell's centre
+    double cell = 0.0;           ///< the cells' size; 0: no field
+    int columns = 0, rows = 0;
+    std::vector<float> height;    ///< columns × rows, row by row from origin
+    std::vector<float> distance;  ///< columns × rows
+
+    bool empty() const { return !(cell > 0.0) || height.empty(); }
+    /// Bilinear samples at a point of the plane; outside the grid, no height and the distance
+    /// from the grid's edge on.
+    double heightAt(const Vec2& point) const;
+    double distanceAt(const Vec2& point) const;
+};
+
 /// The skeleton of one shape.
 ///
 /// Invariants (validate() checks them):
@@ -92,6 +109,8 @@ struct Bone {
 struct Skeleton {
     std::vector<Joint> joints;
     std::vector<Bone> bones;
+    /// The body at rest (bindSkin() measures it from the vertices bound to the root's bones).
+    BodyField body;
 
     /// The first broken invariant, or an empty string.
     std::string validate() const;
