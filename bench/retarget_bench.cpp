@@ -3,9 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "bench_support.h"
+#include "inkrig/anim/layer_limbs_in_depth.h"
 #include "inkrig/anim/make_procedural_motion.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/retarget_motion.h"
+#include "inkrig/geometry/build_model.h"
+#include "inkrig/rig/build_rig.h"
 
 namespace inkrig::bench {
 namespace {
@@ -53,15 +57,20 @@ rig::Skeleton character20() {
             }
             rig::Bone bone;
             bone.joint = joint;
-            for (int end = 0; end < 2; ++end) {
+            // A round limb 24 units across, sampled every 6 units (as an inflated part's axis).
+            const int samples = std::max(2, int(length / joints / 6.0) + 1);
+            for (int end = 0; end < samples; ++end) {
+                const double t = double(end) / (samples - 1);
                 rig::BoneFrame frame;
-                frame.position = position + direction * (end * length / joints);
+                frame.position = position + direction * (t * length / joints);
                 frame.tangent = direction;
                 frame.normal = Vector3d::UnitZ();
                 frame.binormal = frame.normal.cross(direction);
-                frame.arcLength = end * length / joints;
+                frame.arcLength = t * length / joints;
+                frame.radius = 12.0;
+                frame.thickness = 12.0;
                 bone.frames.push_back(frame);
-                bone.nodes.push_back(int(skeleton.bones.size()) * 2 + end);
+                bone.nodes.push_back(int(skeleton.bones.size()) * 64 + end);
             }
             bone.length = length / joints;
             skeleton.bones.push_back(bone);
@@ -69,6 +78,17 @@ rig::Skeleton character20() {
         }
     };
     skeleton.joints[0].name = "root";
+    // The torso: a round body 180 across about the root, as its field.
+    rig::BodyField& body = skeleton.body;
+    body.cell = 4.0;
+    body.columns = body.rows = 81;
+    body.origin = rig::Vec2(400 - 160, 400 - 160);
+    for (int r = 0; r < body.rows; ++r)
+        for (int c = 0; c < body.columns; ++c) {
+            const double d = (body.origin + body.cell * rig::Vec2(c, r) - rig::Vec2(400, 400)).norm();
+            body.distance.push_back(float(d - 90.0));
+            body.height.push_back(d < 90.0 ? float(std::sqrt(90.0 * 90.0 - d * d)) : 0.0f);
+        }
     addLimb(Vector3d(400, 480, 0), 90, 3, 90);
     addLimb(Vector3d(450, 460, 0), -15, 4, 160);
     addLimb(Vector3d(350, 460, 0), 195, 4, 160);
@@ -87,7 +107,8 @@ void BM_RetargetWalk10k(benchmark::State& state) {
     const MotionClip clip = makeProceduralMotion(params);
     const MotionMapping mapping = *mapMotionToSkeleton(clip, skeleton);
     RetargetParams retarget;
-    retarget.plane = state.range(0) == 0 ? RetargetPlane::Sketch : RetargetPlane::Full3D;
+    retarget.plane = state.range(0) == 1 ? RetargetPlane::Full3D : RetargetPlane::Sketch;
+    retarget.layerLimbs = state.range(0) != 2;
     size_t mapped = 0;
     for (auto _ : state) {
         auto result = retargetMotion(clip, skeleton, mapping, retarget);
@@ -97,9 +118,49 @@ void BM_RetargetWalk10k(benchmark::State& state) {
     state.counters["frames"] = double(clip.frameCount());
     state.counters["joints"] = double(skeleton.joints.size());
     state.counters["mapped"] = double(mapped);
-    state.SetLabel(state.range(0) == 0 ? "sketch plane" : "full 3D");
+    state.SetLabel(state.range(0) == 0   ? "sketch plane"
+                   : state.range(0) == 1 ? "full 3D"
+                                         : "sketch plane, no layering");
 }
-BENCHMARK(BM_RetargetWalk10k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RetargetWalk10k)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Layering alone (layerLimbsInDepth()) on the bundled lobster, the paper's most complex model
+// (10 limbs, 2 087-vertex scale), over 1 000 frames of keys retargeted from the walk: the time
+// per frame is the figure (goal ≤ 1 ms a frame).
+void BM_LayerLobsterFrame(benchmark::State& state) {
+    const auto model = geometry::buildModel(lobsterOutlines(), {});
+    const auto rigs = rig::buildRig(*model, {});
+    const rig::Skeleton& skeleton = rigs->front().skeleton;
+    ProceduralMotionParams params;
+    params.framesPerSecond = 40.0;
+    params.cycles = 25;
+    const MotionClip clip = makeProceduralMotion(params);
+    RetargetParams retarget;
+    retarget.layerLimbs = false;
+    const auto result =
+        retargetMotion(clip, skeleton, *mapMotionToSkeleton(clip, skeleton), retarget);
+    std::vector<std::vector<RotationKey>> keys;
+    for (const RotationTrack& track : result->clip.rotations)
+        keys.push_back(track.keys());
+    const size_t limbs = findCharacterLimbs(skeleton).size();
+    // Depths alternating by limb, as legs on two sides.
+    std::vector<std::vector<double>> depths(limbs, std::vector<double>(keys.front().size()));
+    for (size_t l = 0; l < limbs; ++l)
+        std::fill(depths[l].begin(), depths[l].end(), l % 2 == 0 ? 0.1 : -0.1);
+    LayerTally tally;
+    for (auto _ : state) {
+        auto layered = keys;
+        tally = layerLimbsInDepth(skeleton, layered, depths, 40.0);
+        benchmark::DoNotOptimize(layered.data());
+    }
+    state.counters["frames"] = double(keys.front().size());
+    state.counters["limbs"] = double(limbs);
+    state.counters["tilted"] = double(tally.tiltedSamples);
+    state.counters["perFrame"] = benchmark::Counter(double(keys.front().size()),
+                                                    benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LayerLobsterFrame)->Unit(benchmark::kMillisecond);
 
 // Chains, axes and the automatic mapping for the same character (once per clip).
 void BM_RetargetMapping(benchmark::State& state) {

@@ -97,10 +97,12 @@ Model modelOf(const rig::Skeleton& skeleton, bool keepHinges) {
             if (limbOf[j] == int(l))
                 for (size_t k = 0; k <= size_t(chainIndex[j]) && k < limb.chain.size(); ++k)
                     limb.below[k].push_back(int(j));
-        for (int j : limb.chain) {
-            const rig::Joint& joint = skeleton.joints[size_t(j)];
-            limb.movable.push_back(!(joint.type == rig::JointType::Hinge &&
-                                     (joint.limitsSetByUser || keepHinges)));
+        // The joint at the body and the next one (an elbow, a knee) turn; below them the
+        // parts are short and near their joints, where skin folds anyway.
+        for (size_t k = 0; k < limb.chain.size(); ++k) {
+            const rig::Joint& joint = skeleton.joints[size_t(limb.chain[k])];
+            limb.movable.push_back(k < 2 && !(joint.type == rig::JointType::Hinge &&
+                                              (joint.limitsSetByUser || keepHinges)));
         }
         const int last = limb.chain.back();
         limb.tipLocal = m.restWorld[size_t(last)].conjugate() *
@@ -184,15 +186,16 @@ struct Posed {
     std::vector<Quaterniond> rotation;
     std::vector<Vector3d> position;
     std::vector<Vector3d> centre;
+    std::vector<Eigen::Matrix3d> matrix;  // scratch
 };
 
 void pose(const Model& m, const std::vector<std::vector<RotationKey>>& keys, size_t frame,
-          Posed& out) {
+          Posed& out, bool spheres = true) {
     const size_t n = m.parents.size();
     out.rotation.resize(n);
     out.position.resize(n);
     for (size_t j = 0; j < n; ++j) {
-        const Quaterniond key = rig::normalizedOrIdentity(keys[j][frame].value);
+        const Quaterniond& key = keys[j][frame].value;  // unit: retargeting made them
         const int parent = m.parents[j];
         if (parent < 0) {
             out.rotation[j] = m.restWorld[j] * key;
@@ -204,9 +207,15 @@ void pose(const Model& m, const std::vector<std::vector<RotationKey>>& keys, siz
         }
     }
     out.centre.resize(m.spheres.size());
+    if (!spheres)
+        return;
+    // As matrices: a sphere's centre is then 15 flops.
+    out.matrix.resize(n);
+    for (size_t j = 0; j < n; ++j)
+        out.matrix[j] = out.rotation[j].toRotationMatrix();
     for (size_t i = 0; i < m.spheres.size(); ++i) {
         const Sphere& s = m.spheres[i];
-        out.centre[i] = out.position[size_t(s.joint)] + out.rotation[size_t(s.joint)] * s.local;
+        out.centre[i] = out.position[size_t(s.joint)] + out.matrix[size_t(s.joint)] * s.local;
     }
 }
 
@@ -233,9 +242,10 @@ void turnBelow(const Model& m, size_t l, size_t k, const Quaterniond& turn, Pose
         posed.rotation[size_t(j)] = turn * posed.rotation[size_t(j)];
         posed.position[size_t(j)] = pivot + turn * (posed.position[size_t(j)] - pivot);
     }
+    const Eigen::Matrix3d rotation = turn.toRotationMatrix();
     for (size_t i : limb.spheres)
         if (m.spheres[i].below >= k)
-            posed.centre[i] = pivot + turn * (posed.centre[i] - pivot);
+            posed.centre[i] = pivot + rotation * (posed.centre[i] - pivot);
 }
 
 // A joint's key changed so that the joint (and all below it) turns by `turn`, a rotation in
@@ -289,9 +299,8 @@ std::pair<double, double> bodyNeed(const Model& m, size_t l, size_t k, const Pos
     if (!chordDirection(limb, k, posed, u))
         return {0.0, 0.0};
     const Vector3d& pivot = posed.position[size_t(limb.chain[k])];
-    auto turned = [&](const Vector3d& c, double angle) {
+    auto turned = [&](const Vector3d& c, double cs, double sn) {
         const Vector3d rel = c - pivot;
-        const double cs = std::cos(angle), sn = std::sin(angle);
         return Vector3d(pivot.x() + cs * rel.x() - sn * rel.y(), pivot.y() + sn * rel.x() + cs * rel.y(),
                         c.z());
     };
@@ -308,7 +317,10 @@ std::pair<double, double> bodyNeed(const Model& m, size_t l, size_t k, const Pos
             // distance changes at most as fast as the sphere moves).
             double angle = 0.0;
             for (int step = 0; step < 8 && angle < maxSpread; ++step) {
-                const double distance = m.body->distanceAt(atRest(turned(c, outwards * angle)));
+                const double distance =
+                    m.body->distanceAt(atRest(step == 0 ? c
+                                                        : turned(c, std::cos(angle),
+                                                                 outwards * std::sin(angle))));
                 if (distance >= s.clearance)
                     break;
                 angle = std::min(maxSpread, angle + std::max((s.clearance - distance) / rho, minStep));
@@ -318,6 +330,7 @@ std::pair<double, double> bodyNeed(const Model& m, size_t l, size_t k, const Pos
     // Out of the plane: the body's height under the sphere and the sphere's own thickness,
     // less as it only grazes the outline, less what it is lifted already.
     double sine = 0.0;
+    const double cs = std::cos(turn), sn = outwards * std::sin(turn);
     for (size_t i : limb.spheres) {
         const Sphere& s = m.spheres[i];
         if (s.below < k)
@@ -325,7 +338,7 @@ std::pair<double, double> bodyNeed(const Model& m, size_t l, size_t k, const Pos
         const double a = (posed.centre[i] - pivot).dot(u);
         if (s.excluded || !(a > s.radius))
             continue;
-        const Vector3d c = turned(posed.centre[i], outwards * turn);
+        const Vector3d c = turn == 0.0 ? posed.centre[i] : turned(posed.centre[i], cs, sn);
         const rig::Vec2 q = atRest(c);
         const double distance = m.body->distanceAt(q);
         if (distance >= s.clearance)
@@ -342,28 +355,6 @@ std::pair<double, double> bodyNeed(const Model& m, size_t l, size_t k, const Pos
             sine = std::max(sine, gap / a);
     }
     return {outwards * turn, sine};
-}
-
-// The largest over ±reach frames, then its mean over the same window: a clearance changes
-// smoothly and never drops for a single frame.
-void smooth(double* v, size_t frames, size_t reach) {
-    if (reach == 0)
-        return;
-    std::vector<double> peak(frames);
-    for (size_t f = 0; f < frames; ++f) {
-        const size_t from = f > reach ? f - reach : 0, to = std::min(frames, f + reach + 1);
-        double best = 0.0;
-        for (size_t k = from; k < to; ++k)
-            best = std::abs(v[k]) > std::abs(best) ? v[k] : best;
-        peak[f] = best;
-    }
-    for (size_t f = 0; f < frames; ++f) {
-        const size_t from = f > reach ? f - reach : 0, to = std::min(frames, f + reach + 1);
-        double sum = 0.0;
-        for (size_t k = from; k < to; ++k)
-            sum += peak[k];
-        v[f] = sum / double(to - from);
-    }
 }
 
 }  // namespace
@@ -389,31 +380,64 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
         std::sin(std::clamp(params.maxTiltDegrees, 1.0, 89.0) * std::numbers::pi / 180.0);
     const double maxSpread =
         std::clamp(params.maxSpreadDegrees, 0.0, 45.0) * std::numbers::pi / 180.0;
-    auto depthOf = [&](size_t l, size_t f) {
-        return l < depths.size() && f < depths[l].size() && std::isfinite(depths[l][f])
-                   ? depths[l][f]
-                   : 0.0;
-    };
-    // needs[l][k · frames + f]: the sine of chain joint k's turn out of the plane at frame f;
-    // spread[l][f] the first joint's turn in it.
-    std::vector<std::vector<double>> needs(limbs), spread(limbs, std::vector<double>(frames, 0.0));
-    for (size_t l = 0; l < limbs; ++l)
-        needs[l].assign(m.limbs[l].chain.size() * frames, 0.0);
 
-    // 1: what clears the body, frame by frame, joint by joint down each limb (each joint's
-    // need with the turns above it made, lifting towards the viewer: the side comes later and
-    // only flips the sign).
+    // Depths averaged over windows, from prefix sums per limb.
+    std::vector<std::vector<double>> prefix(limbs, std::vector<double>(frames + 1, 0.0));
+    for (size_t l = 0; l < limbs; ++l)
+        for (size_t f = 0; f < frames; ++f) {
+            const double d = l < depths.size() && f < depths[l].size() && std::isfinite(depths[l][f])
+                                 ? depths[l][f]
+                                 : 0.0;
+            prefix[l][f + 1] = prefix[l][f] + d;
+        }
+    auto meanDepth = [&](size_t l, size_t from, size_t to) {
+        from = std::min(from, frames - 1);
+        to = std::clamp(to, from + 1, frames);
+        return (prefix[l][to] - prefix[l][from]) / double(to - from);
+    };
+    const size_t quarter = std::max<size_t>(1, size_t(std::lround(0.25 * framesPerSecond)));
+
+    // The joints whose keys change, and each change (a rotation in the joint's frame) at the
+    // measured frames; the frames between take it interpolated.
+    std::vector<int> changed;
+    for (const Model::Limb& limb : m.limbs)
+        for (size_t k = 0; k < limb.chain.size(); ++k)
+            if (limb.movable[k])
+                changed.push_back(limb.chain[k]);
+    std::vector<std::vector<Quaterniond>> change(changed.size());
+    std::vector<size_t> measured;
+    std::vector<Quaterniond> before(changed.size());
+    // Every frame of a short clip; of a long one at most 2 500 frames, but never fewer than ten
+    // a second.
+    const size_t step = std::max<size_t>(
+        1, std::min(size_t(std::floor(framesPerSecond / 10.0)), (frames + 2499) / 2500));
+
+    // Per limb: whether it crossed the body at the last measured frame, and on which side.
+    std::vector<bool> crossing(limbs, false);
+    std::vector<double> side(limbs, 1.0), sine(limbs), extra(limbs);
+    std::vector<Eigen::AlignedBox2d> extent(limbs);
+    std::vector<Vector3d> direction(limbs, Vector3d::UnitX());
     Posed posed;
-    for (size_t f = 0; f < frames && m.body; ++f) {
+    for (size_t f = 0; f < frames; ++f) {
+        if (f % step != 0 && f + 1 != frames)
+            continue;
+        measured.push_back(f);
+        for (size_t c = 0; c < changed.size(); ++c)
+            before[c] = keys[size_t(changed[c])][f].value;
         pose(m, keys, f, posed);
         const BodyFrame atRest{m.restWorld[0] * posed.rotation[0].conjugate(), posed.position[0],
                                m.rootPosition};
         const Vector3d bodyCentre =
             posed.position[0] +
             posed.rotation[0] * (m.restWorld[0].conjugate() * (m.bodyCentre - m.rootPosition));
+
+        // 1: each limb against the body, joint by joint down it: the turn in the plane away
+        // from it (the first joint of a spreading limb), then out of the plane on its side.
         for (size_t l = 0; l < limbs; ++l) {
             const Model::Limb& limb = m.limbs[l];
-            for (size_t k = 0; k < limb.chain.size(); ++k) {
+            bool crossesNow = false;
+            sine[l] = 0.0;
+            for (size_t k = 0; k < limb.chain.size() && m.body; ++k) {
                 Vector3d u;
                 if (!limb.movable[k] || !chordDirection(limb, k, posed, u))
                     continue;
@@ -421,100 +445,43 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                 const double outwards =
                     Vector3d::UnitZ().cross(u).dot(pivot - bodyCentre) >= 0.0 ? 1.0 : -1.0;
                 const bool spreads = l >= params.spreading.size() || params.spreading[l];
-                const auto [turn, sine] = bodyNeed(m, l, k, posed, atRest,
+                const auto [turn, need] = bodyNeed(m, l, k, posed, atRest,
                                                    spreads ? maxSpread : 0.0, outwards, params.margin);
-                if (k == 0 && turn != 0.0) {
-                    spread[l][f] = turn;
-                    turnBelow(m, l, 0, Quaterniond(Eigen::AngleAxisd(turn, Vector3d::UnitZ())),
-                              posed);
-                    chordDirection(limb, 0, posed, u);
-                }
-                const double clamped = std::min(sine, maxSine);
-                needs[l][k * frames + f] = clamped;
-                if (clamped > 0.0)
-                    turnBelow(m, l, k, tiltAbout(u, 1.0, std::asin(clamped)), posed);
-            }
-        }
-    }
-    const size_t reach = size_t(std::lround(0.05 * framesPerSecond));
-    for (size_t l = 0; l < limbs; ++l) {
-        smooth(spread[l].data(), frames, reach);
-        for (size_t k = 0; k < m.limbs[l].chain.size(); ++k)
-            smooth(needs[l].data() + k * frames, frames, reach);
-    }
-
-    // 2: sides. Over a stretch of frames in which the limb crosses the body, the side of its
-    // mean depth there; elsewhere the side of its depth averaged over a quarter second each way.
-    std::vector<double> side(limbs * frames, 1.0), depthMagnitude(limbs * frames, 0.0);
-    const size_t window = std::max<size_t>(1, size_t(std::lround(0.25 * framesPerSecond)));
-    for (size_t l = 0; l < limbs; ++l) {
-        std::vector<double> prefix(frames + 1, 0.0);
-        for (size_t f = 0; f < frames; ++f)
-            prefix[f + 1] = prefix[f] + depthOf(l, f);
-        auto crossing = [&](size_t f) {
-            for (size_t k = 0; k < m.limbs[l].chain.size(); ++k)
-                if (needs[l][k * frames + f] > 0.0)
-                    return true;
-            return false;
-        };
-        for (size_t f = 0; f < frames; ++f) {
-            const size_t from = f > window ? f - window : 0, to = std::min(frames, f + window + 1);
-            const double mean = (prefix[to] - prefix[from]) / double(to - from);
-            side[l * frames + f] = mean >= -1e-6 ? 1.0 : -1.0;
-            depthMagnitude[l * frames + f] = std::abs(mean);
-        }
-        for (size_t f = 0; f < frames;) {
-            if (!crossing(f)) {
-                ++f;
-                continue;
-            }
-            size_t end = f;
-            while (end < frames && crossing(end))
-                ++end;
-            const double mean = (prefix[end] - prefix[f]) / double(end - f);
-            for (size_t k = f; k < end; ++k)
-                side[l * frames + k] = mean >= -1e-6 ? 1.0 : -1.0;
-            f = end;
-        }
-    }
-
-    // 3: the turns into the keys, joint by joint down each limb; then limbs crossing each
-    // other pass on their own sides, or the deeper one outside the other, by turning their
-    // first joints further.
-    std::vector<Eigen::AlignedBox2d> extent(limbs);
-    std::vector<double> extra(limbs);
-    std::vector<Vector3d> direction(limbs, Vector3d::UnitX());
-    for (size_t f = 0; f < frames; ++f) {
-        pose(m, keys, f, posed);
-        for (size_t l = 0; l < limbs; ++l) {
-            const Model::Limb& limb = m.limbs[l];
-            const double s = side[l * frames + f];
-            for (size_t k = 0; k < limb.chain.size(); ++k) {
-                if (!limb.movable[k])
-                    continue;
                 RotationKey& key = keys[size_t(limb.chain[k])][f];
-                if (k == 0 && spread[l][f] != 0.0) {
-                    const Quaterniond turn(Eigen::AngleAxisd(spread[l][f], Vector3d::UnitZ()));
-                    turnKey(m, posed, limb.chain[0], turn, key);
-                    turnBelow(m, l, 0, turn, posed);
+                if (k == 0 && turn != 0.0) {
+                    const Quaterniond inPlane(Eigen::AngleAxisd(turn, Vector3d::UnitZ()));
+                    turnKey(m, posed, limb.chain[0], inPlane, key);
+                    turnBelow(m, l, 0, inPlane, posed);
+                    chordDirection(limb, 0, posed, u);
                     ++tally.spreadSamples;
-                    tally.maxSpreadDegrees = std::max(
-                        tally.maxSpreadDegrees, std::abs(spread[l][f]) * 180.0 / std::numbers::pi);
+                    tally.maxSpreadDegrees =
+                        std::max(tally.maxSpreadDegrees, std::abs(turn) * 180.0 / std::numbers::pi);
                 }
-                const double sine = needs[l][k * frames + f];
-                Vector3d u;
-                if (!(sine > 0.0) || !chordDirection(limb, k, posed, u))
+                if (!(need > 0.0))
                     continue;
-                const double angle = std::asin(std::min(sine, 1.0));
-                const Quaterniond tilt = tiltAbout(u, s, angle);
+                // The side: kept while the limb crosses the body, so that it never jumps through
+                // it halfway; chosen where a crossing starts, by the depth over the next half
+                // second (the performer's depth order: the near limb in front).
+                if (!crossesNow && !crossing[l])
+                    side[l] = meanDepth(l, f, f + 2 * quarter) >= -1e-6 ? 1.0 : -1.0;
+                crossesNow = true;
+                const double clamped = std::min(need, maxSine);
+                if (k == 0)
+                    sine[l] = clamped;
+                const Quaterniond tilt = tiltAbout(u, side[l], std::asin(clamped));
                 turnKey(m, posed, limb.chain[k], tilt, key);
                 turnBelow(m, l, k, tilt, posed);
-                if (k == 0)
-                    ++tally.tiltedSamples;
-                tally.maxTiltDegrees = std::max(tally.maxTiltDegrees, angle * 180.0 / std::numbers::pi);
+                tally.maxTiltDegrees =
+                    std::max(tally.maxTiltDegrees, std::asin(clamped) * 180.0 / std::numbers::pi);
             }
+            tally.tiltedSamples += crossesNow;
+            crossing[l] = crossesNow;
+            if (!crossesNow)
+                side[l] = meanDepth(l, f > quarter ? f - quarter : 0, f + quarter + 1) >= -1e-6 ? 1.0 : -1.0;
         }
-        // Each limb's extent this frame, to skip pairs that cannot meet.
+
+        // 2: limbs crossing each other pass on their own sides, or the deeper one outside the
+        // other, by more turn out of the plane at their first joints (as more sine).
         for (size_t l = 0; l < limbs; ++l) {
             chordDirection(m.limbs[l], 0, posed, direction[l]);
             Eigen::AlignedBox2d box;
@@ -524,18 +491,24 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                 box.extend(c + rig::Vec2::Constant(m.spheres[i].radius));
             }
             extent[l] = box;
+            extra[l] = 0.0;
         }
-        std::fill(extra.begin(), extra.end(), 0.0);
+        auto depthNow = [&](size_t l) {
+            return std::abs(meanDepth(l, f > quarter ? f - quarter : 0, f + quarter + 1));
+        };
         for (size_t l = 0; l < limbs; ++l)
             for (size_t k = l + 1; k < limbs; ++k) {
                 if (extent[l].isEmpty() || extent[k].isEmpty() || !extent[l].intersects(extent[k]))
                     continue;
-                const bool opposite = side[l * frames + f] != side[k * frames + f];
-                const size_t outer =
-                    depthMagnitude[l * frames + f] >= depthMagnitude[k * frames + f] ? l : k;
+                const bool opposite = side[l] != side[k];
+                const size_t outer = depthNow(l) >= depthNow(k) ? l : k;
                 for (const auto& [a, b] : {std::pair{l, k}, std::pair{k, l}})
                     for (size_t i : m.limbs[a].spheres) {
                         if (m.spheres[i].excluded)
+                            continue;
+                        const rig::Vec2 c = posed.centre[i].head<2>();
+                        const rig::Vec2 r = rig::Vec2::Constant(m.spheres[i].radius);
+                        if (!extent[b].intersects(Eigen::AlignedBox2d(c - r, c + r)))
                             continue;
                         for (size_t o : m.limbs[b].spheres) {
                             if (m.spheres[i].touches(o))
@@ -547,14 +520,13 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                                 continue;
                             // `out` must be `gap` further along its side than the other.
                             const size_t out = opposite ? a : outer;
-                            const double s = side[out * frames + f];
                             const double zOut = out == a ? posed.centre[i].z() : posed.centre[o].z();
                             const double zIn = out == a ? posed.centre[o].z() : posed.centre[i].z();
-                            const double deficit = gap - s * (zOut - zIn);
+                            const double deficit = gap - side[out] * (zOut - zIn);
                             if (deficit <= 0.0)
                                 continue;
                             // Opposite sides: each moves half the way; on one side the outer
-                            // one moves. As more sine at the limb's first joint.
+                            // one moves.
                             for (const auto& [who, sphere] : {std::pair{a, i}, std::pair{b, o}}) {
                                 if (!opposite && who != out)
                                     continue;
@@ -569,24 +541,47 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                     }
             }
         for (size_t l = 0; l < limbs; ++l) {
-            if (!(extra[l] > 0.0))
+            // On top of the turn it has against the body, never past the largest.
+            const double more = std::min(maxSine, sine[l] + extra[l]);
+            if (!(more > sine[l]) || !m.limbs[l].movable.front())
                 continue;
-            const Model::Limb& limb = m.limbs[l];
-            Vector3d u;
-            if (!chordDirection(limb, 0, posed, u))
-                continue;
-            // On top of the turn it has, never past the largest.
-            const double before = std::asin(std::min(needs[l][f], 1.0));
-            const double after = std::asin(std::min(maxSine, needs[l][f] + extra[l]));
-            if (!(after > before))
-                continue;
-            const Quaterniond tilt = tiltAbout(u, side[l * frames + f], after - before);
-            turnKey(m, posed, limb.chain[0], tilt, keys[size_t(limb.chain[0])][f]);
-            turnBelow(m, l, 0, tilt, posed);
-            tally.tiltedSamples += needs[l][f] == 0.0;
-            tally.maxTiltDegrees = std::max(tally.maxTiltDegrees, after * 180.0 / std::numbers::pi);
+            const double angle = std::asin(std::min(more, 1.0)) - std::asin(std::min(sine[l], 1.0));
+            const int first = m.limbs[l].chain.front();
+            turnKey(m, posed, first, tiltAbout(direction[l], side[l], angle), keys[size_t(first)][f]);
+            tally.tiltedSamples += !crossing[l];
+            tally.maxTiltDegrees =
+                std::max(tally.maxTiltDegrees, std::asin(more) * 180.0 / std::numbers::pi);
+        }
+        for (size_t c = 0; c < changed.size(); ++c) {
+            const Quaterniond& after = keys[size_t(changed[c])][f].value;
+            change[c].push_back(after.coeffs() == before[c].coeffs()
+                                    ? Quaterniond::Identity()
+                                    : Quaterniond(after * before[c].conjugate()));
         }
     }
+
+    // 3: the frames between the measured ones take each key's change interpolated.
+    for (size_t s = 0; s + 1 < measured.size(); ++s)
+        for (size_t f = measured[s] + 1; f < measured[s + 1]; ++f) {
+            const double t = double(f - measured[s]) / double(measured[s + 1] - measured[s]);
+            for (size_t c = 0; c < changed.size(); ++c) {
+                const Quaterniond& a = change[c][s];
+                Quaterniond b = change[c][s + 1];
+                if (a.w() == 1.0 && b.w() == 1.0)
+                    continue;  // no change at either end
+                if (a.dot(b) < 0.0)
+                    b.coeffs() = -b.coeffs();
+                // The changes are small and close: a normalised lerp is as good as a slerp.
+                Quaterniond between(((1.0 - t) * a.coeffs() + t * b.coeffs()).eval());
+                between.normalize();
+                RotationKey& key = keys[size_t(changed[c])][f];
+                key.value = between * key.value;  // unit to rounding; the track normalises it
+            }
+        }
+    // The tally counts limb-frames: scale the measured frames' counts up.
+    const double scale = double(frames) / double(measured.size());
+    tally.tiltedSamples = size_t(std::lround(double(tally.tiltedSamples) * scale));
+    tally.spreadSamples = size_t(std::lround(double(tally.spreadSamples) * scale));
     return tally;
 }
 

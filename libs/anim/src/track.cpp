@@ -127,7 +127,10 @@ void Track<T>::normalise(bool clampTimes) {
             // normalise to another last bit), so it is repeated until the norm is exactly 1:
             // a saved and reloaded clip then keeps every key to the bit.
             for (int pass = 0; pass < 4; ++pass) {
-                const double norm = std::sqrt(q.squaredNorm());
+                const double norm2 = q.squaredNorm();
+                if (norm2 == 1.0)
+                    break;
+                const double norm = std::sqrt(norm2);
                 if (norm == 1.0 || !(norm > 0.0))
                     break;
                 q.coeffs() /= norm;

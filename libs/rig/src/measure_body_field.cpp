@@ -99,6 +99,8 @@ double BodyField::distanceAt(const Vec2& point) const {
     if (empty() || columns < 2 || rows < 2)
         return std::numeric_limits<double>::infinity();
     const Vec2 low = origin, high = origin + cell * Vec2(columns - 1, rows - 1);
+    if ((point.array() >= low.array()).all() && (point.array() <= high.array()).all())
+        return bilinear(*this, distance, point, 0.0);
     const Vec2 clamped = point.cwiseMax(low).cwiseMin(high);
     // Outside the grid: the edge's distance plus the way to the edge (every edge cell is outside).
     return bilinear(*this, distance, clamped, 0.0) + (point - clamped).norm();

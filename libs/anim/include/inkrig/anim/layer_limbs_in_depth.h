@@ -39,24 +39,30 @@ struct LayerTally {
 /// every frame each limb (findCharacterLimbs()) that crosses the body is first turned in the
 /// plane about its first joint, away from the body, as far as clears it but at most
 /// LayerParams::maxSpreadDegrees (an arm hangs beside the body instead of across it), and then
-/// turned out of the plane about the in-plane axis across the limb (its direction in the
-/// drawing does not change), just enough that it passes in front of or behind what it still
-/// crosses. Both turns are smoothed over ±0.05 s so that no clearance flickers.
+/// turned out of the plane, at its first joint and at the next (an elbow, a knee), about the
+/// in-plane axis across the rest of the limb (its direction in the drawing does not change),
+/// just enough that it passes in front of or behind what it still crosses.
 ///
-/// The parts are modelled by spheres along their bones (BoneFrame::radius across the plane,
-/// BoneFrame::thickness out of it); a limb's spheres within 1.5 radii of its own joints, where
-/// skin folds into itself, are left out. Which side a limb passes on is the performer's depth
-/// order (`depths`, towards the viewer positive; depths within 10⁻⁶ of 0 count as in front):
-/// over a stretch of frames in which the limb
-/// crosses the body, the side of its mean depth there, so that it never jumps through the body
-/// halfway; elsewhere the side of its depth averaged over a quarter second either way. Two
-/// limbs crossing each other pass on their own sides, or the deeper one outside the other.
+/// The body is the skeleton's BodyField (its height and outline); limbs are spheres along their
+/// bones (BoneFrame::radius across the plane, BoneFrame::thickness out of it). A limb's spheres
+/// within 1.5 radii of its own joints, where skin folds into itself, and those in the body at
+/// rest, where the limb grows out of it, are left out. Which side a limb passes on is the
+/// performer's depth order (`depths`, towards the viewer positive; within 10⁻⁶ of 0 counts as
+/// in front): where the limb starts to cross the body, the side of its mean depth over the next
+/// half second, kept until it no longer crosses, so that it never jumps through the body
+/// halfway; elsewhere the side of its depth averaged over a quarter second each way. Two limbs
+/// crossing each other pass on their own sides, or the deeper one outside the other.
 ///
-/// `keys`: one track of keys per joint (rotations relative to the rest pose, as rig::Pose),
-/// the same count for every joint, key f at frame f; the limbs' first joints' keys are
-/// changed. `depths`: one entry per limb, each with one depth per frame (empty entries count
-/// as 0: in front). A limb whose first joint is a hinge with limits the user set is left
-/// alone. Nothing happens for a skeleton whose bone frames have no radius.
+/// The turns are worked out at every frame of a clip of up to 2 500 frames, and at evenly spaced
+/// frames (at least ten a second) of a longer one, the frames between turning by the same
+/// change interpolated.
+///
+/// `keys`: one track of keys per joint (unit rotations relative to the rest pose, as
+/// rig::Pose), the same count for every joint, key f at frame f; the limbs' keys are changed.
+/// `depths`: one entry per limb, each with one depth per frame (empty entries count as 0). A
+/// limb whose first joint is a hinge with limits the user set (or any hinge, with
+/// LayerParams::keepHinges) is left alone. Nothing turns against the body when the skeleton has
+/// no BodyField, and nothing at all when its bone frames have no radius.
 LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                              std::vector<std::vector<RotationKey>>& keys,
                              const std::vector<std::vector<double>>& depths,
