@@ -8,5 +8,6 @@ inkrig_add_library(rig SOURCES
   src/make_demo_motion.cpp
   src/measure_body_field.cpp
   src/pose.cpp
-  src/skin_mesh.cpp)
+  src/skin_mesh.cpp
+  src/symmetrise_joints.cpp)
 target_link_libraries(inkrig_rig PUBLIC inkrig::geometry)

@@ -269,7 +269,7 @@ private slots:
         const Run run = inkrig({"retarget", sample("doll.json"), walk, "-o", glb,
                                 "--write-mapping", map});
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
-        QVERIFY2(run.out.contains("121 frames, 11 joints moved"), qPrintable(run.out));
+        QVERIFY2(run.out.contains("121 frames, 12 joints moved"), qPrintable(run.out));
         QVERIFY(run.out.contains("root             <- Hips"));
         QVERIFY(run.out.contains("within 30°"));
         QVERIFY(QFileInfo(glb).size() > 10000);

@@ -2,6 +2,7 @@
 
 #include <QDir>
 
+#include "inkrig/rig/symmetrise_joints.h"
 #include "rig_fixtures.h"
 #include "synthetic_shapes.h"
 
@@ -248,6 +249,100 @@ private slots:
         }
         QVERIFY2(hinges >= 4, qPrintable(QString::number(hinges)));
         QCOMPARE(skeleton.joints[0].type, JointType::Ball);
+    }
+
+    // Symmetric drawings get symmetric skeletons: the doll's arms both get an elbow (once only
+    // its right arm had one), mirrored joints sit at mirrored places with the same types.
+    void symmetricDrawingsGetSymmetricSkeletons_data() {
+        QTest::addColumn<QString>("name");
+        for (const char* name : {"doll", "robot", "sea_star"})
+            QTest::newRow(name) << name;
+    }
+    void symmetricDrawingsGetSymmetricSkeletons() {
+        QFETCH(QString, name);
+        const Rigged r = rigFile(samplePath(name));
+        const MirrorAxis axis = findMirrorAxis(r.model.shapes[0].shape);
+        QVERIFY2(axis.symmetric, qPrintable(QString("%1 %2").arg(axis.meanError).arg(axis.maxError)));
+        QVERIFY(axis.meanError <= kMirrorMeanTolerance && axis.maxError <= kMirrorMaxTolerance);
+        const Skeleton& skeleton = r.rigs[0].skeleton;
+        // Every joint away from the axis has a mirror joint of the same type.
+        Eigen::AlignedBox3d box;
+        for (const auto& p : r.model.shapes[0].surface.positions)
+            box.extend(p);
+        const double reach = 0.04 * box.diagonal().norm();
+        for (const Joint& joint : skeleton.joints) {
+            const Vec2 mirror(2.0 * axis.x - joint.position.x(), joint.position.y());
+            if (std::abs(joint.position.x() - axis.x) < reach)
+                continue;  // on the axis: the head, the root
+            const Joint* twin = nullptr;
+            for (const Joint& other : skeleton.joints)
+                if ((other.position.head<2>() - mirror).norm() < reach)
+                    twin = &other;
+            QVERIFY2(twin, qPrintable(QString::fromStdString(joint.name) + " has no mirror joint"));
+            QCOMPARE(twin->type, joint.type);
+        }
+        // Off, the doll is as it was: one elbow only.
+        if (name == "doll") {
+            RigParams params;
+            params.joints.symmetric = false;
+            const Rigged lopsided = rigFile(samplePath(name), params);
+            QCOMPARE(lopsided.rigs[0].skeleton.joints.size() + 1, skeleton.joints.size());
+        }
+    }
+
+    // A drawing and its mirror image get mirrored skeletons: the same joints at mirrored places
+    // (the rules do not favour a side), over the bundled samples and the real shapes.
+    void mirroredDrawingsGetMirroredSkeletons_data() {
+        QTest::addColumn<QString>("path");
+        for (const QString& name : allSamples())
+            QTest::newRow(qPrintable(name)) << samplePath(name);
+        for (const char* file : {"fontawesome_horse.svg", "gameicons_lorc_sprint.svg",
+                                 "mpeg7_dog-1.gif", "gameicons_lorc_scorpion.svg",
+                                 "fontawesome_spider.svg", "mpeg7_teddy-01.gif"})
+            QTest::newRow(file) << shapePath(file);
+    }
+    void mirroredDrawingsGetMirroredSkeletons() {
+        QFETCH(QString, path);
+        auto file = io::readOutlines(path);
+        QVERIFY(file);
+        std::vector<geometry::Outline> mirroredOutlines = file->outlines;
+        for (geometry::Outline& outline : mirroredOutlines) {
+            for (Vec2& p : outline.points)
+                p.x() = -p.x();
+            std::reverse(outline.points.begin(), outline.points.end());
+            if (!outline.pressure.empty())
+                std::reverse(outline.pressure.begin(), outline.pressure.end());
+        }
+        const Rigged a = rigOutlines(file->outlines);
+        const Rigged b = rigOutlines(mirroredOutlines);
+        QCOMPARE(b.rigs.size(), a.rigs.size());
+        for (size_t s = 0; s < a.rigs.size(); ++s) {
+            const Skeleton& left = a.rigs[s].skeleton;
+            const Skeleton& right = b.rigs[s].skeleton;
+            Eigen::AlignedBox3d box;
+            for (const auto& p : a.model.shapes[s].surface.positions)
+                box.extend(p);
+            const double reach = 0.05 * box.diagonal().norm();
+            size_t matched = 0, counted = 0;
+            for (const Joint& joint : left.joints) {
+                if (joint.parent < 0)
+                    continue;  // the largest junction triangle of a round body is a near tie
+                ++counted;
+                for (const Joint& other : right.joints)
+                    if ((Vec2(-other.position.x(), other.position.y()) - joint.position.head<2>())
+                            .norm() < reach) {
+                        ++matched;
+                        break;
+                    }
+            }
+            // Meshing a mirror image is not bit-exact (samples start elsewhere on the outline),
+            // so a joint on a borderline part may come or go: at most one in ten.
+            QVERIFY2(std::abs(double(left.joints.size()) - double(right.joints.size())) <=
+                         std::max(1.0, 0.1 * double(left.joints.size())),
+                     qPrintable(QString("%1 vs %2").arg(left.joints.size()).arg(right.joints.size())));
+            QVERIFY2(matched + 1 >= counted || double(matched) >= 0.85 * double(counted),
+                     qPrintable(QString("%1 of %2").arg(matched).arg(counted)));
+        }
     }
 
     void invalidParametersFail() {

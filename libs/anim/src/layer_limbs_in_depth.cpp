@@ -97,12 +97,13 @@ Model modelOf(const rig::Skeleton& skeleton, bool keepHinges) {
             if (limbOf[j] == int(l))
                 for (size_t k = 0; k <= size_t(chainIndex[j]) && k < limb.chain.size(); ++k)
                     limb.below[k].push_back(int(j));
-        // The joint at the body and the next one (an elbow, a knee) turn; below them the
-        // parts are short and near their joints, where skin folds anyway.
+        // Only the joint at the body turns: turning a forearm out of the plane as well would
+        // shorten the whole arm in the drawing and put the hand where the performer's is not
+        // (a boxer's guard), for little gain.
         for (size_t k = 0; k < limb.chain.size(); ++k) {
             const rig::Joint& joint = skeleton.joints[size_t(limb.chain[k])];
-            limb.movable.push_back(k < 2 && !(joint.type == rig::JointType::Hinge &&
-                                              (joint.limitsSetByUser || keepHinges)));
+            limb.movable.push_back(k == 0 && !(joint.type == rig::JointType::Hinge &&
+                                               (joint.limitsSetByUser || keepHinges)));
         }
         const int last = limb.chain.back();
         limb.tipLocal = m.restWorld[size_t(last)].conjugate() *

@@ -494,6 +494,7 @@ Result<MotionSource> readMotion(const Fields& fields) {
     INKRIG_TRY(fields.boolean("moveRoot", motion.params.moveRoot));
     INKRIG_TRY(fields.number("flatThreshold", motion.params.flatThreshold));
     INKRIG_TRY(fields.boolean("respectGuessedLimits", motion.params.respectGuessedLimits));
+    INKRIG_TRY(fields.boolean("layerLimbs", motion.params.layerLimbs));
     auto mapping = readMapping(fields);
     if (!mapping)
         return std::unexpected(mapping.error());
@@ -514,7 +515,7 @@ Result<std::vector<std::string>> readNames(const QJsonValue& value, const std::s
     return names;
 }
 
-Result<void> readParameters(const Fields& root, Project& project) {
+Result<void> readParameters(const Fields& root, int version, Project& project) {
     auto inflation = root.object("inflation");
     if (!inflation)
         return std::unexpected(inflation.error());
@@ -532,10 +533,14 @@ Result<void> readParameters(const Fields& root, Project& project) {
     if (!joints)
         return std::unexpected(joints.error());
     rig::JointParams& j = project.rig.joints;
+    // Before version 4 skeletons were not made symmetric: old projects keep theirs.
+    if (version < 4)
+        j.symmetric = false;
     INKRIG_TRY(joints->number("sensitivity", j.sensitivity));
     INKRIG_TRY(joints->number("minPartSize", j.minPartSize));
     INKRIG_TRY(joints->boolean("chains", j.chains));
     INKRIG_TRY(joints->number("chainAspect", j.chainAspect));
+    INKRIG_TRY(joints->boolean("symmetric", j.symmetric));
     INKRIG_TRY(joints->number("chainSpacing", j.chainSpacing));
     INKRIG_TRY(joints->number("bendAngle", j.bendAngle));
 
@@ -729,6 +734,8 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.number(j.chainSpacing);
         w.field("bendAngle");
         w.number(j.bendAngle);
+        w.field("symmetric");
+        w.boolean(j.symmetric);
     });
     const rig::JointTypeParams& t = project.rig.types;
     w.raw(",\n  ");
@@ -848,6 +855,8 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.number(motion.params.flatThreshold);
         w.raw(", \"respectGuessedLimits\": ");
         w.boolean(motion.params.respectGuessedLimits);
+        w.raw(", \"layerLimbs\": ");
+        w.boolean(motion.params.layerLimbs);
         w.raw(",\n    \"views\": ");
         writeGroupViews(w, motion.mapping.views);
         w.raw(",\n    \"mapping\": ");
@@ -915,7 +924,7 @@ Result<ProjectFile> readProject(const QByteArray& data) {
     if (!strokes)
         return std::unexpected(strokes.error());
     project.strokes = std::move(*strokes);
-    INKRIG_TRY(readParameters(root, project));
+    INKRIG_TRY(readParameters(root, *version, project));
     auto edits = readList<rig::JointEdit>(root, "jointEdits", false, readJointEdit);
     if (!edits)
         return std::unexpected(edits.error());

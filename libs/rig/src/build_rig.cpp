@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "inkrig/rig/measure_body_field.h"
+#include "inkrig/rig/symmetrise_joints.h"
 
 namespace inkrig::rig {
 
@@ -33,11 +34,15 @@ ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& param
     ShapeRig rig;
     rig.tree = buildSpineTree(shape);
     std::vector<JointSite> sites = findJoints(shape, rig.tree, params.joints);
+    if (params.joints.symmetric)
+        sites = symmetriseJointSites(shape, rig.tree, std::move(sites), params.types);
     std::vector<DroppedJointEdit> ignored;
     std::vector<DroppedJointEdit>& report = dropped ? *dropped : ignored;
     if (!edits.empty())
         sites = applySiteEdits(shape, rig.tree, std::move(sites), edits, report);
     rig.skeleton = buildSkeleton(shape, rig.tree, sites, params.types);
+    if (params.joints.symmetric)
+        symmetriseJointTypes(shape, rig.skeleton);
     if (!edits.empty())
         applyTypeEdits(shape, rig.skeleton, edits, report);
     bindSkin(shape, params.weights, rig);

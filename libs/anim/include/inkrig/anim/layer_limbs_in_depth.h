@@ -39,9 +39,9 @@ struct LayerTally {
 /// every frame each limb (findCharacterLimbs()) that crosses the body is first turned in the
 /// plane about its first joint, away from the body, as far as clears it but at most
 /// LayerParams::maxSpreadDegrees (an arm hangs beside the body instead of across it), and then
-/// turned out of the plane, at its first joint and at the next (an elbow, a knee), about the
-/// in-plane axis across the rest of the limb (its direction in the drawing does not change),
-/// just enough that it passes in front of or behind what it still crosses.
+/// turned out of the plane at that joint, about the in-plane axis across the limb (its
+/// direction in the drawing does not change), just enough that it passes in front of or behind
+/// what it still crosses.
 ///
 /// The body is the skeleton's BodyField (its height and outline); limbs are spheres along their
 /// bones (BoneFrame::radius across the plane, BoneFrame::thickness out of it). A limb's spheres

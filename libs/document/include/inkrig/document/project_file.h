@@ -12,7 +12,9 @@ namespace inkrig::document {
 /// version keeps loading (the tests hold a file of each). Version 2 keeps the animation as
 /// key-framed tracks; version 1 had a pose per frame (read as a linear key per frame). Version 3
 /// adds the motion source (the retargeting's file, mapping and parameters). Version 4 adds the
-/// motion source's per-group views and whether the guessed joint limits hold.
+/// motion source's per-group views, whether the guessed joint limits hold and whether limbs
+/// are layered in depth, and symmetric skeletons (joints.symmetric; older files read as false,
+/// so their skeletons stay as they were).
 constexpr int kProjectFormatVersion = 4;
 
 /// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries

@@ -28,6 +28,10 @@ struct JointParams {
     double chainSpacing = 3.0;
     /// A turn sharper than this within one width of a part is a bend that gets a joint, radians.
     double bendAngle = 50.0 * std::numbers::pi / 180.0;
+    /// A mirror-symmetric drawing (findMirrorAxis()) gets a mirror-symmetric skeleton: mirrored
+    /// limbs get the same joints at mirrored places, of the same types
+    /// (symmetriseJointSites(), symmetriseJointTypes()).
+    bool symmetric = true;
 
     bool operator==(const JointParams&) const = default;
 };
@@ -37,6 +41,7 @@ inline JointParams paperJointRule() {
     JointParams params;
     params.minPartSize = -1.0;
     params.chains = false;
+    params.symmetric = false;
     return params;
 }
 

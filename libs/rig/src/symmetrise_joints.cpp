@@ -1,0 +1,250 @@
+#include "inkrig/rig/symmetrise_joints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace inkrig::rig {
+namespace {
+
+// Nearest-sample distances over a loop, on a grid of cells about twice the spacing.
+class SampleGrid {
+public:
+    explicit SampleGrid(const std::vector<Vec2>& samples) : m_samples(samples) {
+        for (const Vec2& p : samples)
+            m_box.extend(p);
+        const double size = std::max(m_box.sizes().maxCoeff(), 1e-9);
+        m_cell = std::max(size / 64.0, 1e-9);
+        m_columns = int(m_box.sizes().x() / m_cell) + 1;
+        m_rows = int(m_box.sizes().y() / m_cell) + 1;
+        m_cells.resize(size_t(m_columns) * size_t(m_rows));
+        for (size_t i = 0; i < samples.size(); ++i)
+            m_cells[index(cellOf(samples[i]))].push_back(int(i));
+    }
+    double distance(const Vec2& p) const {
+        const auto [c, r] = cellOf(p);
+        double best = std::numeric_limits<double>::infinity();
+        // Rings of cells outwards until no nearer sample can be further out.
+        for (int ring = 0; ring <= std::max(m_columns, m_rows); ++ring) {
+            for (int dr = -ring; dr <= ring; ++dr)
+                for (int dc = -ring; dc <= ring; ++dc) {
+                    if (std::max(std::abs(dr), std::abs(dc)) != ring)
+                        continue;
+                    const int cc = c + dc, rr = r + dr;
+                    if (cc < 0 || rr < 0 || cc >= m_columns || rr >= m_rows)
+                        continue;
+                    for (int i : m_cells[index({cc, rr})])
+                        best = std::min(best, (m_samples[size_t(i)] - p).norm());
+                }
+            if (best <= ring * m_cell)
+                break;
+        }
+        return best;
+    }
+
+private:
+    std::pair<int, int> cellOf(const Vec2& p) const {
+        return {std::clamp(int((p.x() - m_box.min().x()) / m_cell), 0, m_columns - 1),
+                std::clamp(int((p.y() - m_box.min().y()) / m_cell), 0, m_rows - 1)};
+    }
+    size_t index(std::pair<int, int> cell) const {
+        return size_t(cell.second) * size_t(m_columns) + size_t(cell.first);
+    }
+    const std::vector<Vec2>& m_samples;
+    Eigen::AlignedBox2d m_box;
+    double m_cell = 1.0;
+    int m_columns = 1, m_rows = 1;
+    std::vector<std::vector<int>> m_cells;
+};
+
+Vec2 mirrored(const Vec2& p, double x) {
+    return {2.0 * x - p.x(), p.y()};
+}
+
+// The limbs of a skeleton: from each child of the root along first children (the joint names'
+// rule), with the end of the last bone as the tip.
+struct Limb {
+    std::vector<int> joints;
+    Vec2 tip;
+};
+
+std::vector<Limb> limbsOf(const Skeleton& skeleton) {
+    const size_t n = skeleton.joints.size();
+    std::vector<int> firstChild(n, -1);
+    for (size_t j = 1; j < n; ++j) {
+        const int p = skeleton.joints[j].parent;
+        if (p >= 0 && firstChild[size_t(p)] < 0)
+            firstChild[size_t(p)] = int(j);
+    }
+    const std::vector<Vec3> ends = restBoneEnds(skeleton);
+    std::vector<Limb> limbs;
+    for (size_t j = 1; j < n; ++j) {
+        if (skeleton.joints[j].parent != 0)
+            continue;
+        Limb limb;
+        for (int k = int(j); k >= 0; k = firstChild[size_t(k)])
+            limb.joints.push_back(k);
+        limb.tip = ends[size_t(limb.joints.back())].head<2>();
+        limbs.push_back(std::move(limb));
+    }
+    return limbs;
+}
+
+double diagonal(const geometry::Shape& shape) {
+    Eigen::AlignedBox2d box;
+    for (const auto& loop : shape.loops)
+        for (const Vec2& p : loop)
+            box.extend(p);
+    return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+// Mirrored limbs: pairs (a, b) whose tips mirror each other, each the other's nearest.
+std::vector<std::pair<size_t, size_t>> mirroredLimbs(const std::vector<Limb>& limbs, double axis,
+                                                     double reach) {
+    std::vector<int> nearest(limbs.size(), -1);
+    for (size_t a = 0; a < limbs.size(); ++a) {
+        double best = reach;
+        for (size_t b = 0; b < limbs.size(); ++b) {
+            if (a == b)
+                continue;
+            const double d = (mirrored(limbs[a].tip, axis) - limbs[b].tip).norm();
+            if (d < best) {
+                best = d;
+                nearest[a] = int(b);
+            }
+        }
+    }
+    std::vector<std::pair<size_t, size_t>> pairs;
+    for (size_t a = 0; a < limbs.size(); ++a)
+        if (nearest[a] > int(a) && nearest[size_t(nearest[a])] == int(a))
+            pairs.emplace_back(a, size_t(nearest[a]));
+    return pairs;
+}
+
+}  // namespace
+
+MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
+    MirrorAxis axis;
+    if (shape.loops.empty() || shape.loops.front().size() < 3)
+        return axis;
+    const std::vector<Vec2>& outline = shape.loops.front();
+    const double size = diagonal(shape);
+    if (!(size > 0.0))
+        return axis;
+    // The outline's area centroid.
+    double area = 0.0, cx = 0.0, low = 1e300, high = -1e300;
+    for (size_t i = 0; i < outline.size(); ++i) {
+        const Vec2& a = outline[i];
+        const Vec2& b = outline[(i + 1) % outline.size()];
+        const double cross = a.x() * b.y() - b.x() * a.y();
+        area += cross;
+        cx += (a.x() + b.x()) * cross;
+        low = std::min(low, a.x());
+        high = std::max(high, a.x());
+    }
+    if (std::abs(area) < 1e-12)
+        return axis;
+    cx /= 3.0 * area;
+    const SampleGrid grid(outline);
+    const double width = high - low;
+    double bestMean = 1e300;
+    for (int step = -10; step <= 10; ++step) {
+        const double x = cx + 0.005 * width * step;
+        double sum = 0.0, worst = 0.0;
+        for (const Vec2& p : outline) {
+            const double d = grid.distance(mirrored(p, x));
+            sum += d;
+            worst = std::max(worst, d);
+        }
+        const double mean = sum / double(outline.size());
+        if (mean < bestMean) {
+            bestMean = mean;
+            axis.x = x;
+            axis.meanError = mean / size;
+            axis.maxError = worst / size;
+        }
+    }
+    axis.symmetric = axis.meanError <= kMirrorMeanTolerance && axis.maxError <= kMirrorMaxTolerance;
+    return axis;
+}
+
+std::vector<JointSite> symmetriseJointSites(const geometry::ShapeModel& shape,
+                                            const SpineTree& tree, std::vector<JointSite> sites,
+                                            const JointTypeParams& types) {
+    const MirrorAxis axis = findMirrorAxis(shape.shape);
+    if (!axis.symmetric || tree.rigid || sites.size() < 3)
+        return sites;
+    const geometry::PrunedAxis& pruned = shape.prunedAxis;
+    const Skeleton trial = buildSkeleton(shape, tree, sites, types);
+    const std::vector<Limb> limbs = limbsOf(trial);
+    const double reach = 0.06 * diagonal(shape.shape);
+    std::vector<bool> isSite(pruned.nodes.size(), false);
+    for (const JointSite& site : sites)
+        isSite[size_t(site.node)] = true;
+    for (const auto& [first, second] : mirroredLimbs(limbs, axis.x, reach))
+        for (const auto& [from, to] : {std::pair{first, second}, std::pair{second, first}}) {
+            // The nodes of the limb a joint is mirrored onto.
+            std::vector<int> nodes;
+            for (const Bone& bone : trial.bones)
+                if (std::find(limbs[to].joints.begin(), limbs[to].joints.end(), bone.joint) !=
+                    limbs[to].joints.end())
+                    nodes.insert(nodes.end(), bone.nodes.begin(), bone.nodes.end());
+            for (int joint : limbs[from].joints) {
+                const Joint& j = trial.joints[size_t(joint)];
+                const Vec2 place = mirrored(j.position.head<2>(), axis.x);
+                const double width = pruned.radius[size_t(j.node)];
+                bool matched = false;
+                for (int other : limbs[to].joints)
+                    matched = matched ||
+                              (trial.joints[size_t(other)].position.head<2>() - place).norm() <=
+                                  0.5 * std::max(width, pruned.radius[size_t(trial.joints[size_t(other)].node)]);
+                if (matched || nodes.empty())
+                    continue;
+                int best = nodes.front();
+                for (int node : nodes)
+                    if ((pruned.nodes[size_t(node)].position - place).squaredNorm() <
+                        (pruned.nodes[size_t(best)].position - place).squaredNorm())
+                        best = node;
+                if (isSite[size_t(best)] || tree.leaf[size_t(best)])
+                    continue;
+                isSite[size_t(best)] = true;
+                sites.push_back({best, j.origin});
+            }
+        }
+    // Back into spine-tree pre-order, as buildSkeleton() needs them.
+    std::vector<int> rank(pruned.nodes.size(), 0);
+    for (size_t i = 0; i < tree.order.size(); ++i)
+        rank[size_t(tree.order[i])] = int(i);
+    std::stable_sort(sites.begin(), sites.end(), [&](const JointSite& a, const JointSite& b) {
+        return rank[size_t(a.node)] < rank[size_t(b.node)];
+    });
+    return sites;
+}
+
+void symmetriseJointTypes(const geometry::ShapeModel& shape, Skeleton& skeleton) {
+    const MirrorAxis axis = findMirrorAxis(shape.shape);
+    if (!axis.symmetric)
+        return;
+    const geometry::PrunedAxis& pruned = shape.prunedAxis;
+    const std::vector<Limb> limbs = limbsOf(skeleton);
+    for (const auto& [a, b] : mirroredLimbs(limbs, axis.x, 0.06 * diagonal(shape.shape))) {
+        // The limb on the viewer's left gives its types.
+        const bool aLeft = limbs[a].tip.x() <= limbs[b].tip.x();
+        const Limb& from = aLeft ? limbs[a] : limbs[b];
+        const Limb& to = aLeft ? limbs[b] : limbs[a];
+        for (int joint : from.joints) {
+            const Joint& source = skeleton.joints[size_t(joint)];
+            const Vec2 place = mirrored(source.position.head<2>(), axis.x);
+            for (int other : to.joints) {
+                Joint& target = skeleton.joints[size_t(other)];
+                if ((target.position.head<2>() - place).norm() <=
+                    0.5 * std::max(pruned.radius[size_t(source.node)], pruned.radius[size_t(target.node)])) {
+                    target.type = source.type;
+                    target.limits = source.limits;
+                }
+            }
+        }
+    }
+}
+
+}  // namespace inkrig::rig
