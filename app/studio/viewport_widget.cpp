@@ -252,12 +252,24 @@ void ViewportWidget::updatePosedMeshes() {
         poses.front() = *m_displayedPose;
     m_posedJoints.assign(rigs.size(), {});
     m_posedBones.assign(rigs.size(), {});
+    // Pieces move with the joints they hang from.
+    m_pieceMotions = rig::pieceMotions(rigs, poses);
     for (size_t s = 0; s < rigs.size() && s < poses.size(); ++s) {
         const rig::Skeleton& skeleton = rigs[s].skeleton;
+        const Eigen::Isometry3d& motion = m_pieceMotions[s];
         const auto transforms = rig::posedTransforms(skeleton, poses[s]);
         for (const auto& t : transforms)
-            m_posedJoints[s].push_back(t.translation());
-        const auto matrices = rig::skinningMatrices(skeleton, poses[s]);
+            m_posedJoints[s].push_back(motion * t.translation());
+        auto matrices = rig::skinningMatrices(skeleton, poses[s]);
+        if (!motion.isApprox(Eigen::Isometry3d::Identity())) {
+            const Eigen::Matrix<float, 3, 4> m = motion.matrix().topRows<3>().cast<float>();
+            for (auto& matrix : matrices) {
+                Eigen::Matrix4f full = Eigen::Matrix4f::Identity();
+                full.topRows<3>() = matrix;
+                matrix = m.leftCols<3>() * full.topRows<3>();
+                matrix.col(3) += m.col(3);
+            }
+        }
         for (const rig::Bone& bone : skeleton.bones) {
             std::vector<geometry::Vec3> points;
             const Eigen::Matrix<double, 3, 4> m = matrices[bone.joint].cast<double>();
@@ -579,8 +591,11 @@ void ViewportWidget::poseTo(const QPointF& pos) {
     // The joint's world rotation at the start of the drag: J = P · L · r.
     rig::Pose start = shownPose(m_dragJoint.shape);
     start.rotations[m_dragJoint.joint] = m_dragStartRotation;
-    const Eigen::Quaterniond world(
-        rig::posedTransforms(skeleton, start)[m_dragJoint.joint].rotation());
+    const Eigen::Isometry3d motion = size_t(m_dragJoint.shape) < m_pieceMotions.size()
+                                         ? m_pieceMotions[size_t(m_dragJoint.shape)]
+                                         : Eigen::Isometry3d::Identity();
+    const Eigen::Quaterniond world(motion.rotation() *
+                                   rig::posedTransforms(skeleton, start)[m_dragJoint.joint].rotation());
     const QPointF centre = toScreen(m_posedJoints[m_dragJoint.shape][m_dragJoint.joint]);
     Eigen::Quaterniond rotation;
     if (joint.type == rig::JointType::Hinge) {

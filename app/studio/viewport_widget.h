@@ -174,6 +174,7 @@ private:
     std::vector<rig::SkinningMesh> m_skins;
     std::vector<std::vector<float>> m_posedPositions, m_posedNormals;
     std::vector<std::vector<geometry::Vec3>> m_posedJoints;  // per shape
+    std::vector<Eigen::Isometry3d> m_pieceMotions;           // per shape: rig::pieceMotions()
     std::vector<std::vector<std::vector<geometry::Vec3>>> m_posedBones;
     QImage m_picture;
     bool m_pictureStale = true;

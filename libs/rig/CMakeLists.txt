@@ -1,4 +1,5 @@
 inkrig_add_library(rig SOURCES
+  src/attach_pieces.cpp
   src/build_rig.cpp
   src/build_skeleton.cpp
   src/build_spine_tree.cpp

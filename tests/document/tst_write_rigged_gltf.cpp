@@ -312,6 +312,61 @@ private slots:
                 QVERIFY(!channels.contains(riggedJointNodeName(int(i), joint.name)));
     }
 
+    // A drawing in pieces is one character: the person icon's head (a separate circle) hangs
+    // from its body and walks with it. Read back from the .glb, the head's root keeps its drawn
+    // offset from the joint it hangs from, within 1% of the figure's height, at every frame.
+    void piecesMoveWithTheJointTheyHangFrom() {
+        RiggedSample s = sample("fontawesome_person.svg");
+        QCOMPARE(s.rigs.size(), size_t(2));
+        // The body turns and moves about its root, where the head hangs, as it walks.
+        for (size_t k = 0; k < s.clip.frames.size(); ++k) {
+            s.clip.frames[k].rootTranslation = geometry::Vec3(4.0 * k, std::sin(0.3 * k), 0.0);
+            s.clip.frames[k].rotations[0] =
+                Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * std::sin(0.2 * k), geometry::Vec3::UnitZ()));
+        }
+        const rig::PieceAttachment& head = s.rigs[1].attachedTo;
+        QVERIFY(head.attached());
+        QCOMPARE(head.shape, 0);
+        const QString path = m_dir.filePath("person_pieces.glb");
+        QVERIFY(writeRiggedGltf(s.model, s.rigs, &s.clip, path));
+        Assimp::Importer importer;
+        const aiScene* scene = importer.ReadFile(path.toStdString(), 0);
+        QVERIFY2(scene, importer.GetErrorString());
+        const aiAnimation* animation = scene->mAnimations[0];
+        std::map<std::string, const aiNodeAnim*> channels;
+        for (unsigned c = 0; c < animation->mNumChannels; ++c)
+            channels[animation->mChannels[c]->mNodeName.C_Str()] = animation->mChannels[c];
+        const rig::Skeleton& body = s.rigs[0].skeleton;
+        const rig::Skeleton& piece = s.rigs[1].skeleton;
+        const aiNode* parent = scene->mRootNode->FindNode(body.joints[size_t(head.joint)].name.c_str());
+        const aiNode* root = scene->mRootNode->FindNode(riggedJointNodeName(1, piece.joints[0].name).c_str());
+        QVERIFY(parent && root);
+        QCOMPARE(root->mParent, parent);
+        Eigen::AlignedBox3d box;
+        for (const auto& p : s.model.shapes[0].surface.positions)
+            box.extend(p);
+        for (const auto& p : s.model.shapes[1].surface.positions)
+            box.extend(p);
+        const double height = box.sizes().y();
+        const geometry::Vec3 drawn = rig::restTransforms(body)[size_t(head.joint)].inverse() *
+                                     piece.joints[0].position;
+        double worst = 0.0;
+        bool moved = false;
+        for (unsigned k = 0; k < s.clip.frames.size(); ++k) {
+            std::map<std::string, Eigen::Matrix4d> local;
+            for (const auto& [node, channel] : channels)
+                local[node] = keyTransform(channel, k);
+            const Eigen::Matrix4d joint = worldOf(parent, local);
+            const Eigen::Matrix4d own = worldOf(root, local);
+            const geometry::Vec3 offset = (joint.inverse() * own).col(3).head<3>();
+            worst = std::max(worst, (offset - drawn).norm());
+            moved = moved || (own.col(3).head<3>() - piece.joints[0].position).norm() > 0.01 * height;
+        }
+        qInfo("the head's offset from its joint: at most %.2g of the figure's height off", worst / height);
+        QVERIFY(moved);  // the demo motion moves the body, and the head with it
+        QVERIFY(worst < 0.01 * height);
+    }
+
     // A hand-keyed clip of a document, exported as `inkrig export` does and read back with
     // Assimp: at every key's frame each joint has the key's rotation, and a Constant key holds
     // until the next one.

@@ -56,8 +56,8 @@ aiMesh* toSkinnedMesh(const geometry::Surface& surface, const rig::ShapeRig& rig
 }
 
 // The joint tree of one skeleton as nodes whose local transforms are the rest pose relative
-// to the parent joint. Returns the root joint's node.
-aiNode* toJointNodes(const rig::Skeleton& skeleton, int shape) {
+// to the parent joint. Returns every joint's node, the root's first.
+std::vector<aiNode*> toJointNodes(const rig::Skeleton& skeleton, int shape) {
     const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
     std::vector<aiNode*> nodes(skeleton.joints.size());
     std::vector<std::vector<aiNode*>> children(skeleton.joints.size());
@@ -72,7 +72,7 @@ aiNode* toJointNodes(const rig::Skeleton& skeleton, int shape) {
     for (size_t j = 0; j < nodes.size(); ++j)
         if (!children[j].empty())
             nodes[j]->addChildren(static_cast<unsigned>(children[j].size()), children[j].data());
-    return nodes[0];
+    return nodes;
 }
 
 aiAnimation* toAssimpAnimation(const rig::Skeleton& skeleton, const rig::SampledClip& clip) {
@@ -128,6 +128,7 @@ std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model,
     scene->mNumMeshes = count;
     scene->mMeshes = new aiMesh*[count];
     std::vector<aiNode*> children;
+    std::vector<std::vector<aiNode*>> joints(count);
     for (unsigned i = 0; i < count; ++i) {
         const std::string name = "shape_" + std::to_string(i + 1);
         scene->mMeshes[i] =
@@ -136,7 +137,18 @@ std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model,
         meshNode->mNumMeshes = 1;
         meshNode->mMeshes = new unsigned[1]{i};
         children.push_back(meshNode);
-        children.push_back(toJointNodes(rigs[i].skeleton, static_cast<int>(i)));
+        joints[i] = toJointNodes(rigs[i].skeleton, static_cast<int>(i));
+        // A piece's skeleton hangs from the joint it is attached to: one armature, which
+        // moves it along as the joint moves.
+        const rig::PieceAttachment& a = rigs[i].attachedTo;
+        if (a.attached() && a.shape < int(i) && size_t(a.joint) < joints[size_t(a.shape)].size()) {
+            const Eigen::Isometry3d parent = rig::restTransforms(rigs[size_t(a.shape)].skeleton)[size_t(a.joint)];
+            const Eigen::Isometry3d own = rig::restTransforms(rigs[i].skeleton)[0];
+            joints[i][0]->mTransformation = toAssimpMatrix(parent.inverse() * own);
+            joints[size_t(a.shape)][size_t(a.joint)]->addChildren(1, &joints[i][0]);
+        } else {
+            children.push_back(joints[i][0]);
+        }
     }
     scene->mRootNode->addChildren(static_cast<unsigned>(children.size()), children.data());
     if (clip) {

@@ -50,7 +50,8 @@ ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& param
 }
 
 Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
-                          std::span<const JointEdit> edits) {
+                          std::span<const JointEdit> edits,
+                          std::span<const PieceEdit> pieceEdits) {
     if (const std::string problem = validateRigParams(params); !problem.empty())
         return fail(ErrorCode::InvalidParameter, problem);
     const std::vector<int> shapeOf = shapeOfEdits(model, edits);
@@ -67,6 +68,10 @@ Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
         if (shapeOf[e] < 0)
             build.dropped.push_back({e, "there is no drawing for the joint edit to apply to"});
     std::ranges::sort(build.dropped, {}, &DroppedJointEdit::edit);
+    const std::vector<PieceAttachment> attachments =
+        attachPieces(model, build.rigs, pieceEdits, &build.droppedPieceEdits);
+    for (size_t s = 0; s < build.rigs.size(); ++s)
+        build.rigs[s].attachedTo = attachments[s];
     return build;
 }
 

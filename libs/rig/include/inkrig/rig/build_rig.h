@@ -4,6 +4,7 @@
 
 #include "inkrig/base/error.h"
 #include "inkrig/geometry/build_model.h"
+#include "inkrig/rig/attach_pieces.h"
 #include "inkrig/rig/build_skeleton.h"
 #include "inkrig/rig/build_spine_tree.h"
 #include "inkrig/rig/compute_weights.h"
@@ -27,6 +28,9 @@ struct ShapeRig {
     Skeleton skeleton;
     std::vector<Binding> bindings;
     SkinWeights weights;
+    /// A separately drawn piece hangs from a joint of a larger shape (attachPieces()); the
+    /// first shape, the body, is free.
+    PieceAttachment attachedTo;
 };
 
 /// The rig stages for one shape: spine tree, joints, skeleton, binding, weights. `edits` are
@@ -43,16 +47,19 @@ void bindSkin(const geometry::ShapeModel& shape, const WeightParams& params, Sha
 struct RigBuild {
     std::vector<ShapeRig> rigs;
     std::vector<DroppedJointEdit> dropped;  ///< in edit order
+    std::vector<std::string> droppedPieceEdits;  ///< piece edits that no longer apply, and why
 };
 
-/// One rig per shape of the model, in the model's order. Fails with InvalidParameter when a
-/// parameter is outside its documented range.
+/// One rig per shape of the model, in the model's order, pieces attached by default
+/// (attachPieces()). Fails with InvalidParameter when a parameter is outside its documented
+/// range.
 Result<std::vector<ShapeRig>> buildRig(const geometry::Model& model, const RigParams& params);
 
-/// buildRig() with the user's joint edits: each edit goes to the shape nearest its point
-/// (shapeOfEdits()) and is applied there.
+/// buildRig() with the user's joint edits (each goes to the shape nearest its point,
+/// shapeOfEdits(), and is applied there) and piece edits (attachPieces()).
 Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
-                          std::span<const JointEdit> edits);
+                          std::span<const JointEdit> edits,
+                          std::span<const PieceEdit> pieceEdits = {});
 
 /// An empty string when every parameter is within its documented range, or what is not.
 std::string validateRigParams(const RigParams& params);
