@@ -64,9 +64,12 @@ PropertiesPanel::PropertiesPanel(document::Document& document, CommandRunner& ru
     m_sensitivity = numberField(0.1, 10, 0.1, 2, tr("Above 1 finds more joints, below 1 fewer"));
     m_minPartSize = numberField(-1, 10, 0.25, 2, tr("Drops joints of parts that barely stick out"));
     m_chains = new QCheckBox(tr("Joints along long parts"));
+    m_symmetric = new QCheckBox(tr("Mirror symmetric"));
+    m_symmetric->setToolTip(tr("Mirrored limbs of a mirror-symmetric drawing get the same joints"));
     skeletonForm->addRow(tr("Sensitivity"), m_sensitivity);
     skeletonForm->addRow(tr("Minimum part"), m_minPartSize);
     skeletonForm->addRow(m_chains);
+    skeletonForm->addRow(m_symmetric);
     layout->addWidget(skeleton);
 
     auto* skin = new QGroupBox(tr("Skin"));
@@ -92,6 +95,17 @@ PropertiesPanel::PropertiesPanel(document::Document& document, CommandRunner& ru
     jointForm->addRow(m_limitALabel, m_limitA);
     jointForm->addRow(m_limitBLabel, m_limitB);
     layout->addWidget(m_jointBox);
+
+    // A separately drawn piece (a head, an eye, a hat): which joint it hangs from.
+    m_pieceBox = new QGroupBox(tr("Piece"));
+    auto* pieceForm = new QFormLayout(m_pieceBox);
+    m_pieceName = new QLabel;
+    m_pieceParent = new QComboBox;
+    m_pieceParent->setObjectName("pieceParent");
+    m_pieceParent->setToolTip(tr("The joint this piece moves with, or Free: it stays where drawn"));
+    pieceForm->addRow(tr("Piece"), m_pieceName);
+    pieceForm->addRow(tr("Hangs from"), m_pieceParent);
+    layout->addWidget(m_pieceBox);
     layout->addStretch();
 
     for (auto* field : {m_amount, m_spacing})
@@ -102,7 +116,9 @@ PropertiesPanel::PropertiesPanel(document::Document& document, CommandRunner& ru
         connect(box, &QCheckBox::toggled, this, &PropertiesPanel::applyInflation);
     for (auto* field : {m_sensitivity, m_minPartSize})
         connect(field, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::applyJoints);
-    connect(m_chains, &QCheckBox::toggled, this, &PropertiesPanel::applyJoints);
+    for (auto* box : {m_chains, m_symmetric})
+        connect(box, &QCheckBox::toggled, this, &PropertiesPanel::applyJoints);
+    connect(m_pieceParent, &QComboBox::currentIndexChanged, this, &PropertiesPanel::applyPiece);
     connect(m_weights, &QComboBox::currentIndexChanged, this, &PropertiesPanel::applyWeights);
     connect(m_blend, &QDoubleSpinBox::valueChanged, this, &PropertiesPanel::applyWeights);
     connect(m_jointType, &QComboBox::currentIndexChanged, this, &PropertiesPanel::applyJointType);
@@ -121,7 +137,8 @@ void PropertiesPanel::refresh() {
     m_refreshing = true;
     const QList<QWidget*> fields{m_mode,      m_amount,      m_rings,       m_spacing, m_prune,
                                  m_fillHoles, m_sensitivity, m_minPartSize, m_chains,  m_weights,
-                                 m_blend,     m_jointType,   m_limitA,      m_limitB};
+                                 m_blend,     m_jointType,   m_limitA,      m_limitB,
+                                 m_symmetric, m_pieceParent};
     std::vector<std::unique_ptr<QSignalBlocker>> blockers;
     for (QWidget* field : fields)
         blockers.push_back(std::make_unique<QSignalBlocker>(field));
@@ -136,6 +153,7 @@ void PropertiesPanel::refresh() {
     m_sensitivity->setValue(rig.joints.sensitivity);
     m_minPartSize->setValue(rig.joints.minPartSize);
     m_chains->setChecked(rig.joints.chains);
+    m_symmetric->setChecked(rig.joints.symmetric);
     m_weights->setCurrentIndex(rig.weights.method == rig::WeightMethod::Paper ? 1 : 0);
     m_blend->setValue(rig.weights.blend);
 
@@ -156,7 +174,37 @@ void PropertiesPanel::refresh() {
     } else {
         m_jointName->setText(tr("(click a joint with the Pose or Edit Joints tool)"));
     }
+    // The piece of the selected joint, and the joints of the larger shapes it may hang from.
+    m_pieceParent->clear();
+    m_pieceTargets.clear();
+    const bool piece = hasJoint && m_joint.shape > 0;
+    m_pieceBox->setEnabled(piece && m_document.staleStage() == document::Stage::Current);
+    m_pieceName->setText(piece ? tr("shape %1").arg(m_joint.shape + 1)
+                               : tr("(a joint of a piece)"));
+    if (piece) {
+        m_pieceParent->addItem(tr("Free"));
+        m_pieceTargets.push_back({-1, -1});
+        const rig::PieceAttachment& now = rigs[m_joint.shape].attachedTo;
+        for (int t = 0; t < m_joint.shape; ++t)
+            for (size_t j = 0; j < rigs[t].skeleton.joints.size(); ++j) {
+                m_pieceParent->addItem(
+                    tr("shape %1: %2").arg(t + 1).arg(QString::fromStdString(rigs[t].skeleton.joints[j].name)));
+                m_pieceTargets.push_back({t, int(j)});
+                if (now.shape == t && now.joint == int(j))
+                    m_pieceParent->setCurrentIndex(m_pieceParent->count() - 1);
+            }
+    }
     m_refreshing = false;
+}
+
+void PropertiesPanel::applyPiece() {
+    const int index = m_pieceParent->currentIndex();
+    if (m_refreshing || !m_joint.valid() || index < 0 || size_t(index) >= m_pieceTargets.size())
+        return;
+    const auto [target, joint] = m_pieceTargets[size_t(index)];
+    if (!m_runner.run(tr("Attach Piece"),
+                      [&] { return m_document.attachPiece(m_joint.shape, target, joint); }))
+        refresh();
 }
 
 void PropertiesPanel::applyInflation() {
@@ -182,6 +230,7 @@ void PropertiesPanel::applyJoints() {
     params.sensitivity = m_sensitivity->value();
     params.minPartSize = m_minPartSize->value();
     params.chains = m_chains->isChecked();
+    params.symmetric = m_symmetric->isChecked();
     if (!m_runner.run(tr("Change Joint Parameters"),
                       [&] { return m_document.setJointParams(params); }))
         refresh();

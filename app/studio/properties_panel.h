@@ -16,7 +16,8 @@ namespace inkrig::studio {
 
 class CommandRunner;
 
-/// The parameters of every stage, and the selected joint's type and limits. Each change is a
+/// The parameters of every stage, the selected joint's type and limits, and, for a joint of a
+/// separately drawn piece, the joint that piece hangs from. Each change is a
 /// document command (undoable, refused with a reason when out of range); the fields follow the
 /// document after undo and redo.
 class PropertiesPanel : public QWidget {
@@ -33,6 +34,7 @@ private:
     void applyJoints();
     void applyWeights();
     void applyJointType();
+    void applyPiece();
 
     document::Document& m_document;
     CommandRunner& m_runner;
@@ -48,6 +50,7 @@ private:
     QDoubleSpinBox* m_sensitivity;
     QDoubleSpinBox* m_minPartSize;
     QCheckBox* m_chains;
+    QCheckBox* m_symmetric;
     QComboBox* m_weights;
     QDoubleSpinBox* m_blend;
     QGroupBox* m_jointBox;
@@ -57,6 +60,10 @@ private:
     QDoubleSpinBox* m_limitB;  // hinge: max; ball: twist (degrees)
     QLabel* m_limitALabel;
     QLabel* m_limitBLabel;
+    QGroupBox* m_pieceBox;
+    QLabel* m_pieceName;
+    QComboBox* m_pieceParent;
+    std::vector<std::pair<int, int>> m_pieceTargets;  // per item: shape and joint (−1: free)
 };
 
 }  // namespace inkrig::studio

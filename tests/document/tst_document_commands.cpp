@@ -6,6 +6,8 @@
 #include "document_fingerprint.h"
 #include "figure_strokes.h"
 #include "inkrig/document/document.h"
+#include "inkrig/document/project_file.h"
+#include "synthetic_shapes.h"
 
 using namespace inkrig;
 using document::Change;
@@ -25,7 +27,8 @@ void drawFigure(Document& doc) {
 
 bool sameParts(const DocumentState& a, const DocumentState& b) {
     return a.strokes == b.strokes && a.inflation == b.inflation && a.rigParams == b.rigParams &&
-           a.jointEdits == b.jointEdits && a.model == b.model && a.rigs == b.rigs &&
+           a.jointEdits == b.jointEdits && a.pieceEdits == b.pieceEdits && a.model == b.model &&
+           a.rigs == b.rigs &&
            a.poses == b.poses && a.animation == b.animation && a.stale == b.stale;
 }
 
@@ -280,6 +283,42 @@ private slots:
         const auto bad = doc.setJointType(0, limb, rig::JointType::Hinge, {0.2, 0.5, 0, 0});
         QVERIFY(!bad);
         QCOMPARE(bad.error().code, ErrorCode::InvalidParameter);
+    }
+
+    // A head drawn apart from the body hangs from it by default; the user sets it free or hangs
+    // it elsewhere, one undo step each, saved with the project; the body hangs from nothing.
+    void attachPiece() {
+        Document doc;
+        drawFigure(doc);
+        QVERIFY(doc.addStroke(test::circle(18, 60, Vec2(0, 400))));  // apart, above the figure
+        QCOMPARE(doc.rigs().size(), size_t(2));
+        QVERIFY(doc.rigs()[1].attachedTo.attached());
+        QCOMPARE(doc.rigs()[1].attachedTo.shape, 0);
+        CHECK_STEP(doc, [&] { return doc.attachPiece(1, -1, -1); }, "Free Piece 2");
+        QVERIFY(!doc.rigs()[1].attachedTo.attached());
+        const int limb = limbJoint(doc);
+        const QString text = QString("Attach Piece 2 to %1")
+                                 .arg(QString::fromStdString(doc.rigs()[0].skeleton.joints[limb].name));
+        CHECK_STEP(doc, [&] { return doc.attachPiece(1, 0, limb); }, text);
+        QCOMPARE(doc.rigs()[1].attachedTo, (rig::PieceAttachment{0, limb}));
+        // The same choice again changes nothing and pushes nothing.
+        const int steps = doc.undoStack().count();
+        QVERIFY(doc.attachPiece(1, 0, limb));
+        QCOMPARE(doc.undoStack().count(), steps);
+        // Saved and opened again, the piece hangs where the user put it.
+        const auto file = document::readProject(document::writeProject(doc.project()));
+        QVERIFY(file);
+        Document again;
+        QVERIFY(again.resetTo(file->project));
+        QCOMPARE(again.rigs()[1].attachedTo, (rig::PieceAttachment{0, limb}));
+        // Refused: the body, a piece hanging from itself or a smaller one, an unknown joint.
+        for (const auto& [piece, target, joint] :
+             {std::tuple{0, -1, -1}, std::tuple{1, 1, 0}, std::tuple{1, 0, 999}, std::tuple{5, 0, 0}}) {
+            const auto refused = doc.attachPiece(piece, target, joint);
+            QVERIFY(!refused);
+            QCOMPARE(refused.error().code, ErrorCode::InvalidEdit);
+        }
+        QCOMPARE(doc.undoStack().count(), steps);
     }
 
     void setJointSensitivity() {

@@ -61,6 +61,7 @@ bool sameClip(const anim::Clip& a, const anim::Clip& b) {
 bool sameUserData(const DocumentState& a, const DocumentState& b) {
     return sameStrokes(*a.strokes, *b.strokes) && *a.inflation == *b.inflation &&
            *a.rigParams == *b.rigParams && *a.jointEdits == *b.jointEdits &&
+           *a.pieceEdits == *b.pieceEdits &&
            samePoses(*a.poses, *b.poses) && sameClip(*a.animation, *b.animation) &&
            *a.motion == *b.motion && a.stale == b.stale;
 }
@@ -446,6 +447,42 @@ Result<void> Document::setJointType(int shape, int joint, rig::JointType type,
     return push(CommandId::SetJointType,
                 (type == rig::JointType::Hinge ? tr("Make %1 a Hinge") : tr("Make %1 a Ball Joint"))
                     .arg(jointName(shape, joint)),
+                std::move(after));
+}
+
+Result<void> Document::attachPiece(int piece, int target, int joint) {
+    if (auto current = checkSkeletonCurrent(); !current)
+        return current;
+    const auto& rigs = *m_state.rigs;
+    if (piece <= 0 || piece >= int(rigs.size()))
+        return invalidEdit(piece == 0 ? tr("the body (the largest shape) does not hang from anything")
+                                      : tr("there is no piece %1").arg(piece + 1));
+    if (target >= piece)
+        return invalidEdit(tr("a piece hangs from a larger shape only"));
+    if (target >= 0)
+        if (auto valid = checkJoint(target, joint); !valid)
+            return valid;
+    rig::PieceEdit edit;
+    // A place inside the piece: its root sits on its axis.
+    edit.piece = rigs[size_t(piece)].skeleton.joints[0].position.head<2>();
+    edit.free = target < 0;
+    if (target >= 0)
+        edit.to = rigs[size_t(target)].skeleton.joints[size_t(joint)].position.head<2>();
+    std::vector<rig::PieceEdit> edits;
+    for (const rig::PieceEdit& old : *m_state.pieceEdits)
+        if (rig::shapeAt(*m_state.model, old.piece) != piece)
+            edits.push_back(old);
+    edits.push_back(edit);
+    DocumentState state = m_state;
+    state.pieceEdits = share(std::move(edits));
+    auto after = recompute(std::move(state), Stage::Skeleton);
+    if (!after)
+        return std::unexpected(after.error());
+    if ((*after->rigs)[size_t(piece)].attachedTo == rigs[size_t(piece)].attachedTo)
+        return {};  // nothing changes
+    return push(CommandId::AttachPiece,
+                target < 0 ? tr("Free Piece %1").arg(piece + 1)
+                           : tr("Attach Piece %1 to %2").arg(piece + 1).arg(jointName(target, joint)),
                 std::move(after));
 }
 

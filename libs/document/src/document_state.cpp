@@ -74,8 +74,9 @@ Result<void> runSurface(DocumentState& state) {
     return {};
 }
 
-Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit>* dropped) {
-    auto build = rig::buildRig(*state.model, *state.rigParams, *state.jointEdits);
+Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit>* dropped,
+                         std::vector<rig::DroppedJointEdit>* pieceDropped = nullptr) {
+    auto build = rig::buildRig(*state.model, *state.rigParams, *state.jointEdits, *state.pieceEdits);
     if (!build)
         return std::unexpected(build.error());
     if (!build->dropped.empty()) {
@@ -89,6 +90,19 @@ Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit
         state.jointEdits = std::make_shared<const std::vector<rig::JointEdit>>(std::move(kept));
         if (dropped)
             dropped->insert(dropped->end(), build->dropped.begin(), build->dropped.end());
+    }
+    if (!build->droppedPieceEdits.empty()) {
+        std::set<int> gone;
+        for (const auto& edit : build->droppedPieceEdits)
+            gone.insert(edit.edit);
+        std::vector<rig::PieceEdit> kept;
+        for (int e = 0; e < static_cast<int>(state.pieceEdits->size()); ++e)
+            if (!gone.contains(e))
+                kept.push_back((*state.pieceEdits)[e]);
+        state.pieceEdits = std::make_shared<const std::vector<rig::PieceEdit>>(std::move(kept));
+        if (pieceDropped)
+            pieceDropped->insert(pieceDropped->end(), build->droppedPieceEdits.begin(),
+                                 build->droppedPieceEdits.end());
     }
     const auto match = matchJoints(*state.model, *state.rigs, build->rigs);
     std::vector<rig::Pose> poses;
@@ -128,6 +142,7 @@ DocumentState DocumentState::empty() {
     state.inflation = std::make_shared<const geometry::InflationParams>();
     state.rigParams = std::make_shared<const rig::RigParams>();
     state.jointEdits = std::make_shared<const std::vector<rig::JointEdit>>();
+    state.pieceEdits = std::make_shared<const std::vector<rig::PieceEdit>>();
     state.model = std::make_shared<const geometry::Model>();
     state.rigs = std::make_shared<const std::vector<rig::ShapeRig>>();
     state.poses = std::make_shared<const std::vector<rig::Pose>>();
@@ -145,7 +160,8 @@ Changes changesBetween(const DocumentState& before, const DocumentState& after) 
     mark(before.strokes != after.strokes, Change::Strokes);
     mark(before.inflation != after.inflation || before.rigParams != after.rigParams,
          Change::Parameters);
-    mark(before.jointEdits != after.jointEdits, Change::JointEdits);
+    mark(before.jointEdits != after.jointEdits || before.pieceEdits != after.pieceEdits,
+         Change::JointEdits);
     mark(before.model != after.model, Change::Surface);
     mark(before.skeletonRevision != after.skeletonRevision, Change::Skeleton);
     mark(before.rigs != after.rigs, Change::Weights);
@@ -184,6 +200,7 @@ Project projectOf(const DocumentState& state) {
     project.inflation = *state.inflation;
     project.rig = *state.rigParams;
     project.jointEdits = *state.jointEdits;
+    project.pieceEdits = *state.pieceEdits;
     project.poses = *state.poses;
     project.animation = *state.animation;
     project.motion = *state.motion;
@@ -241,6 +258,7 @@ Result<DocumentState> stateOfProject(const Project& project, std::vector<std::st
     state.inflation = std::make_shared<const geometry::InflationParams>(project.inflation);
     state.rigParams = std::make_shared<const rig::RigParams>(project.rig);
     state.jointEdits = std::make_shared<const std::vector<rig::JointEdit>>(project.jointEdits);
+    state.pieceEdits = std::make_shared<const std::vector<rig::PieceEdit>>(project.pieceEdits);
     std::vector<rig::DroppedJointEdit> dropped;
     auto built = recompute(std::move(state), Stage::Surface, &dropped);
     if (!built)
@@ -249,6 +267,9 @@ Result<DocumentState> stateOfProject(const Project& project, std::vector<std::st
         for (const auto& edit : dropped)
             warnings->push_back("joint edit " + std::to_string(edit.edit + 1) +
                                 " was dropped: " + edit.reason);
+    if (warnings && built && built->pieceEdits->size() < project.pieceEdits.size())
+        warnings->push_back(std::to_string(project.pieceEdits.size() - built->pieceEdits->size()) +
+                            " piece edit(s) were dropped: their pieces or joints are gone");
     const auto& rigs = *built->rigs;
     auto namesOf = [&](size_t shape) -> const std::vector<std::string>* {
         return shape < project.jointNames.size() ? &project.jointNames[shape] : nullptr;

@@ -384,6 +384,29 @@ Result<rig::Pose> readPose(const QJsonValue& value, const std::string& path) {
     return pose;
 }
 
+Result<rig::PieceEdit> readPieceEdit(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject())
+        return jsonTypeError(path, "a piece {\"piece\": [x, y], \"to\": [x, y]}", value);
+    const Fields fields(value.toObject(), path);
+    if (!fields.has("piece"))
+        return std::unexpected(fields.missing("piece").error());
+    rig::PieceEdit edit;
+    auto piece = readNumbers<2>(fields.value("piece"), fields.at("piece"), "[x, y]");
+    if (!piece)
+        return std::unexpected(piece.error());
+    edit.piece = geometry::Vec2((*piece)[0], (*piece)[1]);
+    INKRIG_TRY(fields.boolean("free", edit.free));
+    if (!edit.free) {
+        if (!fields.has("to"))
+            return fail(ErrorCode::ParseError, path + " has neither \"to\" nor \"free\"");
+        auto to = readNumbers<2>(fields.value("to"), fields.at("to"), "[x, y]");
+        if (!to)
+            return std::unexpected(to.error());
+        edit.to = geometry::Vec2((*to)[0], (*to)[1]);
+    }
+    return edit;
+}
+
 Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string& path) {
     if (!value.isObject())
         return jsonTypeError(path, "a joint edit {\"kind\": …, \"at\": [x, y]}", value);
@@ -786,6 +809,21 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         });
     });
     w.raw(",\n  ");
+    w.key("pieces");
+    writeList(w, project.pieceEdits, [&](const rig::PieceEdit& edit) {
+        w.inlineObject([&] {
+            w.field("piece");
+            w.numbers({edit.piece.x(), edit.piece.y()});
+            if (edit.free) {
+                w.field("free");
+                w.boolean(true);
+            } else {
+                w.field("to");
+                w.numbers({edit.to.x(), edit.to.y()});
+            }
+        });
+    });
+    w.raw(",\n  ");
     w.key("jointNames");
     writeList(w, project.jointNames, [&](const std::vector<std::string>& names) {
         w.raw("[");
@@ -929,6 +967,10 @@ Result<ProjectFile> readProject(const QByteArray& data) {
     if (!edits)
         return std::unexpected(edits.error());
     project.jointEdits = std::move(*edits);
+    auto pieces = readList<rig::PieceEdit>(root, "pieces", false, readPieceEdit);
+    if (!pieces)
+        return std::unexpected(pieces.error());
+    project.pieceEdits = std::move(*pieces);
     auto names = readList<std::vector<std::string>>(root, "jointNames", false, readNames);
     if (!names)
         return std::unexpected(names.error());

@@ -5,9 +5,7 @@
 #include "inkrig/rig/build_rig.h"
 
 namespace inkrig::rig {
-namespace {
 
-// The shape whose outer outline holds a point, else the one with the nearest outline sample.
 int shapeAt(const geometry::Model& model, const Vec2& point) {
     int nearest = -1;
     double best = std::numeric_limits<double>::infinity();
@@ -38,6 +36,8 @@ int shapeAt(const geometry::Model& model, const Vec2& point) {
     return nearest;
 }
 
+namespace {
+
 // The joint of a shape whose bones come nearest a point. A bone's first point sits on its joint,
 // which its parent's bone reaches too: there it counts as the parent's (a head drawn above the
 // shoulders hangs from the body, not from an arm that turns about that point).
@@ -65,7 +65,7 @@ std::pair<int, double> nearestJoint(const Skeleton& skeleton, const Vec2& point)
 std::vector<PieceAttachment> attachPieces(const geometry::Model& model,
                                           std::span<const ShapeRig> rigs,
                                           std::span<const PieceEdit> edits,
-                                          std::vector<std::string>* dropped) {
+                                          std::vector<DroppedJointEdit>* dropped) {
     std::vector<PieceAttachment> attachments(rigs.size());
     if (rigs.size() != model.shapes.size())
         return attachments;
@@ -87,7 +87,7 @@ std::vector<PieceAttachment> attachPieces(const geometry::Model& model,
         const PieceEdit& edit = edits[e];
         auto drop = [&](const std::string& why) {
             if (dropped)
-                dropped->push_back("piece edit " + std::to_string(e + 1) + ": " + why);
+                dropped->push_back({int(e), why});
         };
         const int piece = shapeAt(model, edit.piece);
         if (piece < 0) {
@@ -107,7 +107,14 @@ std::vector<PieceAttachment> attachPieces(const geometry::Model& model,
             drop("a piece hangs from a larger shape only");
             continue;
         }
-        attachments[size_t(piece)] = {target, nearestJoint(rigs[size_t(target)].skeleton, edit.to).first};
+        // The joint the user chose: the one at that place.
+        const Skeleton& skeleton = rigs[size_t(target)].skeleton;
+        int joint = 0;
+        for (size_t j = 1; j < skeleton.joints.size(); ++j)
+            if ((skeleton.joints[j].position.head<2>() - edit.to).norm() <
+                (skeleton.joints[size_t(joint)].position.head<2>() - edit.to).norm())
+                joint = int(j);
+        attachments[size_t(piece)] = {target, joint};
     }
     return attachments;
 }

@@ -39,6 +39,7 @@ enum class CommandId : int {
     SetClipTiming,
     PasteKeys,
     RetargetMotion,
+    AttachPiece,
 };
 
 /// A key of the animation: its joint of the first shape (−1: the root translation) and its
@@ -139,6 +140,10 @@ public:
     Result<void> moveJoint(int shape, int joint, const geometry::Vec2& to, DragId drag = 0);
     Result<void> setJointType(int shape, int joint, rig::JointType type,
                               const rig::JointLimits& limits);
+    /// Hangs piece `piece` (a shape after the first) from joint `joint` of shape `target`, a
+    /// larger one (before it), or sets it free (`target` −1): it then keeps its drawn place.
+    /// Fails with InvalidEdit for the body, a target that is not larger, or an unknown joint.
+    Result<void> attachPiece(int piece, int target, int joint);
 
     // Skin
     /// Binds the skin again with these weight parameters (the method, the blend width).

@@ -56,6 +56,7 @@ struct DocumentState {
     Shared<geometry::InflationParams> inflation;
     Shared<rig::RigParams> rigParams;
     Shared<std::vector<rig::JointEdit>> jointEdits;
+    Shared<std::vector<rig::PieceEdit>> pieceEdits;
     Shared<geometry::Model> model;
     Shared<std::vector<rig::ShapeRig>> rigs;
     /// Changes whenever the skeleton stage ran: tells a skeleton change from a weights change.

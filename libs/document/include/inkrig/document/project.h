@@ -46,6 +46,7 @@ struct Project {
     geometry::InflationParams inflation;
     rig::RigParams rig;
     std::vector<rig::JointEdit> jointEdits;  ///< in the order they were made
+    std::vector<rig::PieceEdit> pieceEdits;  ///< where pieces hang, as the user chose
     std::vector<rig::Pose> poses;            ///< one per shape, or empty for the rest pose
     /// The key-framed clip of the first shape's joints; a clip with no tracks is no animation.
     anim::Clip animation;

@@ -13,8 +13,8 @@ namespace inkrig::document {
 /// key-framed tracks; version 1 had a pose per frame (read as a linear key per frame). Version 3
 /// adds the motion source (the retargeting's file, mapping and parameters). Version 4 adds the
 /// motion source's per-group views, whether the guessed joint limits hold and whether limbs
-/// are layered in depth, and symmetric skeletons (joints.symmetric; older files read as false,
-/// so their skeletons stay as they were).
+/// are layered in depth, symmetric skeletons (joints.symmetric; older files read as false, so
+/// their skeletons stay as they were) and where pieces hang ("pieces").
 constexpr int kProjectFormatVersion = 4;
 
 /// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "inkrig/geometry/build_model.h"
+#include "inkrig/rig/joint_edits.h"
 #include "inkrig/rig/pose.h"
 #include "inkrig/rig/skeleton.h"
 
@@ -25,8 +26,8 @@ struct PieceAttachment {
 
 /// A user's choice for a piece, kept by places on the sketch plane so that it applies again when
 /// the model is rebuilt (a new stroke renumbers shapes and joints): the piece whose outline holds
-/// `piece` (or is nearest it) is attached to the joint nearest `to` of a larger shape, or set
-/// free.
+/// `piece` (or is nearest it) is attached to the joint at `to` (the nearest) of the larger shape
+/// there, or set free.
 struct PieceEdit {
     Vec2 piece = Vec2::Zero();
     bool free = false;
@@ -34,16 +35,20 @@ struct PieceEdit {
     bool operator==(const PieceEdit&) const = default;
 };
 
+/// The shape whose outer outline holds `point`, else the one whose outline comes nearest it; -1
+/// for an empty model.
+int shapeAt(const geometry::Model& model, const Vec2& point);
+
 /// Each shape's attachment: the first shape (the largest, the body) and rigid nothing-shapes are
 /// free; every other piece hangs from the nearest bone of a larger shape (the closest approach
 /// between the piece's outline and the bones' points: a head drawn as a circle above the neck
 /// hangs from the neck, an eye from the head), by that bone's joint. Edits then apply in order;
 /// an edit whose piece is the first shape, or whose target is not a larger shape, is reported in
-/// `dropped` ("the body cannot hang from a piece") and skipped.
+/// `dropped` (its index and why) and skipped.
 std::vector<PieceAttachment> attachPieces(const geometry::Model& model,
                                           std::span<const ShapeRig> rigs,
                                           std::span<const PieceEdit> edits = {},
-                                          std::vector<std::string>* dropped = nullptr);
+                                          std::vector<DroppedJointEdit>* dropped = nullptr);
 
 /// Per shape, the rigid model-space motion it follows from what it hangs from: the identity for
 /// a free shape; for an attached piece, its joint's posed · rest⁻¹ on top of that joint's own

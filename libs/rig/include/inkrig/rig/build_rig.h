@@ -47,7 +47,7 @@ void bindSkin(const geometry::ShapeModel& shape, const WeightParams& params, Sha
 struct RigBuild {
     std::vector<ShapeRig> rigs;
     std::vector<DroppedJointEdit> dropped;  ///< in edit order
-    std::vector<std::string> droppedPieceEdits;  ///< piece edits that no longer apply, and why
+    std::vector<DroppedJointEdit> droppedPieceEdits;  ///< piece edits that no longer apply
 };
 
 /// One rig per shape of the model, in the model's order, pieces attached by default
