@@ -291,6 +291,23 @@ private slots:
         QCOMPARE(facts["animationFrames"].toInt(), 121);
     }
 
+    // A clip with no chain for a limb (a test file of three joints) retargets what it can and
+    // says, limb by limb, which stay at rest.
+    void retargetSaysWhichLimbsStayAtRest() {
+        const QString clip = write("three.bvh",
+                                   "HIERARCHY\nROOT Base\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition "
+                                   "Yposition Zposition Zrotation Xrotation Yrotation\n  JOINT End\n"
+                                   "  {\n    OFFSET 0 0 15\n    CHANNELS 3 Zrotation Xrotation "
+                                   "Yrotation\n    End Site\n    {\n      OFFSET 0 0 15\n    }\n  }\n"
+                                   "}\nMOTION\nFrames: 2\nFrame Time: 0.033\n"
+                                   "0 0 0 0 0 0 0 0 0\n0 0 0 0 10 0 0 5 0\n");
+        const Run run = inkrig({"retarget", sample("doll.json"), clip, "-o", m_dir.filePath("rest.glb")});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        for (int limb = 1; limb <= 5; ++limb)
+            QVERIFY2(run.err.contains(QString("limb_%1_joint_1: stays at rest").arg(limb)),
+                     qPrintable(run.err));
+    }
+
     void retargetRefusesBadInput_data() {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("words");

@@ -282,6 +282,10 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     // Root motion scale: leg lengths, else heights.
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
     plan.hipsJoint = findHipsJoint(clip, plan.chains);
+    for (const CharacterLimb& limb : limbs)
+        if (plan.joints[size_t(limb.joints.front())].start < 0)
+            plan.notes.push_back(skeleton.joints[size_t(limb.joints.front())].name +
+                                 ": stays at rest (the clip has no chain for this limb)");
     for (const CharacterLimb& limb : limbs) {
         RetargetPlan::LimbDepth depth;
         const JointPlan& first = plan.joints[size_t(limb.joints.front())];

@@ -61,7 +61,9 @@ struct RetargetTally {
     GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};
     /// How the automatic choice saw the clip (chooseSketchViews()), for the printout.
     SketchViewChoice viewChoice;
-    std::vector<std::string> notes;  ///< one line per skipped entry, saying why
+    /// One line per skipped entry, saying why, and one per limb left at rest because the
+    /// mapping gives it no chain of the clip.
+    std::vector<std::string> notes;
 };
 
 /// A retargeted clip and its tally.
