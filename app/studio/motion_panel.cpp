@@ -16,10 +16,8 @@
 #include <QVBoxLayout>
 
 #include "command_runner.h"
-#include "inkrig/anim/choose_sketch_views.h"
-#include "inkrig/anim/face_motion_forward.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
-#include "inkrig/anim/rebase_on_standing_frame.h"
+#include "inkrig/anim/performer_view.h"
 #include "inkrig/plugins/plugin_registry.h"
 
 namespace inkrig::studio {
@@ -69,9 +67,45 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     m_plane->setToolTip(tr("A drawn character is flat: in the sketch plane its bones never turn "
                            "towards the viewer"));
     form->addRow(tr("Motion"), m_plane);
+    // Each limb group's view, chosen automatically or by hand.
+    for (anim::LimbGroup group : anim::kLimbGroups) {
+        auto* box = new QComboBox;
+        box->setObjectName(QString("view-%1").arg(QString::fromStdString(std::string(anim::limbGroupName(group)))));
+        box->addItem(tr("Auto"));
+        box->addItem(tr("Front"));
+        box->addItem(tr("Side"));
+        box->setToolTip(tr("The view the drawing shows this group of limbs from"));
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(8);
+        form->addRow(group == anim::LimbGroup::Body   ? tr("Body seen from")
+                     : group == anim::LimbGroup::Arms ? tr("Arms seen from")
+                                                      : tr("Legs seen from"),
+                     box);
+        m_groupViews[size_t(group)] = box;
+        connect(box, &QComboBox::currentIndexChanged, this, [this, group](int index) {
+            if (m_rebuilding)
+                return;
+            m_mapping.views[group] = index == 1   ? anim::SketchView::Front
+                                     : index == 2 ? anim::SketchView::Side
+                                                  : anim::SketchView::Auto;
+            m_mappingEdited = true;
+            preparePreview();
+            emit previewChanged();
+        });
+    }
     m_moveRoot = new QCheckBox(tr("Move the root (scaled by leg length)"));
     m_moveRoot->setChecked(true);
     form->addRow(QString(), m_moveRoot);
+    m_layer = new QCheckBox(tr("Limbs pass the body"));
+    m_layer->setToolTip(tr("Limbs that cross the body in the drawing pass in front of or behind "
+                           "it, as the performer's do, instead of sinking into it"));
+    m_layer->setChecked(true);
+    form->addRow(QString(), m_layer);
+    m_respectLimits = new QCheckBox(tr("Hold guessed limits"));
+    m_respectLimits->setToolTip(tr("Hold the joint limits guessed from the drawing. Off: the "
+                                   "character follows the performer's range; limits set by hand "
+                                   "always hold"));
+    form->addRow(QString(), m_respectLimits);
     m_preview = new QCheckBox(tr("Show the clip beside the character"));
     m_preview->setChecked(true);
     form->addRow(QString(), m_preview);
@@ -130,29 +164,28 @@ Result<void> MotionPanel::loadMotion(const QString& path) {
 }
 
 void MotionPanel::preparePreview() {
-    m_previewClip.reset();
-    m_chains.reset();
+    m_view.reset();
     m_placement.reset();
-    if (!m_clip)
+    if (!m_clip || m_document.rigs().empty())
         return;
-    // The figure moves as the retargeting will see it: a clip resting lying down stands on
-    // its standing frame, and in the sketch plane it faces forward, from the chosen side.
-    std::optional<anim::MotionClip> standing = anim::rebaseOnStandingFrame(*m_clip);
-    anim::MotionClip upright = standing ? std::move(*standing) : *m_clip;
-    auto chains = anim::findMotionChains(upright);
-    if (!chains)
+    // The figure moves as the retargeting will see it: standing, facing forward, each group of
+    // limbs in its view.
+    auto view = anim::PerformerView::of(*m_clip, m_document.rigs().front().skeleton, m_mapping,
+                                        params());
+    if (!view)
         return;
-    const int choice = m_plane->currentIndex();
-    if (choice != 3) {
-        const bool side =
-            choice == 2 ||
-            (choice == 0 && anim::chooseSketchViews(upright, *chains).views[anim::LimbGroup::Legs] ==
-                                anim::SketchView::Side);
-        upright = anim::faceMotionForward(upright, *chains, side);
+    m_view = std::move(*view);
+    for (anim::LimbGroup group : anim::kLimbGroups) {
+        // "Auto" says what it chose.
+        QComboBox* box = m_groupViews[size_t(group)];
+        const QSignalBlocker blocker(box);
+        box->setItemText(0, tr("Auto (%1)").arg(viewText(m_view->choice().views[group])));
     }
-    m_chains = std::move(*chains);
-    m_previewClip = std::move(upright);
     placePreview();
+}
+
+QString MotionPanel::viewText(anim::SketchView view) {
+    return view == anim::SketchView::Side ? tr("side") : tr("front");
 }
 
 void MotionPanel::showClipInfo() {
@@ -176,6 +209,7 @@ void MotionPanel::resetMapping() {
             emit statusMessage(tr("No automatic mapping: %1")
                                    .arg(QString::fromStdString(mapping.error().message)));
     }
+    preparePreview();
     rebuildTable();
 }
 
@@ -214,6 +248,11 @@ void MotionPanel::adoptDocumentSource() {
                              : source.params.view == anim::SketchView::Side  ? 2
                                                                              : 0);
     m_moveRoot->setChecked(source.params.moveRoot);
+    {
+        const QSignalBlocker c(m_layer), d(m_respectLimits);
+        m_layer->setChecked(source.params.layerLimbs);
+        m_respectLimits->setChecked(source.params.respectGuessedLimits);
+    }
     preparePreview();
     rebuildTable();
     emit previewChanged();
@@ -237,6 +276,12 @@ void MotionPanel::documentChanged(document::Changes changes) {
 
 void MotionPanel::rebuildTable() {
     m_rebuilding = true;
+    for (anim::LimbGroup group : anim::kLimbGroups) {
+        const anim::SketchView view = m_mapping.views[group];
+        m_groupViews[size_t(group)]->setCurrentIndex(view == anim::SketchView::Front  ? 1
+                                                     : view == anim::SketchView::Side ? 2
+                                                                                      : 0);
+    }
     m_table->setRowCount(0);
     const auto& rigs = m_document.rigs();
     m_retarget->setEnabled(m_clip && !rigs.empty());
@@ -311,6 +356,19 @@ void MotionPanel::rebuildTable() {
     m_rebuilding = false;
 }
 
+anim::RetargetParams MotionPanel::params() const {
+    anim::RetargetParams params;
+    const int choice = m_plane->currentIndex();
+    params.plane = choice == 3 ? anim::RetargetPlane::Full3D : anim::RetargetPlane::Sketch;
+    params.view = choice == 1   ? anim::SketchView::Front
+                  : choice == 2 ? anim::SketchView::Side
+                                : anim::SketchView::Auto;
+    params.moveRoot = m_moveRoot->isChecked();
+    params.layerLimbs = m_layer->isChecked();
+    params.respectGuessedLimits = m_respectLimits->isChecked();
+    return params;
+}
+
 bool MotionPanel::retarget() {
     if (!m_clip) {
         emit statusMessage(tr("Import a motion first (File ▸ Import Motion)"));
@@ -319,12 +377,8 @@ bool MotionPanel::retarget() {
     document::MotionSource source;
     source.clipPath = m_path.toStdString();
     source.mapping = m_mapping;
+    source.params = params();
     const int choice = m_plane->currentIndex();
-    source.params.plane = choice == 3 ? anim::RetargetPlane::Full3D : anim::RetargetPlane::Sketch;
-    source.params.view = choice == 1   ? anim::SketchView::Front
-                         : choice == 2 ? anim::SketchView::Side
-                                       : anim::SketchView::Auto;
-    source.params.moveRoot = m_moveRoot->isChecked();
     std::optional<anim::RetargetTally> tally;
     const bool done = m_runner.run(tr("Retarget"), [&]() -> Result<void> {
         auto result = m_document.retargetMotion(*m_clip, std::move(source));
@@ -339,26 +393,28 @@ bool MotionPanel::retarget() {
                            .arg(tally->mappedJoints)
                            .arg(tally->unmappedJoints);
         if (choice != 3)
-            text += tally->views[anim::LimbGroup::Legs] == anim::SketchView::Side ? tr(", seen from the side")
-                                                          : tr(", seen from the front");
+            text += tr(" (body %1, arms %2, legs %3)")
+                        .arg(viewText(tally->views[anim::LimbGroup::Body]),
+                             viewText(tally->views[anim::LimbGroup::Arms]),
+                             viewText(tally->views[anim::LimbGroup::Legs]));
+        if (tally->layeredSamples > 0)
+            text += tr("; %1 limb-frames kept out of the body").arg(tally->layeredSamples);
         if (tally->clampedSamples > 0)
             text += tr("; %1 samples held at a joint's limits").arg(tally->clampedSamples);
         if (!tally->notes.empty())
-            text += tr("; skipped: %1").arg(QString::fromStdString(tally->notes.front()));
+            text += tr("; %1").arg(QString::fromStdString(tally->notes.front()));
         emit statusMessage(text);
     }
     return done;
 }
 
 bool MotionPanel::previewShown() const {
-    return m_previewClip && m_chains && m_preview->isChecked() &&
-           !m_document.model().shapes.empty();
+    return m_view && m_preview->isChecked() && !m_document.model().shapes.empty();
 }
 
 void MotionPanel::placePreview() {
     m_placement.reset();
-    if (!m_previewClip || !m_chains || m_previewClip->frameCount() == 0 ||
-        m_document.model().shapes.empty())
+    if (!m_view || m_view->frameCount() == 0 || m_document.model().shapes.empty())
         return;
     // The character's box in the sketch plane.
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
@@ -370,20 +426,17 @@ void MotionPanel::placePreview() {
             maxY = std::max(maxY, p.y());
         }
     Placement place;
-    place.toSketch = m_chains->toSketch;
+    const std::vector<geometry::Vec3> first = m_view->positions(0);
     double left = 1e300;
     place.lowest = 1e300;
-    for (const auto& p : anim::motionRestPositions(*m_previewClip)) {
-        const geometry::Vec3 s = place.toSketch * p;
-        place.lowest = std::min(place.lowest, s.y());
-        left = std::min(left, s.x());
+    for (const geometry::Vec3& p : first) {
+        place.lowest = std::min(place.lowest, p.y());
+        left = std::min(left, p.x());
     }
-    place.scale = m_chains->height > 0 ? (maxY - minY) / m_chains->height : 1.0;
-    place.hips = anim::findHipsJoint(*m_previewClip, *m_chains);
-    // Standing on the character's lowest point, a little to its right; moving as the clip's
-    // hips move from their first frame.
-    place.origin =
-        place.toSketch * anim::motionJointPositions(*m_previewClip, 0)[size_t(place.hips)];
+    place.scale = m_view->height() > 0 ? (maxY - minY) / m_view->height() : 1.0;
+    place.origin = first[size_t(m_view->hips())];
+    // Standing on the character's lowest point, a little to its right; travelling as the
+    // character's root does (by the retargeting's root scale), so that it stays beside it.
     place.anchor = geometry::Vec3(
         maxX + 0.15 * (maxX - minX) - place.scale * (left - place.origin.x()), minY, 0.0);
     m_placement = place;
@@ -393,22 +446,26 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
     if (!previewShown() || !m_placement)
         return {};
     const Placement& place = *m_placement;
-    const size_t frames = m_previewClip->frameCount();
+    const size_t frames = m_view->frameCount();
     const size_t frame = size_t(std::clamp<double>(
-        std::round(std::max(0.0, timeSeconds) * m_previewClip->framesPerSecond), 0.0,
+        std::round(std::max(0.0, timeSeconds) * m_view->framesPerSecond()), 0.0,
         double(frames - 1)));
-    const std::vector<geometry::Vec3> now = anim::motionJointPositions(*m_previewClip, frame);
+    const std::vector<geometry::Vec3> now = m_view->positions(frame);
+    const int hips = m_view->hips();
+    const geometry::Vec3 travel = m_view->rootScale() * (now[size_t(hips)] - place.origin);
     auto at = [&](const geometry::Vec3& p) {
-        const geometry::Vec3 s = place.toSketch * p;
-        return geometry::Vec3(place.anchor.x() + place.scale * (s.x() - place.origin.x()),
-                              place.anchor.y() + place.scale * (s.y() - place.lowest),
-                              place.scale * (s.z() - place.origin.z()));
+        const geometry::Vec3 pose = place.scale * (p - now[size_t(hips)]);
+        return geometry::Vec3(place.anchor.x() + travel.x() + pose.x(),
+                              place.anchor.y() + place.scale * (now[size_t(hips)].y() - place.lowest) +
+                                  pose.y(),
+                              pose.z());
     };
     std::vector<std::array<geometry::Vec3, 2>> bones;
     // The body from the hips down (a file's root joint on the ground below them is no bone).
-    for (size_t j = size_t(place.hips) + 1; j < m_previewClip->joints.size(); ++j)
-        if (m_previewClip->joints[j].parent >= place.hips)
-            bones.push_back({at(now[size_t(m_previewClip->joints[j].parent)]), at(now[j])});
+    const auto& joints = m_view->joints();
+    for (size_t j = size_t(hips) + 1; j < joints.size(); ++j)
+        if (joints[j].parent >= hips)
+            bones.push_back({at(now[size_t(joints[j].parent)]), at(now[j])});
     return bones;
 }
 

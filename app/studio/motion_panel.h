@@ -6,7 +6,7 @@
 
 #include <QWidget>
 
-#include "inkrig/anim/find_motion_chains.h"
+#include "inkrig/anim/performer_view.h"
 #include "inkrig/document/document.h"
 
 class QCheckBox;
@@ -27,7 +27,9 @@ class CommandRunner;
 /// character's joints onto it as a table the user can change (each joint follows a segment of
 /// the mocap skeleton, from one joint towards a later one, or stays at rest), the transfer's
 /// options and the Retarget button, which puts the result on the timeline as one undo step.
-/// The clip is previewed as a stick figure beside the character, at the timeline's time.
+/// The clip is previewed as a stick figure beside the character, at the timeline's time, as
+/// the retargeting sees it. Each group of limbs (body, arms, legs) has its view: automatic
+/// (the combo says which it chose) or chosen by hand, saved with the mapping.
 class MotionPanel : public QWidget {
     Q_OBJECT
 
@@ -70,22 +72,22 @@ private:
     void adoptDocumentSource();
     void preparePreview();
     void placePreview();
+    /// The retargeting's parameters as the panel's fields set them.
+    anim::RetargetParams params() const;
+    static QString viewText(anim::SketchView view);
 
     document::Document& m_document;
     CommandRunner& m_runner;
     const plugins::PluginRegistry& m_plugins;
     std::optional<anim::MotionClip> m_clip;
-    /// The clip as the retargeting will see it (standing, turned to the chosen view), shown
-    /// beside the character.
-    std::optional<anim::MotionClip> m_previewClip;
-    std::optional<anim::MotionChains> m_chains;
-    /// Where the figure stands beside the character: from the preview clip and the model's
-    /// box, so worked out when either changes, not at every frame of scrubbing.
+    /// The clip as the retargeting will see it (standing, facing forward, each group of limbs
+    /// in its view), shown beside the character.
+    std::optional<anim::PerformerView> m_view;
+    /// Where the figure stands beside the character: from the view and the model's box, so
+    /// worked out when either changes, not at every frame of scrubbing.
     struct Placement {
-        Eigen::Matrix3d toSketch;
         double scale = 1.0;
-        double lowest = 0.0;  ///< the rest pose's lowest point, sketch axes, file units
-        int hips = 0;
+        double lowest = 0.0;    ///< the first frame's lowest point, sketch axes, file units
         geometry::Vec3 origin;  ///< the hips at frame 0, sketch axes, file units
         geometry::Vec3 anchor;  ///< model space
     };
@@ -98,6 +100,9 @@ private:
     QLabel* m_info;
     QComboBox* m_plane;
     QCheckBox* m_moveRoot;
+    QCheckBox* m_layer;
+    QCheckBox* m_respectLimits;
+    std::array<QComboBox*, 3> m_groupViews{};
     QCheckBox* m_preview;
     QTableWidget* m_table;
     QPushButton* m_retarget;

@@ -102,6 +102,9 @@ PropertiesPanel::PropertiesPanel(document::Document& document, CommandRunner& ru
     m_pieceName = new QLabel;
     m_pieceParent = new QComboBox;
     m_pieceParent->setObjectName("pieceParent");
+    // Its items (joint names) must not widen the panel.
+    m_pieceParent->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_pieceParent->setMinimumContentsLength(8);
     m_pieceParent->setToolTip(tr("The joint this piece moves with, or Free: it stays where drawn"));
     pieceForm->addRow(tr("Piece"), m_pieceName);
     pieceForm->addRow(tr("Hangs from"), m_pieceParent);

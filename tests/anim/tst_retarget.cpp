@@ -609,7 +609,11 @@ private slots:
             const auto result = retargetMotion(zero, doll, broken);
             QVERIFY(result);
             QCOMPARE(result->tally.skippedEntries, size_t(4));
-            QCOMPARE(result->tally.notes.size(), size_t(4));
+            // One note per skipped entry, and one for the limb whose first joint lost its entry.
+            QCOMPARE(result->tally.notes.size(), size_t(5));
+            QVERIFY(std::ranges::any_of(result->tally.notes, [](const std::string& note) {
+                return note.find("stays at rest") != std::string::npos;
+            }));
             QCOMPARE(QString::fromStdString(result->clip.validate(doll.joints.size())),
                      QString());
         }

@@ -37,8 +37,10 @@ private slots:
         QVERIFY2(!baseline.isNull(), qPrintable(baselinePath));
         QCOMPARE(picture.size(), baseline.size());
 
-        // The mesh is there: the chest (above the root joint) is clay-coloured, not background.
-        const QColor middle = picture.pixelColor(picture.width() / 2, picture.height() * 42 / 100);
+        // The mesh is there: the chest (above the root joint) is clay-coloured, not background
+        // (beside the spine's line, which the skeleton overlay draws white).
+        const QColor middle =
+            picture.pixelColor(picture.width() / 2 + 14, picture.height() * 42 / 100);
         QVERIFY2(middle.red() > middle.blue() + 20, qPrintable(middle.name()));
 
         qint64 total = 0;

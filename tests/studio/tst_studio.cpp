@@ -113,10 +113,11 @@ private slots:
         QVERIFY2(doc().rigs()[0].skeleton.joints.size() >= 6,
                  qPrintable(QString::number(doc().rigs()[0].skeleton.joints.size())));
         QCOMPARE(doc().undoStack().undoText(), QString("Add Stroke"));
-        // The stroke is where it was drawn: its first point maps back to the first pixel.
+        // The stroke is where it was drawn: its first point maps back to the first pixel (the
+        // mouse is at whole pixels).
         const QPointF first = view().toScreen(geometry::Vec3(
             doc().strokes()[0].outline.points[0].x(), doc().strokes()[0].outline.points[0].y(), 0));
-        QVERIFY((first - starPath(view()).front()).manhattanLength() < 1.0);
+        QVERIFY((first - QPointF(starPath(view()).front().toPoint())).manhattanLength() < 1.0);
     }
 
     void strokeClosesWhenItsEndComesNearItsStart() {

@@ -24,6 +24,15 @@ Quaterniond turnBetween(const Vector3d& a, const Vector3d& b, bool planar) {
     return Quaterniond::FromTwoVectors(a, b);
 }
 
+bool isDescendant(const std::vector<int>& parents, int joint, int ancestor) {
+    for (int j = parents[size_t(joint)]; j >= 0; j = parents[size_t(j)])
+        if (j == ancestor)
+            return true;
+    return false;
+}
+
+}  // namespace
+
 // The group of the chain a mocap joint is in; fingers and toes go with their arm or leg.
 LimbGroup limbGroupOf(const MotionChains& chains, const std::vector<int>& parents, int joint) {
     for (int depth = 0; joint >= 0 && depth < 64; ++depth) {
@@ -49,15 +58,6 @@ LimbGroup limbGroupOf(const MotionChains& chains, const std::vector<int>& parent
     }
     return LimbGroup::Body;
 }
-
-bool isDescendant(const std::vector<int>& parents, int joint, int ancestor) {
-    for (int j = parents[size_t(joint)]; j >= 0; j = parents[size_t(j)])
-        if (j == ancestor)
-            return true;
-    return false;
-}
-
-}  // namespace
 
 void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t frame,
                      std::vector<Quaterniond>& rotations, std::vector<Vector3d>& positions) {

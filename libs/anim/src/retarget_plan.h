@@ -118,6 +118,9 @@ void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size
 Eigen::Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
                                  const std::vector<Eigen::Vector3d>& positions, double* full);
 
+// The group of the chain a mocap joint is in; fingers and toes go with their arm or leg.
+LimbGroup limbGroupOf(const MotionChains& chains, const std::vector<int>& parents, int joint);
+
 // The mocap root's world rotation, as a turn of the character root (the body's view, flattened
 // to a turn about z as planned).
 Eigen::Quaterniond rootTurn(const RetargetPlan& plan, const Eigen::Quaterniond& hipsWorld,
