@@ -62,6 +62,7 @@ Result<QImage> renderFilmstrip(MainWindow& window, const FilmstripParams& params
     view.camera().yaw = params.yawDegrees * M_PI / 180.0;
     view.camera().pitch = params.pitchDegrees * M_PI / 180.0;
     view.frameAll();
+    view.camera().zoom(1.0);  // a little closer: frameAll() leaves room for the whole sphere
     view.setFollow(true);
 
     const QSize tile = view.size();
