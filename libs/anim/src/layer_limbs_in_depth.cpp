@@ -76,17 +76,18 @@ Model modelOf(const rig::Skeleton& skeleton, bool keepHinges) {
     // Limbs, and for every joint the limb and chain joint it hangs from (branches off a limb,
     // like fingers off a hand, go with it).
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
-    std::vector<int> limbOf(n, -1), chainIndex(n, 0);
-    for (size_t l = 0; l < limbs.size(); ++l)
-        for (size_t k = 0; k < limbs[l].joints.size(); ++k) {
-            limbOf[size_t(limbs[l].joints[k])] = int(l);
-            chainIndex[size_t(limbs[l].joints[k])] = int(k);
-        }
+    std::vector<std::vector<int>> chains;
+    for (const CharacterLimb& limb : limbs)
+        chains.push_back(limb.joints);
+    const std::vector<int> limbOf = rig::limbOfJoints(skeleton, chains);
+    std::vector<int> chainIndex(n, 0);
+    for (const CharacterLimb& limb : limbs)
+        for (size_t k = 0; k < limb.joints.size(); ++k)
+            chainIndex[size_t(limb.joints[k])] = int(k);
     for (size_t j = 1; j < n; ++j)
-        if (limbOf[j] < 0 && m.parents[j] > 0) {
-            limbOf[j] = limbOf[size_t(m.parents[j])];
+        if (limbOf[j] >= 0 && chainIndex[j] == 0 && m.parents[j] > 0 &&
+            limbOf[size_t(m.parents[j])] == limbOf[j])
             chainIndex[j] = chainIndex[size_t(m.parents[j])];
-        }
     m.limbs.resize(limbs.size());
     const std::vector<Vector3d> ends = rig::restBoneEnds(skeleton);
     for (size_t l = 0; l < limbs.size(); ++l) {
@@ -109,12 +110,7 @@ Model modelOf(const rig::Skeleton& skeleton, bool keepHinges) {
         limb.tipLocal = m.restWorld[size_t(last)].conjugate() *
                         (limbs[l].tip - skeleton.joints[size_t(last)].position);
     }
-    // Each joint's radius: its bone's at the joint.
-    std::vector<double> jointRadius(n, 0.0);
-    for (const rig::Bone& bone : skeleton.bones)
-        if (!bone.frames.empty())
-            jointRadius[size_t(bone.joint)] =
-                std::max(jointRadius[size_t(bone.joint)], bone.frames.front().radius);
+    const std::vector<double> jointRadius = rig::jointRadii(skeleton);
     for (const rig::Bone& bone : skeleton.bones) {
         const size_t j = size_t(bone.joint);
         if (limbOf[j] < 0)

@@ -106,27 +106,16 @@ const MappedJoint* MotionMapping::find(std::string_view joint) const {
 }
 
 std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
-    const size_t n = skeleton.joints.size();
-    std::vector<int> firstChild(n, -1);
-    for (size_t j = 1; j < n; ++j) {
-        const int p = skeleton.joints[j].parent;
-        if (p >= 0 && firstChild[size_t(p)] < 0)
-            firstChild[size_t(p)] = int(j);
-    }
     // Each joint's longest bone (the one that carries its x axis) ends here.
     const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
-    std::vector<double> longest(n, 0.0);
+    std::vector<double> longest(skeleton.joints.size(), 0.0);
     for (const rig::Bone& bone : skeleton.bones)
-        if (bone.joint >= 0 && size_t(bone.joint) < n)
+        if (bone.joint >= 0 && size_t(bone.joint) < longest.size())
             longest[size_t(bone.joint)] = std::max(longest[size_t(bone.joint)], bone.length);
-
     std::vector<CharacterLimb> limbs;
-    for (size_t j = 1; j < n; ++j) {
-        if (skeleton.joints[j].parent != 0)
-            continue;
+    for (std::vector<int>& chain : rig::limbChains(skeleton)) {
         CharacterLimb limb;
-        for (int k = int(j); k >= 0; k = firstChild[size_t(k)])
-            limb.joints.push_back(k);
+        limb.joints = std::move(chain);
         std::vector<double> arc{0.0};
         for (size_t i = 0; i + 1 < limb.joints.size(); ++i)
             arc.push_back(arc.back() + (skeleton.joints[size_t(limb.joints[i + 1])].position -
@@ -137,7 +126,7 @@ std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
         limb.length = arc.back() + longest[size_t(last)];
         for (double a : arc)
             limb.starts.push_back(limb.length > 0.0 ? a / limb.length : 0.0);
-        const rig::Vec3 chord = limb.tip - skeleton.joints[j].position;
+        const rig::Vec3 chord = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
         limb.directionDegrees = std::atan2(chord.y(), chord.x()) * 180.0 / std::numbers::pi;
         limbs.push_back(std::move(limb));
     }

@@ -176,18 +176,11 @@ Result<Interpenetration> measureInterpenetration(const geometry::Surface& surfac
     // The limb of each joint, and each joint's radius (its bone's at the joint).
     const size_t joints = skeleton.joints.size();
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
-    std::vector<int> part(joints, -1);
-    for (size_t l = 0; l < limbs.size(); ++l)
-        for (int j : limbs[l].joints)
-            part[size_t(j)] = int(l);
-    for (size_t j = 1; j < joints; ++j)
-        if (part[j] < 0 && skeleton.joints[j].parent > 0)
-            part[j] = part[size_t(skeleton.joints[j].parent)];
-    std::vector<double> jointRadius(joints, 0.0);
-    for (const rig::Bone& bone : skeleton.bones)
-        if (!bone.frames.empty())
-            jointRadius[size_t(bone.joint)] =
-                std::max(jointRadius[size_t(bone.joint)], bone.frames.front().radius);
+    std::vector<std::vector<int>> chains;
+    for (const CharacterLimb& limb : limbs)
+        chains.push_back(limb.joints);
+    const std::vector<int> part = rig::limbOfJoints(skeleton, chains);
+    const std::vector<double> jointRadius = rig::jointRadii(skeleton);
 
     std::vector<int> counted, countedLimb;
     for (size_t v = 0; v < surface.positions.size(); ++v) {

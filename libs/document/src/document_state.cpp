@@ -74,36 +74,30 @@ Result<void> runSurface(DocumentState& state) {
     return {};
 }
 
-Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit>* dropped,
-                         std::vector<rig::DroppedJointEdit>* pieceDropped = nullptr) {
+// The edits without those the rig build dropped (by index).
+template <class Edit>
+void dropEdits(Shared<std::vector<Edit>>& edits, const std::vector<rig::DroppedJointEdit>& gone) {
+    if (gone.empty())
+        return;
+    std::set<int> indices;
+    for (const auto& edit : gone)
+        indices.insert(edit.edit);
+    std::vector<Edit> kept;
+    for (int e = 0; e < static_cast<int>(edits->size()); ++e)
+        if (!indices.contains(e))
+            kept.push_back((*edits)[e]);
+    edits = std::make_shared<const std::vector<Edit>>(std::move(kept));
+}
+
+Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit>* dropped) {
     auto build = rig::buildRig(*state.model, *state.rigParams, *state.jointEdits, *state.pieceEdits);
     if (!build)
         return std::unexpected(build.error());
-    if (!build->dropped.empty()) {
-        std::set<int> gone;
-        for (const auto& edit : build->dropped)
-            gone.insert(edit.edit);
-        std::vector<rig::JointEdit> kept;
-        for (int e = 0; e < static_cast<int>(state.jointEdits->size()); ++e)
-            if (!gone.contains(e))
-                kept.push_back((*state.jointEdits)[e]);
-        state.jointEdits = std::make_shared<const std::vector<rig::JointEdit>>(std::move(kept));
-        if (dropped)
-            dropped->insert(dropped->end(), build->dropped.begin(), build->dropped.end());
-    }
-    if (!build->droppedPieceEdits.empty()) {
-        std::set<int> gone;
-        for (const auto& edit : build->droppedPieceEdits)
-            gone.insert(edit.edit);
-        std::vector<rig::PieceEdit> kept;
-        for (int e = 0; e < static_cast<int>(state.pieceEdits->size()); ++e)
-            if (!gone.contains(e))
-                kept.push_back((*state.pieceEdits)[e]);
-        state.pieceEdits = std::make_shared<const std::vector<rig::PieceEdit>>(std::move(kept));
-        if (pieceDropped)
-            pieceDropped->insert(pieceDropped->end(), build->droppedPieceEdits.begin(),
-                                 build->droppedPieceEdits.end());
-    }
+    dropEdits(state.jointEdits, build->dropped);
+    if (dropped)
+        dropped->insert(dropped->end(), build->dropped.begin(), build->dropped.end());
+    // Piece edits that no longer apply go too; stateOfProject() counts them.
+    dropEdits(state.pieceEdits, build->droppedPieceEdits);
     const auto match = matchJoints(*state.model, *state.rigs, build->rigs);
     std::vector<rig::Pose> poses;
     for (size_t s = 0; s < build->rigs.size(); ++s)

@@ -223,6 +223,46 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
     return skeleton;
 }
 
+std::vector<std::vector<int>> limbChains(const Skeleton& skeleton) {
+    const size_t n = skeleton.joints.size();
+    std::vector<int> firstChild(n, -1);
+    for (size_t j = 1; j < n; ++j) {
+        const int p = skeleton.joints[j].parent;
+        if (p >= 0 && firstChild[size_t(p)] < 0)
+            firstChild[size_t(p)] = int(j);
+    }
+    std::vector<std::vector<int>> limbs;
+    for (size_t j = 1; j < n; ++j) {
+        if (skeleton.joints[j].parent != 0)
+            continue;
+        std::vector<int> chain;
+        for (int k = int(j); k >= 0; k = firstChild[size_t(k)])
+            chain.push_back(k);
+        limbs.push_back(std::move(chain));
+    }
+    return limbs;
+}
+
+std::vector<int> limbOfJoints(const Skeleton& skeleton, const std::vector<std::vector<int>>& limbs) {
+    std::vector<int> limb(skeleton.joints.size(), -1);
+    for (size_t l = 0; l < limbs.size(); ++l)
+        for (int j : limbs[l])
+            limb[size_t(j)] = int(l);
+    // Parents come first: a branch takes its parent's limb.
+    for (size_t j = 1; j < limb.size(); ++j)
+        if (limb[j] < 0 && skeleton.joints[j].parent > 0)
+            limb[j] = limb[size_t(skeleton.joints[j].parent)];
+    return limb;
+}
+
+std::vector<double> jointRadii(const Skeleton& skeleton) {
+    std::vector<double> radius(skeleton.joints.size(), 0.0);
+    for (const Bone& bone : skeleton.bones)
+        if (!bone.frames.empty() && bone.joint >= 0 && size_t(bone.joint) < radius.size())
+            radius[size_t(bone.joint)] = std::max(radius[size_t(bone.joint)], bone.frames.front().radius);
+    return radius;
+}
+
 std::vector<Vec3> restBoneEnds(const Skeleton& skeleton) {
     std::vector<Vec3> ends(skeleton.joints.size());
     std::vector<double> longest(skeleton.joints.size(), -1.0);

@@ -69,23 +69,11 @@ struct Limb {
 };
 
 std::vector<Limb> limbsOf(const Skeleton& skeleton) {
-    const size_t n = skeleton.joints.size();
-    std::vector<int> firstChild(n, -1);
-    for (size_t j = 1; j < n; ++j) {
-        const int p = skeleton.joints[j].parent;
-        if (p >= 0 && firstChild[size_t(p)] < 0)
-            firstChild[size_t(p)] = int(j);
-    }
     const std::vector<Vec3> ends = restBoneEnds(skeleton);
     std::vector<Limb> limbs;
-    for (size_t j = 1; j < n; ++j) {
-        if (skeleton.joints[j].parent != 0)
-            continue;
-        Limb limb;
-        for (int k = int(j); k >= 0; k = firstChild[size_t(k)])
-            limb.joints.push_back(k);
-        limb.tip = ends[size_t(limb.joints.back())].head<2>();
-        limbs.push_back(std::move(limb));
+    for (std::vector<int>& chain : limbChains(skeleton)) {
+        const Vec2 tip = ends[size_t(chain.back())].head<2>();
+        limbs.push_back({std::move(chain), tip});
     }
     return limbs;
 }

@@ -116,6 +116,18 @@ struct Skeleton {
     std::string validate() const;
 };
 
+/// The limbs of a skeleton, in joint order: from each child of the root along first children
+/// (the joint names' rule: limb_k_joint_j are limb k's joints).
+std::vector<std::vector<int>> limbChains(const Skeleton& skeleton);
+
+/// Per joint, the index into `limbs` (limbChains()) of the limb it belongs to: its chain's, or
+/// for a joint branching off a limb (a finger off a hand), that limb's; -1 for the root.
+std::vector<int> limbOfJoints(const Skeleton& skeleton, const std::vector<std::vector<int>>& limbs);
+
+/// Per joint, the part's half-width at it: the largest BoneFrame::radius of its bones' first
+/// frames (0 for a joint without bones).
+std::vector<double> jointRadii(const Skeleton& skeleton);
+
 /// #J points, model space, at rest: where each joint's longest bone ends (the bone its x axis
 /// follows: the next joint along a limb, or the tip of a part). A joint without bones gives its
 /// own position.
