@@ -51,6 +51,10 @@ Result<QImage> renderFilmstrip(MainWindow& window, const FilmstripParams& params
     window.adjustSize();
     const bool skeleton = view.skeletonVisible();
     view.setSkeletonVisible(false);
+    // The drawing's outlines stay where they were drawn while the character walks off them:
+    // a pose tool shows the model alone.
+    const Tool tool = view.tool();
+    view.setTool(Tool::Pose);
     settle(100);
 
     TimelineWidget& timeline = window.timeline();
@@ -90,6 +94,7 @@ Result<QImage> renderFilmstrip(MainWindow& window, const FilmstripParams& params
     painter.end();
     view.setFollow(follow);
     view.setSkeletonVisible(skeleton);
+    view.setTool(tool);
     view.setMinimumSize(0, 0);
     view.setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
     return strip;

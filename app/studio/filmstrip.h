@@ -22,7 +22,7 @@ struct FilmstripParams {
 /// The open document's animation as a strip of pictures side by side, to judge a motion at a
 /// glance: each tile is the 3D view at one time, following the character (View ▸ Follow),
 /// with the motion clip's stick figure beside it when the project has a motion source, and
-/// the time written under it (the skeleton's joints are not drawn). The window shows only its
+/// the time written under it (the skeleton's joints and the drawing's outlines are not drawn). The window shows only its
 /// view meanwhile. Fails with
 /// InvalidParameter when `params` are out of range, and EmptyInput when there is no 3D picture
 /// (no display) or nothing to show.

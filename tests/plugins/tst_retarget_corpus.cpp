@@ -110,6 +110,89 @@ private slots:
         totals.worstInside = std::max(totals.worstInside, inside->worst);
     }
 
+    // Every skeleton family's limbs start at the upper arm and the thigh, past a collarbone
+    // (CMU LeftCollar in the jumping jacks, mocapbank and boxing; Mixamo-style LeftShoulder in
+    // FAIR, Rokoko and CMU 01_01; Bandai Shoulder_L) or a hip offset (CMU LHipJoint).
+    void limbsStartAtTheUpperArmAndTheThigh_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QStringList>("starts");  // left arm, right arm, left leg, right leg
+        const QStringList cmu = {"LeftShoulder", "RightShoulder", "LeftHip", "RightHip"};
+        const QStringList mixamo = {"LeftArm", "RightArm", "LeftUpLeg", "RightUpLeg"};
+        const QStringList bandai = {"UpperArm_L", "UpperArm_R", "UpperLeg_L", "UpperLeg_R"};
+        QTest::newRow("CMU") << "ad_cmu1_jumping_jacks.bvh" << cmu;
+        QTest::newRow("CMU 01_01") << "assimp_01_01.bvh" << mixamo;
+        QTest::newRow("FAIR dab") << "ad_fair1_dab.bvh" << mixamo;
+        QTest::newRow("FAIR jumping") << "ad_fair1_jumping.bvh" << mixamo;
+        QTest::newRow("Rokoko") << "ad_rokoko_jesse_dance.bvh" << mixamo;
+        QTest::newRow("Bandai kick") << "bandai1_kick_normal_001.bvh" << bandai;
+        QTest::newRow("Bandai run") << "bandai1_run_old_001.bvh" << bandai;
+        QTest::newRow("Bandai walk") << "bandai2_walk_elderly_002.bvh" << bandai;
+        QTest::newRow("mocapbank") << "bvhanim_test_mocapbank.bvh" << cmu;
+        QTest::newRow("boxing") << "assimp_Boxing_Toes.bvh" << cmu;
+        QTest::newRow("MATLAB") << "matlab_louise.bvh" << cmu;
+    }
+    void limbsStartAtTheUpperArmAndTheThigh() {
+        QFETCH(QString, file);
+        QFETCH(QStringList, starts);
+        const auto imported =
+            bvh::readBvhFile((QString(INKRIG_SHARED_DATA_DIR) + "/bvh/" + file).toStdString());
+        QVERIFY2(imported, imported ? "" : imported.error().message.c_str());
+        const anim::MotionClip& clip = imported->clip;
+        const auto chains = anim::findMotionChains(clip);
+        QVERIFY(chains);
+        const anim::ChainKind kinds[] = {anim::ChainKind::LeftArm, anim::ChainKind::RightArm,
+                                         anim::ChainKind::LeftLeg, anim::ChainKind::RightLeg};
+        for (int i = 0; i < 4; ++i) {
+            const anim::MotionChain* chain = chains->find(kinds[i]);
+            QVERIFY2(chain, qPrintable(starts[i]));
+            QVERIFY(chain->limbStart < chain->joints.size());
+            const std::string& name = clip.joints[size_t(chain->joints[chain->limbStart])].name;
+            QCOMPARE(QString::fromStdString(name), starts[i]);
+        }
+        // And the automatic mapping aims the doll's upper arms and thighs from there.
+        const test::Rigged& doll = character("doll.json");
+        const auto mapping = anim::mapMotionToSkeleton(clip, doll.rigs[0].skeleton);
+        QVERIFY(mapping);
+        QStringList followed;
+        for (const anim::MappedJoint& entry : mapping->joints)
+            followed << QString::fromStdString(entry.motionJoint);
+        for (const QString& start : starts)
+            QVERIFY2(followed.contains(start), qPrintable(followed.join(", ")));
+    }
+
+    // The clips that travel show the legs from the side, the arms from the front; the ones on
+    // the spot (jumping jacks, a wave, a dab) show everything from the front.
+    void travellingClipsShowTheLegsFromTheSide_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<bool>("travels");
+        QTest::newRow("Bandai run") << "bandai1_run_old_001.bvh" << true;
+        QTest::newRow("Bandai walk") << "bandai2_walk_elderly_002.bvh" << true;
+        QTest::newRow("CMU 01_01") << "assimp_01_01.bvh" << true;
+        QTest::newRow("jumping jacks") << "ad_cmu1_jumping_jacks.bvh" << false;
+        QTest::newRow("wave") << "bandai2_wave-left-hand_active_011.bvh" << false;
+        QTest::newRow("dab") << "ad_fair1_dab.bvh" << false;
+    }
+    void travellingClipsShowTheLegsFromTheSide() {
+        QFETCH(QString, file);
+        QFETCH(bool, travels);
+        const auto imported =
+            bvh::readBvhFile((QString(INKRIG_SHARED_DATA_DIR) + "/bvh/" + file).toStdString());
+        QVERIFY(imported);
+        const test::Rigged& doll = character("doll.json");
+        const rig::Skeleton& skeleton = doll.rigs[0].skeleton;
+        const auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
+        QVERIFY(mapping);
+        const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
+        QVERIFY(result);
+        const anim::SketchView legs = travels ? anim::SketchView::Side : anim::SketchView::Front;
+        QCOMPARE(result->tally.views[anim::LimbGroup::Legs], legs);
+        QCOMPARE(result->tally.views[anim::LimbGroup::Body], legs);
+        QCOMPARE(result->tally.views[anim::LimbGroup::Arms], anim::SketchView::Front);
+        if (travels)  // a leg length at least, and the root stays with the character
+            QVERIFY2(result->tally.viewChoice.travelLegLengths >= 1.0,
+                     qPrintable(QString::number(result->tally.viewChoice.travelLegLengths)));
+    }
+
     // Without layering, the same limbs sink into the body: the measure sees it.
     void layeringKeepsLimbsOutOfTheBody() {
         const auto imported = bvh::readBvhFile(

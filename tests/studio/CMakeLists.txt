@@ -3,5 +3,5 @@ inkrig_add_test(studio ui SOURCES tst_studio.cpp LIBS inkrig_studio inkrig::test
 # The rendering test needs an X display.
 inkrig_add_test(studio screenshot SOURCES tst_screenshot.cpp LIBS Qt6::Gui XVFB)
 target_compile_definitions(tst_studio_screenshot PRIVATE
-  INKRIG_STUDIO_PATH="$<TARGET_FILE:inkrig-studio>")
-add_dependencies(tst_studio_screenshot inkrig-studio)
+  INKRIG_STUDIO_PATH="$<TARGET_FILE:inkrig-studio>" INKRIG_CLI_PATH="$<TARGET_FILE:inkrig>")
+add_dependencies(tst_studio_screenshot inkrig-studio inkrig)

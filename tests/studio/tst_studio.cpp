@@ -658,6 +658,40 @@ private slots:
         QVERIFY(doc().animation().rotations.empty() || doc().animation().rotations[1].empty());
     }
 
+    // View > Follow the Character: while the walk travels, the camera's target moves with the
+    // root; off, the camera stays where it was.
+    void followMovesTheViewWithTheCharacter() {
+        QVERIFY(window().openFile(sample("doll")));
+        QVERIFY(window().importMotion(QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh"));
+        QVERIFY(window().motionPanel().retarget());
+        QAction* follow = nullptr;
+        for (QAction* action : window().findChildren<QAction*>())
+            if (action->text() == "F&ollow the Character")
+                follow = action;
+        QVERIFY(follow);
+        QVERIFY(follow->isCheckable());
+        auto& keys = window().timeline().keys();
+        const double end = doc().animation().length;
+        for (const bool on : {false, true}) {
+            follow->setChecked(on);
+            QCOMPARE(view().following(), on);
+            keys.setCurrentTime(0.0);
+            const Eigen::Vector3d target = view().camera().target;
+            const geometry::Vec3 root = view().posedJointPositions(0)[0];
+            keys.setCurrentTime(end);
+            const geometry::Vec3 travelled = view().posedJointPositions(0)[0] - root;
+            const Eigen::Vector3d moved = view().camera().target - target;
+            qInfo("follow %s: the root travels %.1f, the camera's target %.1f", on ? "on" : "off",
+                  travelled.norm(), moved.norm());
+            QVERIFY2(travelled.norm() > 20.0, "the walk does not travel");
+            if (on)
+                QVERIFY((moved - travelled).norm() < 1e-6 * travelled.norm() + 1e-9);
+            else
+                QCOMPARE(moved.norm(), 0.0);
+        }
+        follow->setChecked(false);
+    }
+
     void droppingAMotionFileImportsItAndKeepsTheDrawing() {
         QVERIFY(window().openFile(sample("doll")));
         const QByteArray before = test::fingerprint(doc().state());
