@@ -245,9 +245,9 @@ int runRetargetCommand(const QStringList& arguments) {
                         100.0 * inside->mean, measure.frameStride);
             const auto limbs = anim::findCharacterLimbs(skeleton);
             for (size_t l = 0; l < limbs.size() && l < inside->limbWorst.size(); ++l)
-                std::printf("  %-16s %.2f%% at worst\n",
+                std::printf("  %-16s %.2f%% at worst (t = %.2f s)\n",
                             skeleton.joints[size_t(limbs[l].joints.front())].name.c_str(),
-                            100.0 * inside->limbWorst[l]);
+                            100.0 * inside->limbWorst[l], inside->limbWorstTime[l]);
         }
     }
     std::printf("time             %.1f ms (input to keys)\n", milliseconds);

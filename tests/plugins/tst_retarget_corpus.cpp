@@ -215,6 +215,17 @@ private slots:
                                                               doll.rigs[0], result->clip, measure);
             QVERIFY(inside);
             worst[layered] = inside->worst;
+            // Each limb's worst frame is one that was measured; a frame's share is a mean of its
+            // limbs' shares, so the worst limb is at least as bad as the worst frame.
+            QCOMPARE(inside->limbWorstTime.size(), inside->limbWorst.size());
+            double worstLimb = 0.0;
+            for (size_t l = 0; l < inside->limbWorst.size(); ++l) {
+                worstLimb = std::max(worstLimb, inside->limbWorst[l]);
+                if (inside->limbWorst[l] > 0.0)
+                    QVERIFY(std::find(inside->times.begin(), inside->times.end(),
+                                      inside->limbWorstTime[l]) != inside->times.end());
+            }
+            QVERIFY(worstLimb >= inside->worst);
         }
         qInfo("bandai2 walk onto the doll, worst frame: %.1f%% of the limbs inside the body "
               "without layering, %.1f%% with it",

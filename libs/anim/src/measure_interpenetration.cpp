@@ -202,6 +202,7 @@ Result<Interpenetration> measureInterpenetration(const geometry::Surface& surfac
     Interpenetration result;
     result.limbVertices = counted.size();
     result.limbWorst.assign(limbs.size(), 0.0);
+    result.limbWorstTime.assign(limbs.size(), 0.0);
     std::vector<size_t> limbCounted(limbs.size(), 0), limbInside(limbs.size(), 0);
     for (int l : countedLimb)
         ++limbCounted[size_t(l)];
@@ -230,9 +231,11 @@ Result<Interpenetration> measureInterpenetration(const geometry::Surface& surfac
                 ++limbInside[size_t(countedLimb[k])];
             }
         for (size_t l = 0; l < limbs.size(); ++l)
-            if (limbCounted[l] > 0)
-                result.limbWorst[l] =
-                    std::max(result.limbWorst[l], double(limbInside[l]) / double(limbCounted[l]));
+            if (limbCounted[l] > 0 &&
+                double(limbInside[l]) / double(limbCounted[l]) > result.limbWorst[l]) {
+                result.limbWorst[l] = double(limbInside[l]) / double(limbCounted[l]);
+                result.limbWorstTime[l] = time;
+            }
         const double share = counted.empty() ? 0.0 : double(inside) / double(counted.size());
         result.times.push_back(time);
         result.inside.push_back(share);

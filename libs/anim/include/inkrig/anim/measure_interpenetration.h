@@ -32,6 +32,7 @@ struct Interpenetration {
     /// Per limb (findCharacterLimbs() order): the largest share of its own counted vertices
     /// inside, over the frames.
     std::vector<double> limbWorst;
+    std::vector<double> limbWorstTime;  ///< per limb: when it is (seconds; 0 if never inside)
 };
 
 /// Skins the surface frame by frame with the clip (linear blend skinning, as exported) and
