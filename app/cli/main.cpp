@@ -1,7 +1,9 @@
 // inkrig: the command-line tool for batch work.
 #include <cstdio>
 #include <exception>
+#include <new>
 
+#include <QFileInfo>
 #include <QGuiApplication>
 
 #include "cli_common.h"
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     inkrig::ensureRuntimeDirectory();
+    QString command;
+    QStringList inputs;
     try {
         QGuiApplication app(argc, argv);
         QStringList arguments = app.arguments().mid(1);
@@ -47,7 +51,10 @@ int main(int argc, char** argv) {
             printUsage(stderr);
             return inkrig::cli::kExitBadInput;
         }
-        const QString command = arguments.takeFirst();
+        command = arguments.takeFirst();
+        for (const QString& argument : arguments)
+            if (!argument.startsWith('-') && QFileInfo::exists(argument))
+                inputs << argument;
         if (command == "mesh")
             return inkrig::cli::runMeshCommand(arguments);
         if (command == "rig")
@@ -66,6 +73,13 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr, "inkrig: unknown command '%s'\n\n", qPrintable(command));
         printUsage(stderr);
+        return inkrig::cli::kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        // What the input asked for does not fit in memory: the input's fault, not ours, and
+        // nothing was written (every writer replaces its file only once it is complete).
+        std::fprintf(stderr, "inkrig %s: too large: %s needs more memory than there is\n",
+                     qPrintable(command),
+                     inputs.isEmpty() ? "the work" : qPrintable(inputs.join(", ")));
         return inkrig::cli::kExitBadInput;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "inkrig: internal error: %s\n", e.what());

@@ -44,7 +44,7 @@ struct Summary {
             }
         jointEdits = doc.jointEdits().size();
         const bool animated = !doc.animation().rotations.empty();
-        frames = animated ? bakedAnimation(doc.state()).frames.size() : 0;
+        frames = animated ? doc.animation().frameCount() : 0;
         duration = animated ? doc.animation().length : 0.0;
         framesPerSecond = animated ? doc.animation().framesPerSecond : 0.0;
     }

@@ -120,6 +120,24 @@ private slots:
         QVERIFY(planted > int(clip.frameCount()) / 3);
     }
 
+    // A motion clip's numbers stay where every later sum stays finite: offsets and
+    // translations within ±10^7, 1–1000 frames a second.
+    void motionClipsKeepTheirBounds() {
+        const MotionClip walk = makeProceduralMotion({});
+        MotionClip clip = walk;
+        clip.joints[1].offset.x() = 1e200;
+        QVERIFY(QString::fromStdString(clip.validate()).contains("beyond 10^7"));
+        clip = walk;
+        clip.translations[0].y() = 1.1e7;
+        QVERIFY(QString::fromStdString(clip.validate()).contains("beyond 10^7"));
+        clip.translations[0].y() = 9.9e6;
+        QCOMPARE(QString::fromStdString(clip.validate()), QString());
+        for (const double fps : {0.0, 0.5, 1e-300, 1e308}) {
+            clip.framesPerSecond = fps;
+            QVERIFY(QString::fromStdString(clip.validate()).contains("frame rate"));
+        }
+    }
+
     void classifiesChains_data() {
         QTest::addColumn<ProceduralMotionParams>("params");
         QTest::addColumn<int>("upAxis");

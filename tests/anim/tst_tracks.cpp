@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -285,6 +286,21 @@ private slots:
         clip.length = 2.0;
         clip.framesPerSecond = 0.0;
         QVERIFY(!clip.validate(3).empty());
+        // The bounds a loaded clip keeps: 1–1000 frames a second, at most 10^6 frames, so that
+        // bake() never converts an out-of-range double or allocates without end.
+        for (const double fps : {1e-300, 0.5, 1001.0, std::numeric_limits<double>::quiet_NaN()}) {
+            clip.framesPerSecond = fps;
+            QVERIFY2(QString::fromStdString(clip.validate(3)).contains("frame rate"),
+                     qPrintable(QString::number(fps)));
+        }
+        clip.framesPerSecond = 1000.0;
+        clip.length = 1000.0;
+        QCOMPARE(QString::fromStdString(clip.validate(3)), QString());
+        QCOMPARE(clip.frameCount(), size_t(1'000'001));
+        clip.length = 1000.002;
+        QVERIFY(QString::fromStdString(clip.validate(3)).contains("1 000 000 frames"));
+        clip.length = 1e300;
+        QVERIFY(QString::fromStdString(clip.validate(3)).contains("1 000 000 frames"));
     }
 
     void bakeAndKeyEveryFrameRoundTrip() {

@@ -249,6 +249,32 @@ private slots:
             << QStringList{"export", corrupt, "-o", m_dir.filePath("x.glb")} << "corrupt.inkrig";
         QTest::newRow("export: unknown format")
             << QStringList{"export", corrupt, "-o", m_dir.filePath("x.fbx")} << ".glb, .obj";
+        // A clip's timing past its bounds: refused at the field, never baked or exported.
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const QString animated = m_dir.filePath("animated.inkrig");
+        const Run made = inkrig({"retarget", sample("doll.json"), walk, "-o", animated});
+        QVERIFY2(made.exitCode == 0, qPrintable(made.err));
+        QFile file(animated);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray text = file.readAll();
+        QVERIFY(text.contains("\"framesPerSecond\": 30, \"length\": 4,"));
+        const auto withTiming = [&](const char* name, const char* timing) {
+            QByteArray changed = text;
+            return write(name, changed.replace("\"framesPerSecond\": 30, \"length\": 4,", timing));
+        };
+        const QString slow =
+            withTiming("slow.inkrig", "\"framesPerSecond\": 1e-300, \"length\": 4,");
+        const QString longer =
+            withTiming("long.inkrig", "\"framesPerSecond\": 30, \"length\": 1e300,");
+        const QString million =
+            withTiming("million.inkrig", "\"framesPerSecond\": 1000, \"length\": 1001,");
+        QTest::newRow("export: fps 1e-300")
+            << QStringList{"export", slow, "-o", m_dir.filePath("x.glb")}
+            << "animation.framesPerSecond: must be from 1 to 1000, found 1e-300";
+        QTest::newRow("info: length 1e300")
+            << QStringList{"info", longer} << "animation.length: 1e+300 s at 30 frames a second";
+        QTest::newRow("info: 1 001 000 frames")
+            << QStringList{"info", million} << "more than 1 000 000 frames";
     }
     void projectCommandsRefuseBadInput() {
         QFETCH(QStringList, arguments);
@@ -266,8 +292,8 @@ private slots:
         const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
         const QString glb = m_dir.filePath("doll-walk.glb");
         const QString map = m_dir.filePath("walk-map.json");
-        const Run run = inkrig({"retarget", sample("doll.json"), walk, "-o", glb,
-                                "--write-mapping", map});
+        const Run run =
+            inkrig({"retarget", sample("doll.json"), walk, "-o", glb, "--write-mapping", map});
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         QVERIFY2(run.out.contains("121 frames, 12 joints moved"), qPrintable(run.out));
         QVERIFY(run.out.contains("root             <- Hips"));
@@ -276,8 +302,8 @@ private slots:
         QVERIFY(QFileInfo(map).size() > 100);
         // Into a project, with the written mapping and in 3D: the keys land on its timeline.
         const QString project = m_dir.filePath("doll-walk.inkrig");
-        const Run again = inkrig({"retarget", sample("doll.json"), walk, "-o", project,
-                                  "--mapping", map, "--plane", "3d"});
+        const Run again = inkrig({"retarget", sample("doll.json"), walk, "-o", project, "--mapping",
+                                  map, "--plane", "3d"});
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
         QVERIFY(again.out.contains("plane 3d"));
         // The walk travels, so the drawing sees it from the side unless told otherwise.
@@ -294,14 +320,16 @@ private slots:
     // A clip with no chain for a limb (a test file of three joints) retargets what it can and
     // says, limb by limb, which stay at rest.
     void retargetSaysWhichLimbsStayAtRest() {
-        const QString clip = write("three.bvh",
-                                   "HIERARCHY\nROOT Base\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition "
-                                   "Yposition Zposition Zrotation Xrotation Yrotation\n  JOINT End\n"
-                                   "  {\n    OFFSET 0 0 15\n    CHANNELS 3 Zrotation Xrotation "
-                                   "Yrotation\n    End Site\n    {\n      OFFSET 0 0 15\n    }\n  }\n"
-                                   "}\nMOTION\nFrames: 2\nFrame Time: 0.033\n"
-                                   "0 0 0 0 0 0 0 0 0\n0 0 0 0 10 0 0 5 0\n");
-        const Run run = inkrig({"retarget", sample("doll.json"), clip, "-o", m_dir.filePath("rest.glb")});
+        const QString clip =
+            write("three.bvh",
+                  "HIERARCHY\nROOT Base\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition "
+                  "Yposition Zposition Zrotation Xrotation Yrotation\n  JOINT End\n"
+                  "  {\n    OFFSET 0 0 15\n    CHANNELS 3 Zrotation Xrotation "
+                  "Yrotation\n    End Site\n    {\n      OFFSET 0 0 15\n    }\n  }\n"
+                  "}\nMOTION\nFrames: 2\nFrame Time: 0.033\n"
+                  "0 0 0 0 0 0 0 0 0\n0 0 0 0 10 0 0 5 0\n");
+        const Run run =
+            inkrig({"retarget", sample("doll.json"), clip, "-o", m_dir.filePath("rest.glb")});
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         for (int limb = 1; limb <= 5; ++limb)
             QVERIFY2(run.err.contains(QString("limb_%1_joint_1: stays at rest").arg(limb)),
@@ -317,31 +345,50 @@ private slots:
         const QByteArray text = file.readAll();
         // Cut inside the hierarchy: the reader says where it stopped.
         const QString truncated = write("truncated.bvh", text.left(text.indexOf("LeftLeg")));
-        const QString badMap = write("bad-map.json", "{\"format\": \"inkrig-mapping\", "
-                                                     "\"version\": 1, \"mapping\": [{}]}");
+        const QString badMap = write("bad-map.json",
+                                     "{\"format\": \"inkrig-mapping\", "
+                                     "\"version\": 1, \"mapping\": [{}]}");
         const QString out = m_dir.filePath("x.glb");
-        QTest::newRow("truncated clip") << QStringList{"retarget", sample("doll.json"), truncated,
-                                                       "-o", out}
-                                        << "line ";
+        QTest::newRow("truncated clip")
+            << QStringList{"retarget", sample("doll.json"), truncated, "-o", out} << "line ";
         QTest::newRow("no clip file")
             << QStringList{"retarget", sample("doll.json"), m_dir.filePath("none.bvh"), "-o", out}
             << "none.bvh";
         QTest::newRow("not a motion file")
             << QStringList{"retarget", sample("doll.json"), sample("doll.json"), "-o", out}
             << "doll.json";
-        QTest::newRow("bad mapping") << QStringList{"retarget", sample("doll.json"), walk, "-o",
-                                                    out, "--mapping", badMap}
-                                     << "mapping[0]";
-        QTest::newRow("bad plane") << QStringList{"retarget", sample("doll.json"), walk, "-o", out,
-                                                  "--plane", "sideways"}
-                                   << "sketch or 3d";
-        QTest::newRow("bad view") << QStringList{"retarget", sample("doll.json"), walk, "-o", out,
-                                                 "--view", "top"}
+        QTest::newRow("bad mapping")
+            << QStringList{"retarget", sample("doll.json"), walk, "-o", out, "--mapping", badMap}
+            << "mapping[0]";
+        QTest::newRow("bad plane")
+            << QStringList{"retarget", sample("doll.json"), walk, "-o", out, "--plane", "sideways"}
+            << "sketch or 3d";
+        QTest::newRow("bad view") << QStringList{"retarget", sample("doll.json"),
+                                                 walk,       "-o",
+                                                 out,        "--view",
+                                                 "top"}
                                   << "auto, front or side";
-        QTest::newRow("bad output") << QStringList{"retarget", sample("doll.json"), walk, "-o",
-                                                   m_dir.filePath("x.obj")}
-                                    << ".glb or .inkrig";
+        QTest::newRow("bad output")
+            << QStringList{"retarget", sample("doll.json"), walk, "-o", m_dir.filePath("x.obj")}
+            << ".glb or .inkrig";
         QTest::newRow("one file") << QStringList{"retarget", walk, "-o", out} << "got 1";
+        // Finite but absurd numbers: refused at their line, not overflowed into a crash or a
+        // file of NaNs.
+        const auto changed = [&](const char* name, const char* from, const char* to) {
+            QByteArray copy = text;
+            if (!copy.contains(from))
+                qFatal("walk.bvh has no \"%s\"", from);
+            return write(name, copy.replace(from, to));
+        };
+        const QString farOffset =
+            changed("far-offset.bvh", "OFFSET 9.0000 -3.0000", "OFFSET 1e200 -3.0000");
+        const QString slowFrames =
+            changed("slow-frames.bvh", "Frame Time: 0.03333333333333333", "Frame Time: 1e308");
+        QTest::newRow("offset 1e200")
+            << QStringList{"retarget", sample("doll.json"), farOffset, "-o", out}
+            << "is beyond ±10^7 file units";
+        QTest::newRow("frame time 1e308")
+            << QStringList{"retarget", sample("doll.json"), slowFrames, "-o", out} << "Frame Time";
     }
     void retargetRefusesBadInput() {
         QFETCH(QStringList, arguments);
@@ -364,8 +411,7 @@ private slots:
         for (const char* suffix : {"obj", "ply", "stl", "glb"})
             QTest::addRow("mesh .%s", suffix) << QStringList{"mesh", doll, "-o"} << suffix;
         QTest::newRow("rig .glb") << QStringList{"rig", doll, "--demo-motion", "-o"} << "glb";
-        QTest::newRow("new .inkrig") << QStringList{"new", doll, "--demo-motion", "-o"}
-                                     << "inkrig";
+        QTest::newRow("new .inkrig") << QStringList{"new", doll, "--demo-motion", "-o"} << "inkrig";
         const QString project = m_dir.filePath("full-disk-source.inkrig");
         QCOMPARE(inkrig({"new", doll, "--demo-motion", "-o", project}).exitCode, 0);
         QTest::newRow("export .glb") << QStringList{"export", project, "-o"} << "glb";

@@ -237,6 +237,9 @@ private slots:
     void missingFrameTime();
     void zeroFrameTime();
     void negativeFrameTime();
+    void frameTimeOutOfRange();
+    void valuesBeyondRange();
+    void tooManyFrames();
     void tooFewValuesOnRow();
     void tooManyValuesOnRow();
     void nonNumericValue();
@@ -568,10 +571,17 @@ void ReadBvhTest::numbersAsFromChars() {
             digits.insert(digits.size() - size_t(decimals), ".");
         else if (kind == 1)
             digits.insert(0, "0." + std::string(size_t(decimals), '0'));
-        if (kind == 2)
-            digits.insert(0, 1, '-');
         if (kind == 3 && i % 7 == 0)
             digits += "e-" + std::to_string(random() % 30);
+        // Within the reader's bound of ±10^7: the digits after a leading "0." instead.
+        double magnitude = 0.0;
+        std::from_chars(digits.data(), digits.data() + digits.size(), magnitude);
+        if (magnitude > 1e7) {
+            digits.erase(std::remove(digits.begin(), digits.end(), '.'), digits.end());
+            digits.insert(0, "0.");
+        }
+        if (kind == 2)
+            digits.insert(0, 1, '-');
         numbers.push_back(digits);
         text += digits + ((i % 3 == 2) ? "\n" : " ");
     }
@@ -722,14 +732,59 @@ void ReadBvhTest::missingFrameTime() {
 
 void ReadBvhTest::zeroFrameTime() {
     expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: 0"), 18,
-                     "Frame Time must be a positive number");
+                     "Frame Time must be from 0.001 to 1 second");
     expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: 0.0000"), 18,
-                     "Frame Time must be a positive number");
+                     "Frame Time must be from 0.001 to 1 second");
 }
 
 void ReadBvhTest::negativeFrameTime() {
     expectParseError(replaced(kSimple, "Frame Time: 0.04", "Frame Time: -0.04"), 18,
-                     "Frame Time must be a positive number");
+                     "Frame Time must be from 0.001 to 1 second");
+}
+
+// A finite but absurd frame time gave an infinite length and NaN keys; a tiny one more frames
+// a second than a clip plays.
+void ReadBvhTest::frameTimeOutOfRange() {
+    for (const char* time : {"1e308", "1e300", "2", "0.0005", "1e-300"})
+        expectParseError(replaced(kSimple, "Frame Time: 0.04", std::string("Frame Time: ") + time),
+                         18, "Frame Time must be from 0.001 to 1 second");
+    for (const char* time : {"1", "0.001"})
+        QVERIFY(bvh::readBvh(replaced(kSimple, "Frame Time: 0.04", std::string("Frame Time: ") + time)));
+}
+
+// A finite but absurd offset (1e200) overflowed a norm to inf, and the chain finder's costs to
+// NaN: retargeting crashed. Offsets and motion values are held within ±10^7.
+void ReadBvhTest::valuesBeyondRange() {
+    const std::string offset = replaced(kSimple, "OFFSET 0 10 0", "OFFSET 0 1e200 0");
+    QVERIFY(offset != kSimple);
+    expectParseError(offset, 8, "is beyond ±10^7 file units");
+    expectParseError(replaced(kSimple, "OFFSET 0 10 0", "OFFSET 0 -10000001 0"), 8,
+                     "is beyond ±10^7 file units");
+    QVERIFY(bvh::readBvh(replaced(kSimple, "OFFSET 0 10 0", "OFFSET 0 -10000000 0")));
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "4 5 6 -10 1e308"), 20,
+                     "value 5 is beyond ±10^7");
+    expectParseError(replaced(kSimple, "4 5 6 -10 -20", "1e300 5 6 -10 -20"), 20,
+                     "value 1 is beyond ±10^7");
+}
+
+// More rows than a clip has frames are refused before they are read, on one thread or several,
+// with the same message.
+void ReadBvhTest::tooManyFrames() {
+    std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\n"
+                       "Frames: 1000001\nFrame Time: 0.01\n";
+    text.reserve(text.size() + 2'000'002);
+    for (int i = 0; i < 1'000'001; ++i)
+        text += "0\n";
+    const auto refused = readBothWays(text);
+    QVERIFY(!refused);
+    QCOMPARE(refused.error().code, ErrorCode::ParseError);
+    QVERIFY2(QString::fromStdString(refused.error().message)
+                 .contains("line 8: the motion has 1000001 rows: a clip has at most 1 000 000"),
+             refused.error().message.c_str());
+    text.resize(text.size() - 2);  // 1 000 000 rows: read
+    const auto read = bvh::readBvh(text);
+    QVERIFY2(read, read ? "" : read.error().message.c_str());
+    QCOMPARE(read->clip.frameCount(), size_t(1'000'000));
 }
 
 void ReadBvhTest::tooFewValuesOnRow() {

@@ -14,10 +14,12 @@ Clip Clip::forJoints(size_t joints, double framesPerSecond, double length) {
 }
 
 std::string Clip::validate(size_t jointCount) const {
-    if (!(framesPerSecond > 0.0 && framesPerSecond <= 1000.0))
-        return "the frame rate must be in (0, 1000]";
+    if (!(framesPerSecond >= kMinFramesPerSecond && framesPerSecond <= kMaxFramesPerSecond))
+        return "the frame rate must be from 1 to 1000 frames a second";
     if (!std::isfinite(length) || length < 0.0)
         return "the length must be finite and ≥ 0";
+    if (!(length * framesPerSecond <= double(kMaxClipFrames)))
+        return "the clip is longer than 1 000 000 frames";
     if (rotations.size() != jointCount)
         return "the clip has " + std::to_string(rotations.size()) + " rotation tracks for " +
                std::to_string(jointCount) + " joints";
@@ -70,12 +72,15 @@ std::vector<bool> hingeJoints(const rig::Skeleton& skeleton) {
     return hinge;
 }
 
+size_t Clip::frameCount() const {
+    return static_cast<size_t>(std::floor(length * framesPerSecond + 1e-9)) + 1;
+}
+
 rig::SampledClip bake(const Clip& clip, const rig::Skeleton& skeleton) {
     rig::SampledClip sampled;
     sampled.framesPerSecond = clip.framesPerSecond;
     const std::vector<bool> hinge = hingeJoints(skeleton);
-    const auto frames =
-        static_cast<size_t>(std::floor(clip.length * clip.framesPerSecond + 1e-9)) + 1;
+    const size_t frames = clip.frameCount();
     sampled.frames.resize(frames);
     for (size_t f = 0; f < frames; ++f)
         samplePose(clip, hinge, f / clip.framesPerSecond, sampled.frames[f]);

@@ -92,6 +92,10 @@ std::pair<int, int> mostAlikePair(const MotionClip& clip, const Topology& t,
                 best = {branches[i], branches[k]};
             }
         }
+    // Costs that are all NaN or too large to compare (absurd offsets): the first two, so that a
+    // pair is always a pair.
+    if (best.first < 0 && branches.size() >= 2)
+        best = {branches[0], branches[1]};
     return best;
 }
 

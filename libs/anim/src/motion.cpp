@@ -19,20 +19,23 @@ std::string MotionClip::validate() const {
             return "joint \"" + joint.name + "\" has a parent out of depth-first order";
         if (j > 0 && joints[size_t(joint.parent)].endSite)
             return "End Site \"" + joints[size_t(joint.parent)].name + "\" has a child";
-        if (!joint.offset.allFinite())
-            return "joint \"" + joint.name + "\" has a non-finite offset";
+        if (!(joint.offset.cwiseAbs().maxCoeff() <= kMaxMotionCoordinate))
+            return "joint \"" + joint.name + "\" has an offset that is not finite or beyond 10^7";
     }
-    if (!std::isfinite(framesPerSecond) || framesPerSecond <= 0.0)
-        return "the frame rate must be finite and > 0";
+    if (!(framesPerSecond >= kMinFramesPerSecond && framesPerSecond <= kMaxFramesPerSecond))
+        return "the frame rate must be from 1 to 1000 frames a second";
     if (rotations.size() % joints.size() != 0 || translations.size() != rotations.size())
         return "rotations and translations must hold frames × joints entries";
+    if (frameCount() > kMaxClipFrames)
+        return "the clip has more than 1 000 000 frames";
     // One comparison a rotation: a NaN or infinite component fails it too.
     for (const Eigen::Quaterniond& q : rotations)
         if (!(std::abs(q.squaredNorm() - 1.0) <= 1e-6))
             return "a rotation is not a finite unit quaternion";
     for (const Eigen::Vector3d& t : translations)
-        if (!(std::isfinite(t.x()) && std::isfinite(t.y()) && std::isfinite(t.z())))
-            return "a translation is not finite";
+        if (!(std::abs(t.x()) <= kMaxMotionCoordinate && std::abs(t.y()) <= kMaxMotionCoordinate &&
+              std::abs(t.z()) <= kMaxMotionCoordinate))
+            return "a translation is not finite or beyond 10^7";
     return {};
 }
 

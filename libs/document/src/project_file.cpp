@@ -586,14 +586,36 @@ Result<void> readParameters(const Fields& root, int version, Project& project) {
     return {};
 }
 
+// A number as a message shows it ("1e-300", "30").
+std::string shownNumber(double value) {
+    return QString::number(value, 'g', 10).toStdString();
+}
+
+// A clip's frame rate and length within anim::kMinFramesPerSecond…kMaxFramesPerSecond and
+// anim::kMaxClipFrames, or the field that breaks them.
+Result<void> checkClipTiming(double framesPerSecond, double length) {
+    if (!(framesPerSecond >= anim::kMinFramesPerSecond &&
+          framesPerSecond <= anim::kMaxFramesPerSecond))
+        return fail(ErrorCode::ParseError, "animation.framesPerSecond: must be from 1 to 1000, found " +
+                                               shownNumber(framesPerSecond));
+    if (!(length >= 0.0))
+        return fail(ErrorCode::ParseError,
+                    "animation.length: must be 0 or more, found " + shownNumber(length));
+    if (!(length * framesPerSecond <= double(anim::kMaxClipFrames)))
+        return fail(ErrorCode::ParseError,
+                    "animation.length: " + shownNumber(length) + " s at " +
+                        shownNumber(framesPerSecond) +
+                        " frames a second is more than 1 000 000 frames, the most a clip has");
+    return {};
+}
+
 // Version 1: a pose per frame, read as a linear key per frame.
 Result<anim::Clip> readFrameAnimation(const Fields& clip) {
     if (!clip.has("framesPerSecond"))
         return std::unexpected(clip.missing("framesPerSecond").error());
     rig::SampledClip sampled;
     INKRIG_TRY(clip.number("framesPerSecond", sampled.framesPerSecond));
-    if (!(sampled.framesPerSecond > 0.0))
-        return fail(ErrorCode::ParseError, "animation.framesPerSecond: must be above 0");
+    INKRIG_TRY(checkClipTiming(sampled.framesPerSecond, 0.0));
     auto frames = readList<rig::Pose>(clip, "frames", true, readPose);
     if (!frames)
         return std::unexpected(frames.error());
@@ -644,6 +666,7 @@ Result<anim::Clip> readKeyAnimation(const Fields& fields) {
             return std::unexpected(fields.missing(key).error());
     INKRIG_TRY(fields.number("framesPerSecond", clip.framesPerSecond));
     INKRIG_TRY(fields.number("length", clip.length));
+    INKRIG_TRY(checkClipTiming(clip.framesPerSecond, clip.length));
     INKRIG_TRY(fields.boolean("looping", clip.looping));
     auto tracks = fields.array("tracks", true);
     if (!tracks)

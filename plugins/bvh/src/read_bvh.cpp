@@ -26,6 +26,10 @@
 
 namespace inkrig::bvh {
 
+using anim::kMaxClipFrames;
+using anim::kMaxFramesPerSecond;
+using anim::kMaxMotionCoordinate;
+using anim::kMinFramesPerSecond;
 using anim::MotionClip;
 using anim::MotionJoint;
 using plugins::MotionImport;
@@ -331,6 +335,12 @@ Result<Hierarchy> readHierarchy(Tokens& tokens, std::vector<std::string>& warnin
                 auto value = readNumber(tokens, "3 numbers after OFFSET");
                 if (!value)
                     return std::unexpected(value.error());
+                if (!(std::abs(*value) <= kMaxMotionCoordinate)) {
+                    char shown[32];
+                    std::snprintf(shown, sizeof shown, "%g", *value);
+                    return parseError(tokens.tokenLine(), "OFFSET of \"" + joint.name + "\": " +
+                                                              shown + " is beyond ±10^7 file units");
+                }
                 joint.offset[axis] = *value;
             }
         } else if (token == "CHANNELS") {
@@ -513,9 +523,12 @@ RowsRead readRows(const MotionPlan& plan, const char* p, const char* const end, 
                                                     " of " + std::to_string(valueCount) + ")");
                     return read;
                 }
-                if (!std::isfinite(values[count])) [[unlikely]] {
-                    read.error = rowError(
-                        line, "value " + std::to_string(count + 1) + " is not a finite number");
+                // One comparison: NaN and infinities fail it too.
+                if (!(std::abs(values[count]) <= kMaxMotionCoordinate)) [[unlikely]] {
+                    read.error = rowError(line, "value " + std::to_string(count + 1) +
+                                                    (std::isfinite(values[count])
+                                                         ? " is beyond ±10^7"
+                                                         : " is not a finite number"));
                     return read;
                 }
                 p = next;
@@ -749,10 +762,10 @@ Result<MotionImport> parse(std::string_view text, const ReadBvhOptions& options)
                           "expected a number of seconds after \"Frame "
                           "Time:\", found " +
                               quoted(timeToken));
-    if (!(frameTime > 0.0) || !std::isfinite(1.0 / frameTime))
+    if (!(frameTime >= 1.0 / kMaxFramesPerSecond && frameTime <= 1.0 / kMinFramesPerSecond))
         return parseError(tokens.tokenLine(),
-                          "Frame Time must be a positive number of seconds, "
-                          "found " +
+                          "Frame Time must be from 0.001 to 1 second (1 to 1000 frames a "
+                          "second), found " +
                               quoted(timeToken));
     if (const std::string_view extra = tokens.nextOnLine(); !extra.empty())
         return parseError(tokens.tokenLine(),
@@ -805,8 +818,17 @@ Result<MotionImport> parse(std::string_view text, const ReadBvhOptions& options)
                                        : std::max(1u, std::thread::hardware_concurrency());
     const size_t pieces =
         std::min<size_t>(size_t(threads) * kPiecesPerThread, motionBytes / kMinPieceBytes);
+    auto tooManyRows = [&](size_t rows) {
+        return parseError(framesLine, "the motion has " + std::to_string(rows) +
+                                          " rows: a clip has at most 1 000 000 frames");
+    };
     size_t frames = 0;
     if (threads < 2) {
+        // A row has at least 2 bytes (a digit and a line break): only a section this large can
+        // hold more rows than a clip has frames, and only then are they counted first.
+        if (motionBytes > 2 * kMaxClipFrames)
+            if (const size_t rows = countRows(begin, end).rows; rows > kMaxClipFrames)
+                return tooManyRows(rows);
         // One thread. Never trust the declared count for the allocation: a row has at least 2
         // bytes a value.
         const size_t reserveFrames =
@@ -837,6 +859,8 @@ Result<MotionImport> parse(std::string_view text, const ReadBvhOptions& options)
             line += counts[i].lineBreaks;
             rows += counts[i].rows;
         }
+        if (rows > kMaxClipFrames)
+            return tooManyRows(rows);
         clip.rotations.resize(rows * jointCount);
         clip.translations.resize(rows * jointCount);
         std::vector<RowsRead> reads(count);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "inkrig/anim/clip_bounds.h"
 #include "inkrig/anim/track.h"
 #include "inkrig/rig/make_demo_motion.h"
 #include "inkrig/rig/pose.h"
@@ -12,7 +13,8 @@ namespace inkrig::anim {
 /// A key-framed clip of one skeleton: a rotation track per joint (relative to the joint's rest
 /// orientation, as rig::Pose) and a translation track for the root.
 ///
-/// Invariants (validate() checks them): framesPerSecond in (0, 1000]; length finite and ≥ 0;
+/// Invariants (validate() checks them): framesPerSecond in [kMinFramesPerSecond,
+/// kMaxFramesPerSecond]; length finite, ≥ 0 and at most kMaxClipFrames frames long;
 /// one rotation track per joint; every track valid (Track's invariants) with its keys within
 /// [0, length].
 struct Clip {
@@ -32,6 +34,9 @@ struct Clip {
     double playTime(double time) const;
     /// Whether any track has a key.
     bool hasKeys() const;
+    /// The frames bake() samples: 0, 1/fps, …, length. Valid clips have at most
+    /// kMaxClipFrames + 1.
+    size_t frameCount() const;
 };
 
 /// The pose at `time` (playTime() applied) into `pose`, which must have one rotation per joint

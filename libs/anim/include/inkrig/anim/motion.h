@@ -6,7 +6,14 @@
 
 #include <Eigen/Geometry>
 
+#include "inkrig/anim/clip_bounds.h"
+
 namespace inkrig::anim {
+
+/// The largest offset or translation component of a motion clip, file units: 10⁷ (10 km in
+/// millimetres). Beyond it squared lengths lose the precision retargeting needs, and far beyond
+/// they overflow.
+inline constexpr double kMaxMotionCoordinate = 1e7;
 
 /// A joint of a motion-capture skeleton, as the file declares it.
 struct MotionJoint {
@@ -27,10 +34,11 @@ struct MotionJoint {
 /// 1. joints is in depth-first order: every parent index is smaller than its child's; joint 0
 ///    is the root and the only joint without a parent; names are unique and not empty.
 /// 2. End Sites have no children.
-/// 3. framesPerSecond is finite and > 0.
+/// 3. framesPerSecond is from kMinFramesPerSecond to kMaxFramesPerSecond (clip_bounds.h), and there
+///    are at most kMaxClipFrames frames.
 /// 4. rotations and translations both hold frameCount() × joints.size() entries, frame-major
-///    (frame f, joint j at f · joints.size() + j); rotations are unit quaternions, all values
-///    finite.
+///    (frame f, joint j at f · joints.size() + j); rotations are unit quaternions; offsets and
+///    translations are finite and within kMaxMotionCoordinate.
 struct MotionClip {
     std::vector<MotionJoint> joints;
     double framesPerSecond = 30.0;
