@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <random>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include "bench_support.h"
 #include "inkrig/geometry/build_model.h"
+#include "inkrig/geometry/find_self_intersection.h"
 #include "inkrig/geometry/inflate_smooth.h"
 #include "inkrig/geometry/inflate_teddy.h"
 #include "inkrig/io/read_outlines.h"
@@ -139,8 +141,29 @@ void BM_OpenMeshBuildOfTheSurface(benchmark::State& state) {
     state.counters["vertices"] = static_cast<double>(surface.positions.size());
 }
 
+// Refusing a scribble: `range(0)` random points in a square, every edge long and crossing
+// many others (issue 17's quadratic refusal: goal under 100 ms for 100 000 points).
+void BM_SelfIntersectionScribble(benchmark::State& state) {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> coordinate(0.0, 1000.0);
+    std::vector<std::vector<Vec2>> loops(1);
+    for (int64_t i = 0; i < state.range(0); ++i)
+        loops[0].emplace_back(coordinate(random), coordinate(random));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(findSelfIntersection(loops));
+}
+
+// The everyday case: the resampled lobster (simple, so every edge is swept).
+void BM_SelfIntersectionLobster(benchmark::State& state) {
+    const ContourSet set = lobsterContours(int(state.range(0)));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(findSelfIntersection(set.shapes[0].loops));
+}
+
 }  // namespace
 
+BENCHMARK(BM_SelfIntersectionScribble)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfIntersectionLobster)->Arg(243)->Arg(16000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenMeshBuildOfTheSurface)->Unit(benchmark::kMicrosecond);
 // The issue's sizes: the paper's lobster (243 samples) and the scaling series.
 void contourSizes(benchmark::internal::Benchmark* b) {

@@ -1,5 +1,8 @@
 #include <QtTest>
 
+#include <algorithm>
+#include <random>
+
 #include "inkrig/geometry/build_contours.h"
 #include "inkrig/geometry/find_self_intersection.h"
 #include "synthetic_shapes.h"
@@ -240,6 +243,122 @@ private slots:
         QVERIFY(set);
         QCOMPARE(set->shapes.size(), size_t(1));
         QVERIFY(hasWarning(*set, WarningCode::HolesFilled));
+    }
+
+    // The sweep and the grid against every pair of edges, on small polygons whose corners lie on a
+    // coarse grid, so that edges touch, overlap, fold back and pass through corners as often as
+    // they cross: both must agree on whether the edges meet, and a reported meeting must be real.
+    void selfIntersectionAgreesWithEveryPair() {
+        std::mt19937 random(7);
+        int crossing = 0, simple = 0;
+        for (int trial = 0; trial < 4000; ++trial) {
+            const int loops = 1 + int(random() % 2);
+            std::vector<std::vector<Vec2>> polygons;
+            for (int l = 0; l < loops; ++l) {
+                std::vector<Vec2> points;
+                const int n = 3 + int(random() % 6);
+                while (int(points.size()) < n) {
+                    const Vec2 p(double(random() % 5), double(random() % 5));
+                    if (points.empty() || p != points.back())
+                        points.push_back(p);
+                }
+                if (points.front() == points.back())
+                    points.pop_back();
+                if (points.size() >= 3)
+                    polygons.push_back(std::move(points));
+            }
+            const bool expected = anyEdgesMeet(polygons);
+            const auto found = findSelfIntersection(polygons, SelfIntersectionSearch::Sweep);
+            QVERIFY2(found.has_value() == expected, qPrintable(QString("trial %1").arg(trial)));
+            QCOMPARE(findSelfIntersection(polygons, SelfIntersectionSearch::Grid).has_value(),
+                     expected);
+            if (!found) {
+                ++simple;
+                continue;
+            }
+            ++crossing;
+            const auto edge = [&](int loop, int e) {
+                const auto& points = polygons[size_t(loop)];
+                return std::pair(points[size_t(e)], points[(size_t(e) + 1) % points.size()]);
+            };
+            const auto [a, b] = edge(found->loopA, found->edgeA);
+            const auto [c, d] = edge(found->loopB, found->edgeB);
+            QVERIFY(distanceToSegment(found->position, a, b) < 1e-9);
+            QVERIFY(distanceToSegment(found->position, c, d) < 1e-9);
+        }
+        QVERIFY(crossing > 500 && simple > 500);
+    }
+
+    // A refusal takes O(n log n) whatever the edges' lengths: 100 000 random points cross
+    // everywhere, and a comb of 50 000 long teeth is simple. (Timed by BM_SelfIntersection.)
+    void selfIntersectionOfLongEdges() {
+        std::mt19937 random(3);
+        std::uniform_real_distribution<double> coordinate(0.0, 1000.0);
+        std::vector<std::vector<Vec2>> scribble(1);
+        for (int i = 0; i < 100000; ++i)
+            scribble[0].emplace_back(coordinate(random), coordinate(random));
+        QVERIFY(findSelfIntersection(scribble));
+        std::vector<std::vector<Vec2>> comb(1);
+        for (int tooth = 0; tooth < 25000; ++tooth) {
+            comb[0].emplace_back(4.0 * tooth, 0.0);
+            comb[0].emplace_back(4.0 * tooth, 1000.0);
+            comb[0].emplace_back(4.0 * tooth + 2.0, 1000.0);
+            comb[0].emplace_back(4.0 * tooth + 2.0, 1.0);
+        }
+        comb[0].emplace_back(100000.0, -10.0);
+        comb[0].emplace_back(0.0, -10.0);
+        QVERIFY(!findSelfIntersection(comb));
+        comb[0][40001].x() += 3.0;  // one tooth leans onto its neighbour
+        const auto found = findSelfIntersection(comb);
+        QVERIFY(found);
+        QVERIFY(found->position.x() > 40000.0 && found->position.x() < 40008.0);
+    }
+
+private:
+    static double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+    static double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+        const Vec2 ab = b - a;
+        const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        return (a + t * ab - p).norm();
+    }
+    // Closed segments ab and cd share a point (exact on the small integers of the test).
+    static bool segmentsShareAPoint(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+        const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+        const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+        if (d1 * d2 < 0 && d3 * d4 < 0)
+            return true;
+        return (d1 == 0 && distanceToSegment(c, a, b) == 0) ||
+               (d2 == 0 && distanceToSegment(d, a, b) == 0) ||
+               (d3 == 0 && distanceToSegment(a, c, d) == 0) ||
+               (d4 == 0 && distanceToSegment(b, c, d) == 0);
+    }
+    // Every pair of edges: neighbours on a loop meet only when they fold back onto a line.
+    static bool anyEdgesMeet(const std::vector<std::vector<Vec2>>& polygons) {
+        for (size_t l = 0; l < polygons.size(); ++l)
+            for (size_t m = l; m < polygons.size(); ++m) {
+                const auto& p = polygons[l];
+                const auto& q = polygons[m];
+                for (size_t i = 0; i < p.size(); ++i)
+                    for (size_t j = (l == m ? i + 1 : 0); j < q.size(); ++j) {
+                        const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+                        const Vec2 &c = q[j], &d = q[(j + 1) % q.size()];
+                        const bool next = l == m && (i + 1) % p.size() == j;
+                        const bool previous = l == m && (j + 1) % p.size() == i;
+                        if (next || previous) {
+                            // Neighbours: the shared corner, and whether they fold back.
+                            const Vec2& from = next ? a : c;
+                            const Vec2& corner = next ? b : d;
+                            const Vec2& to = next ? d : b;
+                            if (cross(corner - from, to - corner) == 0 &&
+                                (corner - from).dot(to - corner) < 0)
+                                return true;
+                            continue;
+                        }
+                        if (segmentsShareAPoint(a, b, c, d))
+                            return true;
+                    }
+            }
+        return false;
     }
 };
 
