@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 
 #include <csignal>
 
@@ -275,6 +276,18 @@ private slots:
             << QStringList{"info", longer} << "animation.length: 1e+300 s at 30 frames a second";
         QTest::newRow("info: 1 001 000 frames")
             << QStringList{"info", million} << "more than 1 000 000 frames";
+        const QString negativeLimit = QString::fromUtf8(text).replace(
+            QRegularExpression("\"hingeLimit\": [^,]*"), "\"hingeLimit\": -1");
+        QVERIFY(negativeLimit.contains("\"hingeLimit\": -1,"));
+        const QString limits = write("limit.inkrig", negativeLimit.toUtf8());
+        QTest::newRow("export: hinge limit -1")
+            << QStringList{"export", limits, "-o", m_dir.filePath("x.glb")}
+            << "jointTypes.hingeLimit: must be an angle from 0 to π (radians), found -1";
+        QTest::newRow("new: spacing 1e-300")
+            << QStringList{"new",       sample("doll.json"),
+                           "-o",        m_dir.filePath("x.inkrig"),
+                           "--spacing", "1e-300"}
+            << "spacing 1e-300 would need 2.36e+303 contour samples";
     }
     void projectCommandsRefuseBadInput() {
         QFETCH(QStringList, arguments);

@@ -522,6 +522,16 @@ private slots:
                      ErrorCode::SelfIntersection, "crosses itself");
     }
 
+    // A version-1 project keeps a pose per frame at its frame rate: 0 would sample at NaN
+    // times and export NaN keys, so it is refused at the field.
+    void versionOneFramesAtZeroFramesASecond() {
+        QByteArray data = readAll(fixture("project-v1.inkrig"));
+        QVERIFY(data.contains("\"framesPerSecond\": 12,"));
+        data.replace("\"framesPerSecond\": 12,", "\"framesPerSecond\": 0,");
+        checkRefused(data, ErrorCode::ParseError,
+                     "animation.framesPerSecond: must be from 1 to 1000, found 0");
+    }
+
     void parameterOutOfRange() {
         QByteArray data = validProject();
         data.replace("\"amount\": 0.8", "\"amount\": -3");

@@ -1,6 +1,7 @@
 #include "inkrig/document/project_file.h"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include <QFile>
@@ -249,6 +250,18 @@ public:
         if (!v.isDouble() || !std::isfinite(v.toDouble()))
             return jsonTypeError(at(key), "a number", v);
         out = v.toDouble();
+        return {};
+    }
+    // A number from `low` to `high`, `range` saying so in words ("from 0 to 180°").
+    Result<void> numberWithin(const char* key, double& out, double low, double high,
+                              const char* range) const {
+        double value = out;
+        if (auto read = number(key, value); !read)
+            return read;
+        if (!(value >= low && value <= high))
+            return fail(ErrorCode::ParseError, at(key) + ": must be " + range + ", found " +
+                                                   QString::number(value, 'g', 10).toStdString());
+        out = value;
         return {};
     }
     Result<void> integer(const char* key, int& out) const {
@@ -571,11 +584,13 @@ Result<void> readParameters(const Fields& root, int version, Project& project) {
     if (!types)
         return std::unexpected(types.error());
     rig::JointTypeParams& t = project.rig.types;
-    INKRIG_TRY(types->number("hingeAspect", t.hingeAspect));
-    INKRIG_TRY(types->number("hingeLimit", t.hingeLimit));
-    INKRIG_TRY(types->number("chainLimit", t.chainLimit));
-    INKRIG_TRY(types->number("ballSwing", t.ballSwing));
-    INKRIG_TRY(types->number("ballTwist", t.ballTwist));
+    constexpr double kHalfTurn = std::numbers::pi;
+    constexpr const char* kAngle = "an angle from 0 to π (radians)";
+    INKRIG_TRY(types->numberWithin("hingeAspect", t.hingeAspect, 0.0, 1e6, "from 0 to 10^6"));
+    INKRIG_TRY(types->numberWithin("hingeLimit", t.hingeLimit, 0.0, kHalfTurn, kAngle));
+    INKRIG_TRY(types->numberWithin("chainLimit", t.chainLimit, 0.0, kHalfTurn, kAngle));
+    INKRIG_TRY(types->numberWithin("ballSwing", t.ballSwing, 0.0, kHalfTurn, kAngle));
+    INKRIG_TRY(types->numberWithin("ballTwist", t.ballTwist, 0.0, kHalfTurn, kAngle));
 
     auto weights = root.object("weights");
     if (!weights)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numeric>
 
@@ -317,12 +318,17 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
         double spacing =
             automatic ? params.relativeSpacing * regionBox.diagonal().norm() : params.spacing;
         for (int attempt = 0;; ++attempt) {
-            if (perimeter / spacing > kMaxContourSamples)
+            if (perimeter / spacing > kMaxContourSamples) {
+                // The count as a number, not a cast: 1e-300 would overflow any integer.
+                char count[32], asked[32];
+                const double samples = perimeter / spacing;
+                std::snprintf(count, sizeof count, samples < 1e12 ? "%.0f" : "%.3g", samples);
+                std::snprintf(asked, sizeof asked, "%.4g", spacing);
                 return fail(ErrorCode::InvalidParameter,
-                            "spacing " + numberText(spacing) + " would need " +
-                                std::to_string(static_cast<long long>(perimeter / spacing)) +
+                            std::string("spacing ") + asked + " would need " + count +
                                 " contour samples; the limit is " +
                                 std::to_string(kMaxContourSamples));
+            }
             Shape shape = resampleRegion(region, cleaned, spacing, params.smoothingPasses);
             const auto crossing = findSelfIntersection(shape.loops);
             if (!crossing) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "inkrig/rig/measure_body_field.h"
 #include "inkrig/rig/symmetrise_joints.h"
@@ -17,6 +18,12 @@ std::string validateRigParams(const RigParams& params) {
     if (!(j.chainAspect >= 1.0 && j.chainSpacing > 0.0 && std::isfinite(j.chainAspect) &&
           std::isfinite(j.chainSpacing)))
         return "chain aspect must be ≥ 1 and chain spacing > 0";
+    const JointTypeParams& t = params.types;
+    const auto angle = [](double a) { return a >= 0.0 && a <= std::numbers::pi; };
+    if (!(t.hingeAspect >= 0.0 && t.hingeAspect <= 1e6))
+        return "hinge aspect must be in [0, 10^6], got " + std::to_string(t.hingeAspect);
+    if (!(angle(t.hingeLimit) && angle(t.chainLimit) && angle(t.ballSwing) && angle(t.ballTwist)))
+        return "joint limits (hinge, chain, swing, twist) must be angles in [0, π]";
     if (!(params.weights.blend > 0.0 && params.weights.blend <= 4.0))
         return "weight blend must be in (0, 4], got " + std::to_string(params.weights.blend);
     return {};
