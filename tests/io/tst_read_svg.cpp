@@ -3,6 +3,9 @@
 
 #include <QtTest>
 
+#include <QBuffer>
+#include <QImage>
+
 #include "inkrig/io/read_svg.h"
 #include "io_test_support.h"
 
@@ -184,6 +187,48 @@ private slots:
         const auto read = readSvg(QByteArray("\x1f\x8b\x08\x00rest of a gzip stream"));
         QVERIFY(!read);
         QCOMPARE(read.error().code, ErrorCode::UnsupportedFormat);
+    }
+
+    // An <image> that names a file is left out with a warning, never read: a drawing from
+    // someone else must not make us open files on this machine. A data: URL is traced.
+    void linkedImagesAreNeverRead_data() {
+        QTest::addColumn<QByteArray>("attribute");
+        QTest::addColumn<bool>("traced");
+        QImage figure(40, 40, QImage::Format_RGB32);
+        figure.fill(Qt::black);
+        QBuffer png;
+        png.open(QIODevice::WriteOnly);
+        QVERIFY(figure.save(&png, "PNG"));
+        static QTemporaryDir files;
+        const QString path = files.filePath("figure.png");
+        QVERIFY(figure.save(path));
+        QTest::newRow("xlink:href, absolute path")
+            << QByteArray("xlink:href=\"" + path.toUtf8() + "\"/>") << false;
+        QTest::newRow("href, file URL, with content")
+            << QByteArray("href=\"file://" + path.toUtf8() + "\"><title>t</title></image>")
+            << false;
+        QTest::newRow("data: URL")
+            << QByteArray("xlink:href=\"data:image/png;base64," + png.data().toBase64() + "\"/>")
+            << true;
+    }
+    void linkedImagesAreNeverRead() {
+        QFETCH(QByteArray, attribute);
+        QFETCH(bool, traced);
+        const QByteArray data =
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\""
+            " viewBox=\"0 0 100 40\">\n<circle cx=\"20\" cy=\"20\" r=\"15\"/>\n"
+            "<image x=\"60\" y=\"0\" width=\"40\" height=\"40\" " +
+            attribute + "\n</svg>";
+        const auto read = readSvg(data);
+        QVERIFY2(read, qPrintable(messageOf(read)));
+        QCOMPARE(read->outlines.size(), size_t(traced ? 2 : 1));
+        QCOMPARE(boundsOf(*read).max().x() > 60.0, traced);
+        const bool warned = !read->warnings.empty() &&
+                            read->warnings.front().code == inkrig::WarningCode::LinkedFileIgnored;
+        QCOMPARE(warned, !traced);
+        if (warned)
+            QVERIFY2(read->warnings.front().message.starts_with("line 3: the <image> of \""),
+                     read->warnings.front().message.c_str());
     }
 
     void invalidOptions() {

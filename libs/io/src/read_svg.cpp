@@ -8,6 +8,7 @@
 #include <QPainter>
 #include <QSvgRenderer>
 #include <QXmlStreamReader>
+#include <QXmlStreamWriter>
 
 #include "inkrig/io/trace_image.h"
 
@@ -26,6 +27,50 @@ std::optional<qint64> findTextElement(const QByteArray& data) {
             return xml.lineNumber();
     }
     return std::nullopt;
+}
+
+// Where an <image> takes its picture from: SVG 2's href or SVG 1.1's xlink:href.
+QString imageSource(const QXmlStreamAttributes& attributes) {
+    if (attributes.hasAttribute("href"))
+        return attributes.value("href").toString();
+    if (attributes.hasAttribute("http://www.w3.org/1999/xlink", "href"))
+        return attributes.value("http://www.w3.org/1999/xlink", "href").toString();
+    return attributes.value("xlink:href").toString();
+}
+
+bool isLinkedImage(const QXmlStreamReader& xml) {
+    return xml.name() == u"image" && !imageSource(xml.attributes()).trimmed().startsWith(u"data:");
+}
+
+// The SVG without its <image> elements that refer to a file rather than carrying their
+// picture as a `data:` URL: Qt would read any file they name (absolute paths too), which a
+// drawing from someone else must not make us do. Each one dropped is a warning with its line.
+QByteArray withoutLinkedImages(const QByteArray& data, Warnings& warnings) {
+    QXmlStreamReader probe(data);
+    bool linked = false;
+    while (!probe.atEnd() && !linked)
+        linked = probe.readNext() == QXmlStreamReader::StartElement && isLinkedImage(probe);
+    if (!linked)
+        return data;
+    // Copied token by token without them (the renderer reports any error in what follows).
+    QByteArray kept;
+    QXmlStreamWriter writer(&kept);
+    QXmlStreamReader xml(data);
+    while (!xml.atEnd()) {
+        if (xml.readNext() == QXmlStreamReader::Invalid)
+            return data;
+        if (xml.tokenType() != QXmlStreamReader::StartElement || !isLinkedImage(xml)) {
+            writer.writeCurrentToken(xml);
+            continue;
+        }
+        warnings.push_back({WarningCode::LinkedFileIgnored,
+                            "line " + std::to_string(xml.lineNumber()) + ": the <image> of \"" +
+                                imageSource(xml.attributes()).left(200).toStdString() +
+                                "\" was left out: Inkrig reads no file an SVG refers to (embed "
+                                "the picture as a data: URL to trace it)"});
+        xml.skipCurrentElement();
+    }
+    return kept;
 }
 
 bool fontsAvailable() {
@@ -51,8 +96,9 @@ Result<OutlineFile> readSvg(const QByteArray& data, const ReadOptions& options) 
                             "need a graphical application); convert the text to paths first");
     }
 
+    Warnings warnings;
     QSvgRenderer renderer;
-    if (!renderer.load(data) || !renderer.isValid())
+    if (!renderer.load(withoutLinkedImages(data, warnings)) || !renderer.isValid())
         return fail(ErrorCode::ParseError,
                     "not a valid SVG drawing (the XML is malformed or has no <svg> element)");
     QRectF viewBox = renderer.viewBoxF();
@@ -91,6 +137,7 @@ Result<OutlineFile> readSvg(const QByteArray& data, const ReadOptions& options) 
     for (geometry::Outline& outline : traced->outlines)
         for (geometry::Vec2& p : outline.points)
             p = {viewBox.left() + p.x() * scaleX, viewBox.top() + p.y() * scaleY};
+    traced->warnings.insert(traced->warnings.begin(), warnings.begin(), warnings.end());
     return traced;
 }
 

@@ -94,6 +94,7 @@ enum class WarningCode {
     OutlinesMerged,   ///< overlapping outlines were united into one shape
     SpacingReduced,   ///< the automatic sample spacing was refined for a thin part
     DuplicatePoints,  ///< repeated points were removed from an outline
+    LinkedFileIgnored,  ///< an SVG element referring to another file was left out, never read
 };
 
 struct Warning {
