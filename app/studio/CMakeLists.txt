@@ -3,6 +3,7 @@ add_library(inkrig_studio STATIC
   command_runner.h
   filmstrip.cpp filmstrip.h
   main_window.cpp main_window.h
+  message_log.cpp message_log.h
   motion_panel.cpp motion_panel.h
   properties_panel.cpp properties_panel.h
   studio_benchmark.cpp studio_benchmark.h

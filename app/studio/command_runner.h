@@ -1,6 +1,8 @@
 #pragma once
 
 #include <chrono>
+#include <exception>
+#include <new>
 
 #include <QObject>
 #include <QString>
@@ -17,21 +19,32 @@ class CommandRunner : public QObject {
 public:
     using QObject::QObject;
 
-    /// Runs `command` (a call of a Document command function); true when it worked.
+    /// Runs `command` (a call of a Document command function); true when it worked. An
+    /// exception from it (memory running out on a huge drawing, a library's precondition) is
+    /// a refused edit with its message, never an exception through Qt's event loop: the
+    /// document keeps its state, since a command only swaps states once it has its result.
     template <class Command>
     bool run(const QString& what, Command&& command) {
         const auto start = std::chrono::steady_clock::now();
-        const auto result = command();
-        const double milliseconds =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
-        if (!result) {
-            m_lastError = QString::fromStdString(result.error().message);
-            emit failed(what, m_lastError);
-            return false;
+        QString refusal;
+        try {
+            const auto result = command();
+            if (result) {
+                const double milliseconds = std::chrono::duration<double, std::milli>(
+                                                std::chrono::steady_clock::now() - start)
+                                                .count();
+                emit succeeded(what, milliseconds);
+                return true;
+            }
+            refusal = QString::fromStdString(result.error().message);
+        } catch (const std::bad_alloc&) {
+            refusal = tr("there is not enough memory for it");
+        } catch (const std::exception& error) {
+            refusal = tr("internal error: %1").arg(QString::fromUtf8(error.what()));
         }
-        emit succeeded(what, milliseconds);
-        return true;
+        m_lastError = refusal;
+        emit failed(what, m_lastError);
+        return false;
     }
 
     /// The message of the last refused command.

@@ -1,10 +1,13 @@
 // inkrig-studio: the desktop studio.
 #include <cstdio>
+#include <exception>
+#include <new>
 
 #include <QApplication>
 #include <QEventLoop>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QTimer>
 
 #include "filmstrip.h"
@@ -25,6 +28,49 @@ void chooseQtPlatform() {
     inkrig::ensureRuntimeDirectory();
 }
 
+// The one last-resort handler: an exception that reached the event loop (no slot caught it)
+// would otherwise be undefined behaviour inside Qt. It keeps the unsaved work in the recovery
+// file, says so, and ends the session with exit code 3.
+class StudioApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+
+    void setWindow(inkrig::studio::MainWindow* window) { m_window = window; }
+
+    bool notify(QObject* receiver, QEvent* event) override {
+        try {
+            return QApplication::notify(receiver, event);
+        } catch (const std::bad_alloc&) {
+            rescue("out of memory");
+        } catch (const std::exception& error) {
+            rescue(QStringLiteral("internal error: %1").arg(QString::fromUtf8(error.what())));
+        } catch (...) {
+            rescue("internal error of an unknown kind");
+        }
+        return false;
+    }
+
+private:
+    void rescue(const QString& why) {
+        if (m_rescuing)
+            return;
+        m_rescuing = true;
+        const QString kept = m_window ? m_window->rescue(why) : QString();
+        if (m_window && platformName() != "offscreen")
+            QMessageBox::critical(m_window, QStringLiteral("Inkrig Studio"),
+                                  kept.isEmpty()
+                                      ? QStringLiteral("Inkrig Studio has to close: %1.").arg(why)
+                                      : QStringLiteral("Inkrig Studio has to close: %1. Your "
+                                                       "unsaved work is kept and offered at the "
+                                                       "next start.")
+                                            .arg(why));
+        exit(3);
+    }
+
+    inkrig::studio::MainWindow* m_window = nullptr;
+    bool m_rescuing = false;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,7 +78,7 @@ int main(int argc, char** argv) {
     sinceStart.start();
     inkrig::keepFreedMemoryForReuse();
     chooseQtPlatform();
-    QApplication app(argc, argv);
+    StudioApplication app(argc, argv);
     QApplication::setOrganizationName("Inkrig");
     QApplication::setApplicationName("Inkrig Studio");
 
@@ -74,6 +120,7 @@ int main(int argc, char** argv) {
     const QStringList files = parser.positionalArguments();
 
     inkrig::studio::MainWindow window;
+    app.setWindow(&window);
     if (parser.isSet(benchmark))
         return inkrig::studio::runStudioBenchmark(window, sinceStart);
     if (parser.isSet(filmstrip)) {

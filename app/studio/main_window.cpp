@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include <cstdio>
+
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -14,6 +16,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QVBoxLayout>
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QScrollArea>
@@ -28,6 +31,7 @@
 #include "inkrig/document/write_mesh_file.h"
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/io/read_outlines.h"
+#include "message_log.h"
 #include "motion_panel.h"
 #include "properties_panel.h"
 #include "timeline_widget.h"
@@ -42,26 +46,54 @@ QString errorText(const Error& error) {
     return QString::fromStdString(error.message);
 }
 
+// A file's state as opened, with everything its reading changed or dropped, in words.
+struct Opened {
+    document::DocumentState state;
+    QStringList warnings;
+};
+
+QStringList warningTexts(const Warnings& warnings) {
+    QStringList texts;
+    for (const Warning& warning : warnings)
+        texts << QString::fromStdString(warning.message);
+    return texts;
+}
+
+// The state of `project`, with the warnings of its loading (edits that no longer apply,
+// poses and tracks for joints the skeleton lacks) and of its model (outlines merged, spacing
+// reduced) after `fileWarnings`.
+Result<Opened> openedState(const document::Project& project, QStringList fileWarnings) {
+    std::vector<std::string> loading;
+    auto state = document::stateOfProject(project, &loading);
+    if (!state)
+        return std::unexpected(state.error());
+    Opened opened{std::move(*state), std::move(fileWarnings)};
+    for (const std::string& warning : loading)
+        opened.warnings << QString::fromStdString(warning);
+    opened.warnings << warningTexts(opened.state.model->warnings);
+    return opened;
+}
+
 // A new project's state from an outline file, SVG or image: each outline a stroke.
-Result<document::DocumentState> importOutlines(const QString& path) {
+Result<Opened> importOutlines(const QString& path) {
     auto file = io::readOutlines(path);
     if (!file)
         return std::unexpected(file.error());
     document::Project project;
     for (size_t i = 0; i < file->outlines.size(); ++i)
         project.strokes.push_back({static_cast<document::StrokeId>(i + 1), file->outlines[i]});
-    return document::stateOfProject(project);
+    return openedState(project, warningTexts(file->warnings));
 }
 
-Result<document::DocumentState> loadProject(const QString& path) {
+Result<Opened> loadProject(const QString& path) {
     auto file = document::loadProjectFile(path);
     if (!file)
         return std::unexpected(file.error());
-    auto state = document::stateOfProject(file->project);
-    if (!state)
-        return fail(state.error().code,
-                    QFileInfo(path).fileName().toStdString() + ": " + state.error().message);
-    return state;
+    auto opened = openedState(file->project, {});
+    if (!opened)
+        return fail(opened.error().code,
+                    QFileInfo(path).fileName().toStdString() + ": " + opened.error().message);
+    return opened;
 }
 
 }  // namespace
@@ -71,8 +103,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setAcceptDrops(true);
     // Motion importers come from plugins; one that does not load is reported and skipped.
     m_plugins = std::make_unique<plugins::PluginRegistry>();
-    m_viewport = new ViewportWidget(m_document, m_runner, this);
-    setCentralWidget(m_viewport);
+    auto* centre = new QWidget(this);
+    m_messageBar = new MessageBar(centre);
+    m_viewport = new ViewportWidget(m_document, m_runner, centre);
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    centreLayout->addWidget(m_messageBar);
+    centreLayout->addWidget(m_viewport, 1);
+    setCentralWidget(centre);
     createActions();
     createDocks();
 
@@ -84,9 +123,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(&m_runner, &CommandRunner::failed, this,
             [this](const QString& what, const QString& why) {
                 statusBar()->showMessage(tr("%1 refused: %2").arg(what, why), 8000);
+                report(tr("%1 refused").arg(what), {why}, false);
             });
     connect(&m_document, &document::Document::editsDropped, this, [this](const QStringList& why) {
         statusBar()->showMessage(tr("Joint edits dropped: %1").arg(why.join("; ")), 10000);
+        report(tr("Joint edits dropped"), why);
     });
     connect(m_viewport, &ViewportWidget::jointSelected, m_properties,
             &PropertiesPanel::setSelectedJoint);
@@ -110,6 +151,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_autosaver.get(), &document::Autosaver::recoveryFailed, this,
             [this](const QString& why) {
                 statusBar()->showMessage(tr("Autosave failed: %1").arg(why), 10000);
+                report(tr("Autosave failed"), {why});
             });
 
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -132,6 +174,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         for (const auto& failure : m_plugins->failures())
             failures << failure.message;
         statusBar()->showMessage(tr("Plugins not loaded: %1").arg(failures.join("; ")), 15000);
+        report(tr("Plugins not loaded"), failures);
     }
     updateTitle();
     updateActions();
@@ -299,13 +342,28 @@ void MainWindow::createDocks() {
     tabifyDockWidget(properties, motion);
     tabifyDockWidget(properties, history);
     properties->raise();
-    connect(m_motion, &MotionPanel::statusMessage, this,
-            [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+    connect(m_motion, &MotionPanel::statusMessage, this, [this](const QString& text) {
+        statusBar()->showMessage(text, 10000);
+        report(tr("Motion"), {text}, false);
+    });
     connect(m_motion, &MotionPanel::previewChanged, this, &MainWindow::updateMotionPreview);
     connect(m_timeline, &TimelineWidget::currentTimeChanged, this,
             &MainWindow::updateMotionPreview);
 
+    auto* messages = new QDockWidget(tr("Messages"), this);
+    messages->setObjectName("messages");
+    m_messages = new MessageLog(messages);
+    messages->setWidget(m_messages);
+    addDockWidget(Qt::RightDockWidgetArea, messages);
+    tabifyDockWidget(properties, messages);
+    properties->raise();
+    connect(m_messageBar, &MessageBar::showAllRequested, this, [messages] {
+        messages->show();
+        messages->raise();
+    });
+
     m_viewMenu->addAction(properties->toggleViewAction());
+    m_viewMenu->addAction(messages->toggleViewAction());
     m_viewMenu->addAction(motion->toggleViewAction());
     m_viewMenu->addAction(history->toggleViewAction());
     m_viewMenu->addAction(timeline->toggleViewAction());
@@ -355,7 +413,7 @@ Result<void> MainWindow::openFile(const QString& path) {
         label, [path, project] { return project ? loadProject(path) : importOutlines(path); });
     if (!state)
         return std::unexpected(state.error());
-    m_document.resetToState(std::move(*state));
+    m_document.resetToState(std::move(state->state));
     if (project) {
         m_document.setFilePath(path);
         addRecentFile(path);
@@ -370,7 +428,17 @@ Result<void> MainWindow::openFile(const QString& path) {
         if (auto* dock = findChild<QDockWidget*>("motion"))
             dock->raise();
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
+    if (!state->warnings.isEmpty())
+        report(tr("Opened %1").arg(QFileInfo(path).fileName()), state->warnings);
     return {};
+}
+
+void MainWindow::report(const QString& about, const QStringList& lines, bool inBar) {
+    if (lines.isEmpty())
+        return;
+    m_messages->add(about, lines);
+    if (inBar)
+        m_messageBar->showMessages(about, lines);
 }
 
 Result<void> MainWindow::saveTo(const QString& path) {
@@ -530,10 +598,16 @@ void MainWindow::offerRecovery() {
         if (answer == QMessageBox::Ignore)
             continue;
         if (answer == QMessageBox::Yes) {
-            if (auto restored = m_document.restoreRecovery(file); !restored) {
+            auto restored = m_document.restoreRecovery(file);
+            if (!restored) {
                 QMessageBox::warning(this, tr("Recover"), errorText(restored.error()));
                 continue;
             }
+            QStringList warnings;
+            for (const std::string& warning : *restored)
+                warnings << QString::fromStdString(warning);
+            warnings << warningTexts(m_document.model().warnings);
+            report(tr("Recovered unsaved work"), warnings);
             m_viewport->frameAll();
         }
         QFile::remove(file);
@@ -542,6 +616,19 @@ void MainWindow::offerRecovery() {
         if (answer == QMessageBox::Yes)
             break;
     }
+}
+
+QString MainWindow::rescue(const QString& why) {
+    std::fprintf(stderr, "inkrig-studio: %s\n", qPrintable(why));
+    if (m_document.undoStack().isClean())
+        return {};
+    m_autosaver->writeNow();
+    m_autosaver->waitForWrites();
+    if (!QFileInfo::exists(m_autosaver->recoveryPath()))
+        return {};
+    std::fprintf(stderr, "inkrig-studio: unsaved work kept in %s; it is offered at the next start\n",
+                 qPrintable(m_autosaver->recoveryPath()));
+    return m_autosaver->recoveryPath();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

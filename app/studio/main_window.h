@@ -18,6 +18,8 @@ class QMenu;
 
 namespace inkrig::studio {
 
+class MessageBar;
+class MessageLog;
 class MotionPanel;
 class PropertiesPanel;
 class TimelineWidget;
@@ -38,12 +40,19 @@ public:
     TimelineWidget& timeline() { return *m_timeline; }
     MotionPanel& motionPanel() { return *m_motion; }
     const plugins::PluginRegistry& plugins() const { return *m_plugins; }
+    const MessageLog& messages() const { return *m_messages; }
+    const MessageBar& messageBar() const { return *m_messageBar; }
+    /// Tells the user `lines` under `about`: in the Messages panel, and in the bar above the
+    /// view until dismissed when `inBar`.
+    void report(const QString& about, const QStringList& lines, bool inBar = true);
     /// Imports a motion-capture file into the Motion panel (through the plugins) and shows it.
     Result<void> importMotion(const QString& path);
 
     /// Opens a project (.inkrig) or imports an outline file, SVG or image as a new project.
     /// The work runs on a worker thread with a progress dialog; the window stays responsive.
-    /// Returns when it is done. On failure the open document is untouched.
+    /// Returns when it is done. On failure the open document is untouched. What the file's
+    /// reading changed (edits that no longer apply, specks dropped, outlines merged) is
+    /// reported.
     Result<void> openFile(const QString& path);
     /// Saves the project (atomic, with a backup) and adds it to the recent files.
     Result<void> saveTo(const QString& path);
@@ -51,6 +60,10 @@ public:
     Result<void> exportTo(const QString& path);
     /// Asks whether to restore recovery files left by a crash (once, at start).
     void offerRecovery();
+    /// The last resort when something went wrong that nothing else caught (`why`): writes the
+    /// recovery file now, when there is unsaved work, and waits for it, so that the next start
+    /// offers it. Returns the file written, or an empty string when there was nothing to save.
+    QString rescue(const QString& why);
     /// The folder recovery files go to: $INKRIG_RECOVERY_DIR, or the per-user data folder.
     static QString recoveryDirectory();
     QStringList recentFiles() const;
@@ -87,6 +100,8 @@ private:
     ViewportWidget* m_viewport = nullptr;
     PropertiesPanel* m_properties = nullptr;
     TimelineWidget* m_timeline = nullptr;
+    MessageLog* m_messages = nullptr;
+    MessageBar* m_messageBar = nullptr;
     std::unique_ptr<document::Autosaver> m_autosaver;
     std::unique_ptr<QLockFile> m_recoveryLock;
     QLabel* m_rebuildLabel = nullptr;

@@ -10,6 +10,7 @@
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/document/document.h"
 #include "inkrig/document/project_file.h"
+#include "synthetic_shapes.h"
 
 using namespace inkrig;
 using document::Document;
@@ -323,15 +324,7 @@ private slots:
         QCOMPARE(doc.strokes().size(), made.strokes().size());
     }
 
-    // When retargeting changes its arithmetic, INKRIG_WRITE_FIXTURES=1 writes the newest
-    // fixture anew (look at its diff before committing it).
     void versionFourFileKeepsLoading() {
-        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
-            Document made;
-            makeRetargetedDocument(made);
-            QVERIFY(made.save(fixture("project-v4.inkrig")));
-            QFile::remove(document::projectBackupPath(fixture("project-v4.inkrig")));
-        }
         Document doc;
         const auto opened = doc.open(fixture("project-v4.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
@@ -346,6 +339,60 @@ private slots:
             QVERIFY(doc.save(path("again4.inkrig")));
             COMPARE_FILES(readAll(path("again4.inkrig")), readAll(fixture("project-v4.inkrig")));
         }
+        // Version 4 had no nextStrokeId: the next stroke is one above the largest.
+        document::StrokeId largest = 0;
+        for (const auto& stroke : doc.strokes())
+            largest = std::max(largest, stroke.id);
+        QCOMPARE(doc.project().nextStrokeId, largest + 1);
+    }
+
+    // When retargeting changes its arithmetic, INKRIG_WRITE_FIXTURES=1 writes the newest
+    // fixture anew (look at its diff before committing it).
+    void versionFiveFileKeepsLoading() {
+        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
+            Document made;
+            makeRetargetedDocument(made);
+            QVERIFY(made.save(fixture("project-v5.inkrig")));
+            QFile::remove(document::projectBackupPath(fixture("project-v5.inkrig")));
+        }
+        Document doc;
+        const auto opened = doc.open(fixture("project-v5.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(opened->empty());
+        Document made;
+        makeRetargetedDocument(made);
+        QCOMPARE(doc.motionSource(), made.motionSource());
+        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
+        QCOMPARE(doc.project().nextStrokeId, made.project().nextStrokeId);
+        if (document::kProjectFormatVersion == 5) {
+            QVERIFY(doc.save(path("again5.inkrig")));
+            COMPARE_FILES(readAll(path("again5.inkrig")), readAll(fixture("project-v5.inkrig")));
+        }
+    }
+
+    // An erased stroke's id is never given again, across undo, save and load.
+    void strokeIdsAreNeverReused() {
+        Document doc;
+        makeRichDocument(doc);
+        const auto drawn = doc.addStroke(test::circle(30, 100, Vec2(900, 900)));
+        QVERIFY(drawn);
+        QVERIFY(doc.eraseStroke(*drawn));
+        const auto again = doc.addStroke(test::circle(30, 100, Vec2(900, 900)));
+        QVERIFY(again);
+        QCOMPARE(*again, *drawn + 1);
+        QVERIFY(doc.eraseStroke(*again));
+        QVERIFY(doc.save(path("erased.inkrig")));
+        Document loaded;
+        QVERIFY(loaded.open(path("erased.inkrig")));
+        const auto third = loaded.addStroke(test::circle(30, 100, Vec2(900, 900)));
+        QVERIFY(third);
+        QCOMPARE(*third, *drawn + 2);
+        // A file whose next id is not above its strokes' is refused at the field.
+        QByteArray low = readAll(path("erased.inkrig"));
+        QVERIFY(low.contains("\"nextStrokeId\": "));
+        const qsizetype at = low.indexOf("\"nextStrokeId\": ") + 16;
+        low.replace(at, low.indexOf(',', at) - at, "1");
+        checkRefused(low, ErrorCode::ParseError, "nextStrokeId: 1 is not above stroke id");
     }
 
     void retargetingIsOneUndoStepAndSaved() {

@@ -1,6 +1,8 @@
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -26,6 +28,7 @@
 #include "figure_strokes.h"
 #include "inkrig/document/project_file.h"
 #include "main_window.h"
+#include "message_log.h"
 #include "motion_panel.h"
 #include "timeline_widget.h"
 
@@ -223,6 +226,77 @@ private slots:
         QCOMPARE(refused.error().code, ErrorCode::NewerVersion);
         QCOMPARE(other.document().strokes().size(), size_t(1));
         other.document().undoStack().setClean();
+    }
+
+    // What reading a file changed reaches the user: in the bar above the view until
+    // dismissed, and in the Messages panel. Outlines that overlap are united (the model's
+    // warning); a project's pose for a joint the skeleton lacks is dropped (the load's).
+    void openingShowsWhatTheFileLost() {
+        const QString overlapping = m_dir.filePath("overlap.json");
+        {
+            QFile file(overlapping);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("{\"outlines\": [[[0,0],[100,0],[100,100],[0,100]],"
+                       "[[50,50],[150,50],[150,150],[50,150]]]}");
+        }
+        MainWindow other;
+        QVERIFY(other.openFile(overlapping));
+        const auto& bar = other.messageBar();
+        QVERIFY(!bar.isHidden());
+        QVERIFY2(bar.text().contains("outlines 1 and 2 overlap and were united"),
+                 qPrintable(bar.text()));
+        QVERIFY(other.messages().entries().join("\n").contains("Opened overlap.json"));
+        auto* close = bar.findChild<QAbstractButton*>("messageBarClose");
+        QVERIFY(close);
+        close->click();
+        QVERIFY(bar.isHidden());
+
+        QVERIFY(window().openFile(sample("doll")));
+        document::Project project = doc().project();
+        project.jointNames[0].back() = "limb_99_joint_9";
+        const QString path = m_dir.filePath("renamed.inkrig");
+        QVERIFY(document::saveProjectFile(project, path));
+        QVERIFY(other.openFile(path));
+        QVERIFY(!bar.isHidden());
+        QVERIFY2(bar.text().contains("limb_99_joint_9"), qPrintable(bar.text()));
+        QCOMPARE(other.messages().entries().filter("limb_99_joint_9").size(), qsizetype(1));
+        other.document().undoStack().setClean();
+    }
+
+    // No exception leaves a slot: a command that throws is a refused edit with its message,
+    // and the document keeps its state.
+    void exceptionsInCommandsAreRefusals() {
+        QVERIFY(window().openFile(sample("doll")));
+        const QByteArray before = test::fingerprint(doc().state());
+        QStringList refusals;
+        const auto connection = connect(&window().runner(), &studio::CommandRunner::failed, this,
+                                        [&](const QString&, const QString& why) { refusals << why; });
+        const bool ran = window().runner().run("Huge import", []() -> Result<void> {
+            throw std::bad_alloc();
+        });
+        QVERIFY(!ran);
+        QVERIFY(!window().runner().run("Broken call", []() -> Result<void> {
+            throw std::logic_error("a precondition failed");
+        }));
+        disconnect(connection);
+        QCOMPARE(refusals, (QStringList{"there is not enough memory for it",
+                                        "internal error: a precondition failed"}));
+        QCOMPARE(test::fingerprint(doc().state()), before);
+        QVERIFY(window().messages().entries().filter("Huge import refused").size() == 1);
+    }
+
+    // The last resort keeps unsaved work in the recovery file, which the next start offers.
+    void rescueKeepsTheUnsavedWork() {
+        QVERIFY(window().openFile(sample("doll")));
+        QVERIFY(!doc().undoStack().isClean());
+        const QString kept = window().rescue("internal error: a test");
+        QVERIFY(!kept.isEmpty());
+        QVERIFY(QFile::exists(kept));
+        document::Document restored;
+        QVERIFY(restored.restoreRecovery(kept));
+        QCOMPARE(test::fingerprint(restored.state()), test::fingerprint(doc().state()));
+        doc().undoStack().setClean();
+        QVERIFY(window().rescue("nothing to keep").isEmpty());
     }
 
     // The first hinge joint of the doll.

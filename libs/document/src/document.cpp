@@ -183,6 +183,8 @@ Result<void> Document::checkEditableJoint(int shape, int joint) const {
 Result<DocumentState> Document::withStrokes(std::vector<Stroke> strokes, Stage from,
                                             std::vector<rig::DroppedJointEdit>& dropped) const {
     DocumentState state = m_state;
+    for (const Stroke& stroke : strokes)
+        state.nextStrokeId = std::max(state.nextStrokeId, stroke.id + 1);
     state.strokes = share(std::move(strokes));
     if (!m_liveUpdate) {
         state.stale = std::min(state.stale, from);
@@ -215,9 +217,7 @@ Result<DocumentState> Document::withJointEdits(std::vector<rig::JointEdit> edits
 Result<StrokeId> Document::addStroke(geometry::Outline outline) {
     if (auto valid = geometry::checkOutline(outline, "the stroke"); !valid)
         return std::unexpected(valid.error());
-    StrokeId id = 1;
-    for (const Stroke& stroke : *m_state.strokes)
-        id = std::max(id, stroke.id + 1);
+    const StrokeId id = m_state.nextStrokeId;
     std::vector<Stroke> strokes = *m_state.strokes;
     strokes.push_back({id, std::move(outline)});
     std::vector<rig::DroppedJointEdit> dropped;

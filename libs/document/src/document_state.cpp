@@ -191,6 +191,7 @@ rig::SampledClip bakedAnimation(const DocumentState& state) {
 Project projectOf(const DocumentState& state) {
     Project project;
     project.strokes = *state.strokes;
+    project.nextStrokeId = state.nextStrokeId;
     project.inflation = *state.inflation;
     project.rig = *state.rigParams;
     project.jointEdits = *state.jointEdits;
@@ -245,10 +246,17 @@ Result<DocumentState> stateOfProject(const Project& project, std::vector<std::st
         if (stroke.id == 0 || !ids.insert(stroke.id).second)
             return fail(ErrorCode::ParseError,
                         "stroke id " + std::to_string(stroke.id) + " is 0 or repeated");
+    const StrokeId aboveAll = ids.empty() ? 1 : *ids.rbegin() + 1;
+    if (project.nextStrokeId != 0 && project.nextStrokeId < aboveAll)
+        return fail(ErrorCode::ParseError, "nextStrokeId: " +
+                                               std::to_string(project.nextStrokeId) +
+                                               " is not above stroke id " +
+                                               std::to_string(aboveAll - 1));
     if (const std::string problem = rig::validateRigParams(project.rig); !problem.empty())
         return fail(ErrorCode::InvalidParameter, problem);
     DocumentState state = DocumentState::empty();
     state.strokes = std::make_shared<const std::vector<Stroke>>(project.strokes);
+    state.nextStrokeId = std::max(project.nextStrokeId, aboveAll);
     state.inflation = std::make_shared<const geometry::InflationParams>(project.inflation);
     state.rigParams = std::make_shared<const rig::RigParams>(project.rig);
     state.jointEdits = std::make_shared<const std::vector<rig::JointEdit>>(project.jointEdits);

@@ -739,6 +739,14 @@ Result<int> readVersion(const Fields& root) {
     return version;
 }
 
+// One above the largest stroke id (1 with none): what a project made by code uses.
+long long nextStrokeIdOf(const std::vector<Stroke>& strokes) {
+    long long next = 1;
+    for (const Stroke& stroke : strokes)
+        next = std::max(next, static_cast<long long>(stroke.id) + 1);
+    return next;
+}
+
 QString fileName(const QString& path) {
     return QFileInfo(path).fileName();
 }
@@ -757,6 +765,9 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
     w.raw(",\n  ");
     w.key("strokes");
     writeList(w, project.strokes, [&](const Stroke& stroke) { writeStroke(w, stroke); });
+    w.raw(",\n  ");
+    w.key("nextStrokeId");
+    w.integer(project.nextStrokeId != 0 ? project.nextStrokeId : nextStrokeIdOf(project.strokes));
 
     const geometry::InflationParams& i = project.inflation;
     w.raw(",\n  ");
@@ -1000,6 +1011,14 @@ Result<ProjectFile> readProject(const QByteArray& data) {
     if (!strokes)
         return std::unexpected(strokes.error());
     project.strokes = std::move(*strokes);
+    if (root.has("nextStrokeId")) {  // version 5
+        int next = 0;
+        INKRIG_TRY(root.integer("nextStrokeId", next));
+        if (next < 1)
+            return fail(ErrorCode::ParseError,
+                        "nextStrokeId: must be 1 or more, found " + std::to_string(next));
+        project.nextStrokeId = static_cast<StrokeId>(next);
+    }
     INKRIG_TRY(readParameters(root, *version, project));
     auto edits = readList<rig::JointEdit>(root, "jointEdits", false, readJointEdit);
     if (!edits)

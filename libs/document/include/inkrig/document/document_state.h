@@ -53,6 +53,8 @@ Q_DECLARE_OPERATORS_FOR_FLAGS(Changes)
 /// per joint of the first rig.
 struct DocumentState {
     Shared<std::vector<Stroke>> strokes;
+    /// Above every stroke id this document has used (Project::nextStrokeId).
+    StrokeId nextStrokeId = 1;
     Shared<geometry::InflationParams> inflation;
     Shared<rig::RigParams> rigParams;
     Shared<std::vector<rig::JointEdit>> jointEdits;

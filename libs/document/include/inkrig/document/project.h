@@ -37,12 +37,16 @@ struct MotionSource {
 /// What the user made: everything a project file holds. The document derives the surface, the
 /// skeleton and the weights from it, deterministically.
 ///
-/// Invariants (stateOfProject() checks them): stroke ids are unique and not 0; the parameters
+/// Invariants (stateOfProject() checks them): stroke ids are unique and not 0, and below
+/// nextStrokeId unless it is 0; the parameters
 /// are within their documented ranges; poses and animation frames have one rotation per name
 /// in jointNames (or per joint of the skeleton, when there are no names), and the animation one
 /// rotation track per name of the first shape (or none at all).
 struct Project {
     std::vector<Stroke> strokes;
+    /// The id the next stroke drawn gets: above every id the document has used, so that an
+    /// erased stroke's id never comes back. 0: one above the largest id in `strokes`.
+    StrokeId nextStrokeId = 0;
     geometry::InflationParams inflation;
     rig::RigParams rig;
     std::vector<rig::JointEdit> jointEdits;  ///< in the order they were made

@@ -14,8 +14,10 @@ namespace inkrig::document {
 /// adds the motion source (the retargeting's file, mapping and parameters). Version 4 adds the
 /// motion source's per-group views, whether the guessed joint limits hold and whether limbs
 /// are layered in depth, symmetric skeletons (joints.symmetric; older files read as false, so
-/// their skeletons stay as they were) and where pieces hang ("pieces").
-constexpr int kProjectFormatVersion = 4;
+/// their skeletons stay as they were) and where pieces hang ("pieces"). Version 5 adds
+/// "nextStrokeId", so that an erased stroke's id is never given again (older files: one above
+/// their largest id).
+constexpr int kProjectFormatVersion = 5;
 
 /// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries
 /// only, and still loads.
