@@ -9,6 +9,7 @@
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/retarget_motion.h"
 #include "inkrig/geometry/build_model.h"
+#include "inkrig/io/read_outlines.h"
 #include "inkrig/rig/build_rig.h"
 
 namespace inkrig::bench {
@@ -31,8 +32,8 @@ rig::Skeleton character20() {
         basis.col(0) = direction;
         basis.col(1) = Vector3d::UnitZ().cross(direction);
         basis.col(2) = Vector3d::UnitZ();
-        joint.orientation = parent < 0 ? Eigen::Quaterniond::Identity()
-                                       : Eigen::Quaterniond(basis).normalized();
+        joint.orientation =
+            parent < 0 ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(basis).normalized();
         joint.type = hinge ? rig::JointType::Hinge : rig::JointType::Ball;
         joint.limits = hinge ? rig::JointLimits{-1.7, 1.7, 0, 0} : rig::JointLimits{0, 0, 1.3, 0.8};
         joint.origin = parent < 0 ? rig::JointOrigin::Root : rig::JointOrigin::Limb;
@@ -85,7 +86,8 @@ rig::Skeleton character20() {
     body.origin = rig::Vec2(400 - 160, 400 - 160);
     for (int r = 0; r < body.rows; ++r)
         for (int c = 0; c < body.columns; ++c) {
-            const double d = (body.origin + body.cell * rig::Vec2(c, r) - rig::Vec2(400, 400)).norm();
+            const double d =
+                (body.origin + body.cell * rig::Vec2(c, r) - rig::Vec2(400, 400)).norm();
             body.distance.push_back(float(d - 90.0));
             body.height.push_back(d < 90.0 ? float(std::sqrt(90.0 * 90.0 - d * d)) : 0.0f);
         }
@@ -124,6 +126,28 @@ void BM_RetargetWalk10k(benchmark::State& state) {
 }
 BENCHMARK(BM_RetargetWalk10k)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// The same 10 001-frame walk onto the bundled deer (19 joints, a quadruped: its hind legs
+// follow the performer's legs, the front legs the other side's, the head the neck).
+void BM_RetargetDeerWalk10k(benchmark::State& state) {
+    const auto outlines = io::readOutlines(QString(INKRIG_RESOURCES_DIR) + "/sketches/deer.json");
+    const auto model = geometry::buildModel(outlines->outlines, {});
+    const auto rigs = rig::buildRig(*model, {});
+    const rig::Skeleton& skeleton = rigs->front().skeleton;
+    ProceduralMotionParams params;
+    params.framesPerSecond = 40.0;
+    params.cycles = 250;
+    const MotionClip clip = makeProceduralMotion(params);
+    const MotionMapping mapping = *mapMotionToSkeleton(clip, skeleton);
+    for (auto _ : state) {
+        auto result = retargetMotion(clip, skeleton, mapping, {});
+        benchmark::DoNotOptimize(result->clip.rotations.data());
+    }
+    state.counters["frames"] = double(clip.frameCount());
+    state.counters["joints"] = double(skeleton.joints.size());
+    state.counters["mapped"] = double(mapping.joints.size());
+}
+BENCHMARK(BM_RetargetDeerWalk10k)->Unit(benchmark::kMillisecond);
+
 // Layering alone (layerLimbsInDepth()) on the bundled lobster, the paper's most complex model
 // (10 limbs, 2 087-vertex scale), over 1 000 frames of keys retargeted from the walk: the time
 // per frame is the figure (goal ≤ 1 ms a frame).
@@ -156,9 +180,9 @@ void BM_LayerLobsterFrame(benchmark::State& state) {
     state.counters["frames"] = double(keys.front().size());
     state.counters["limbs"] = double(limbs);
     state.counters["tilted"] = double(tally.tiltedSamples);
-    state.counters["perFrame"] = benchmark::Counter(double(keys.front().size()),
-                                                    benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+    state.counters["perFrame"] = benchmark::Counter(
+        double(keys.front().size()),
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LayerLobsterFrame)->Unit(benchmark::kMillisecond);
 

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 
 #include "cli_common.h"
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/measure_interpenetration.h"
 #include "inkrig/anim/measure_retarget_quality.h"
@@ -22,6 +23,19 @@ namespace {
 const char* kCommand = "retarget";
 
 void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton) {
+    const anim::BodyPlan body = anim::findBodyPlan(skeleton);
+    std::printf("body plan        %s: %s\n", std::string(anim::bodyPlanName(body.kind)).c_str(),
+                body.reason.c_str());
+    const auto legNames = [&](const std::vector<int>& legs) {
+        std::string names;
+        for (int leg : legs)
+            names += (names.empty() ? "" : ", ") +
+                     skeleton.joints[size_t(body.legs[size_t(leg)].joints.front())].name;
+        return names;
+    };
+    if (body.kind == anim::BodyPlanKind::Quadruped)
+        std::printf("  legs           front %s; hind %s\n", legNames(body.frontLegs).c_str(),
+                    legNames(body.hindLegs).c_str());
     std::printf("mapping          %zu of %zu joints follow the motion\n", mapping.joints.size(),
                 skeleton.joints.size());
     for (const anim::MappedJoint& m : mapping.joints)
@@ -66,12 +80,12 @@ int runRetargetCommand(const QStringList& arguments) {
         "no-layering",
         "Sketch plane: leave every limb in the plane, even where it crosses the body (by default "
         "it passes in front of or behind it).");
-    parser.addOptions({output, plane, view, mapping, writeMapping, keepRoot, respectLimits,
-                       noLayering});
+    parser.addOptions(
+        {output, plane, view, mapping, writeMapping, keepRoot, respectLimits, noLayering});
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
-    if (auto done = parseCommandLine(parser, kCommand, "<input> <clip> -o <out.glb|out.inkrig>",
-                                     arguments))
+    if (auto done =
+            parseCommandLine(parser, kCommand, "<input> <clip> -o <out.glb|out.inkrig>", arguments))
         return *done;
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 2)
@@ -138,8 +152,8 @@ int runRetargetCommand(const QStringList& arguments) {
         return kExitBadInput;
     }
     for (const std::string& warning : imported->warnings)
-        std::fprintf(stderr, "inkrig: warning: %s: %s\n", qPrintable(QFileInfo(clipPath).fileName()),
-                     warning.c_str());
+        std::fprintf(stderr, "inkrig: warning: %s: %s\n",
+                     qPrintable(QFileInfo(clipPath).fileName()), warning.c_str());
     const anim::MotionClip& clip = imported->clip;
 
     document::MotionSource source;
@@ -190,8 +204,8 @@ int runRetargetCommand(const QStringList& arguments) {
 
     std::printf("character        %s: %zu joints\n", qPrintable(input), skeleton.joints.size());
     std::printf("motion           %s: %zu joints, %zu frames at %g fps (%.2f s)\n",
-                qPrintable(clipPath), clip.joints.size(), clip.frameCount(),
-                clip.framesPerSecond, clip.durationSeconds());
+                qPrintable(clipPath), clip.joints.size(), clip.frameCount(), clip.framesPerSecond,
+                clip.durationSeconds());
     printMapping(used, skeleton);
     std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s\n",
                 tally->frames, tally->mappedJoints, tally->unmappedJoints,
@@ -202,47 +216,51 @@ int runRetargetCommand(const QStringList& arguments) {
                     std::string(anim::sketchViewName(tally->views[anim::LimbGroup::Body])).c_str(),
                     std::string(anim::sketchViewName(tally->views[anim::LimbGroup::Arms])).c_str(),
                     std::string(anim::sketchViewName(tally->views[anim::LimbGroup::Legs])).c_str());
-        std::printf("  because        the hips travel %.1f leg lengths; forward/side variance: arms "
-                    "%.3f/%.3f (reaching %.2f forward), legs %.3f/%.3f\n",
-                    why.travelLegLengths, why.arms.forwardVariance, why.arms.sideVariance,
-                    why.arms.meanForward, why.legs.forwardVariance, why.legs.sideVariance);
+        std::printf(
+            "  because        the hips travel %.1f leg lengths; forward/side variance: arms "
+            "%.3f/%.3f (reaching %.2f forward), legs %.3f/%.3f\n",
+            why.travelLegLengths, why.arms.forwardVariance, why.arms.sideVariance,
+            why.arms.meanForward, why.legs.forwardVariance, why.legs.sideVariance);
     }
     std::printf("limits           %zu samples clamped, %zu held (bone pointing at the viewer)\n",
                 tally->clampedSamples, tally->heldSamples);
     if (params.plane == anim::RetargetPlane::Sketch)
-        std::printf("depth            %zu limb-frames turned out of the plane to pass the body "
-                    "(at most %.0f°)\n",
-                    tally->layeredSamples, tally->maxLayerTiltDegrees);
+        std::printf(
+            "depth            %zu limb-frames turned out of the plane to pass the body "
+            "(at most %.0f°)\n",
+            tally->layeredSamples, tally->maxLayerTiltDegrees);
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
     for (const std::string& note : tally->notes)
         std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());
     if (quality) {
-        std::printf("fidelity         limb direction against the performer's, as seen: "
-                    "%.1f° mean, %.1f° p90, %.0f%% within 30° (%zu limb-frames)\n",
-                    quality->overall.meanDegrees, quality->overall.p90Degrees,
-                    100.0 * quality->overall.within30, quality->overall.frames);
+        std::printf(
+            "fidelity         limb direction against the performer's, as seen: "
+            "%.1f° mean, %.1f° p90, %.0f%% within 30° (%zu limb-frames)\n",
+            quality->overall.meanDegrees, quality->overall.p90Degrees,
+            100.0 * quality->overall.within30, quality->overall.frames);
         for (const anim::LimbFidelity& limb : quality->limbs)
             std::printf("  %-16s %-10s %5.1f° mean, %5.1f° p90, %3.0f%% within 30°\n",
                         limb.joint.c_str(), std::string(anim::chainKindName(limb.chain)).c_str(),
                         limb.meanDegrees, limb.p90Degrees, 100.0 * limb.within30);
-        std::printf("bones            %.2f° mean from their targets (%.1f° max); foot sliding "
-                    "%.3g leg lengths/s over %zu contact samples\n",
-                    quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
-                    quality->footSlideLegsPerSecond, quality->contactSamples);
+        std::printf(
+            "bones            %.2f° mean from their targets (%.1f° max); foot sliding "
+            "%.3g leg lengths/s over %zu contact samples\n",
+            quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
+            quality->footSlideLegsPerSecond, quality->contactSamples);
     }
     {
         // Limbs inside the body: up to about 300 frames of the clip.
         anim::InterpenetrationParams measure;
         const double frames = doc.animation().length * doc.animation().framesPerSecond + 1.0;
         measure.frameStride = std::max<size_t>(1, size_t(std::ceil(frames / 300.0)));
-        const auto inside = anim::measureInterpenetration(doc.model().shapes.front().surface,
-                                                          doc.rigs().front(), doc.animation(),
-                                                          measure);
+        const auto inside = anim::measureInterpenetration(
+            doc.model().shapes.front().surface, doc.rigs().front(), doc.animation(), measure);
         if (inside) {
-            std::printf("inside the body  %.2f%% of %zu limb vertices at worst (t = %.2f s), "
-                        "%.2f%% mean, every %zu frames\n",
-                        100.0 * inside->worst, inside->limbVertices, inside->worstTime,
-                        100.0 * inside->mean, measure.frameStride);
+            std::printf(
+                "inside the body  %.2f%% of %zu limb vertices at worst (t = %.2f s), "
+                "%.2f%% mean, every %zu frames\n",
+                100.0 * inside->worst, inside->limbVertices, inside->worstTime,
+                100.0 * inside->mean, measure.frameStride);
             const auto limbs = anim::findCharacterLimbs(skeleton);
             for (size_t l = 0; l < limbs.size() && l < inside->limbWorst.size(); ++l)
                 std::printf("  %-16s %.2f%% at worst (t = %.2f s)\n",

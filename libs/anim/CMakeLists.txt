@@ -2,6 +2,7 @@ inkrig_add_library(anim SOURCES
   src/choose_sketch_views.cpp
   src/clip.cpp
   src/face_motion_forward.cpp
+  src/find_body_plan.cpp
   src/find_motion_chains.cpp
   src/layer_limbs_in_depth.cpp
   src/make_procedural_motion.cpp

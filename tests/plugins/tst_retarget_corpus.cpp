@@ -2,14 +2,20 @@
 #include <QFileInfo>
 #include <QTest>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
+#include <numbers>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/measure_interpenetration.h"
 #include "inkrig/anim/measure_retarget_quality.h"
 #include "inkrig/anim/retarget_motion.h"
 #include "inkrig/bvh/read_bvh.h"
+#include "inkrig/rig/pose.h"
 #include "rig_fixtures.h"
 
 using namespace inkrig;
@@ -69,10 +75,9 @@ private slots:
         QVERIFY2(mapping, mapping ? "" : mapping.error().message.c_str());
         const auto chains = anim::findMotionChains(clip);
         QVERIFY(chains);
-        const bool human = chains->find(anim::ChainKind::LeftArm) &&
-                           chains->find(anim::ChainKind::RightArm) &&
-                           chains->find(anim::ChainKind::LeftLeg) &&
-                           chains->find(anim::ChainKind::RightLeg);
+        const bool human =
+            chains->find(anim::ChainKind::LeftArm) && chains->find(anim::ChainKind::RightArm) &&
+            chains->find(anim::ChainKind::LeftLeg) && chains->find(anim::ChainKind::RightLeg);
         const anim::RetargetParams params;
         const auto result = anim::retargetMotion(clip, skeleton, *mapping, params);
         QVERIFY2(result, result ? "" : result.error().message.c_str());
@@ -193,6 +198,100 @@ private slots:
                      qPrintable(QString::number(result->tally.viewChoice.travelLegLengths)));
     }
 
+    // A drawn quadruped walks on its four legs: its body stays as drawn, every leg swings, and
+    // the legs of a pair are half a cycle apart (as are the diagonal ones' partners).
+    void quadrupedsWalkOnTheirLegs_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<bool>("alternating");
+        QTest::newRow("bundled walk")
+            << QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh" << true;
+        QTest::newRow("Bandai walk")
+            << QString(INKRIG_SHARED_DATA_DIR) + "/bvh/bandai2_walk_elderly_002.bvh" << true;
+        // CMU 01_01 is forward jumps on a playground: both feet leave and land together.
+        QTest::newRow("CMU 01_01 jumps")
+            << QString(INKRIG_SHARED_DATA_DIR) + "/bvh/assimp_01_01.bvh" << false;
+    }
+    void quadrupedsWalkOnTheirLegs() {
+        QFETCH(QString, file);
+        QFETCH(bool, alternating);
+        const test::Rigged& deer = character("deer.json");
+        const rig::Skeleton& skeleton = deer.rigs[0].skeleton;
+        const anim::BodyPlan body = anim::findBodyPlan(skeleton);
+        QCOMPARE(body.kind, anim::BodyPlanKind::Quadruped);
+        QCOMPARE(body.legs.size(), size_t(4));
+        // The front pair is under the head (drawn facing right).
+        for (int front : body.frontLegs)
+            for (int hind : body.hindLegs)
+                QVERIFY(body.legs[size_t(front)].foot.x() > body.legs[size_t(hind)].foot.x());
+        const auto imported = bvh::readBvhFile(file.toStdString());
+        QVERIFY(imported);
+        const auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
+        QVERIFY(mapping);
+        const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
+        QVERIFY(result);
+
+        const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
+        const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
+        const std::vector<bool> hinge = anim::hingeJoints(skeleton);
+        const int frames = int(std::min<size_t>(result->clip.frameCount(), 900));
+        // Per leg and frame: its chord's angle in the sketch plane (top joint to foot), and
+        // the line from the hind legs' tops to the front legs' tops (the body).
+        std::vector<std::vector<double>> swing(4);
+        double worstBody = 0.0;
+        const auto top = [&](const std::vector<int>& pair, const auto& transforms) {
+            rig::Vec3 sum = rig::Vec3::Zero();
+            for (int leg : pair)
+                sum += transforms[size_t(body.legs[size_t(leg)].joints.front())].translation();
+            return rig::Vec3(0.5 * sum);
+        };
+        const auto angleOf = [](const rig::Vec3& v) { return std::atan2(v.y(), v.x()); };
+        const double restBody = angleOf(top(body.frontLegs, rest) - top(body.hindLegs, rest));
+        rig::Pose pose;
+        for (int f = 0; f < frames; ++f) {
+            anim::samplePose(result->clip, hinge, f / result->clip.framesPerSecond, pose);
+            const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
+            for (size_t l = 0; l < 4; ++l) {
+                const std::vector<int>& joints = body.legs[l].joints;
+                const int last = joints.back();
+                const rig::Vec3 foot =
+                    posed[size_t(last)] * (rest[size_t(last)].inverse() * ends[size_t(last)]);
+                swing[l].push_back(angleOf(foot - posed[size_t(joints.front())].translation()));
+            }
+            const double turn = std::remainder(
+                angleOf(top(body.frontLegs, posed) - top(body.hindLegs, posed)) - restBody,
+                2.0 * std::numbers::pi);
+            worstBody = std::max(worstBody, std::abs(turn) * 180.0 / std::numbers::pi);
+        }
+        QVERIFY2(worstBody < 20.0, qPrintable(QString("the body turned %1°").arg(worstBody)));
+        for (size_t l = 0; l < 4; ++l) {
+            const auto [low, high] = std::ranges::minmax(swing[l]);
+            QVERIFY2((high - low) * 180.0 / std::numbers::pi >= 10.0,
+                     qPrintable(QString("leg %1 swings %2°").arg(l).arg((high - low) * 57.3)));
+        }
+        const auto correlation = [&](int a, int b) {
+            const std::vector<double>& x = swing[size_t(a)];
+            const std::vector<double>& y = swing[size_t(b)];
+            double mx = 0.0, my = 0.0;
+            for (size_t f = 0; f < x.size(); ++f) {
+                mx += x[f] / x.size();
+                my += y[f] / y.size();
+            }
+            double xy = 0.0, xx = 0.0, yy = 0.0;
+            for (size_t f = 0; f < x.size(); ++f) {
+                xy += (x[f] - mx) * (y[f] - my);
+                xx += (x[f] - mx) * (x[f] - mx);
+                yy += (y[f] - my) * (y[f] - my);
+            }
+            return xy / std::sqrt(xx * yy);
+        };
+        const double hind = correlation(body.hindLegs[0], body.hindLegs[1]);
+        const double front = correlation(body.frontLegs[0], body.frontLegs[1]);
+        std::printf("quadruped: %s: body within %.1f°, pair correlation hind %.2f front %.2f\n",
+                    qPrintable(QFileInfo(file).fileName()), worstBody, hind, front);
+        QVERIFY2(alternating ? hind < -0.5 : hind > 0.5, qPrintable(QString::number(hind)));
+        QVERIFY2(alternating ? front < -0.5 : front > 0.5, qPrintable(QString::number(front)));
+    }
+
     // Without layering, the same limbs sink into the body: the measure sees it.
     void layeringKeepsLimbsOutOfTheBody() {
         const auto imported = bvh::readBvhFile(
@@ -227,9 +326,10 @@ private slots:
             }
             QVERIFY(worstLimb >= inside->worst);
         }
-        qInfo("bandai2 walk onto the doll, worst frame: %.1f%% of the limbs inside the body "
-              "without layering, %.1f%% with it",
-              100.0 * worst[0], 100.0 * worst[1]);
+        qInfo(
+            "bandai2 walk onto the doll, worst frame: %.1f%% of the limbs inside the body "
+            "without layering, %.1f%% with it",
+            100.0 * worst[0], 100.0 * worst[1]);
         QVERIFY(worst[0] > 0.2);
         QVERIFY(worst[1] < 0.25 * worst[0]);
     }

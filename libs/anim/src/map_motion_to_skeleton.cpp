@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/rebase_on_standing_frame.h"
 
 namespace inkrig::anim {
@@ -96,6 +97,65 @@ std::vector<int> followedJoints(const MotionClip& clip, const MotionChain& chain
                             chain.joints.end());
 }
 
+// Each joint's longest bone: the one that carries its x axis.
+std::vector<double> longestBones(const rig::Skeleton& skeleton) {
+    std::vector<double> longest(skeleton.joints.size(), 0.0);
+    for (const rig::Bone& bone : skeleton.bones)
+        if (bone.joint >= 0 && size_t(bone.joint) < longest.size())
+            longest[size_t(bone.joint)] = std::max(longest[size_t(bone.joint)], bone.length);
+    return longest;
+}
+
+// The limb along `joints` (each the parent of the next), its tip where the last one's longest
+// bone ends.
+CharacterLimb limbAlong(const rig::Skeleton& skeleton, std::vector<int> joints,
+                        const std::vector<rig::Vec3>& ends, const std::vector<double>& longest) {
+    CharacterLimb limb;
+    limb.joints = std::move(joints);
+    std::vector<double> arc{0.0};
+    for (size_t i = 0; i + 1 < limb.joints.size(); ++i)
+        arc.push_back(arc.back() + (skeleton.joints[size_t(limb.joints[i + 1])].position -
+                                    skeleton.joints[size_t(limb.joints[i])].position)
+                                       .norm());
+    const int last = limb.joints.back();
+    limb.tip = ends[size_t(last)];
+    limb.length = arc.back() + longest[size_t(last)];
+    for (double a : arc)
+        limb.starts.push_back(limb.length > 0.0 ? a / limb.length : 0.0);
+    const rig::Vec3 chord = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
+    limb.directionDegrees = std::atan2(chord.y(), chord.x()) * 180.0 / std::numbers::pi;
+    return limb;
+}
+
+// A quadruped's mapping (after the root's entry): the hind legs follow the performer's legs,
+// the front legs the other side's, half a cycle apart as in a walk's diagonal gait; the head
+// follows the performer's neck and head from its own rest. The body keeps its drawn
+// orientation: its joints are not mapped, so they turn only with the root.
+void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig::Skeleton& skeleton,
+                  const BodyPlan& body, MotionMapping& mapping) {
+    const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
+    const std::vector<double> longest = longestBones(skeleton);
+    const MotionChain* left = chains.find(ChainKind::LeftLeg);
+    const MotionChain* right = chains.find(ChainKind::RightLeg);
+    const auto follow = [&](int leg, const MotionChain* chain) {
+        if (!chain)
+            return;  // an upper-body clip: the leg stays at rest
+        const CharacterLimb limb =
+            limbAlong(skeleton, body.legs[size_t(leg)].joints, ends, longest);
+        mapLimb(clip, limb, skeleton, followedJoints(clip, *chain, limb), false, false, mapping);
+    };
+    follow(body.hindLegs[0], left);
+    follow(body.hindLegs[1], right);
+    follow(body.frontLegs[0], right);
+    follow(body.frontLegs[1], left);
+    const MotionChain* head = chains.find(ChainKind::Head);
+    if (head && body.headLimb >= 0) {
+        const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
+        const CharacterLimb limb = limbAlong(skeleton, limbs[size_t(body.headLimb)], ends, longest);
+        mapLimb(clip, limb, skeleton, head->joints, false, true, mapping);
+    }
+}
+
 }  // namespace
 
 const MappedJoint* MotionMapping::find(std::string_view joint) const {
@@ -106,30 +166,11 @@ const MappedJoint* MotionMapping::find(std::string_view joint) const {
 }
 
 std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
-    // Each joint's longest bone (the one that carries its x axis) ends here.
     const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
-    std::vector<double> longest(skeleton.joints.size(), 0.0);
-    for (const rig::Bone& bone : skeleton.bones)
-        if (bone.joint >= 0 && size_t(bone.joint) < longest.size())
-            longest[size_t(bone.joint)] = std::max(longest[size_t(bone.joint)], bone.length);
+    const std::vector<double> longest = longestBones(skeleton);
     std::vector<CharacterLimb> limbs;
-    for (std::vector<int>& chain : rig::limbChains(skeleton)) {
-        CharacterLimb limb;
-        limb.joints = std::move(chain);
-        std::vector<double> arc{0.0};
-        for (size_t i = 0; i + 1 < limb.joints.size(); ++i)
-            arc.push_back(arc.back() + (skeleton.joints[size_t(limb.joints[i + 1])].position -
-                                        skeleton.joints[size_t(limb.joints[i])].position)
-                                           .norm());
-        const int last = limb.joints.back();
-        limb.tip = ends[size_t(last)];
-        limb.length = arc.back() + longest[size_t(last)];
-        for (double a : arc)
-            limb.starts.push_back(limb.length > 0.0 ? a / limb.length : 0.0);
-        const rig::Vec3 chord = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
-        limb.directionDegrees = std::atan2(chord.y(), chord.x()) * 180.0 / std::numbers::pi;
-        limbs.push_back(std::move(limb));
-    }
+    for (std::vector<int>& chain : rig::limbChains(skeleton))
+        limbs.push_back(limbAlong(skeleton, std::move(chain), ends, longest));
     return limbs;
 }
 
@@ -152,16 +193,19 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     if (limbs.empty())
         return mapping;
     // The root turns and moves with the hips (not a file's root joint on the ground below).
-    mapping.joints.push_back(
-        {skeleton.joints[0].name, clip.joints[size_t(findHipsJoint(clip, chains))].name, "", false,
-         false});
+    mapping.joints.push_back({skeleton.joints[0].name,
+                              clip.joints[size_t(findHipsJoint(clip, chains))].name, "", false,
+                              false});
 
+    if (const BodyPlan body = findBodyPlan(skeleton); body.kind == BodyPlanKind::Quadruped) {
+        mapQuadruped(clip, chains, skeleton, body, mapping);
+        return mapping;
+    }
     const MotionChain* spine = chains.find(ChainKind::Spine);
     const MotionChain* head = chains.find(ChainKind::Head);
     const bool chainBody =
-        limbs.size() == 1 ||
-        (limbs.size() == 2 &&
-         angleBetween(limbs[0].directionDegrees, limbs[1].directionDegrees) > 120.0);
+        limbs.size() == 1 || (limbs.size() == 2 && angleBetween(limbs[0].directionDegrees,
+                                                                limbs[1].directionDegrees) > 120.0);
     if (chainBody) {
         // The spine above the hips and the head, as one chain.
         std::vector<int> body(spine->joints.begin() + 1, spine->joints.end());
@@ -240,7 +284,8 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
                 nearestTemplate = k;
         const ChainKind kind = templates[nearestTemplate].kind;
         const ChainKind mirror = otherSide(kind);
-        const bool mirrored = mirror != kind && chains.find(mirror) && copies[size_t(kind)] % 2 == 0;
+        const bool mirrored =
+            mirror != kind && chains.find(mirror) && copies[size_t(kind)] % 2 == 0;
         ++copies[size_t(kind)];
         follow[l] = {mirrored ? chains.find(mirror) : chains.find(kind), mirrored, true};
     }

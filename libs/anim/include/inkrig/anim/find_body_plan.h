@@ -1,0 +1,47 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "inkrig/rig/skeleton.h"
+
+namespace inkrig::anim {
+
+/// How a drawing stands, which decides how a clip's limbs reach it.
+enum class BodyPlanKind {
+    Biped,       ///< two feet on the ground: a person
+    Quadruped,   ///< four feet in a front and a hind pair under a horizontal body
+    ManyLegged,  ///< five feet or more
+    Other,       ///< no feet, one or three: a chain, an object, a drawing standing otherwise
+};
+
+std::string_view bodyPlanName(BodyPlanKind kind);
+
+/// One leg of a drawing: its joints from the top (the hip or shoulder) down to the foot.
+struct DrawnLeg {
+    std::vector<int> joints;
+    rig::Vec3 foot = rig::Vec3::Zero();  ///< the tip of its last bone, model space
+};
+
+/// A drawing's body plan, from its skeleton at rest. A foot is the tip of a leaf joint's bone
+/// in the lowest fifth of the drawing's height; its leg is that joint and the run of joints
+/// above it whose bones point down (within 50° of straight down), up to the first that does
+/// not, never the root. A leg of one joint counts only when its bone points down. Four feet
+/// are a quadruped when the widest gap between them (along x) splits them two and two and is
+/// at least a tenth of the drawing's width.
+struct BodyPlan {
+    BodyPlanKind kind = BodyPlanKind::Other;
+    std::vector<DrawnLeg> legs;  ///< in joint order
+    /// Quadrupeds: the legs (indices into `legs`) of the pair nearer the head and of the other,
+    /// each pair further back (away from the head) first.
+    std::vector<int> frontLegs, hindLegs;
+    /// Quadrupeds: the limb (rig::limbChains() index) that carries the head: the highest tip
+    /// among the limbs without a foot; -1 when there is none.
+    int headLimb = -1;
+    std::string reason;  ///< why, in words ("4 feet, in pairs 120 apart; the head at the front")
+};
+
+BodyPlan findBodyPlan(const rig::Skeleton& skeleton);
+
+}  // namespace inkrig::anim
