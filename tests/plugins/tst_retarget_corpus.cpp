@@ -201,25 +201,36 @@ private slots:
     // A drawn quadruped walks on its four legs: its body stays as drawn, every leg swings, and
     // the legs of a pair are half a cycle apart (as are the diagonal ones' partners).
     void quadrupedsWalkOnTheirLegs_data() {
+        QTest::addColumn<QString>("sketch");
+        QTest::addColumn<bool>("fromAbove");
         QTest::addColumn<QString>("file");
         QTest::addColumn<bool>("alternating");
-        QTest::newRow("bundled walk")
-            << QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh" << true;
-        QTest::newRow("Bandai walk")
-            << QString(INKRIG_SHARED_DATA_DIR) + "/bvh/bandai2_walk_elderly_002.bvh" << true;
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const QString bandai =
+            QString(INKRIG_SHARED_DATA_DIR) + "/bvh/bandai2_walk_elderly_002.bvh";
         // CMU 01_01 is forward jumps on a playground: both feet leave and land together.
-        QTest::newRow("CMU 01_01 jumps")
-            << QString(INKRIG_SHARED_DATA_DIR) + "/bvh/assimp_01_01.bvh" << false;
+        const QString jumps = QString(INKRIG_SHARED_DATA_DIR) + "/bvh/assimp_01_01.bvh";
+        for (const auto& [sketch, fromAbove] :
+             {std::pair{"deer.json", false}, std::pair{"crocodile.json", true}}) {
+            const QByteArray name(sketch);
+            QTest::newRow(name + ", bundled walk") << QString(sketch) << fromAbove << walk << true;
+            QTest::newRow(name + ", Bandai walk") << QString(sketch) << fromAbove << bandai << true;
+            QTest::newRow(name + ", CMU 01_01 jumps")
+                << QString(sketch) << fromAbove << jumps << false;
+        }
     }
     void quadrupedsWalkOnTheirLegs() {
+        QFETCH(QString, sketch);
+        QFETCH(bool, fromAbove);
         QFETCH(QString, file);
         QFETCH(bool, alternating);
-        const test::Rigged& deer = character("deer.json");
+        const test::Rigged& deer = character(sketch);
         const rig::Skeleton& skeleton = deer.rigs[0].skeleton;
         const anim::BodyPlan body = anim::findBodyPlan(skeleton);
         QCOMPARE(body.kind, anim::BodyPlanKind::Quadruped);
         QCOMPARE(body.legs.size(), size_t(4));
-        // The front pair is under the head (drawn facing right).
+        QCOMPARE(body.topView, fromAbove);
+        // The front pair is nearer the head (both drawn facing right).
         for (int front : body.frontLegs)
             for (int hind : body.hindLegs)
                 QVERIFY(body.legs[size_t(front)].foot.x() > body.legs[size_t(hind)].foot.x());
@@ -236,7 +247,17 @@ private slots:
         const int frames = int(std::min<size_t>(result->clip.frameCount(), 900));
         // Per leg and frame: its chord's angle in the sketch plane (top joint to foot), and
         // the line from the hind legs' tops to the front legs' tops (the body).
+        // Each leg's swing counts towards the head: from above, the legs of a pair reach to
+        // opposite sides, so the same stride turns them opposite ways.
         std::vector<std::vector<double>> swing(4);
+        std::vector<double> forward(4);
+        for (size_t l = 0; l < 4; ++l) {
+            const rig::Vec3 out =
+                body.legs[l].foot - skeleton.joints[size_t(body.legs[l].joints.front())].position;
+            forward[l] = out.x() * body.headDirection.y() - out.y() * body.headDirection.x() > 0.0
+                             ? 1.0
+                             : -1.0;
+        }
         double worstBody = 0.0;
         const auto top = [&](const std::vector<int>& pair, const auto& transforms) {
             rig::Vec3 sum = rig::Vec3::Zero();
@@ -255,7 +276,8 @@ private slots:
                 const int last = joints.back();
                 const rig::Vec3 foot =
                     posed[size_t(last)] * (rest[size_t(last)].inverse() * ends[size_t(last)]);
-                swing[l].push_back(angleOf(foot - posed[size_t(joints.front())].translation()));
+                swing[l].push_back(forward[l] *
+                                   angleOf(foot - posed[size_t(joints.front())].translation()));
             }
             const double turn = std::remainder(
                 angleOf(top(body.frontLegs, posed) - top(body.hindLegs, posed)) - restBody,
@@ -286,8 +308,10 @@ private slots:
         };
         const double hind = correlation(body.hindLegs[0], body.hindLegs[1]);
         const double front = correlation(body.frontLegs[0], body.frontLegs[1]);
-        std::printf("quadruped: %s: body within %.1f°, pair correlation hind %.2f front %.2f\n",
-                    qPrintable(QFileInfo(file).fileName()), worstBody, hind, front);
+        std::printf(
+            "quadruped: %s, %s: body within %.1f°, pair correlation hind %.2f front "
+            "%.2f\n",
+            qPrintable(sketch), qPrintable(QFileInfo(file).fileName()), worstBody, hind, front);
         QVERIFY2(alternating ? hind < -0.5 : hind > 0.5, qPrintable(QString::number(hind)));
         QVERIFY2(alternating ? front < -0.5 : front > 0.5, qPrintable(QString::number(front)));
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <optional>
 
 namespace inkrig::anim {
 namespace {
@@ -13,13 +15,131 @@ using rig::Vec3;
 bool pointsDown(const Vec3& from, const Vec3& to) {
     const Vec3 d = to - from;
     const double length = std::hypot(d.x(), d.y());
-    return length > 0.0 && -d.y() >= std::cos(50.0 * 3.14159265358979323846 / 180.0) * length;
+    return length > 0.0 && -d.y() >= std::cos(50.0 * std::numbers::pi / 180.0) * length;
 }
 
 std::string number(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.0f", value);
     return text;
+}
+
+// A quadruped drawn from above (a crocodile, a lizard): the path through the skeleton between
+// the two tips furthest apart is the body, head to tail, the head at the end nearer the root;
+// four branches off it, two on each side, each reaching out across the body (over 45° from
+// its line) and shorter than half of it, are the legs. Nothing otherwise.
+std::optional<BodyPlan> quadrupedFromAbove(const rig::Skeleton& skeleton,
+                                           const std::vector<Vec3>& ends) {
+    const size_t count = skeleton.joints.size();
+    std::vector<double> reach(count, 0.0);  // arc length from the root
+    std::vector<int> children(count, 0);
+    for (size_t j = 1; j < count; ++j) {
+        const int parent = skeleton.joints[j].parent;
+        reach[j] = reach[size_t(parent)] +
+                   (skeleton.joints[j].position - skeleton.joints[size_t(parent)].position).norm();
+        ++children[size_t(parent)];
+    }
+    const auto ancestors = [&](int j) {
+        std::vector<int> path;
+        for (; j >= 0; j = skeleton.joints[size_t(j)].parent)
+            path.push_back(j);
+        return path;  // j first, the root last
+    };
+    const auto meeting = [&](int a, int b) {
+        const std::vector<int> up = ancestors(a);
+        for (int j = b; j >= 0; j = skeleton.joints[size_t(j)].parent)
+            if (std::ranges::find(up, j) != up.end())
+                return j;
+        return 0;
+    };
+    std::vector<int> leaves;
+    for (size_t j = 1; j < count; ++j)
+        if (children[j] == 0)
+            leaves.push_back(int(j));
+    const auto tipReach = [&](int leaf) {
+        return reach[size_t(leaf)] +
+               (ends[size_t(leaf)] - skeleton.joints[size_t(leaf)].position).norm();
+    };
+    int headEnd = -1, tailEnd = -1;
+    double longest = 0.0;
+    for (size_t a = 0; a < leaves.size(); ++a)
+        for (size_t b = a + 1; b < leaves.size(); ++b) {
+            const double length = (ends[size_t(leaves[a])] - ends[size_t(leaves[b])]).norm();
+            if (length > longest) {
+                longest = length;
+                // The head: the end nearer the root.
+                const bool aNearer = tipReach(leaves[a]) <= tipReach(leaves[b]);
+                headEnd = aNearer ? leaves[a] : leaves[b];
+                tailEnd = aNearer ? leaves[b] : leaves[a];
+            }
+        }
+    if (headEnd < 0 || longest <= 0.0)
+        return std::nullopt;
+    std::vector<bool> onBody(count, false);
+    const int top = meeting(headEnd, tailEnd);
+    for (int end : {headEnd, tailEnd})
+        for (int j = end; j != top; j = skeleton.joints[size_t(j)].parent)
+            onBody[size_t(j)] = true;
+    onBody[size_t(top)] = true;
+    Vec3 toHead = ends[size_t(headEnd)] - ends[size_t(tailEnd)];
+    toHead.z() = 0.0;
+    if (toHead.norm() <= 0.0)
+        return std::nullopt;
+    toHead.normalize();
+
+    BodyPlan plan;
+    plan.topView = true;
+    plan.headDirection = toHead;
+    std::vector<double> along;  // per leg: where it leaves the body, towards the head
+    std::vector<double> side;   // per leg: > 0 on the body's left (seen from above)
+    for (int leaf : leaves) {
+        if (onBody[size_t(leaf)])
+            continue;
+        DrawnLeg leg;
+        int j = leaf;
+        for (; !onBody[size_t(j)]; j = skeleton.joints[size_t(j)].parent)
+            leg.joints.insert(leg.joints.begin(), j);
+        // The foot: the middle of its bones' ends (toes splay either way of the leg's line).
+        Vec3 sum = Vec3::Zero();
+        int toes = 0;
+        for (const rig::Bone& bone : skeleton.bones)
+            if (bone.joint == leaf && !bone.frames.empty()) {
+                sum += bone.frames.back().position;
+                ++toes;
+            }
+        leg.foot = toes > 0 ? Vec3(sum / toes) : ends[size_t(leaf)];
+        const Vec3 hip = skeleton.joints[size_t(leg.joints.front())].position;
+        Vec3 out = leg.foot - hip;
+        out.z() = 0.0;
+        const double length = out.norm();
+        if (length <= 0.0 || length > 0.5 * longest ||
+            std::abs(out.dot(toHead)) > std::cos(45.0 * std::numbers::pi / 180.0) * length)
+            continue;  // along the body (a fin, an antler): not a leg
+        along.push_back(hip.dot(toHead));
+        side.push_back(toHead.x() * out.y() - toHead.y() * out.x());
+        plan.legs.push_back(std::move(leg));
+    }
+    if (plan.legs.size() != 4)
+        return std::nullopt;
+    std::vector<int> left, right;
+    for (int l = 0; l < 4; ++l)
+        (side[size_t(l)] > 0.0 ? left : right).push_back(l);
+    if (left.size() != 2 || right.size() != 2)
+        return std::nullopt;
+    const auto frontFirst = [&](std::vector<int>& pair) {
+        if (along[size_t(pair[1])] > along[size_t(pair[0])])
+            std::swap(pair[0], pair[1]);
+    };
+    frontFirst(left);
+    frontFirst(right);
+    plan.kind = BodyPlanKind::Quadruped;
+    plan.frontLegs = {left[0], right[0]};
+    plan.hindLegs = {left[1], right[1]};
+    plan.reason =
+        "4 legs reaching out from a body drawn from above, two on each side; the head "
+        "towards (" +
+        number(toHead.x() * 100) + ", " + number(toHead.y() * 100) + ")";
+    return plan;
 }
 
 }  // namespace
@@ -84,8 +204,11 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
         plan.kind = BodyPlanKind::ManyLegged;
         return plan;
     }
-    if (feet != 4)
+    if (feet != 4) {
+        if (auto above = quadrupedFromAbove(skeleton, ends))
+            return *above;
         return plan;
+    }
 
     // Four feet: a front and a hind pair, split at the widest gap along x, the head (the
     // highest tip of a limb without a foot) telling which pair is at the front.
@@ -145,6 +268,7 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
         plan.frontLegs = {order[1], order[0]};
     }
     plan.kind = BodyPlanKind::Quadruped;
+    plan.headDirection = headRight ? Vec3::UnitX() : Vec3(-Vec3::UnitX());
     plan.reason += ", in a front and a hind pair " + number(gap) + " apart; the head " +
                    (plan.headLimb < 0 ? std::string("not found, the front taken on the left")
                                       : std::string("at the ") + (headRight ? "right" : "left"));

@@ -130,7 +130,8 @@ CharacterLimb limbAlong(const rig::Skeleton& skeleton, std::vector<int> joints,
 // A quadruped's mapping (after the root's entry): the hind legs follow the performer's legs,
 // the front legs the other side's, half a cycle apart as in a walk's diagonal gait; the head
 // follows the performer's neck and head from its own rest. The body keeps its drawn
-// orientation: its joints are not mapped, so they turn only with the root.
+// orientation: its joints are not mapped, so they turn only with the root. (Drawn from above,
+// `hindLegs` and `frontLegs` are left then right, and the head is part of the body.)
 void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig::Skeleton& skeleton,
                   const BodyPlan& body, MotionMapping& mapping) {
     const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
@@ -142,7 +143,18 @@ void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig:
             return;  // an upper-body clip: the leg stays at rest
         const CharacterLimb limb =
             limbAlong(skeleton, body.legs[size_t(leg)].joints, ends, longest);
-        mapLimb(clip, limb, skeleton, followedJoints(clip, *chain, limb), false, false, mapping);
+        const std::vector<int> followed = followedJoints(clip, *chain, limb);
+        if (!body.topView) {
+            mapLimb(clip, limb, skeleton, followed, false, false, mapping);
+            return;
+        }
+        // From above, a leg swings in the drawing's plane as the performer's swings in the
+        // side view (where forward is +x, a forward swing counter-clockwise): it turns from
+        // its rest, mirrored where counter-clockwise would take it away from the head.
+        const rig::Vec3 out = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
+        const bool mirrored =
+            out.x() * body.headDirection.y() - out.y() * body.headDirection.x() < 0.0;
+        mapLimb(clip, limb, skeleton, followed, mirrored, true, mapping);
     };
     follow(body.hindLegs[0], left);
     follow(body.hindLegs[1], right);

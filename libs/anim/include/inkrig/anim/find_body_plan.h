@@ -29,13 +29,21 @@ struct DrawnLeg {
 /// above it whose bones point down (within 50° of straight down), up to the first that does
 /// not, never the root. A leg of one joint counts only when its bone points down. Four feet
 /// are a quadruped when the widest gap between them (along x) splits them two and two and is
-/// at least a tenth of the drawing's width.
+/// at least a tenth of the drawing's width. Otherwise a quadruped drawn from above is looked
+/// for: the path between the two tips furthest apart is the body (the head at its end nearer
+/// the root), and four branches off it reaching across it (over 45° from its line, shorter than
+/// half of it), two on each side, are the legs.
 struct BodyPlan {
     BodyPlanKind kind = BodyPlanKind::Other;
     std::vector<DrawnLeg> legs;  ///< in joint order
-    /// Quadrupeds: the legs (indices into `legs`) of the pair nearer the head and of the other,
-    /// each pair further back (away from the head) first.
+    /// Quadrupeds: the legs (indices into `legs`) of the pair nearer the head and of the other:
+    /// drawn from the side, each pair further back (away from the head) first; drawn from
+    /// above, each pair the body's left leg first.
     std::vector<int> frontLegs, hindLegs;
+    /// Drawn from above (the legs reach out sideways in the drawing's plane).
+    bool topView = false;
+    /// Quadrupeds: the unit direction from the tail to the head (±x when drawn from the side).
+    rig::Vec3 headDirection = rig::Vec3::UnitX();
     /// Quadrupeds: the limb (rig::limbChains() index) that carries the head: the highest tip
     /// among the limbs without a foot; -1 when there is none.
     int headLimb = -1;
