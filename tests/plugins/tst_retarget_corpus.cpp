@@ -314,6 +314,33 @@ private slots:
             qPrintable(sketch), qPrintable(QFileInfo(file).fileName()), worstBody, hind, front);
         QVERIFY2(alternating ? hind < -0.5 : hind > 0.5, qPrintable(QString::number(hind)));
         QVERIFY2(alternating ? front < -0.5 : front > 0.5, qPrintable(QString::number(front)));
+        if (!alternating)
+            return;
+        // And towards the head when the performer's leg swings forward (where they travel):
+        // the first hind leg follows the performer's left thigh.
+        const anim::MappedJoint* thigh = mapping->find(
+            skeleton.joints[size_t(body.legs[size_t(body.hindLegs[0])].joints.front())].name);
+        QVERIFY(thigh);
+        const anim::MotionClip& clip = imported->clip;
+        const auto index = [&](const std::string& name) {
+            for (size_t j = 0; j < clip.joints.size(); ++j)
+                if (clip.joints[j].name == name)
+                    return j;
+            return size_t(0);
+        };
+        const size_t from = index(thigh->motionJoint), to = index(thigh->motionEndJoint);
+        const size_t hips = index(mapping->joints.front().motionJoint);  // the root's entry
+        const Eigen::Vector3d travel = (anim::motionJointPositions(clip, size_t(frames - 1))[hips] -
+                                        anim::motionJointPositions(clip, 0)[hips])
+                                           .normalized();
+        swing.emplace_back();
+        for (int f = 0; f < frames; ++f) {
+            const auto positions = anim::motionJointPositions(clip, size_t(f));
+            swing.back().push_back((positions[to] - positions[from]).dot(travel));
+        }
+        const double stride = correlation(body.hindLegs[0], 4);
+        std::printf("  the first hind leg against the performer's left thigh: %.2f\n", stride);
+        QVERIFY2(stride > 0.5, qPrintable(QString::number(stride)));
     }
 
     // Without layering, the same limbs sink into the body: the measure sees it.
