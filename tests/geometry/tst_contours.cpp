@@ -114,6 +114,20 @@ private slots:
         QCOMPARE(set.error().code, ErrorCode::InvalidParameter);
     }
 
+    // Finite but absurd: a square of side 10^300 overflowed its own diagonal and came out as
+    // "1 distinct point"; it is refused at the point, as is anything past ±10^7.
+    void coordinateBeyondTheBoundFails() {
+        for (const double far : {1e300, -2e7}) {
+            auto set = build({polygon({{0, 0}, {far, 0}, {far, far}, {0, far}})});
+            QVERIFY(!set);
+            QCOMPARE(set.error().code, ErrorCode::InvalidParameter);
+            QVERIFY2(set.error().message.find("outline 1, point 2") != std::string::npos &&
+                         set.error().message.find("at most ±10^7") != std::string::npos,
+                     set.error().message.c_str());
+        }
+        QVERIFY(build({polygon({{0, 0}, {9e6, 0}, {9e6, 9e6}, {0, 9e6}})}));
+    }
+
     void invalidParametersFail_data() {
         QTest::addColumn<int>("which");
         QTest::newRow("negative spacing") << 0;

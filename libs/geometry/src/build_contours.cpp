@@ -49,6 +49,10 @@ Result<std::vector<Vec2>> cleanOutline(const Outline& outline, const std::string
         if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
             return fail(ErrorCode::InvalidParameter,
                         name + ", point " + std::to_string(i + 1) + " is not a finite number");
+        if (!(std::abs(p.x()) <= kMaxSketchCoordinate && std::abs(p.y()) <= kMaxSketchCoordinate))
+            return fail(ErrorCode::InvalidParameter,
+                        name + ", point " + std::to_string(i + 1) + " is " + pointText(p) +
+                            ": coordinates are at most ±10^7 sketch units");
         if (points.empty() || (p - points.back()).norm() > tolerance)
             points.push_back(p);
     }

@@ -37,11 +37,17 @@ constexpr int kMinLoopSamples = 8;
 /// Samples allowed over all loops; a spacing that would need more is rejected.
 constexpr int kMaxContourSamples = 200000;
 
+/// Outline coordinates lie within ±kMaxSketchCoordinate sketch units (a drawing in pixels is
+/// within ±10^5): beyond, squared lengths overflow and the glTF's float coordinates lose the
+/// shape.
+constexpr double kMaxSketchCoordinate = 1e7;
+
 /// Fails with InvalidParameter, naming the parameter, when one is outside its documented range.
 Result<void> validateInflationParams(const InflationParams& params);
 
 /// The checks buildContours() makes on each outline alone, with `name` ("the stroke") in the
-/// message: at least 3 distinct finite points, some area, no self-crossing.
+/// message: at least 3 distinct finite points within ±kMaxSketchCoordinate, some area, no
+/// self-crossing.
 Result<void> checkOutline(const Outline& outline, const std::string& name);
 
 /// The outlines of a sketch, cleaned, united and resampled.
