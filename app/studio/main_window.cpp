@@ -308,6 +308,17 @@ void MainWindow::createDocks() {
     m_timeline = new TimelineWidget(m_document, m_runner, timeline);
     timeline->setWidget(m_timeline);
     addDockWidget(Qt::BottomDockWidgetArea, timeline);
+    // Keying and playing work wherever the focus is in the window (pose in the view, press I,
+    // as in Blender); a text field that is being typed in keeps its letters.
+    QMenu* animation = menuBar()->addMenu(tr("&Animation"));
+    QAction* insertKey = animation->addAction(tr("&Insert Key"), QKeySequence(tr("I")), this,
+                                              [this] { m_timeline->keys().insertKeys(); });
+    insertKey->setObjectName("insertKey");
+    QAction* play = animation->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), this,
+                                         [this] { m_timeline->setPlaying(!m_timeline->playing()); });
+    play->setObjectName("playPause");
+    addAction(insertKey);
+    addAction(play);
     // The viewport shows the animation at the timeline's time, when there is one.
     auto showAnimation = [this] {
         if (m_document.animation().rotations.empty() || m_document.rigs().empty())

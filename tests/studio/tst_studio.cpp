@@ -263,6 +263,30 @@ private slots:
         other.document().undoStack().setClean();
     }
 
+    // I keys and Space plays wherever the focus is: pose in the view, press I (Blender's
+    // habit), without a click on the timeline first.
+    void keyingShortcutsWorkOverTheView() {
+        QVERIFY(window().openFile(sample("doll")));
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        view().setFocus();
+        QVERIFY(QTest::qWaitFor([&] { return view().hasFocus(); }));
+        const auto& skeleton = doc().rigs()[0].skeleton;
+        const int joint = int(skeleton.joints.size()) - 1;
+        QVERIFY(doc().poseJoint(
+            0, joint, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()))));
+        window().timeline().keys().setCurrentTime(0.0);
+        QTest::keyClick(&view(), Qt::Key_I);
+        QCOMPARE(doc().undoStack().undoText(), QString("Insert Keyframe"));
+        QVERIFY(!doc().animation().rotations.empty());
+        QVERIFY(view().hasFocus());
+        QVERIFY(!window().timeline().playing());
+        QTest::keyClick(&view(), Qt::Key_Space);
+        QVERIFY(window().timeline().playing());
+        QTest::keyClick(&view(), Qt::Key_Space);
+        QVERIFY(!window().timeline().playing());
+        doc().undoStack().setClean();
+    }
+
     // No exception leaves a slot: a command that throws is a refused edit with its message,
     // and the document keeps its state.
     void exceptionsInCommandsAreRefusals() {
