@@ -99,14 +99,20 @@ rig::Skeleton character20() {
     return skeleton;
 }
 
+// The procedural walk at 40 frames a second, `cycles` one-second cycles long (40 × cycles + 1
+// frames).
+MotionClip walkAt40(int cycles) {
+    ProceduralMotionParams params;
+    params.framesPerSecond = 40.0;
+    params.cycles = cycles;
+    return makeProceduralMotion(params);
+}
+
 // Retargeting a 10 001-frame walk (250 cycles at 40 frames/s) onto the 20-joint character:
 // the whole call, keys and tally included, the mapping made beforehand.
 void BM_RetargetWalk10k(benchmark::State& state) {
     const rig::Skeleton skeleton = character20();
-    ProceduralMotionParams params;
-    params.framesPerSecond = 40.0;
-    params.cycles = 250;
-    const MotionClip clip = makeProceduralMotion(params);
+    const MotionClip clip = walkAt40(250);
     const MotionMapping mapping = *mapMotionToSkeleton(clip, skeleton);
     RetargetParams retarget;
     retarget.plane = state.range(0) == 1 ? RetargetPlane::Full3D : RetargetPlane::Sketch;
@@ -133,10 +139,7 @@ void BM_RetargetDeerWalk10k(benchmark::State& state) {
     const auto model = geometry::buildModel(outlines->outlines, {});
     const auto rigs = rig::buildRig(*model, {});
     const rig::Skeleton& skeleton = rigs->front().skeleton;
-    ProceduralMotionParams params;
-    params.framesPerSecond = 40.0;
-    params.cycles = 250;
-    const MotionClip clip = makeProceduralMotion(params);
+    const MotionClip clip = walkAt40(250);
     const MotionMapping mapping = *mapMotionToSkeleton(clip, skeleton);
     for (auto _ : state) {
         auto result = retargetMotion(clip, skeleton, mapping, {});
@@ -155,10 +158,7 @@ void BM_LayerLobsterFrame(benchmark::State& state) {
     const auto model = geometry::buildModel(lobsterOutlines(), {});
     const auto rigs = rig::buildRig(*model, {});
     const rig::Skeleton& skeleton = rigs->front().skeleton;
-    ProceduralMotionParams params;
-    params.framesPerSecond = 40.0;
-    params.cycles = 25;
-    const MotionClip clip = makeProceduralMotion(params);
+    const MotionClip clip = walkAt40(25);
     RetargetParams retarget;
     retarget.layerLimbs = false;
     const auto result =
