@@ -128,6 +128,29 @@ private slots:
         QVERIFY(build({polygon({{0, 0}, {9e6, 0}, {9e6, 9e6}, {0, 9e6}})}));
     }
 
+    // A drawing's size is bounded before the work: separate shapes, outlines and points.
+    void tooLargeDrawingsAreRefused() {
+        std::vector<Outline> squares;
+        for (int i = 0; i <= kMaxShapes; ++i)
+            squares.push_back(polygon({{30.0 * i, 0}, {30.0 * i + 10, 0}, {30.0 * i + 10, 10},
+                                       {30.0 * i, 10}}));
+        auto set = build(squares);
+        QVERIFY(!set);
+        QCOMPARE(set.error().code, ErrorCode::TooLarge);
+        QVERIFY2(set.error().message.find("101 separate shapes") != std::string::npos,
+                 set.error().message.c_str());
+        squares.pop_back();
+        QVERIFY(build(squares));
+        const std::vector<Outline> specks(size_t(kMaxOutlines) + 1, squares.front());
+        set = build(specks);
+        QVERIFY(!set);
+        QVERIFY(set.error().message.find("10001 outlines") != std::string::npos);
+        set = build({circle(100, int(kMaxOutlinePoints) + 1)});
+        QVERIFY(!set);
+        QCOMPARE(set.error().code, ErrorCode::TooLarge);
+        QVERIFY(set.error().message.find("1000001 points") != std::string::npos);
+    }
+
     void invalidParametersFail_data() {
         QTest::addColumn<int>("which");
         QTest::newRow("negative spacing") << 0;

@@ -261,6 +261,18 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
         return std::unexpected(valid.error());
     if (outlines.empty())
         return fail(ErrorCode::EmptyInput, "there is no outline to inflate");
+    if (outlines.size() > size_t(kMaxOutlines))
+        return fail(ErrorCode::TooLarge, "the drawing has " + std::to_string(outlines.size()) +
+                                             " outlines; Inkrig takes at most " +
+                                             std::to_string(kMaxOutlines));
+    long long points = 0;
+    for (const Outline& outline : outlines)
+        points += static_cast<long long>(outline.points.size());
+    if (points > kMaxOutlinePoints)
+        return fail(ErrorCode::TooLarge, "the outlines have " + std::to_string(points) +
+                                             " points; Inkrig takes at most " +
+                                             std::to_string(kMaxOutlinePoints) +
+                                             " (simplify the drawing)");
 
     Eigen::AlignedBox2d box;
     for (const Outline& outline : outlines)
@@ -290,6 +302,11 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
     Union united = uniteOutlines(cleaned, isHole, params.fillHoles);
     if (united.regions.empty())
         return fail(ErrorCode::ZeroArea, "the outlines enclose no area (holes cover everything)");
+    if (united.regions.size() > size_t(kMaxShapes))
+        return fail(ErrorCode::TooLarge,
+                    "the outlines make " + std::to_string(united.regions.size()) +
+                        " separate shapes; Inkrig builds at most " + std::to_string(kMaxShapes) +
+                        " (join the pieces that belong together, or make several projects)");
     if (united.holesFilled > 0)
         result.warnings.push_back({WarningCode::HolesFilled,
                                    "filled " + std::to_string(united.holesFilled) +

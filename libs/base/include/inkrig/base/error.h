@@ -16,6 +16,7 @@ enum class ErrorCode {
     ZeroArea,          ///< an outline encloses no area (all points on a line)
     SelfIntersection,  ///< an outline crosses itself
     OutlineTooThin,    ///< a part is narrower than the sample spacing
+    TooLarge,          ///< more outlines, points or shapes than a drawing is allowed
     // Files
     FileNotFound,
     FileUnreadable,     ///< exists but cannot be read (permissions, I/O error)
@@ -45,6 +46,8 @@ constexpr std::string_view errorCodeName(ErrorCode code) {
             return "self-intersection";
         case ErrorCode::OutlineTooThin:
             return "outline-too-thin";
+        case ErrorCode::TooLarge:
+            return "too-large";
         case ErrorCode::FileNotFound:
             return "file-not-found";
         case ErrorCode::FileUnreadable:

@@ -42,6 +42,14 @@ constexpr int kMaxContourSamples = 200000;
 /// shape.
 constexpr double kMaxSketchCoordinate = 1e7;
 
+/// A drawing has at most kMaxOutlines outlines with kMaxOutlinePoints points in all, and they
+/// make at most kMaxShapes separate shapes (a character with its separately drawn pieces):
+/// past them the work and the memory grow with no use (a damaged image traced into hundreds
+/// of pieces, a file of thousands of specks).
+constexpr int kMaxOutlines = 10000;
+constexpr long long kMaxOutlinePoints = 1'000'000;
+constexpr int kMaxShapes = 100;
+
 /// Fails with InvalidParameter, naming the parameter, when one is outside its documented range.
 Result<void> validateInflationParams(const InflationParams& params);
 
