@@ -231,6 +231,25 @@ private slots:
                      read->warnings.front().message.c_str());
     }
 
+    // Path data is bounded before Qt renders it (a scribble of 20 000 long segments took 40 s):
+    // refused at the line where it passes the bound; a drawing just under it is read.
+    void tooMuchPathDataIsRefused() {
+        const auto scribble = [](int segments) {
+            QByteArray d = "M 0 0";
+            for (int i = 0; i < segments; ++i)
+                d += " L " + QByteArray::number((i * 37) % 100) + " " +
+                     QByteArray::number((i * 61) % 100);
+            return svg("0 0 100 100", "\n<path d=\"" + d + " Z\"/>");
+        };
+        const auto refused = readSvg(scribble(20000));
+        QVERIFY(!refused);
+        QCOMPARE(refused.error().code, ErrorCode::TooLarge);
+        QVERIFY2(refused.error().message.starts_with("line 2: the drawing's path data has more "
+                                                     "than 40000 numbers"),
+                 qPrintable(messageOf(refused)));
+        QVERIFY(readSvg(svg("0 0 100 100", "<path d=\"M10 10h80v80H10z\"/>")));
+    }
+
     void invalidOptions() {
         ReadOptions options;
         options.rasterSize = 0;

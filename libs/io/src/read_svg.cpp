@@ -73,6 +73,43 @@ QByteArray withoutLinkedImages(const QByteArray& data, Warnings& warnings) {
     return kept;
 }
 
+// How many numbers a path's `d` or a polygon's `points` holds: each starts where a digit or a
+// point follows something that is not part of a number, or at a sign that is not an exponent's.
+qint64 countNumbers(QStringView text) {
+    qint64 count = 0;
+    QChar previous = u' ';
+    bool inNumber = false;
+    for (const QChar c : text) {
+        const bool digit = c.isDigit() || c == u'.';
+        const bool sign = c == u'-' || c == u'+';
+        const bool exponent = inNumber && (c == u'e' || c == u'E');
+        if ((digit && !inNumber) || (sign && previous != u'e' && previous != u'E')) {
+            ++count;
+            inNumber = true;
+        } else if (!digit && !exponent && !(sign && inNumber)) {
+            inNumber = false;
+        }
+        previous = c;
+    }
+    return count;
+}
+
+// The rasteriser's work grows with the path data: past kMaxSvgPathNumbers it would take
+// minutes. The line where the count passes the bound, or nothing.
+std::optional<qint64> findTooMuchPathData(const QByteArray& data) {
+    QXmlStreamReader xml(data);
+    qint64 numbers = 0;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
+        const auto attributes = xml.attributes();
+        numbers += countNumbers(attributes.value("d")) + countNumbers(attributes.value("points"));
+        if (numbers > kMaxSvgPathNumbers)
+            return xml.lineNumber();
+    }
+    return std::nullopt;
+}
+
 bool fontsAvailable() {
     return qobject_cast<QGuiApplication*>(QCoreApplication::instance()) != nullptr;
 }
@@ -96,6 +133,12 @@ Result<OutlineFile> readSvg(const QByteArray& data, const ReadOptions& options) 
                             "need a graphical application); convert the text to paths first");
     }
 
+    if (const auto line = findTooMuchPathData(data))
+        return fail(ErrorCode::TooLarge,
+                    "line " + std::to_string(*line) + ": the drawing's path data has more than " +
+                        std::to_string(kMaxSvgPathNumbers) +
+                        " numbers (about 20 000 line segments), the most Inkrig reads: simplify "
+                        "the paths");
     Warnings warnings;
     QSvgRenderer renderer;
     if (!renderer.load(withoutLinkedImages(data, warnings)) || !renderer.isValid())

@@ -7,6 +7,11 @@
 
 namespace inkrig::io {
 
+/// The numbers an SVG's path data (`d`) and polygons (`points`) may hold: about 20 000 line
+/// segments. Qt's rasteriser takes some 2 ms a segment on long crossing ones, so a bound keeps
+/// a hostile file's rendering under a minute.
+constexpr long long kMaxSvgPathNumbers = 40'000;
+
 /// Reads the silhouette of an SVG drawing: renders it (Qt SVG, SVG Tiny 1.2) on a
 /// transparent image options.rasterSize pixels on its long side, keeping the viewBox's
 /// aspect, traces that image with traceImage() and maps the outlines back to viewBox units:
@@ -19,9 +24,11 @@ namespace inkrig::io {
 /// object, except for text: fonts exist only inside a QGuiApplication (any platform,
 /// offscreen included), and without one a drawing with text is refused.
 ///
+/// An `<image>` that names a file is left out with a warning (LinkedFileIgnored), never read.
+///
 /// Fails with EmptyInput (no data), ParseError (not a valid SVG document), UnsupportedFormat
-/// (gzip-compressed SVG; text without a QGuiApplication), NoForeground (nothing is drawn)
-/// or InvalidParameter (options.validate()).
+/// (gzip-compressed SVG; text without a QGuiApplication), NoForeground (nothing is drawn),
+/// TooLarge (path data past kMaxSvgPathNumbers) or InvalidParameter (options.validate()).
 Result<OutlineFile> readSvg(const QByteArray& data, const ReadOptions& options = {});
 
 }  // namespace inkrig::io
