@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "command_runner.h"
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/performer_view.h"
 #include "inkrig/plugins/plugin_registry.h"
@@ -57,6 +58,7 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     m_info = new QLabel(tr("No motion loaded: File ▸ Import Motion, or drop a motion file "
                            "on the window."));
     m_info->setWordWrap(true);
+    m_info->setObjectName("motionInfo");
     layout->addWidget(m_info);
     auto* form = new QFormLayout;
     m_plane = new QComboBox;
@@ -191,12 +193,21 @@ QString MotionPanel::viewText(anim::SketchView view) {
 void MotionPanel::showClipInfo() {
     if (!m_clip)
         return;
-    m_info->setText(tr("<b>%1</b>: %2 joints, %3 frames at %4 fps (%5 s)")
-                        .arg(QFileInfo(m_path).fileName().toHtmlEscaped())
-                        .arg(m_clip->joints.size())
-                        .arg(m_clip->frameCount())
-                        .arg(m_clip->framesPerSecond, 0, 'g', 4)
-                        .arg(m_clip->durationSeconds(), 0, 'f', 2));
+    QString text = tr("<b>%1</b>: %2 joints, %3 frames at %4 fps (%5 s)")
+                       .arg(QFileInfo(m_path).fileName().toHtmlEscaped())
+                       .arg(m_clip->joints.size())
+                       .arg(m_clip->frameCount())
+                       .arg(m_clip->framesPerSecond, 0, 'g', 4)
+                       .arg(m_clip->durationSeconds(), 0, 'f', 2);
+    // How the drawing stands decides how the clip reaches it (anim::findBodyPlan()).
+    if (!m_document.rigs().empty()) {
+        const anim::BodyPlan body = anim::findBodyPlan(m_document.rigs().front().skeleton);
+        text += tr("<br>Body plan: <b>%1</b> (%2)")
+                    .arg(QString::fromUtf8(anim::bodyPlanName(body.kind).data(),
+                                           qsizetype(anim::bodyPlanName(body.kind).size())),
+                         QString::fromStdString(body.reason).toHtmlEscaped());
+    }
+    m_info->setText(text);
 }
 
 void MotionPanel::resetMapping() {

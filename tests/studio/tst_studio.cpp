@@ -710,6 +710,10 @@ private slots:
         const auto imported = window().importMotion(walk);
         QVERIFY2(imported, imported ? "" : imported.error().message.c_str());
         QVERIFY(motion.hasMotion());
+        const auto* info = motion.findChild<QLabel*>("motionInfo");
+        QVERIFY(info);
+        QVERIFY2(info->text().contains("Body plan: <b>biped</b> (2 feet on the ground)"),
+                 qPrintable(info->text()));
         // The table has a row per joint; the automatic mapping drives the limbs and the root.
         const auto& skeleton = doc().rigs()[0].skeleton;
         QCOMPARE(motion.table().rowCount(), int(skeleton.joints.size()));
