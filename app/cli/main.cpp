@@ -43,18 +43,15 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     inkrig::ensureRuntimeDirectory();
     QString command;
-    QStringList inputs;
+    QStringList arguments;
     try {
         QGuiApplication app(argc, argv);
-        QStringList arguments = app.arguments().mid(1);
+        arguments = app.arguments().mid(1);
         if (arguments.isEmpty()) {
             printUsage(stderr);
             return inkrig::cli::kExitBadInput;
         }
         command = arguments.takeFirst();
-        for (const QString& argument : arguments)
-            if (!argument.startsWith('-') && QFileInfo::exists(argument))
-                inputs << argument;
         if (command == "mesh")
             return inkrig::cli::runMeshCommand(arguments);
         if (command == "rig")
@@ -77,6 +74,10 @@ int main(int argc, char** argv) {
     } catch (const std::bad_alloc&) {
         // What the input asked for does not fit in memory: the input's fault, not ours, and
         // nothing was written (every writer replaces its file only once it is complete).
+        QStringList inputs;
+        for (const QString& argument : arguments)
+            if (!argument.startsWith('-') && QFileInfo::exists(argument))
+                inputs << argument;
         std::fprintf(stderr, "inkrig %s: too large: %s needs more memory than there is\n",
                      qPrintable(command),
                      inputs.isEmpty() ? "the work" : qPrintable(inputs.join(", ")));

@@ -16,7 +16,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QVBoxLayout>
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QScrollArea>
@@ -25,6 +24,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
+#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "inkrig/document/project_file.h"
@@ -59,6 +59,13 @@ QStringList warningTexts(const Warnings& warnings) {
     return texts;
 }
 
+QStringList warningTexts(const std::vector<std::string>& warnings) {
+    QStringList texts;
+    for (const std::string& warning : warnings)
+        texts << QString::fromStdString(warning);
+    return texts;
+}
+
 // The state of `project`, with the warnings of its loading (edits that no longer apply,
 // poses and tracks for joints the skeleton lacks) and of its model (outlines merged, spacing
 // reduced) after `fileWarnings`.
@@ -68,9 +75,7 @@ Result<Opened> openedState(const document::Project& project, QStringList fileWar
     if (!state)
         return std::unexpected(state.error());
     Opened opened{std::move(*state), std::move(fileWarnings)};
-    for (const std::string& warning : loading)
-        opened.warnings << QString::fromStdString(warning);
-    opened.warnings << warningTexts(opened.state.model->warnings);
+    opened.warnings << warningTexts(loading) << warningTexts(opened.state.model->warnings);
     return opened;
 }
 
@@ -161,7 +166,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             if (auto* timeline = findChild<QDockWidget*>("timeline"))
                 resizeDocks({timeline}, {std::min(m_timeline->sizeHint().height(), height() / 3)},
                             Qt::Vertical);
-
         });
     }
     m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
@@ -314,8 +318,9 @@ void MainWindow::createDocks() {
     QAction* insertKey = animation->addAction(tr("&Insert Key"), QKeySequence(tr("I")), this,
                                               [this] { m_timeline->keys().insertKeys(); });
     insertKey->setObjectName("insertKey");
-    QAction* play = animation->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), this,
-                                         [this] { m_timeline->setPlaying(!m_timeline->playing()); });
+    QAction* play =
+        animation->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), this,
+                             [this] { m_timeline->setPlaying(!m_timeline->playing()); });
     play->setObjectName("playPause");
     addAction(insertKey);
     addAction(play);
@@ -336,8 +341,9 @@ void MainWindow::createDocks() {
     connect(m_viewport, &ViewportWidget::jointSelected, this, [this](JointRef joint) {
         m_timeline->keys().setSelectedJoint(joint.shape == 0 ? joint.joint : -1);
     });
-    connect(&m_timeline->keys(), &KeyArea::jointPicked, this,
-            [this](int joint) { m_viewport->selectJoint({0, joint}); });
+    connect(&m_timeline->keys(), &KeyArea::jointPicked, this, [this](int joint) {
+        m_viewport->selectJoint({0, joint});
+    });
     // Posing happens at the timeline's time: on the animation's pose, keyed with auto-key.
     m_viewport->setPoseTimeSource([this]() -> std::optional<document::PoseTime> {
         return document::PoseTime{m_timeline->keys().currentTime(), m_timeline->autoKey()};
@@ -614,11 +620,8 @@ void MainWindow::offerRecovery() {
                 QMessageBox::warning(this, tr("Recover"), errorText(restored.error()));
                 continue;
             }
-            QStringList warnings;
-            for (const std::string& warning : *restored)
-                warnings << QString::fromStdString(warning);
-            warnings << warningTexts(m_document.model().warnings);
-            report(tr("Recovered unsaved work"), warnings);
+            report(tr("Recovered unsaved work"), warningTexts(*restored)
+                                                     << warningTexts(m_document.model().warnings));
             m_viewport->frameAll();
         }
         QFile::remove(file);
@@ -637,7 +640,8 @@ QString MainWindow::rescue(const QString& why) {
     m_autosaver->waitForWrites();
     if (!QFileInfo::exists(m_autosaver->recoveryPath()))
         return {};
-    std::fprintf(stderr, "inkrig-studio: unsaved work kept in %s; it is offered at the next start\n",
+    std::fprintf(stderr,
+                 "inkrig-studio: unsaved work kept in %s; it is offered at the next start\n",
                  qPrintable(m_autosaver->recoveryPath()));
     return m_autosaver->recoveryPath();
 }
@@ -685,9 +689,9 @@ void MainWindow::importMotionDialog() {
         return;
     }
     QSettings settings;
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import Motion"), settings.value("paths/motion").toString(),
-        m_plugins->motionFileFilter());
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Motion"),
+                                                      settings.value("paths/motion").toString(),
+                                                      m_plugins->motionFileFilter());
     if (path.isEmpty())
         return;
     settings.setValue("paths/motion", QFileInfo(path).absolutePath());

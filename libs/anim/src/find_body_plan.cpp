@@ -167,16 +167,19 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
     }
     const std::vector<Vec3> ends = rig::restBoneEnds(skeleton);
     std::vector<int> children(count, 0);
-    double bottom = 1e300, top = -1e300;
+    // The drawing's extent: its joints and the tips of their bones.
+    double bottom = 1e300, top = -1e300, left = 1e300, right = -1e300;
     for (size_t j = 0; j < count; ++j) {
         if (skeleton.joints[j].parent >= 0)
             ++children[size_t(skeleton.joints[j].parent)];
         for (const Vec3& p : {skeleton.joints[j].position, ends[j]}) {
             bottom = std::min(bottom, p.y());
             top = std::max(top, p.y());
+            left = std::min(left, p.x());
+            right = std::max(right, p.x());
         }
     }
-    const double height = top - bottom;
+    const double height = top - bottom, width = right - left;
     for (size_t leaf = 1; leaf < count; ++leaf) {
         if (children[leaf] != 0 || ends[leaf].y() > bottom + 0.2 * height)
             continue;
@@ -224,15 +227,6 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
         return plan;
     }
     const double gap = plan.legs[size_t(order[2])].foot.x() - plan.legs[size_t(order[1])].foot.x();
-    const double width = skeleton.joints.empty() ? 0.0 : [&] {
-        double low = 1e300, high = -1e300;
-        for (size_t j = 0; j < count; ++j)
-            for (const Vec3& p : {skeleton.joints[j].position, ends[j]}) {
-                low = std::min(low, p.x());
-                high = std::max(high, p.x());
-            }
-        return high - low;
-    }();
     const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
     const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
     std::vector<bool> hasLeg(limbs.size(), false);

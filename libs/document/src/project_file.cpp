@@ -227,6 +227,11 @@ void writeGroupViews(Writer& w, const anim::GroupViews& views) {
 using io::jsonIndexPath;
 using io::jsonTypeError;
 
+// A number as a message shows it ("1e-300", "30").
+std::string shownNumber(double value) {
+    return QString::number(value, 'g', 10).toStdString();
+}
+
 // The fields of one JSON object, read with their place in the file for messages.
 class Fields {
 public:
@@ -259,8 +264,8 @@ public:
         if (auto read = number(key, value); !read)
             return read;
         if (!(value >= low && value <= high))
-            return fail(ErrorCode::ParseError, at(key) + ": must be " + range + ", found " +
-                                                   QString::number(value, 'g', 10).toStdString());
+            return fail(ErrorCode::ParseError,
+                        at(key) + ": must be " + range + ", found " + shownNumber(value));
         out = value;
         return {};
     }
@@ -507,9 +512,9 @@ Result<anim::MotionMapping> readMapping(const Fields& fields) {
         INKRIG_TRY(entry.choice("group", std::array{"body", "arms", "legs"}, group));
         INKRIG_TRY(entry.choice("view", std::array{"auto", "front", "side"}, view));
         if (seen[size_t(group)])
-            return fail(ErrorCode::ParseError,
-                        path + ": the group \"" + std::string(anim::limbGroupName(group)) +
-                            "\" has a view already");
+            return fail(ErrorCode::ParseError, path + ": the group \"" +
+                                                   std::string(anim::limbGroupName(group)) +
+                                                   "\" has a view already");
         seen[size_t(group)] = true;
         mapping.views[group] = view;
     }
@@ -601,18 +606,14 @@ Result<void> readParameters(const Fields& root, int version, Project& project) {
     return {};
 }
 
-// A number as a message shows it ("1e-300", "30").
-std::string shownNumber(double value) {
-    return QString::number(value, 'g', 10).toStdString();
-}
-
 // A clip's frame rate and length within anim::kMinFramesPerSecond…kMaxFramesPerSecond and
 // anim::kMaxClipFrames, or the field that breaks them.
 Result<void> checkClipTiming(double framesPerSecond, double length) {
     if (!(framesPerSecond >= anim::kMinFramesPerSecond &&
           framesPerSecond <= anim::kMaxFramesPerSecond))
-        return fail(ErrorCode::ParseError, "animation.framesPerSecond: must be from 1 to 1000, found " +
-                                               shownNumber(framesPerSecond));
+        return fail(ErrorCode::ParseError,
+                    "animation.framesPerSecond: must be from 1 to 1000, found " +
+                        shownNumber(framesPerSecond));
     if (!(length >= 0.0))
         return fail(ErrorCode::ParseError,
                     "animation.length: must be 0 or more, found " + shownNumber(length));
@@ -979,10 +980,10 @@ Result<anim::MotionMapping> readMotionMapping(const QByteArray& data) {
     int version = 0;
     INKRIG_TRY(root.integer("version", version));
     if (version > kMappingFormatVersion)
-        return fail(ErrorCode::NewerVersion,
-                    "the mapping was written by a newer Inkrig (version " +
-                        std::to_string(version) + "); this one reads versions up to " +
-                        std::to_string(kMappingFormatVersion));
+        return fail(ErrorCode::NewerVersion, "the mapping was written by a newer Inkrig (version " +
+                                                 std::to_string(version) +
+                                                 "); this one reads versions up to " +
+                                                 std::to_string(kMappingFormatVersion));
     return readMapping(root);
 }
 
