@@ -101,6 +101,16 @@ private slots:
                                  << "parse-error";
         QTest::newRow("too few points")
             << "two.json" << QByteArray("{\"outlines\": [[[0,0],[1,1]]]}") << "too-few-points";
+        QByteArray squares = "{\"outlines\": [";
+        for (int i = 0; i < 101; ++i)
+            squares += QByteArray(i ? "," : "") + "[[" + QByteArray::number(30 * i) + ",0],[" +
+                       QByteArray::number(30 * i + 10) + ",0],[" + QByteArray::number(30 * i + 10) +
+                       ",10],[" + QByteArray::number(30 * i) + ",10]]";
+        QTest::newRow("101 separate shapes") << "squares.json" << squares + "]}"
+                                             << "101 separate shapes; Inkrig builds at most 100";
+        QTest::newRow("coordinate 1e300")
+            << "far.json" << QByteArray("{\"outlines\": [[[0,0],[1e300,0],[0,1e300]]]}")
+            << "coordinates are at most";
     }
     void badInputsExitWithTwo() {
         QFETCH(QString, file);

@@ -4,8 +4,8 @@
 #include <QTest>
 
 #include "document_fingerprint.h"
-#include "file_size_limit.h"
 #include "figure_strokes.h"
+#include "file_size_limit.h"
 #include "inkrig/anim/make_procedural_motion.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/document/document.h"
@@ -393,6 +393,8 @@ private slots:
         const qsizetype at = low.indexOf("\"nextStrokeId\": ") + 16;
         low.replace(at, low.indexOf(',', at) - at, "1");
         checkRefused(low, ErrorCode::ParseError, "nextStrokeId: 1 is not above stroke id");
+        low.replace(at, 1, "0");
+        checkRefused(low, ErrorCode::ParseError, "nextStrokeId: must be 1 or more, found 0");
     }
 
     void retargetingIsOneUndoStepAndSaved() {
@@ -455,10 +457,11 @@ private slots:
         QCOMPARE(*document::readMotionMapping(document::writeMotionMapping(viewed)), viewed);
         QVERIFY(document::writeMotionMapping(viewed).contains(
             "{\"group\": \"legs\", \"view\": \"side\"}"));
-        for (const char* bad : {R"([{"group": "arms", "view": "front"}, {"group": "legs", "view": "top"}])",
-                                R"([{"group": "arms", "view": "front"}, {"group": "tail", "view": "side"}])",
-                                R"([{"group": "arms", "view": "front"}, {"group": "arms", "view": "side"}])",
-                                R"([{"group": "arms", "view": "front"}, {"view": "side"}])"}) {
+        for (const char* bad :
+             {R"([{"group": "arms", "view": "front"}, {"group": "legs", "view": "top"}])",
+              R"([{"group": "arms", "view": "front"}, {"group": "tail", "view": "side"}])",
+              R"([{"group": "arms", "view": "front"}, {"group": "arms", "view": "side"}])",
+              R"([{"group": "arms", "view": "front"}, {"view": "side"}])"}) {
             const auto refused = document::readMotionMapping(
                 "{\"format\": \"inkrig-mapping\", \"version\": 2, \"views\": " + QByteArray(bad) +
                 ", \"mapping\": []}");
@@ -479,8 +482,9 @@ private slots:
 
     void badMotionSectionIsRefused() {
         QByteArray data = validProject();
-        data.replace("\"motion\": null", "\"motion\": {\"clip\": \"a.bvh\", \"plane\": \"sideways\", "
-                                         "\"mapping\": []}");
+        data.replace("\"motion\": null",
+                     "\"motion\": {\"clip\": \"a.bvh\", \"plane\": \"sideways\", "
+                     "\"mapping\": []}");
         checkRefused(data, ErrorCode::ParseError, "motion.plane");
     }
 
