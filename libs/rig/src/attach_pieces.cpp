@@ -1,6 +1,8 @@
 #include "inkrig/rig/attach_pieces.h"
 
+#include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "inkrig/rig/build_rig.h"
 
@@ -43,7 +45,9 @@ namespace {
 // shoulders hangs from the body, not from an arm that turns about that point).
 std::pair<int, double> nearestJoint(const Skeleton& skeleton, const Vec2& point) {
     int joint = 0;
-    double best = (skeleton.joints.empty() ? Vec2(0, 0) : Vec2(skeleton.joints[0].position.head<2>()) - point).norm();
+    double best =
+        (skeleton.joints.empty() ? Vec2(0, 0) : Vec2(skeleton.joints[0].position.head<2>()) - point)
+            .norm();
     if (skeleton.joints.empty())
         best = std::numeric_limits<double>::infinity();
     for (const Bone& bone : skeleton.bones)
@@ -69,19 +73,47 @@ std::vector<PieceAttachment> attachPieces(const geometry::Model& model,
     std::vector<PieceAttachment> attachments(rigs.size());
     if (rigs.size() != model.shapes.size())
         return attachments;
+    // The bones' points of each shape in a box: a piece's distance to a box bounds its distance
+    // to that shape's bones from below, so the shapes are tried nearest box first and the search
+    // stops at the first box farther than the best joint found. Linear in the number of pieces
+    // but for the bounds, however many pieces a drawing has.
+    std::vector<Eigen::AlignedBox2d> boneBoxes(rigs.size());
+    for (size_t t = 0; t < rigs.size(); ++t) {
+        const Skeleton& skeleton = rigs[t].skeleton;
+        if (!skeleton.joints.empty())
+            boneBoxes[t].extend(Vec2(skeleton.joints[0].position.head<2>()));
+        for (const Bone& bone : skeleton.bones)
+            for (const auto& frame : bone.frames)
+                boneBoxes[t].extend(Vec2(frame.position.head<2>()));
+    }
+    std::vector<std::pair<double, size_t>> order;
     for (size_t s = 1; s < rigs.size(); ++s) {
         const auto& loops = model.shapes[s].shape.loops;
         if (loops.empty())
             continue;
-        double best = std::numeric_limits<double>::infinity();
+        Eigen::AlignedBox2d pieceBox;
+        for (const Vec2& p : loops.front())
+            pieceBox.extend(p);
+        order.clear();
         for (size_t t = 0; t < s; ++t)
+            if (!boneBoxes[t].isEmpty())
+                order.emplace_back(boneBoxes[t].exteriorDistance(pieceBox), t);
+        std::sort(order.begin(), order.end());
+        double best = std::numeric_limits<double>::infinity();
+        size_t bestShape = 0;
+        for (const auto& [bound, t] : order) {
+            if (bound > best)
+                break;
             for (const Vec2& p : loops.front()) {
                 const auto [joint, distance] = nearestJoint(rigs[t].skeleton, p);
-                if (distance < best) {
+                // Equally near: the earlier shape, as a search in drawing order would find.
+                if (distance < best || (distance == best && t < bestShape)) {
                     best = distance;
+                    bestShape = t;
                     attachments[s] = {int(t), joint};
                 }
             }
+        }
     }
     for (size_t e = 0; e < edits.size(); ++e) {
         const PieceEdit& edit = edits[e];
@@ -129,7 +161,8 @@ std::vector<Eigen::Isometry3d> pieceMotions(std::span<const ShapeRig> rigs,
         const Skeleton& target = rigs[size_t(a.shape)].skeleton;
         if (size_t(a.joint) >= target.joints.size())
             continue;
-        const Eigen::Isometry3d posed = posedTransforms(target, poses[size_t(a.shape)])[size_t(a.joint)];
+        const Eigen::Isometry3d posed =
+            posedTransforms(target, poses[size_t(a.shape)])[size_t(a.joint)];
         const Eigen::Isometry3d rest = restTransforms(target)[size_t(a.joint)];
         motions[s] = motions[size_t(a.shape)] * posed * rest.inverse();
     }
