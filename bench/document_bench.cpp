@@ -9,6 +9,7 @@
 #include "bench_support.h"
 #include "inkrig/document/document.h"
 #include "inkrig/document/project_file.h"
+#include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/rig/make_demo_motion.h"
 
 namespace inkrig::bench {
@@ -148,8 +149,42 @@ void BM_LoadLobsterProject(benchmark::State& state) {
     addCounters(state, doc);
 }
 
+// A drawing of N separate small pieces (ellipses on a grid), rigged, with the demo motion on
+// the first: the .glb written from it. Linear in N (Assimp 5.2's exporter, used before, was not:
+// `inkrig rig` of 100 such pieces took 2.15 s, 55% of it in Assimp).
+void BM_WriteGlbOfManyShapes(benchmark::State& state) {
+    const int count = int(state.range(0));
+    std::vector<geometry::Outline> outlines(static_cast<size_t>(count));
+    const int columns = int(std::ceil(std::sqrt(count)));
+    for (int i = 0; i < count; ++i)
+        for (int k = 0; k < 24; ++k) {
+            const double t = 2 * std::numbers::pi * k / 24;
+            outlines[size_t(i)].points.push_back(geometry::Vec2(
+                40.0 * (i % columns) + 15 * std::cos(t), 40.0 * (i / columns) + 8 * std::sin(t)));
+        }
+    auto model = geometry::buildModel(outlines, {});
+    if (!model) {
+        state.SkipWithError(model.error().message.c_str());
+        return;
+    }
+    auto rigs = rig::buildRig(*model, {});
+    if (!rigs) {
+        state.SkipWithError(rigs.error().message.c_str());
+        return;
+    }
+    const rig::SampledClip clip = rig::makeDemoMotion((*rigs)[0].skeleton);
+    const QString path = benchFile("many.glb");
+    for (auto _ : state)
+        if (!document::writeRiggedGltf(*model, *rigs, &clip, path))
+            state.SkipWithError("export failed");
+    state.counters["bytes"] = static_cast<double>(QFile(path).size());
+    state.counters["shapes"] = count;
+    QFile::remove(path);
+}
+
 }  // namespace
 
+BENCHMARK(BM_WriteGlbOfManyShapes)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DocumentAddStroke)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DocumentUndoRedo)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaveLobsterProject)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@ inkrig_add_library(document SOURCES
   src/autosave.cpp
   src/document.cpp
   src/document_state.cpp
+  src/glb_builder.cpp
   src/project_file.cpp
   src/write_mesh_file.cpp
   src/write_rigged_gltf.cpp)

@@ -67,13 +67,6 @@ const aiBone* findBone(const aiMesh* mesh, const std::string& name) {
     return nullptr;
 }
 
-size_t totalJoints(const RiggedSample& sample) {
-    size_t count = 0;
-    for (const auto& rig : sample.rigs)
-        count += rig.skeleton.joints.size();
-    return count;
-}
-
 }  // namespace
 
 class TestWriteRiggedGltf : public QObject {
@@ -165,9 +158,8 @@ private slots:
                 for (int k = 0; k < 3; ++k)
                     QCOMPARE(int(mesh->mFaces[f].mIndices[k]), surface.triangles[f][k]);
 
-            // Assimp 5.2 writes one skin with every shape's joints, so each mesh has them all as
-            // bones; only its own shape's joints carry weight.
-            QCOMPARE(size_t(mesh->mNumBones), totalJoints(s));
+            // Each shape has its own skin: its mesh has its own joints as bones, no others.
+            QCOMPARE(size_t(mesh->mNumBones), rig.skeleton.joints.size());
             const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(rig.skeleton);
             std::set<std::string> ownJoints;
             for (size_t j = 0; j < rig.skeleton.joints.size(); ++j) {

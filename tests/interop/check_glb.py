@@ -2,8 +2,9 @@
 
     blender -b --factory-startup --python check_glb.py -- FILE.glb JOINTS VERTEX_GROUPS
 
-Checks: exactly one armature, with JOINTS bones; every skinned mesh has VERTEX_GROUPS vertex
-groups, all named like bones of the armature, and an armature modifier; its weights are
+VERTEX_GROUPS is a comma-separated count per skinned mesh (each shape's skin has its own joints).
+Checks: exactly one armature, with JOINTS bones; the skinned meshes have those vertex group
+counts, all named like bones of the armature, and an armature modifier; its weights are
 non-zero and sum to 1 on every vertex; an action with f-curves exists, each action moves
 something, and playing it deforms the first skinned mesh. Prints what it found and exits 1 on any failure.
 """
@@ -21,7 +22,8 @@ def main(argv):
     if len(args) != 3:
         print("usage: blender -b --factory-startup --python check_glb.py -- FILE.glb JOINTS VERTEX_GROUPS")
         return 2
-    path, expected_joints, expected_groups = args[0], int(args[1]), int(args[2])
+    path, expected_joints = args[0], int(args[1])
+    expected_groups = sorted(int(n) for n in args[2].split(","))
     problems = []
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -48,6 +50,9 @@ def main(argv):
     skinned = [m for m in meshes if m.vertex_groups]
     if not skinned:
         problems.append("no mesh has vertex groups")
+    found_groups = sorted(len(m.vertex_groups) for m in skinned)
+    if found_groups != expected_groups:
+        problems.append(f"the skinned meshes have {found_groups} vertex groups, expected {expected_groups}")
     for mesh in skinned:
         groups = mesh.vertex_groups
         names = {g.name for g in groups}
@@ -64,8 +69,6 @@ def main(argv):
         print(f"  mesh {mesh.name!r}: {len(mesh.data.vertices)} vertices, {len(groups)} vertex groups, "
               f"{len(weighted_groups)} with weight, {len(modifiers)} armature modifiers, "
               f"largest |sum - 1| {off:.2g}")
-        if len(groups) != expected_groups:
-            problems.append(f"mesh {mesh.name!r} has {len(groups)} vertex groups, expected {expected_groups}")
         if names - bone_names:
             problems.append(f"mesh {mesh.name!r} has groups that name no bone: {sorted(names - bone_names)[:5]}")
         if not weighted_groups:

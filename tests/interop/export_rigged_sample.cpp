@@ -1,8 +1,9 @@
 // Writes a sketch as a rigged, animated .glb for the interop tests and prints what a viewer
-// should find in it: "joints=<bones of the armature> vertex_groups=<groups per mesh>".
+// should find in it: "joints=<bones of the armature> vertex_groups=<groups of each mesh>,…".
 //
 //   export_rigged_sample SKETCH OUTPUT.glb
 #include <cstdio>
+#include <string>
 
 #include <QString>
 
@@ -30,11 +31,14 @@ int main(int argc, char** argv) {
     auto written = document::writeRiggedGltf(*model, *rigs, &clip, QString::fromLocal8Bit(argv[2]));
     if (!written)
         return std::fprintf(stderr, "%s\n", written.error().message.c_str()), 1;
-    // Assimp writes one skin for all shapes: one armature with every joint, and every mesh
-    // gets a vertex group per joint of that skin.
+    // One armature with every joint (a piece's skeleton hangs from a joint of the body); each
+    // shape has its own skin, so its mesh gets a vertex group per joint of its own skeleton.
     size_t joints = 0;
-    for (const auto& rig : *rigs)
+    std::string groups;
+    for (const auto& rig : *rigs) {
         joints += rig.skeleton.joints.size();
-    std::printf("joints=%zu vertex_groups=%zu\n", joints, joints);
+        groups += (groups.empty() ? "" : ",") + std::to_string(rig.skeleton.joints.size());
+    }
+    std::printf("joints=%zu vertex_groups=%s\n", joints, groups.c_str());
     return 0;
 }

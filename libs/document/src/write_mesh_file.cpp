@@ -5,6 +5,9 @@
 #include <QFileInfo>
 
 #include "assimp_export.h"
+#include "glb_builder.h"
+
+#include "inkrig/io/write_file_atomically.h"
 
 namespace inkrig::document {
 namespace {
@@ -18,7 +21,7 @@ const char* assimpFormatId(MeshFileFormat format) {
         case MeshFileFormat::Stl:
             return "stlb";
         case MeshFileFormat::Glb:
-            return "glb2";
+            break;  // written by GlbBuilder
     }
     return "";
 }
@@ -45,6 +48,21 @@ std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model) {
     return scene;
 }
 
+// The shapes as unskinned meshes, each in a node "shape_<k>" under "inkrig_model".
+Result<void> writeMeshGlb(const geometry::Model& model, const QString& path) {
+    GlbBuilder glb;
+    const int root = glb.addNode({{"name", "inkrig_model"}});
+    for (size_t i = 0; i < model.shapes.size(); ++i) {
+        const std::string name = "shape_" + std::to_string(i + 1);
+        const int mesh = glb.addMesh(model.shapes[i].surface, name);
+        glb.addChild(root, glb.addNode({{"name", QString::fromStdString(name)}, {"mesh", mesh}}));
+    }
+    const Result<QByteArray> bytes = glb.finish({root});
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return io::writeFileAtomically(path, *bytes);
+}
+
 }  // namespace
 
 std::optional<MeshFileFormat> meshFileFormatForPath(const QString& path) {
@@ -68,6 +86,8 @@ Result<void> writeMeshFile(const geometry::Model& model, const QString& path) {
             "cannot write '" + path.toStdString() + "': use a .obj, .ply, .stl or .glb file name");
     if (model.shapes.empty())
         return fail(ErrorCode::EmptyInput, "there is no surface to write");
+    if (*format == MeshFileFormat::Glb)
+        return writeMeshGlb(model, path);
     return exportScene(*toAssimpScene(model), assimpFormatId(*format), path);
 }
 

@@ -1,12 +1,12 @@
 #include "inkrig/document/write_rigged_gltf.h"
 
 #include <cmath>
-#include <exception>
-#include <memory>
 #include <vector>
 
-#include "assimp_export.h"
+#include "glb_builder.h"
 
+#include "inkrig/base/progress.h"
+#include "inkrig/io/write_file_atomically.h"
 #include "inkrig/rig/pose.h"
 
 namespace inkrig::document {
@@ -15,147 +15,149 @@ namespace {
 const char* const kRootNodeName = "inkrig_model";
 const char* const kAnimationName = "inkrig_motion";
 
-aiMatrix4x4 toAssimpMatrix(const Eigen::Isometry3d& transform) {
-    const Eigen::Matrix4d m = transform.matrix();
-    // aiMatrix4x4 is row-major with the translation in the last column, like Eigen's matrix.
-    return aiMatrix4x4(static_cast<ai_real>(m(0, 0)), static_cast<ai_real>(m(0, 1)),
-                       static_cast<ai_real>(m(0, 2)), static_cast<ai_real>(m(0, 3)),
-                       static_cast<ai_real>(m(1, 0)), static_cast<ai_real>(m(1, 1)),
-                       static_cast<ai_real>(m(1, 2)), static_cast<ai_real>(m(1, 3)),
-                       static_cast<ai_real>(m(2, 0)), static_cast<ai_real>(m(2, 1)),
-                       static_cast<ai_real>(m(2, 2)), static_cast<ai_real>(m(2, 3)), 0, 0, 0, 1);
-}
+using Use = GlbBuilder::Use;
 
-aiMesh* toSkinnedMesh(const geometry::Surface& surface, const rig::ShapeRig& rig, int shape,
-                      const std::string& name) {
-    aiMesh* mesh = toAssimpMesh(surface, name);
-
-    // Assimp stores weights per bone; every joint becomes a bone, even one that moves no
-    // vertex, so the skin lists the whole skeleton.
-    const auto& joints = rig.skeleton.joints;
-    const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(rig.skeleton);
-    std::vector<std::vector<aiVertexWeight>> perJoint(joints.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v)
-        for (int k = 0; k < rig::kMaxInfluences; ++k)
-            if (rig.weights.weights[v][k] > 0.0f)
-                perJoint[rig.weights.joints[v][k]].emplace_back(v, rig.weights.weights[v][k]);
-    mesh->mNumBones = static_cast<unsigned>(joints.size());
-    mesh->mBones = new aiBone*[mesh->mNumBones];
-    for (size_t j = 0; j < joints.size(); ++j) {
-        auto* bone = new aiBone;
-        bone->mName = riggedJointNodeName(shape, joints[j].name);
-        bone->mOffsetMatrix = toAssimpMatrix(rest[j].inverse());
-        bone->mNumWeights = static_cast<unsigned>(perJoint[j].size());
-        if (bone->mNumWeights > 0) {
-            bone->mWeights = new aiVertexWeight[bone->mNumWeights];
-            std::copy(perJoint[j].begin(), perJoint[j].end(), bone->mWeights);
-        }
-        mesh->mBones[j] = bone;
-    }
-    return mesh;
+QJsonObject transformNode(const std::string& name, const Eigen::Isometry3d& local) {
+    return {{"name", QString::fromStdString(name)},
+            {"translation", toJson(local.translation())},
+            {"rotation", toJsonRotation(Eigen::Quaterniond(local.linear()).normalized())}};
 }
 
 // The joint tree of one skeleton as nodes whose local transforms are the rest pose relative
-// to the parent joint. Returns every joint's node, the root's first.
-std::vector<aiNode*> toJointNodes(const rig::Skeleton& skeleton, int shape) {
+// to the parent joint. Returns every joint's node index, the root's first.
+std::vector<int> addJointNodes(GlbBuilder& glb, const rig::Skeleton& skeleton, int shape) {
     const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
-    std::vector<aiNode*> nodes(skeleton.joints.size());
-    std::vector<std::vector<aiNode*>> children(skeleton.joints.size());
+    std::vector<int> nodes(skeleton.joints.size());
     for (size_t j = 0; j < skeleton.joints.size(); ++j) {
         const int parent = skeleton.joints[j].parent;
-        nodes[j] = new aiNode(riggedJointNodeName(shape, skeleton.joints[j].name));
-        nodes[j]->mTransformation =
-            toAssimpMatrix(parent < 0 ? rest[j] : rest[parent].inverse() * rest[j]);
+        nodes[j] =
+            glb.addNode(transformNode(riggedJointNodeName(shape, skeleton.joints[j].name),
+                                      parent < 0 ? rest[j] : rest[parent].inverse() * rest[j]));
         if (parent >= 0)
-            children[parent].push_back(nodes[j]);
+            glb.addChild(nodes[size_t(parent)], nodes[j]);
     }
-    for (size_t j = 0; j < nodes.size(); ++j)
-        if (!children[j].empty())
-            nodes[j]->addChildren(static_cast<unsigned>(children[j].size()), children[j].data());
     return nodes;
 }
 
-aiAnimation* toAssimpAnimation(const rig::Skeleton& skeleton, const rig::SampledClip& clip) {
+// The skin of one shape: its own joints, with the inverse bind matrices rest[j]⁻¹.
+int addSkin(GlbBuilder& glb, const rig::Skeleton& skeleton, const std::vector<int>& jointNodes,
+            const std::string& name) {
+    std::vector<float> matrices;
+    matrices.reserve(16 * jointNodes.size());
+    for (const Eigen::Isometry3d& rest : rig::restTransforms(skeleton)) {
+        const Eigen::Matrix4d m = rest.inverse().matrix();
+        for (int column = 0; column < 4; ++column)  // glTF matrices are column-major
+            for (int row = 0; row < 4; ++row)
+                matrices.push_back(float(m(row, column)));
+    }
+    QJsonArray joints;
+    for (int node : jointNodes)
+        joints.append(node);
+    glb.skins().append(
+        QJsonObject{{"name", QString::fromStdString(name)},
+                    {"joints", joints},
+                    {"skeleton", jointNodes[0]},
+                    {"inverseBindMatrices", glb.addFloats(matrices, "MAT4", 16, Use::Other)}});
+    return int(glb.skins().size() - 1);
+}
+
+int addSkinnedMesh(GlbBuilder& glb, const geometry::Surface& surface, const rig::ShapeRig& rig,
+                   const std::string& name) {
+    std::vector<float> weights;
+    weights.reserve(rig::kMaxInfluences * rig.weights.weights.size());
+    for (const auto& vertex : rig.weights.weights)
+        weights.insert(weights.end(), vertex.begin(), vertex.end());
+    const int joints = glb.addJoints(rig.weights.joints);
+    return glb.addMesh(surface, name, joints,
+                       glb.addFloats(weights, "VEC4", rig::kMaxInfluences, Use::Vertices));
+}
+
+// Translation, rotation and scale of every joint of `skeleton` at every frame. The samplers
+// share one time accessor and one accessor of unit scales.
+void addAnimation(GlbBuilder& glb, const rig::Skeleton& skeleton,
+                  const std::vector<int>& jointNodes, const rig::SampledClip& clip) {
     const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
-    const unsigned frameCount = static_cast<unsigned>(clip.frames.size());
-    auto* animation = new aiAnimation;
-    animation->mName = kAnimationName;
-    // One tick a frame: the exporter divides key times by this to write seconds.
-    animation->mTicksPerSecond = clip.framesPerSecond;
-    animation->mDuration = frameCount - 1;
-    animation->mNumChannels = static_cast<unsigned>(skeleton.joints.size());
-    animation->mChannels = new aiNodeAnim*[animation->mNumChannels];
+    const size_t frameCount = clip.frames.size();
+    std::vector<float> times(frameCount);
+    for (size_t k = 0; k < frameCount; ++k)
+        times[k] = float(double(k) / clip.framesPerSecond);
+    const int input = glb.addFloats(times, "SCALAR", 1, Use::Other, true);
+    const int unitScales =
+        glb.addFloats(std::vector<float>(3 * frameCount, 1.0f), "VEC3", 3, Use::Other);
+
+    QJsonArray samplers, channels;
+    auto channel = [&](int output, int node, const char* path) {
+        samplers.append(
+            QJsonObject{{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+        channels.append(QJsonObject{{"sampler", int(samplers.size() - 1)},
+                                    {"target", QJsonObject{{"node", node}, {"path", path}}}});
+    };
+    std::vector<float> translations, rotations;
     for (size_t j = 0; j < skeleton.joints.size(); ++j) {
         const int parent = skeleton.joints[j].parent;
         const Eigen::Isometry3d restLocal = parent < 0 ? rest[j] : rest[parent].inverse() * rest[j];
         const Eigen::Quaterniond restRotation(restLocal.linear());
-        auto* channel = new aiNodeAnim;
-        channel->mNodeName = riggedJointNodeName(0, skeleton.joints[j].name);
-        // Assimp's readers and writers expect all three key kinds on a channel (DESIGN.md).
-        channel->mNumPositionKeys = channel->mNumRotationKeys = channel->mNumScalingKeys =
-            frameCount;
-        channel->mPositionKeys = new aiVectorKey[frameCount];
-        channel->mRotationKeys = new aiQuatKey[frameCount];
-        channel->mScalingKeys = new aiVectorKey[frameCount];
-        for (unsigned k = 0; k < frameCount; ++k) {
+        translations.clear();
+        rotations.clear();
+        Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+        for (size_t k = 0; k < frameCount; ++k) {
             const rig::Pose& pose = clip.frames[k];
             geometry::Vec3 translation = restLocal.translation();
             if (parent < 0 && pose.rootTranslation.allFinite())
                 translation += pose.rootTranslation;
-            const Eigen::Quaterniond rotation =
+            Eigen::Quaterniond rotation =
                 (restRotation * rig::normalizedOrIdentity(pose.rotations[j])).normalized();
-            const double time = k;
-            channel->mPositionKeys[k] = aiVectorKey(time, toAssimp(translation));
-            channel->mRotationKeys[k] = aiQuatKey(
-                time, aiQuaternion(
-                          static_cast<ai_real>(rotation.w()), static_cast<ai_real>(rotation.x()),
-                          static_cast<ai_real>(rotation.y()), static_cast<ai_real>(rotation.z())));
-            channel->mScalingKeys[k] = aiVectorKey(time, aiVector3D(1, 1, 1));
+            // Keep neighbouring keys in one hemisphere, so that interpolation takes the short way.
+            if (k > 0 && rotation.dot(previous) < 0.0)
+                rotation.coeffs() = -rotation.coeffs();
+            previous = rotation;
+            for (int c = 0; c < 3; ++c)
+                translations.push_back(float(translation[c]));
+            for (double c : {rotation.x(), rotation.y(), rotation.z(), rotation.w()})
+                rotations.push_back(float(c));
         }
-        animation->mChannels[j] = channel;
+        const int node = jointNodes[j];
+        channel(glb.addFloats(translations, "VEC3", 3, Use::Other), node, "translation");
+        channel(glb.addFloats(rotations, "VEC4", 4, Use::Other), node, "rotation");
+        channel(unitScales, node, "scale");
     }
-    return animation;
+    glb.animations().append(
+        QJsonObject{{"name", kAnimationName}, {"samplers", samplers}, {"channels", channels}});
 }
 
-std::unique_ptr<aiScene> toAssimpScene(const geometry::Model& model,
-                                       std::span<const rig::ShapeRig> rigs,
-                                       const rig::SampledClip* clip) {
-    auto scene = std::make_unique<aiScene>();
-    scene->mRootNode = new aiNode(kRootNodeName);
-    scene->mNumMaterials = 1;
-    scene->mMaterials = new aiMaterial* [1] { new aiMaterial };
-    const unsigned count = static_cast<unsigned>(model.shapes.size());
-    scene->mNumMeshes = count;
-    scene->mMeshes = new aiMesh*[count];
-    std::vector<aiNode*> children;
-    std::vector<std::vector<aiNode*>> joints(count);
-    for (unsigned i = 0; i < count; ++i) {
+Result<QByteArray> toGlb(const geometry::Model& model, std::span<const rig::ShapeRig> rigs,
+                         const rig::SampledClip* clip) {
+    GlbBuilder glb;
+    const int root = glb.addNode({{"name", kRootNodeName}});
+    std::vector<std::vector<int>> joints(model.shapes.size());
+    reportProgress("writing", 0, model.shapes.size());
+    for (size_t i = 0; i < model.shapes.size(); ++i) {
         const std::string name = "shape_" + std::to_string(i + 1);
-        scene->mMeshes[i] =
-            toSkinnedMesh(model.shapes[i].surface, rigs[i], static_cast<int>(i), name);
-        auto* meshNode = new aiNode(name);
-        meshNode->mNumMeshes = 1;
-        meshNode->mMeshes = new unsigned[1]{i};
-        children.push_back(meshNode);
-        joints[i] = toJointNodes(rigs[i].skeleton, static_cast<int>(i));
+        const rig::ShapeRig& rig = rigs[i];
+        joints[i] = addJointNodes(glb, rig.skeleton, int(i));
+        const int skin = addSkin(glb, rig.skeleton, joints[i], name);
+        const int mesh = addSkinnedMesh(glb, model.shapes[i].surface, rig, name);
+        glb.addChild(
+            root,
+            glb.addNode({{"name", QString::fromStdString(name)}, {"mesh", mesh}, {"skin", skin}}));
         // A piece's skeleton hangs from the joint it is attached to: one armature, which
         // moves it along as the joint moves.
-        const rig::PieceAttachment& a = rigs[i].attachedTo;
+        const rig::PieceAttachment& a = rig.attachedTo;
         if (a.attached() && a.shape < int(i) && size_t(a.joint) < joints[size_t(a.shape)].size()) {
-            const Eigen::Isometry3d parent = rig::restTransforms(rigs[size_t(a.shape)].skeleton)[size_t(a.joint)];
-            const Eigen::Isometry3d own = rig::restTransforms(rigs[i].skeleton)[0];
-            joints[i][0]->mTransformation = toAssimpMatrix(parent.inverse() * own);
-            joints[size_t(a.shape)][size_t(a.joint)]->addChildren(1, &joints[i][0]);
+            const Eigen::Isometry3d parent =
+                rig::restTransforms(rigs[size_t(a.shape)].skeleton)[size_t(a.joint)];
+            const Eigen::Isometry3d own = rig::restTransforms(rig.skeleton)[0];
+            glb.node(joints[i][0]) = transformNode(
+                riggedJointNodeName(int(i), rig.skeleton.joints[0].name), parent.inverse() * own);
+            glb.addChild(joints[size_t(a.shape)][size_t(a.joint)], joints[i][0]);
         } else {
-            children.push_back(joints[i][0]);
+            glb.addChild(root, joints[i][0]);
         }
+        reportProgress("writing", i + 1, model.shapes.size());
     }
-    scene->mRootNode->addChildren(static_cast<unsigned>(children.size()), children.data());
-    if (clip) {
-        scene->mNumAnimations = 1;
-        scene->mAnimations = new aiAnimation* [1] { toAssimpAnimation(rigs[0].skeleton, *clip) };
-    }
-    return scene;
+    if (clip)
+        addAnimation(glb, rigs[0].skeleton, joints[0], *clip);
+    return glb.finish({root});
 }
 
 Result<void> validateInput(const geometry::Model& model, std::span<const rig::ShapeRig> rigs,
@@ -214,7 +216,10 @@ Result<void> writeRiggedGltf(const geometry::Model& model, std::span<const rig::
                              const rig::SampledClip* clip, const QString& path) {
     if (auto valid = validateInput(model, rigs, clip); !valid)
         return valid;
-    return exportScene(*toAssimpScene(model, rigs, clip), "glb2", path);
+    const Result<QByteArray> bytes = toGlb(model, rigs, clip);
+    if (!bytes)
+        return std::unexpected(bytes.error());
+    return io::writeFileAtomically(path, *bytes);
 }
 
 }  // namespace inkrig::document

@@ -20,8 +20,9 @@ enum class MeshFileFormat {
 std::optional<MeshFileFormat> meshFileFormatForPath(const QString& path);
 
 /// Writes every shape's surface (one mesh each, named shape_1, shape_2, …, with normals) in
-/// sketch units, y up. The file appears complete or not at all: it is written to a temporary
-/// file that then replaces `path`. Fails with UnsupportedFormat (unknown extension) or
+/// sketch units, y up; .glb is written by Inkrig itself, the others through Assimp. The file
+/// appears complete or not at all: it is written to a temporary file that then replaces
+/// `path`. Fails with UnsupportedFormat (unknown extension), TooLarge (a .glb past 4 GiB) or
 /// WriteFailed (the exporter or the file system failed; the message says which).
 Result<void> writeMeshFile(const geometry::Model& model, const QString& path);
 
