@@ -1,5 +1,5 @@
 add_executable(inkrig main.cpp cli_common.cpp mesh_command.cpp project_commands.cpp
-  retarget_command.cpp rig_command.cpp)
+  retarget_command.cpp rig_command.cpp terminal_progress.cpp)
 target_link_libraries(inkrig PRIVATE inkrig::io inkrig::document inkrig::plugins inkrig::rig Qt6::Gui)
 # Motion files are read by plugins: building the tool builds the bundled ones.
 add_dependencies(inkrig inkrig_bvh_plugin)

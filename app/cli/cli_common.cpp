@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "inkrig/io/read_outlines.h"
+#include "terminal_progress.h"
 
 namespace inkrig::cli {
 
@@ -74,11 +75,13 @@ QCommandLineOption demoMotionOption() {
 }
 
 void printError(const Error& error) {
+    clearProgressLine();
     std::fprintf(stderr, "inkrig: error: %s (%s)\n", error.message.c_str(),
                  std::string(errorCodeName(error.code)).c_str());
 }
 
 void printWarnings(const Warnings& warnings) {
+    clearProgressLine();
     for (const Warning& w : warnings)
         std::fprintf(stderr, "inkrig: warning: %s\n", w.message.c_str());
 }

@@ -13,6 +13,7 @@
 #include "qt_environment.h"
 #include "retarget_command.h"
 #include "rig_command.h"
+#include "terminal_progress.h"
 
 namespace {
 
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     QStringList arguments;
     try {
         QGuiApplication app(argc, argv);
+        const inkrig::cli::TerminalProgress progress;
         arguments = app.arguments().mid(1);
         if (arguments.isEmpty()) {
             printUsage(stderr);
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
         printUsage(stderr);
         return inkrig::cli::kExitBadInput;
     } catch (const std::bad_alloc&) {
+        inkrig::cli::clearProgressLine();
         // What the input asked for does not fit in memory: the input's fault, not ours, and
         // nothing was written (every writer replaces its file only once it is complete).
         QStringList inputs;
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
                      inputs.isEmpty() ? "the work" : qPrintable(inputs.join(", ")));
         return inkrig::cli::kExitBadInput;
     } catch (const std::exception& e) {
+        inkrig::cli::clearProgressLine();
         std::fprintf(stderr, "inkrig: internal error: %s\n", e.what());
         return inkrig::cli::kExitFailure;
     }

@@ -1,5 +1,6 @@
 #include "inkrig/geometry/build_model.h"
 
+#include "inkrig/base/progress.h"
 #include "inkrig/geometry/inflate_smooth.h"
 #include "inkrig/geometry/inflate_teddy.h"
 
@@ -30,6 +31,7 @@ Result<Model> buildModel(std::span<const Outline> outlines, const InflationParam
     Model model;
     model.warnings = std::move(contours->warnings);
     const size_t count = contours->shapes.size();
+    reportProgress("meshing", 0, count);
     for (size_t i = 0; i < count; ++i) {
         auto shape = buildShapeModel(std::move(contours->shapes[i]), params);
         if (!shape) {
@@ -39,6 +41,7 @@ Result<Model> buildModel(std::span<const Outline> outlines, const InflationParam
             return std::unexpected(std::move(error));
         }
         model.shapes.push_back(std::move(*shape));
+        reportProgress("meshing", i + 1, count);
     }
     return model;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "inkrig/base/progress.h"
 #include "inkrig/rig/measure_body_field.h"
 #include "inkrig/rig/symmetrise_joints.h"
 
@@ -57,19 +58,20 @@ ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& param
 }
 
 Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
-                          std::span<const JointEdit> edits,
-                          std::span<const PieceEdit> pieceEdits) {
+                          std::span<const JointEdit> edits, std::span<const PieceEdit> pieceEdits) {
     if (const std::string problem = validateRigParams(params); !problem.empty())
         return fail(ErrorCode::InvalidParameter, problem);
     const std::vector<int> shapeOf = shapeOfEdits(model, edits);
     RigBuild build;
     build.rigs.reserve(model.shapes.size());
+    reportProgress("rigging", 0, model.shapes.size());
     for (int s = 0; s < static_cast<int>(model.shapes.size()); ++s) {
         std::vector<std::pair<int, JointEdit>> mine;
         for (int e = 0; e < static_cast<int>(edits.size()); ++e)
             if (shapeOf[e] == s)
                 mine.emplace_back(e, edits[e]);
         build.rigs.push_back(buildShapeRig(model.shapes[s], params, mine, &build.dropped));
+        reportProgress("rigging", size_t(s) + 1, model.shapes.size());
     }
     for (int e = 0; e < static_cast<int>(edits.size()); ++e)
         if (shapeOf[e] < 0)
