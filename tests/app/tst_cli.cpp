@@ -7,6 +7,7 @@
 #include <QProcess>
 #include <QRegularExpression>
 
+#include <cmath>
 #include <csignal>
 
 #include <sys/resource.h>
@@ -102,12 +103,12 @@ private slots:
         QTest::newRow("too few points")
             << "two.json" << QByteArray("{\"outlines\": [[[0,0],[1,1]]]}") << "too-few-points";
         QByteArray squares = "{\"outlines\": [";
-        for (int i = 0; i < 101; ++i)
+        for (int i = 0; i < 1001; ++i)
             squares += QByteArray(i ? "," : "") + "[[" + QByteArray::number(30 * i) + ",0],[" +
                        QByteArray::number(30 * i + 10) + ",0],[" + QByteArray::number(30 * i + 10) +
                        ",10],[" + QByteArray::number(30 * i) + ",10]]";
-        QTest::newRow("101 separate shapes") << "squares.json" << squares + "]}"
-                                             << "101 separate shapes; Inkrig builds at most 100";
+        QTest::newRow("1001 separate shapes") << "squares.json" << squares + "]}"
+                                              << "1001 separate shapes; Inkrig builds at most 1000";
         QTest::newRow("coordinate 1e300")
             << "far.json" << QByteArray("{\"outlines\": [[[0,0],[1e300,0],[0,1e300]]]}")
             << "coordinates are at most";
@@ -462,6 +463,46 @@ private slots:
         QVERIFY(file.open(QIODevice::ReadOnly));
         QCOMPARE(file.readAll(), good);
         QCOMPARE(QDir(folder.path()).entryList(QDir::Files), QStringList{"good." + output});
+    }
+
+    // A drawing of many pieces takes seconds: on a terminal a progress line says how far the
+    // work has got and is erased when done; in a pipe nothing of it appears.
+    void longWorkShowsProgressOnATerminal() {
+        QByteArray pieces = "{\"outlines\": [";
+        for (int i = 0; i < 200; ++i) {
+            pieces += i ? ",[" : "[";
+            for (int k = 0; k < 24; ++k) {
+                const double a = 2.0 * M_PI * k / 24;
+                pieces += QByteArray(k ? "," : "") + "[" +
+                          QByteArray::number(40 * (i % 16) + 15 * std::cos(a)) + "," +
+                          QByteArray::number(40 * (i / 16) + 8 * std::sin(a)) + "]";
+            }
+            pieces += "]";
+        }
+        const QString input = write("pieces.json", pieces + "]}");
+        const QString output = m_dir.filePath("pieces.glb");
+        // script(1) runs the command on a pseudo-terminal and copies what it shows to stdout.
+        QProcess terminal;
+        terminal.start(
+            "script", {"-qec", QString("'%1' rig '%2' -o '%3'").arg(INKRIG_CLI_PATH, input, output),
+                       "/dev/null"});
+        QVERIFY2(terminal.waitForStarted(), "script(1) (util-linux) is missing");
+        QVERIFY(terminal.waitForFinished(120000));
+        const QString shown = QString::fromUtf8(terminal.readAllStandardOutput());
+        QVERIFY2(terminal.exitCode() == 0, qPrintable(shown));
+        QVERIFY2(shown.contains(QRegularExpression("inkrig: meshing shape \\d+ of 200, ")),
+                 qPrintable(shown));
+        QVERIFY2(shown.contains(QRegularExpression("inkrig: rigging shape \\d+ of 200, .* s left")),
+                 qPrintable(shown));
+        // Erased at the end: after the last erase only the report follows.
+        const QString last = shown.mid(shown.lastIndexOf("\033[K"));
+        QVERIFY2(!last.contains("shape "), qPrintable(last));
+        QVERIFY(shown.contains("wrote"));
+
+        const Run piped = inkrig({"mesh", input, "-o", m_dir.filePath("pieces.obj")});
+        QCOMPARE(piped.exitCode, 0);
+        QVERIFY2(!piped.err.contains('\r') && !piped.err.contains("meshing"),
+                 qPrintable(piped.err));
     }
 
     void helpExitsWithZero() {

@@ -132,12 +132,12 @@ private slots:
     void tooLargeDrawingsAreRefused() {
         std::vector<Outline> squares;
         for (int i = 0; i <= kMaxShapes; ++i)
-            squares.push_back(polygon({{30.0 * i, 0}, {30.0 * i + 10, 0}, {30.0 * i + 10, 10},
-                                       {30.0 * i, 10}}));
+            squares.push_back(
+                polygon({{30.0 * i, 0}, {30.0 * i + 10, 0}, {30.0 * i + 10, 10}, {30.0 * i, 10}}));
         auto set = build(squares);
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::TooLarge);
-        QVERIFY2(set.error().message.find("101 separate shapes") != std::string::npos,
+        QVERIFY2(set.error().message.find("1001 separate shapes") != std::string::npos,
                  set.error().message.c_str());
         squares.pop_back();
         QVERIFY(build(squares));
@@ -149,6 +149,23 @@ private slots:
         QVERIFY(!set);
         QCOMPARE(set.error().code, ErrorCode::TooLarge);
         QVERIFY(set.error().message.find("1000001 points") != std::string::npos);
+
+        // Seven shapes each within the per-shape bound make more samples than a drawing may
+        // have: refused before any is resampled.
+        InflationParams fine;
+        fine.spacing = 1.0;
+        std::vector<Outline> large;
+        for (int i = 0; i < 7; ++i) {
+            const double x = 50000.0 * i, side = 37000.0;  // 148 000 samples each
+            large.push_back(polygon({{x, 0}, {x + side, 0}, {x + side, side}, {x, side}}));
+        }
+        set = build(large, fine);
+        QVERIFY(!set);
+        QCOMPARE(set.error().code, ErrorCode::TooLarge);
+        QVERIFY2(set.error().message.find("contour samples in all") != std::string::npos,
+                 set.error().message.c_str());
+        large.resize(1);
+        QVERIFY(build(large, fine));
     }
 
     void invalidParametersFail_data() {

@@ -329,15 +329,38 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
     // Each shape is sampled relative to its own size, so a small separate piece (an eye, a
     // lamp's neck) keeps its corners as well as the main body does.
     const bool automatic = params.spacing == 0.0;
+    std::vector<double> perimeters, spacings;
+    double drawingSamples = 0.0;  // what the shapes need at their first spacing
     for (const UnitedRegion& region : united.regions) {
         Eigen::AlignedBox2d regionBox;
         for (const Vec2& p : region.loops[0])
             regionBox.extend(p);
-        double perimeter = 0.0;
+        perimeters.push_back(0.0);
         for (const auto& loop : region.loops)
-            perimeter += closedPolylineLength(loop);
-        double spacing =
-            automatic ? params.relativeSpacing * regionBox.diagonal().norm() : params.spacing;
+            perimeters.back() += closedPolylineLength(loop);
+        spacings.push_back(automatic ? params.relativeSpacing * regionBox.diagonal().norm()
+                                     : params.spacing);
+        drawingSamples += perimeters.back() / spacings.back();
+    }
+    auto tooManySamples = [&](double samples) {
+        char count[32];
+        std::snprintf(count, sizeof count, samples < 1e12 ? "%.0f" : "%.3g", samples);
+        return fail(ErrorCode::TooLarge, "the drawing's " + std::to_string(united.regions.size()) +
+                                             " shapes need " + count +
+                                             " contour samples in all; Inkrig builds at most " +
+                                             std::to_string(kMaxDrawingSamples) +
+                                             " (fewer or simpler pieces, or a larger spacing)");
+    };
+    // Every shape alone within its bound (below), the shapes together within theirs.
+    bool eachWithin = true;
+    for (size_t r = 0; r < perimeters.size(); ++r)
+        eachWithin = eachWithin && perimeters[r] / spacings[r] <= kMaxContourSamples;
+    if (eachWithin && drawingSamples > kMaxDrawingSamples)
+        return tooManySamples(drawingSamples);
+    for (size_t r = 0; r < united.regions.size(); ++r) {
+        const UnitedRegion& region = united.regions[r];
+        const double perimeter = perimeters[r];
+        double spacing = spacings[r];
         for (int attempt = 0;; ++attempt) {
             if (perimeter / spacing > kMaxContourSamples) {
                 // The count as a number, not a cast: 1e-300 would overflow any integer.
@@ -345,10 +368,15 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
                 const double samples = perimeter / spacing;
                 std::snprintf(count, sizeof count, samples < 1e12 ? "%.0f" : "%.3g", samples);
                 std::snprintf(asked, sizeof asked, "%.4g", spacing);
-                return fail(ErrorCode::InvalidParameter,
-                            std::string("spacing ") + asked + " would need " + count +
-                                " contour samples; the limit is " +
-                                std::to_string(kMaxContourSamples));
+                return fail(ErrorCode::InvalidParameter, std::string("spacing ") + asked +
+                                                             " would need " + count +
+                                                             " contour samples; the limit is " +
+                                                             std::to_string(kMaxContourSamples));
+            }
+            if (attempt > 0) {  // a thin part halved the spacing: twice the samples
+                drawingSamples += 0.5 * perimeter / spacing;
+                if (drawingSamples > kMaxDrawingSamples)
+                    return tooManySamples(drawingSamples);
             }
             Shape shape = resampleRegion(region, cleaned, spacing, params.smoothingPasses);
             const auto crossing = findSelfIntersection(shape.loops);

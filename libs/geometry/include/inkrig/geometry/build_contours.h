@@ -42,13 +42,16 @@ constexpr int kMaxContourSamples = 200000;
 /// shape.
 constexpr double kMaxSketchCoordinate = 1e7;
 
-/// A drawing has at most kMaxOutlines outlines with kMaxOutlinePoints points in all, and they
-/// make at most kMaxShapes separate shapes (a character with its separately drawn pieces):
-/// past them the work and the memory grow with no use (a damaged image traced into hundreds
-/// of pieces, a file of thousands of specks).
+/// A drawing has at most kMaxOutlines outlines with kMaxOutlinePoints points in all; they make
+/// at most kMaxShapes separate shapes (a character with its separately drawn pieces) with at
+/// most kMaxDrawingSamples contour samples in all. Each shape is sampled relative to its own
+/// size, so the work and the memory grow with the number of shapes: about 9 ms and 1 MB each,
+/// 3 KB a sample. Past the bounds they grow with no use (a damaged image traced into
+/// thousands of pieces, a file of specks, a thousand zigzags).
 constexpr int kMaxOutlines = 10000;
 constexpr long long kMaxOutlinePoints = 1'000'000;
-constexpr int kMaxShapes = 100;
+constexpr int kMaxShapes = 1000;
+constexpr int kMaxDrawingSamples = 1'000'000;
 
 /// Fails with InvalidParameter, naming the parameter, when one is outside its documented range.
 Result<void> validateInflationParams(const InflationParams& params);
