@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "inkrig/document/document_files.h"
 #include "inkrig/io/read_outlines.h"
 #include "terminal_progress.h"
 
@@ -81,9 +82,13 @@ void printError(const Error& error) {
 }
 
 void printWarnings(const Warnings& warnings) {
+    printWarnings(document::warningMessages(warnings));
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
     clearProgressLine();
-    for (const Warning& w : warnings)
-        std::fprintf(stderr, "inkrig: warning: %s\n", w.message.c_str());
+    for (const std::string& warning : warnings)
+        std::fprintf(stderr, "inkrig: warning: %s\n", warning.c_str());
 }
 
 int usageError(const QString& command, const QString& message) {

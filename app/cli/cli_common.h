@@ -50,6 +50,7 @@ QCommandLineOption demoMotionOption();
 
 void printError(const Error& error);
 void printWarnings(const Warnings& warnings);
+void printWarnings(const std::vector<std::string>& warnings);
 /// Prints "inkrig <command>: <message>" and a pointer to --help; returns kExitBadInput.
 int usageError(const QString& command, const QString& message);
 

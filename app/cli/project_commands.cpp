@@ -9,19 +9,11 @@
 
 #include "cli_common.h"
 #include "inkrig/document/document.h"
-#include "inkrig/document/project_file.h"
+#include "inkrig/document/document_files.h"
 #include "inkrig/document/write_mesh_file.h"
-#include "inkrig/document/write_rigged_gltf.h"
-#include "inkrig/io/read_outlines.h"
 
 namespace inkrig::cli {
-using document::bakedAnimation;
 namespace {
-
-void printLoadWarnings(const std::vector<std::string>& warnings) {
-    for (const std::string& warning : warnings)
-        std::fprintf(stderr, "inkrig: warning: %s\n", warning.c_str());
-}
 
 // What `inkrig info` reports, and `inkrig new` after writing.
 struct Summary {
@@ -75,42 +67,27 @@ struct Summary {
 }  // namespace
 
 std::expected<int, int> openProject(document::Document& doc, const QString& path) {
-    auto file = document::loadProjectFile(path);
-    if (!file) {
-        printError(file.error());
+    auto opened = document::loadProject(path);
+    if (!opened) {
+        printError(opened.error());
         return std::unexpected(kExitBadInput);
     }
-    auto warnings = doc.resetTo(file->project);
-    if (!warnings) {
-        Error error = warnings.error();
-        error.message = QFileInfo(path).fileName().toStdString() + ": " + error.message;
-        printError(error);
-        return std::unexpected(kExitBadInput);
-    }
-    printLoadWarnings(*warnings);
-    return file->version;
+    printWarnings(opened->warnings);
+    doc.resetToState(std::move(opened->state));
+    return opened->version;
 }
 
 std::expected<size_t, int> openOutlines(document::Document& doc, const QString& path,
                                         const geometry::InflationParams& inflation,
                                         const rig::RigParams& rig) {
-    auto file = io::readOutlines(path);
-    if (!file) {
-        printError(file.error());
+    auto opened = document::importOutlines(path, inflation, rig);
+    if (!opened) {
+        printError(opened.error());
         return std::unexpected(kExitBadInput);
     }
-    printWarnings(file->warnings);
-    document::Project project;
-    for (size_t i = 0; i < file->outlines.size(); ++i)
-        project.strokes.push_back({static_cast<document::StrokeId>(i + 1), file->outlines[i]});
-    project.inflation = inflation;
-    project.rig = rig;
-    if (auto loaded = doc.resetTo(project); !loaded) {
-        printError(loaded.error());
-        return std::unexpected(kExitBadInput);
-    }
-    printWarnings(doc.model().warnings);
-    return file->outlines.size();
+    printWarnings(opened->warnings);
+    doc.resetToState(std::move(opened->state));
+    return doc.strokes().size();
 }
 
 int runNewCommand(const QStringList& arguments) {
@@ -189,13 +166,7 @@ int runExportCommand(const QStringList& arguments) {
         printError({ErrorCode::EmptyInput, "the project has no strokes to export"});
         return kExitBadInput;
     }
-    const rig::SampledClip clip = bakedAnimation(doc.state());
-    const auto written =
-        *format == document::MeshFileFormat::Glb
-            ? document::writeRiggedGltf(doc.model(), doc.rigs(),
-                                        clip.frames.empty() ? nullptr : &clip, paths->output)
-            : document::writeMeshFile(doc.model(), paths->output);
-    if (!written) {
+    if (const auto written = document::exportState(doc.state(), paths->output); !written) {
         printError(written.error());
         return kExitFailure;
     }

@@ -12,8 +12,8 @@
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/measure_interpenetration.h"
 #include "inkrig/anim/measure_retarget_quality.h"
+#include "inkrig/document/document_files.h"
 #include "inkrig/document/project_file.h"
-#include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/plugins/plugin_registry.h"
 #include "project_commands.h"
 
@@ -185,9 +185,7 @@ int runRetargetCommand(const QStringList& arguments) {
         anim::measureRetargetQuality(clip, skeleton, used, doc.animation(), params);
 
     if (outputSuffix == "glb") {
-        const rig::SampledClip baked = document::bakedAnimation(doc.state());
-        if (auto written = document::writeRiggedGltf(doc.model(), doc.rigs(), &baked, outputPath);
-            !written) {
+        if (auto written = document::exportState(doc.state(), outputPath); !written) {
             printError(written.error());
             return kExitFailure;
         }

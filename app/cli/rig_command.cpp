@@ -10,6 +10,8 @@
 #include <QJsonObject>
 
 #include "cli_common.h"
+#include "inkrig/anim/clip.h"
+#include "inkrig/document/document_files.h"
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/io/write_file_atomically.h"
 #include "inkrig/rig/build_rig.h"
@@ -127,29 +129,30 @@ int runRigCommand(const QStringList& arguments) {
     if (!rigParams)
         return usageError("rig", rigParams.error());
 
-    auto loaded = loadModel(inputPath, *inflationParams);
-    if (!loaded)
-        return loaded.error();
-    const geometry::Model& model = loaded->model;
-    const io::OutlineFile& file = loaded->file;
-    auto rigs = rig::buildRig(model, *rigParams);
-    if (!rigs) {
-        printError(rigs.error());
+    const auto start = std::chrono::steady_clock::now();
+    auto opened = document::importOutlines(inputPath, *inflationParams, *rigParams);
+    if (!opened) {
+        printError(opened.error());
         return kExitBadInput;
     }
-    const double milliseconds = millisecondsSince(loaded->start);
+    printWarnings(opened->warnings);
+    const double milliseconds = millisecondsSince(start);
+    document::DocumentState& state = opened->state;
+    const geometry::Model& model = *state.model;
+    const std::vector<rig::ShapeRig>* rigs = state.rigs.get();
 
     rig::SampledClip clip;
-    if (parser.isSet(demoMotion))
+    if (parser.isSet(demoMotion)) {
         clip = rig::makeDemoMotion(rigs->front().skeleton);
-    if (auto written = document::writeRiggedGltf(
-            model, *rigs, parser.isSet(demoMotion) ? &clip : nullptr, outputPath);
-        !written) {
+        state.animation = std::make_shared<const anim::Clip>(anim::keyEveryFrame(clip));
+    }
+    if (auto written = document::exportState(state, outputPath); !written) {
         printError(written.error());
         return kExitFailure;
     }
     if (parser.isSet(report)) {
-        if (auto written = io::writeFileAtomically(parser.value(report), rigReport(*rigs)); !written) {
+        if (auto written = io::writeFileAtomically(parser.value(report), rigReport(*rigs));
+            !written) {
             printError(written.error());
             return kExitFailure;
         }
@@ -164,8 +167,9 @@ int runRigCommand(const QStringList& arguments) {
             hinges += j.type == rig::JointType::Hinge;
         vertices += model.shapes[s].surface.positions.size();
     }
-    std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath),
-                file.outlines.size(), file.outlines.size() == 1 ? "" : "s");
+    const size_t outlines = state.strokes->size();
+    std::printf("input            %s (%zu outline%s)\n", qPrintable(inputPath), outlines,
+                outlines == 1 ? "" : "s");
     std::printf("shapes           %zu\n", model.shapes.size());
     std::printf("vertices         %zu\n", vertices);
     std::printf("joints           %zu (%zu hinge, %zu ball)\n", joints, hinges, joints - hinges);

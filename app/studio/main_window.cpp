@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "inkrig/document/document_files.h"
 #include "inkrig/document/project_file.h"
 #include "inkrig/document/write_mesh_file.h"
 #include "inkrig/document/write_rigged_gltf.h"
@@ -46,59 +47,11 @@ QString errorText(const Error& error) {
     return QString::fromStdString(error.message);
 }
 
-// A file's state as opened, with everything its reading changed or dropped, in words.
-struct Opened {
-    document::DocumentState state;
-    QStringList warnings;
-};
-
-QStringList warningTexts(const Warnings& warnings) {
-    QStringList texts;
-    for (const Warning& warning : warnings)
-        texts << QString::fromStdString(warning.message);
-    return texts;
-}
-
 QStringList warningTexts(const std::vector<std::string>& warnings) {
     QStringList texts;
     for (const std::string& warning : warnings)
         texts << QString::fromStdString(warning);
     return texts;
-}
-
-// The state of `project`, with the warnings of its loading (edits that no longer apply,
-// poses and tracks for joints the skeleton lacks) and of its model (outlines merged, spacing
-// reduced) after `fileWarnings`.
-Result<Opened> openedState(const document::Project& project, QStringList fileWarnings) {
-    std::vector<std::string> loading;
-    auto state = document::stateOfProject(project, &loading);
-    if (!state)
-        return std::unexpected(state.error());
-    Opened opened{std::move(*state), std::move(fileWarnings)};
-    opened.warnings << warningTexts(loading) << warningTexts(opened.state.model->warnings);
-    return opened;
-}
-
-// A new project's state from an outline file, SVG or image: each outline a stroke.
-Result<Opened> importOutlines(const QString& path) {
-    auto file = io::readOutlines(path);
-    if (!file)
-        return std::unexpected(file.error());
-    document::Project project;
-    for (size_t i = 0; i < file->outlines.size(); ++i)
-        project.strokes.push_back({static_cast<document::StrokeId>(i + 1), file->outlines[i]});
-    return openedState(project, warningTexts(file->warnings));
-}
-
-Result<Opened> loadProject(const QString& path) {
-    auto file = document::loadProjectFile(path);
-    if (!file)
-        return std::unexpected(file.error());
-    auto opened = openedState(file->project, {});
-    if (!opened)
-        return fail(opened.error().code,
-                    QFileInfo(path).fileName().toStdString() + ": " + opened.error().message);
-    return opened;
 }
 
 }  // namespace
@@ -426,8 +379,9 @@ auto MainWindow::runInBackground(const QString& label, Work work) {
 Result<void> MainWindow::openFile(const QString& path) {
     const bool project = QFileInfo(path).suffix().toLower() == "inkrig";
     const QString label = tr("Opening %1…").arg(QFileInfo(path).fileName());
-    auto state = runInBackground(
-        label, [path, project] { return project ? loadProject(path) : importOutlines(path); });
+    auto state = runInBackground(label, [path, project] {
+        return project ? document::loadProject(path) : document::importOutlines(path);
+    });
     if (!state)
         return std::unexpected(state.error());
     m_document.resetToState(std::move(state->state));
@@ -445,8 +399,7 @@ Result<void> MainWindow::openFile(const QString& path) {
         if (auto* dock = findChild<QDockWidget*>("motion"))
             dock->raise();
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
-    if (!state->warnings.isEmpty())
-        report(tr("Opened %1").arg(QFileInfo(path).fileName()), state->warnings);
+    report(tr("Opened %1").arg(QFileInfo(path).fileName()), warningTexts(state->warnings));
     return {};
 }
 
@@ -467,21 +420,10 @@ Result<void> MainWindow::saveTo(const QString& path) {
 }
 
 Result<void> MainWindow::exportTo(const QString& path) {
-    const auto format = document::meshFileFormatForPath(path);
-    if (!format)
-        return fail(ErrorCode::UnsupportedFormat, "export as .glb, .obj, .ply or .stl");
-    if (m_document.model().shapes.empty())
-        return fail(ErrorCode::EmptyInput, "there is nothing to export yet: draw an outline");
     // The state's parts are immutable: the worker reads them while the user goes on.
     const document::DocumentState state = m_document.state();
-    return runInBackground(
-        tr("Exporting %1…").arg(QFileInfo(path).fileName()), [state, path, format] {
-            if (*format != document::MeshFileFormat::Glb)
-                return document::writeMeshFile(*state.model, path);
-            const rig::SampledClip clip = document::bakedAnimation(state);
-            return document::writeRiggedGltf(*state.model, *state.rigs,
-                                             clip.frames.empty() ? nullptr : &clip, path);
-        });
+    return runInBackground(tr("Exporting %1…").arg(QFileInfo(path).fileName()),
+                           [state, path] { return document::exportState(state, path); });
 }
 
 QStringList MainWindow::recentFiles() const {
@@ -620,8 +562,7 @@ void MainWindow::offerRecovery() {
                 QMessageBox::warning(this, tr("Recover"), errorText(restored.error()));
                 continue;
             }
-            report(tr("Recovered unsaved work"), warningTexts(*restored)
-                                                     << warningTexts(m_document.model().warnings));
+            report(tr("Recovered unsaved work"), warningTexts(*restored));
             m_viewport->frameAll();
         }
         QFile::remove(file);

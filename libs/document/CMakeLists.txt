@@ -4,6 +4,7 @@ inkrig_add_library(document SOURCES
   src/assimp_export.cpp
   src/autosave.cpp
   src/document.cpp
+  src/document_files.cpp
   src/document_state.cpp
   src/glb_builder.cpp
   src/project_file.cpp

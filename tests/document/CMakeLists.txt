@@ -15,3 +15,5 @@ inkrig_add_test(document random_walk SOURCES tst_document_random_walk.cpp
   LIBS inkrig::document inkrig::test_support)
 inkrig_add_test(document autosave SOURCES tst_autosave.cpp
   LIBS inkrig::document inkrig::test_support)
+inkrig_add_test(document files SOURCES tst_document_files.cpp
+  LIBS inkrig::document inkrig::test_support assimp::assimp)

@@ -3,6 +3,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
+
 #include "document_fingerprint.h"
 #include "figure_strokes.h"
 #include "file_size_limit.h"
@@ -17,6 +19,14 @@ using document::Document;
 using geometry::Vec2;
 
 namespace {
+
+// Opening dropped nothing: the only warnings are the model's own (the figure's strokes overlap
+// and are united into one shape).
+bool onlyModelWarnings(const std::vector<std::string>& warnings) {
+    return std::ranges::all_of(warnings, [](const std::string& w) {
+        return w.find("overlap and were united into one shape") != std::string::npos;
+    });
+}
 
 QString fixture(const QString& name) {
     return QString(INKRIG_TEST_DATA_DIR) + "/" + name;
@@ -184,7 +194,7 @@ private slots:
         Document loaded;
         const auto opened = loaded.open(path("a.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(opened->empty());  // no warnings
+        QVERIFY(onlyModelWarnings(*opened));
         QCOMPARE(loaded.filePath(), path("a.inkrig"));
         QVERIFY(loaded.save(path("b.inkrig")));
         COMPARE_FILES(readAll(path("b.inkrig")), readAll(path("a.inkrig")));
@@ -265,7 +275,7 @@ private slots:
         Document doc;
         const auto opened = doc.open(fixture("project-v1.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(opened->empty());
+        QVERIFY(onlyModelWarnings(*opened));
         QCOMPARE(doc.strokes().size(), size_t(6));
         QVERIFY(!doc.strokes()[1].outline.pressure.empty());
         QCOMPARE(doc.inflationParams().amount, 0.8);
@@ -287,7 +297,7 @@ private slots:
         Document doc;
         const auto opened = doc.open(fixture("project-v2.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(opened->empty());
+        QVERIFY(onlyModelWarnings(*opened));
         QCOMPARE(doc.strokes().size(), size_t(6));
         QCOMPARE(doc.jointEdits().size(), size_t(3));
         QCOMPARE(doc.animation().rotations[1].size(), size_t(7));
@@ -307,7 +317,7 @@ private slots:
         Document doc;
         const auto opened = doc.open(fixture("project-v3.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(opened->empty());
+        QVERIFY(onlyModelWarnings(*opened));
         // The motion source: file, parameters and the mapping with its hand-changed entry;
         // version 3 had no per-group views and held the guessed limits' defaults of then.
         Document made;
@@ -328,7 +338,7 @@ private slots:
         Document doc;
         const auto opened = doc.open(fixture("project-v4.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(opened->empty());
+        QVERIFY(onlyModelWarnings(*opened));
         Document made;
         makeRetargetedDocument(made);
         QCOMPARE(doc.motionSource(), made.motionSource());
@@ -358,7 +368,7 @@ private slots:
         Document doc;
         const auto opened = doc.open(fixture("project-v5.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(opened->empty());
+        QVERIFY(onlyModelWarnings(*opened));
         Document made;
         makeRetargetedDocument(made);
         QCOMPARE(doc.motionSource(), made.motionSource());

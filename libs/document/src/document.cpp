@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QUndoCommand>
 
+#include "inkrig/document/document_files.h"
 #include "inkrig/document/project_file.h"
 #include "inkrig/geometry/build_contours.h"
 
@@ -833,28 +834,23 @@ Result<void> Document::save(const QString& path) {
 }
 
 Result<std::vector<std::string>> Document::open(const QString& path) {
-    auto file = loadProjectFile(path);
-    if (!file)
-        return std::unexpected(file.error());
-    auto warnings = resetTo(file->project);
-    if (!warnings)
-        return fail(warnings.error().code,
-                    QFileInfo(path).fileName().toStdString() + ": " + warnings.error().message);
+    auto opened = loadProject(path);
+    if (!opened)
+        return std::unexpected(opened.error());
+    resetToState(std::move(opened->state));
     setFilePath(path);
-    return warnings;
+    return std::move(opened->warnings);
 }
 
 Result<std::vector<std::string>> Document::restoreRecovery(const QString& path) {
-    auto file = loadProjectFile(path);
-    if (!file)
-        return std::unexpected(file.error());
-    auto warnings = resetTo(file->project);
-    if (!warnings)
-        return std::unexpected(warnings.error());
+    auto opened = loadProject(path);
+    if (!opened)
+        return std::unexpected(opened.error());
+    resetToState(std::move(opened->state));
     // A clean index that no step reaches: the document counts as modified until saved.
     m_undoStack.resetClean();
-    setFilePath(file->recoveryOf);
-    return warnings;
+    setFilePath(opened->recoveryOf);
+    return std::move(opened->warnings);
 }
 
 }  // namespace inkrig::document

@@ -201,8 +201,9 @@ public:
     /// Saves the project to `path` (saveProjectFile(): atomic, the previous version kept as
     /// a backup), then marks the document clean and remembers the path.
     Result<void> save(const QString& path);
-    /// Opens a project file, replacing the document and clearing its history. A file that
-    /// cannot be read or loaded leaves the document untouched. Returns the load's warnings.
+    /// Opens a project file (loadProject()), replacing the document and clearing its history.
+    /// A file that cannot be read or loaded leaves the document untouched. Returns the
+    /// warnings of the loading and of the model.
     Result<std::vector<std::string>> open(const QString& path);
     /// Opens an autosaved recovery file: the document gets its content, the path of the
     /// project it recovers and is marked modified (it holds changes that were never saved).
