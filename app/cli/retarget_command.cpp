@@ -22,7 +22,8 @@ namespace {
 
 const char* kCommand = "retarget";
 
-void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton) {
+void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton,
+                  const anim::MotionClip& clip) {
     const anim::BodyPlan body = anim::findBodyPlan(skeleton);
     std::printf("body plan        %s: %s\n", std::string(anim::bodyPlanName(body.kind)).c_str(),
                 body.reason.c_str());
@@ -42,6 +43,13 @@ void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skele
         std::printf("  %-16s <- %s%s%s%s%s\n", m.joint.c_str(), m.motionJoint.c_str(),
                     m.motionEndJoint.empty() ? "" : " -> ", m.motionEndJoint.c_str(),
                     m.mirrored ? " (mirrored)" : "", m.relative ? " (relative)" : "");
+    const auto chains = anim::findMotionChains(clip);
+    if (chains && !body.legs.empty() && !chains->find(anim::ChainKind::LeftLeg) &&
+        !chains->find(anim::ChainKind::RightLeg))
+        std::printf(
+            "note             the clip has no legs (an upper-body clip): the drawing's %zu "
+            "leg%s stay at rest\n",
+            body.legs.size(), body.legs.size() == 1 ? "" : "s");
 }
 
 }  // namespace
@@ -204,7 +212,7 @@ int runRetargetCommand(const QStringList& arguments) {
     std::printf("motion           %s: %zu joints, %zu frames at %g fps (%.2f s)\n",
                 qPrintable(clipPath), clip.joints.size(), clip.frameCount(), clip.framesPerSecond,
                 clip.durationSeconds());
-    printMapping(used, skeleton);
+    printMapping(used, skeleton, clip);
     std::printf("retargeted       %zu frames, %zu joints moved, %zu at rest; plane %s\n",
                 tally->frames, tally->mappedJoints, tally->unmappedJoints,
                 params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");

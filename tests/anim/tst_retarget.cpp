@@ -4,6 +4,7 @@
 #include <QFile>
 #include <QTest>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/make_procedural_motion.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
@@ -67,6 +68,29 @@ MotionClip stillClip(MotionClip clip) {
             clip.translations[f * clip.joints.size() + j] = clip.joints[j].offset;
         }
     return clip;
+}
+
+// The clip without its legs (every joint from an "UpLeg" down): an upper-body clip.
+MotionClip withoutLegs(const MotionClip& clip) {
+    std::vector<int> kept(clip.joints.size(), -1);
+    MotionClip upper;
+    upper.framesPerSecond = clip.framesPerSecond;
+    for (size_t j = 0; j < clip.joints.size(); ++j) {
+        const MotionJoint& joint = clip.joints[j];
+        if (joint.name.find("UpLeg") != std::string::npos ||
+            (joint.parent >= 0 && kept[size_t(joint.parent)] < 0))
+            continue;
+        kept[j] = int(upper.joints.size());
+        upper.joints.push_back(joint);
+        upper.joints.back().parent = joint.parent < 0 ? -1 : kept[size_t(joint.parent)];
+    }
+    for (size_t f = 0; f < clip.frameCount(); ++f)
+        for (size_t j = 0; j < clip.joints.size(); ++j)
+            if (kept[j] >= 0) {
+                upper.rotations.push_back(clip.rotation(f, j));
+                upper.translations.push_back(clip.translation(f, j));
+            }
+    return upper;
 }
 
 MotionClip scaled(MotionClip clip, double factor) {
@@ -142,17 +166,17 @@ private slots:
         QTest::addColumn<ProceduralMotionParams>("params");
         QTest::addColumn<int>("upAxis");
         QTest::addColumn<int>("evidence");
-        QTest::newRow("bvh names, y-up") << motionParams(MotionNaming::Bvh) << 1
-                                         << int(SideEvidence::Names);
-        QTest::newRow("bvh names, z-up") << motionParams(MotionNaming::Bvh, true) << 2
-                                         << int(SideEvidence::Names);
+        QTest::newRow("bvh names, y-up")
+            << motionParams(MotionNaming::Bvh) << 1 << int(SideEvidence::Names);
+        QTest::newRow("bvh names, z-up")
+            << motionParams(MotionNaming::Bvh, true) << 2 << int(SideEvidence::Names);
         QTest::newRow("mixamo names, a-pose")
             << motionParams(MotionNaming::Mixamo, false, MotionRestPose::APose) << 1
             << int(SideEvidence::Names);
-        QTest::newRow("no names, y-up") << motionParams(MotionNaming::Anonymous) << 1
-                                        << int(SideEvidence::Toes);
-        QTest::newRow("no names, z-up") << motionParams(MotionNaming::Anonymous, true) << 2
-                                        << int(SideEvidence::Toes);
+        QTest::newRow("no names, y-up")
+            << motionParams(MotionNaming::Anonymous) << 1 << int(SideEvidence::Toes);
+        QTest::newRow("no names, z-up")
+            << motionParams(MotionNaming::Anonymous, true) << 2 << int(SideEvidence::Toes);
         ProceduralMotionParams extras = motionParams(MotionNaming::Anonymous, true);
         extras.fingers = true;
         extras.tail = true;
@@ -163,12 +187,11 @@ private slots:
         QFETCH(int, upAxis);
         QFETCH(int, evidence);
         const MotionClip clip = makeProceduralMotion(params);
-        const MotionClip named = makeProceduralMotion(
-            [&] {
-                ProceduralMotionParams p = params;
-                p.naming = MotionNaming::Bvh;
-                return p;
-            }());
+        const MotionClip named = makeProceduralMotion([&] {
+            ProceduralMotionParams p = params;
+            p.naming = MotionNaming::Bvh;
+            return p;
+        }());
         const auto chains = findMotionChains(clip);
         QVERIFY2(chains, chains ? "" : chains.error().message.c_str());
         QCOMPARE(int(chains->sideEvidence), evidence);
@@ -177,9 +200,9 @@ private slots:
         QCOMPARE(chains->up, up);
         // Each chain starts where the named skeleton says it does.
         const std::pair<ChainKind, const char*> expected[] = {
-            {ChainKind::Spine, "Hips"},         {ChainKind::Head, "Neck"},
+            {ChainKind::Spine, "Hips"},           {ChainKind::Head, "Neck"},
             {ChainKind::LeftArm, "LeftShoulder"}, {ChainKind::RightArm, "RightShoulder"},
-            {ChainKind::LeftLeg, "LeftUpLeg"},  {ChainKind::RightLeg, "RightUpLeg"}};
+            {ChainKind::LeftLeg, "LeftUpLeg"},    {ChainKind::RightLeg, "RightUpLeg"}};
         for (const auto& [kind, first] : expected) {
             const MotionChain* chain = chains->find(kind);
             QVERIFY2(chain, chainKindName(kind).data());
@@ -197,8 +220,8 @@ private slots:
         // The performer's left goes to the sketch's +x, forward to +z.
         const auto rest = motionRestPositions(clip);
         const Vector3d leftFoot =
-            chains->toSketch * (rest[size_t(chains->find(ChainKind::LeftLeg)->joints.back())] -
-                                rest[0]);
+            chains->toSketch *
+            (rest[size_t(chains->find(ChainKind::LeftLeg)->joints.back())] - rest[0]);
         QVERIFY(leftFoot.x() > 5.0 && leftFoot.z() > 5.0);
         QVERIFY(std::abs(chains->legLength - 90.0) < 1e-9);
     }
@@ -206,9 +229,8 @@ private slots:
     void sidesFromNames_data() {
         QTest::addColumn<QString>("name");
         QTest::addColumn<int>("side");
-        for (const char* left :
-             {"LeftArm", "mixamorig:LeftUpLeg", "L_Hand", "hand_l", "thigh.L", "LThigh", "lfemur",
-              "Bip01 L Thigh", "LeftFoot_End"})
+        for (const char* left : {"LeftArm", "mixamorig:LeftUpLeg", "L_Hand", "hand_l", "thigh.L",
+                                 "LThigh", "lfemur", "Bip01 L Thigh", "LeftFoot_End"})
             QTest::newRow(left) << QString(left) << 1;
         for (const char* right : {"RightArm", "R_Hand", "hand_r", "RThigh", "rhumerus"})
             QTest::newRow(right) << QString(right) << -1;
@@ -336,8 +358,7 @@ private slots:
         }
         const auto result = retargetMotion(clip, skeleton, *mapping);
         QVERIFY(result);
-        QCOMPARE(QString::fromStdString(result->clip.validate(skeleton.joints.size())),
-                 QString());
+        QCOMPARE(QString::fromStdString(result->clip.validate(skeleton.joints.size())), QString());
         QCOMPARE(result->tally.skippedEntries, size_t(0));
     }
 
@@ -347,14 +368,14 @@ private slots:
         QTest::addColumn<double>("maxMeanError");
         // In the sketch plane every rotation is about z, so only limits and the parents'
         // clamps cost direction; 15° leaves room for the arms' swing limit.
-        QTest::newRow("walk, sketch") << motionParams(MotionNaming::Bvh) << RetargetPlane::Sketch
-                                      << 15.0;
+        QTest::newRow("walk, sketch")
+            << motionParams(MotionNaming::Bvh) << RetargetPlane::Sketch << 15.0;
         QTest::newRow("walk, a-pose, sketch")
             << motionParams(MotionNaming::Mixamo, false, MotionRestPose::APose)
             << RetargetPlane::Sketch << 15.0;
         // In 3D hinges cannot follow a segment out of their plane: the error is larger.
-        QTest::newRow("walk, full 3d") << motionParams(MotionNaming::Bvh) << RetargetPlane::Full3D
-                                       << 25.0;
+        QTest::newRow("walk, full 3d")
+            << motionParams(MotionNaming::Bvh) << RetargetPlane::Full3D << 25.0;
         ProceduralMotionParams jump;
         jump.kind = ProceduralMotionKind::Jump;
         QTest::newRow("jump, sketch") << jump << RetargetPlane::Sketch << 15.0;
@@ -405,13 +426,13 @@ private slots:
         }
         const auto quality = measureRetargetQuality(clip, doll, *mapping, out, rp);
         QVERIFY(quality);
-        qInfo("direction error %.2f° mean, %.2f° max; raw %.2f°; foot slide %.2f units/s "
-              "(%.3f legs/s, %zu samples); clamped %zu, held %zu of %zu",
-              quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
-              quality->meanBoneToSegmentDegrees, quality->footSlideSpeed,
-              quality->footSlideLegsPerSecond, quality->contactSamples,
-              result->tally.clampedSamples, result->tally.heldSamples,
-              result->tally.frames * result->tally.mappedJoints);
+        qInfo(
+            "direction error %.2f° mean, %.2f° max; raw %.2f°; foot slide %.2f units/s "
+            "(%.3f legs/s, %zu samples); clamped %zu, held %zu of %zu",
+            quality->meanTargetErrorDegrees, quality->maxTargetErrorDegrees,
+            quality->meanBoneToSegmentDegrees, quality->footSlideSpeed,
+            quality->footSlideLegsPerSecond, quality->contactSamples, result->tally.clampedSamples,
+            result->tally.heldSamples, result->tally.frames * result->tally.mappedJoints);
         QVERIFY2(quality->meanTargetErrorDegrees < maxMeanError,
                  qPrintable(QString::number(quality->meanTargetErrorDegrees)));
         QVERIFY(quality->contactSamples > 0);
@@ -439,11 +460,10 @@ private slots:
         QVERIFY(guessed->tally.clampedSamples > clip.frameCount());
         // The user's limits on one joint hold either way.
         rp.respectGuessedLimits = false;
-        const int leg = int(std::find_if(doll.joints.begin(), doll.joints.end(),
-                                         [](const rig::Joint& j) {
-                                             return j.name == "limb_1_joint_1";
-                                         }) -
-                            doll.joints.begin());
+        const int leg =
+            int(std::find_if(doll.joints.begin(), doll.joints.end(),
+                             [](const rig::Joint& j) { return j.name == "limb_1_joint_1"; }) -
+                doll.joints.begin());
         doll.joints[size_t(leg)].limitsSetByUser = true;
         const auto user = retargetMotion(clip, doll, *mapping, rp);
         QVERIFY(user);
@@ -469,8 +489,7 @@ private slots:
             rp.layerLimbs = false;  // a T-pose's limbs cross nothing; the doll's rest legs touch
             const auto absolute = retargetMotion(clip, doll, *mapping, rp);
             QVERIFY(absolute);
-            const auto quality =
-                measureRetargetQuality(clip, doll, *mapping, absolute->clip, rp);
+            const auto quality = measureRetargetQuality(clip, doll, *mapping, absolute->clip, rp);
             QVERIFY(quality);
             QVERIFY2(quality->meanBoneToSegmentDegrees < 1.0,
                      qPrintable(QString::number(quality->meanBoneToSegmentDegrees)));
@@ -485,7 +504,8 @@ private slots:
             QVERIFY(result->tally.mappedJoints == doll.joints.size());
             for (const RotationTrack& track : result->clip.rotations)
                 for (const RotationKey& key : track.keys())
-                    QVERIFY2(angleOf(key.value) < 1e-9, qPrintable(QString::number(angleOf(key.value))));
+                    QVERIFY2(angleOf(key.value) < 1e-9,
+                             qPrintable(QString::number(angleOf(key.value))));
             for (const TranslationKey& key : result->clip.rootTranslation.keys())
                 QVERIFY(key.value.norm() < 1e-9);
         }
@@ -495,14 +515,13 @@ private slots:
         QTest::addColumn<ProceduralMotionParams>("params");
         QTest::addColumn<double>("unit");
         QTest::addColumn<RetargetPlane>("plane");
-        QTest::newRow("z-up, sketch") << motionParams(MotionNaming::Bvh, true) << 1.0
-                                      << RetargetPlane::Sketch;
-        QTest::newRow("z-up, full 3d") << motionParams(MotionNaming::Bvh, true) << 1.0
-                                       << RetargetPlane::Full3D;
-        QTest::newRow("z-up, no names") << motionParams(MotionNaming::Anonymous, true) << 1.0
-                                        << RetargetPlane::Full3D;
-        QTest::newRow("metres") << motionParams(MotionNaming::Bvh) << 0.01
-                                << RetargetPlane::Full3D;
+        QTest::newRow("z-up, sketch")
+            << motionParams(MotionNaming::Bvh, true) << 1.0 << RetargetPlane::Sketch;
+        QTest::newRow("z-up, full 3d")
+            << motionParams(MotionNaming::Bvh, true) << 1.0 << RetargetPlane::Full3D;
+        QTest::newRow("z-up, no names")
+            << motionParams(MotionNaming::Anonymous, true) << 1.0 << RetargetPlane::Full3D;
+        QTest::newRow("metres") << motionParams(MotionNaming::Bvh) << 0.01 << RetargetPlane::Full3D;
         QTest::newRow("inches") << motionParams(MotionNaming::Bvh) << 1 / 2.54
                                 << RetargetPlane::Sketch;
     }
@@ -532,9 +551,38 @@ private slots:
                          qPrintable(QString("%1 frame %2").arg(j).arg(k)));
             }
         for (size_t k = 0; k < reference.rootTranslation.size(); ++k)
-            QVERIFY((reference.rootTranslation.keys()[k].value -
-                     other.rootTranslation.keys()[k].value)
-                        .norm() < 1e-6);
+            QVERIFY(
+                (reference.rootTranslation.keys()[k].value - other.rootTranslation.keys()[k].value)
+                    .norm() < 1e-6);
+    }
+
+    // An upper-body clip on a drawing with legs: the arms and the head follow, the legs stay
+    // at rest (they used to copy the arms' swing).
+    void upperBodyClipLeavesTheLegsAtRest() {
+        const MotionClip clip = withoutLegs(makeProceduralMotion());
+        QCOMPARE(clip.validate(), std::string());
+        const auto chains = findMotionChains(clip);
+        QVERIFY(chains && !chains->find(ChainKind::LeftLeg) && !chains->find(ChainKind::RightLeg));
+        const rig::Skeleton& doll = dollSkeleton();
+        const BodyPlan body = findBodyPlan(doll);
+        QCOMPARE(body.legs.size(), size_t(2));
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        QVERIFY(mapping);
+        for (const DrawnLeg& leg : body.legs)
+            for (int j : leg.joints)
+                QVERIFY2(!mapping->find(doll.joints[size_t(j)].name),
+                         doll.joints[size_t(j)].name.c_str());
+        int arms = 0;
+        for (const MappedJoint& entry : mapping->joints)
+            arms += followedKind(clip, *chains, entry) == ChainKind::LeftArm ||
+                    followedKind(clip, *chains, entry) == ChainKind::RightArm;
+        QVERIFY(arms >= 2);
+        // With the legs, the same drawing's legs follow them.
+        const MotionClip walk = makeProceduralMotion();
+        const auto full = mapMotionToSkeleton(walk, doll);
+        QVERIFY(full);
+        for (const DrawnLeg& leg : body.legs)
+            QVERIFY(full->find(doll.joints[size_t(leg.joints.front())].name));
     }
 
     void rootMotionScalesWithLegLength() {
@@ -621,7 +669,7 @@ private slots:
             QVERIFY(broken.joints.size() >= 4);
             broken.joints[1].motionJoint = "LeftUpLeg";  // zero length
             broken.joints[1].motionEndJoint = "LeftLeg";
-            broken.joints[3].motionEndJoint = "Hips";  // not below its start
+            broken.joints[3].motionEndJoint = "Hips";   // not below its start
             broken.joints.push_back(broken.joints[2]);  // twice
             broken.joints.push_back({"no_such_joint", "Hips", "Spine", false});
             const auto result = retargetMotion(zero, doll, broken);
@@ -632,8 +680,7 @@ private slots:
             QVERIFY(std::ranges::any_of(result->tally.notes, [](const std::string& note) {
                 return note.find("stays at rest") != std::string::npos;
             }));
-            QCOMPARE(QString::fromStdString(result->clip.validate(doll.joints.size())),
-                     QString());
+            QCOMPARE(QString::fromStdString(result->clip.validate(doll.joints.size())), QString());
         }
     }
 };

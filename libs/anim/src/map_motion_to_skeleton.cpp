@@ -209,7 +209,8 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
                               clip.joints[size_t(findHipsJoint(clip, chains))].name, "", false,
                               false});
 
-    if (const BodyPlan body = findBodyPlan(skeleton); body.kind == BodyPlanKind::Quadruped) {
+    const BodyPlan body = findBodyPlan(skeleton);
+    if (body.kind == BodyPlanKind::Quadruped) {
         mapQuadruped(clip, chains, skeleton, body, mapping);
         return mapping;
     }
@@ -272,12 +273,21 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     for (size_t l = 0; l < limbs.size(); ++l)
         if (assigned[l] >= 0)
             follow[l] = {chains.find(templates[size_t(assigned[l])].kind), false, false};
+    // A clip without legs (an upper-body clip) leaves the drawing's legs at rest: an arm's
+    // swing copied onto a leg is no motion anyone did.
+    const bool clipHasLegs = chains.find(ChainKind::LeftLeg) || chains.find(ChainKind::RightLeg);
+    std::vector<bool> keepAtRest(limbs.size(), false);
+    for (size_t l = 0; l < limbs.size() && !clipHasLegs; ++l)
+        for (const DrawnLeg& leg : body.legs)
+            keepAtRest[l] =
+                keepAtRest[l] ||
+                std::ranges::find_first_of(limbs[l].joints, leg.joints) != limbs[l].joints.end();
 
     // 2: a tail.
     if (const MotionChain* tail = chains.find(ChainKind::Tail)) {
         int longest = -1;
         for (size_t l = 0; l < limbs.size(); ++l)
-            if (!follow[l].chain && limbs[l].directionDegrees < 0.0 &&
+            if (!follow[l].chain && !keepAtRest[l] && limbs[l].directionDegrees < 0.0 &&
                 (longest < 0 || limbs[l].length > limbs[size_t(longest)].length))
                 longest = int(l);
         if (longest >= 0)
@@ -287,7 +297,7 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     // 3: copies of the nearest chain, alternately mirrored.
     std::vector<int> copies(size_t(ChainKind::Other) + 1, 0);
     for (size_t l = 0; l < limbs.size(); ++l) {
-        if (follow[l].chain || templates.empty())
+        if (follow[l].chain || keepAtRest[l] || templates.empty())
             continue;
         size_t nearestTemplate = 0;
         for (size_t k = 1; k < templates.size(); ++k)

@@ -81,7 +81,8 @@ struct MappingParams {
 ///    the other side's chain mirrored (it points the same way but moves in the opposite
 ///    phase), the next the chain itself, and so on, so that an octopus's extra arms swing in
 ///    both phases. The head has no other side: its copies all copy it.
-/// Tails follow relatively too. With one limb, or two pointing apart (more than 120°; a snake,
+/// Tails follow relatively too. A clip without legs (an upper-body clip) leaves the drawing's
+/// legs (findBodyPlan()) at rest instead of copying an arm onto them. With one limb, or two pointing apart (more than 120°; a snake,
 /// a worm), every limb follows the mocap spine from above the hips to the head tip, relatively. A skeleton without limbs (an egg, a
 /// stone) gets an empty mapping. The root follows the hips whenever the mapping has a limb.
 ///
