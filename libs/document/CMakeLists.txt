@@ -1,7 +1,6 @@
 inkrig_add_library(document SOURCES
   include/inkrig/document/document.h
   include/inkrig/document/autosave.h
-  src/assimp_export.cpp
   src/autosave.cpp
   src/document.cpp
   src/document_files.cpp
@@ -13,5 +12,4 @@ inkrig_add_library(document SOURCES
 set_target_properties(inkrig_document PROPERTIES AUTOMOC ON)
 target_link_libraries(inkrig_document
   PUBLIC inkrig::geometry inkrig::rig inkrig::anim Qt6::Core Qt6::Gui
-  PRIVATE inkrig::io
-  assimp::assimp)
+  PRIVATE inkrig::io)
