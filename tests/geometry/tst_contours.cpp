@@ -1,6 +1,8 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 
 #include "inkrig/geometry/build_contours.h"
@@ -156,7 +158,7 @@ private slots:
         fine.spacing = 1.0;
         std::vector<Outline> large;
         for (int i = 0; i < 7; ++i) {
-            const double x = 50000.0 * i, side = 37000.0;  // 148 000 samples each
+            const double x = 20000.0 * i, side = 12500.0;  // 50 000 samples each
             large.push_back(polygon({{x, 0}, {x + side, 0}, {x + side, side}, {x, side}}));
         }
         set = build(large, fine);
@@ -166,6 +168,26 @@ private slots:
                  set.error().message.c_str());
         large.resize(1);
         QVERIFY(build(large, fine));
+
+        // A thousand rings on top of one another, each crossing its neighbours: uniting them
+        // would take Clipper minutes; refused from the work counted first.
+        std::vector<Outline> rings;
+        for (int r = 0; r < 1000; ++r) {
+            Outline ring;
+            for (int k = 0; k < 600; ++k) {
+                const double a = 2.0 * std::numbers::pi * k / 600, radius = 100.0 + r;
+                ring.points.push_back(
+                    Vec2(radius * std::cos(a) + (k % 2 ? 0.7 : -0.7), radius * std::sin(a)));
+            }
+            rings.push_back(std::move(ring));
+        }
+        set = build(rings);
+        QVERIFY(!set);
+        QCOMPARE(set.error().code, ErrorCode::TooLarge);
+        QVERIFY2(set.error().message.find("too many on top of each other") != std::string::npos,
+                 set.error().message.c_str());
+        rings.resize(50);  // fifty rings unite into one shape
+        QVERIFY(build(rings));
     }
 
     void invalidParametersFail_data() {

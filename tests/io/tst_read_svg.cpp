@@ -241,13 +241,14 @@ private slots:
                      QByteArray::number((i * 61) % 100);
             return svg("0 0 100 100", "\n<path d=\"" + d + " Z\"/>");
         };
-        const auto refused = readSvg(scribble(20000));
+        const auto refused = readSvg(scribble(5000));
         QVERIFY(!refused);
         QCOMPARE(refused.error().code, ErrorCode::TooLarge);
         QVERIFY2(refused.error().message.starts_with("line 2: the drawing's path data has more "
-                                                     "than 40000 numbers"),
+                                                     "than 10000 numbers"),
                  qPrintable(messageOf(refused)));
         QVERIFY(readSvg(svg("0 0 100 100", "<path d=\"M10 10h80v80H10z\"/>")));
+        QVERIFY(readSvg(scribble(200)));
     }
 
     void invalidOptions() {

@@ -10,7 +10,7 @@
 
 #include "format.h"
 #include "inkrig/geometry/find_self_intersection.h"
-#include "nearest_sample_tree.h"
+#include "inkrig/geometry/nearest_sample_tree.h"
 #include "polyline.h"
 
 namespace inkrig::geometry {
@@ -105,6 +105,34 @@ struct Union {
     std::vector<UnitedRegion> regions;
     int holesFilled = 0;
 };
+
+// What uniting the outlines costs Clipper: its sweep walks, at every vertex's scan line, the
+// edges that line crosses, so nested or stacked outlines cost their points times their depth
+// (1 000 crossing rings of 1 000 points: 1.4e9, 12 s). The sum over the vertices of the edges
+// their horizontal line crosses, in O(n log n).
+double scanlineWork(const std::vector<std::vector<Vec2>>& loops) {
+    std::vector<double> low, high, ys;
+    for (const std::vector<Vec2>& loop : loops)
+        for (size_t i = 0; i < loop.size(); ++i) {
+            const double a = loop[i].y(), b = loop[(i + 1) % loop.size()].y();
+            low.push_back(std::min(a, b));
+            high.push_back(std::max(a, b));
+            ys.push_back(a);
+        }
+    std::ranges::sort(low);
+    std::ranges::sort(high);
+    std::ranges::sort(ys);
+    double work = 0.0;
+    size_t started = 0, ended = 0;
+    for (double y : ys) {
+        while (started < low.size() && low[started] <= y)
+            ++started;
+        while (ended < high.size() && high[ended] <= y)
+            ++ended;
+        work += double(started - ended);
+    }
+    return work;
+}
 
 Union uniteOutlines(const std::vector<std::vector<Vec2>>& cleaned, const std::vector<bool>& isHole,
                     bool fillHoles) {
@@ -299,6 +327,16 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
             {WarningCode::DuplicatePoints,
              "removed " + std::to_string(removedPoints) + " repeated points"});
 
+    if (const double work = scanlineWork(cleaned); work > kMaxUnionWork) {
+        char depth[32];
+        std::snprintf(depth, sizeof depth, "%.0f", work / double(std::max<long long>(points, 1)));
+        return fail(ErrorCode::TooLarge,
+                    std::string("the outlines lie too many on top of each other to unite: a "
+                                "horizontal line through a point crosses ") +
+                        depth +
+                        " edges on average, and uniting them would take minutes (draw "
+                        "fewer outlines over one another, or with fewer points)");
+    }
     Union united = uniteOutlines(cleaned, isHole, params.fillHoles);
     if (united.regions.empty())
         return fail(ErrorCode::ZeroArea, "the outlines enclose no area (holes cover everything)");

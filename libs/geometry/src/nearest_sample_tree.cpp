@@ -1,4 +1,4 @@
-#include "nearest_sample_tree.h"
+#include "inkrig/geometry/nearest_sample_tree.h"
 
 #include <algorithm>
 #include <cmath>

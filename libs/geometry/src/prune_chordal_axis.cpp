@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "nearest_sample_tree.h"
+#include "inkrig/geometry/nearest_sample_tree.h"
 
 namespace inkrig::geometry {
 namespace {

@@ -4,58 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "inkrig/geometry/nearest_sample_tree.h"
+
 namespace inkrig::rig {
 namespace {
-
-// Nearest-sample distances over a loop, on a grid of cells about twice the spacing.
-class SampleGrid {
-public:
-    explicit SampleGrid(const std::vector<Vec2>& samples) : m_samples(samples) {
-        for (const Vec2& p : samples)
-            m_box.extend(p);
-        const double size = std::max(m_box.sizes().maxCoeff(), 1e-9);
-        m_cell = std::max(size / 64.0, 1e-9);
-        m_columns = int(m_box.sizes().x() / m_cell) + 1;
-        m_rows = int(m_box.sizes().y() / m_cell) + 1;
-        m_cells.resize(size_t(m_columns) * size_t(m_rows));
-        for (size_t i = 0; i < samples.size(); ++i)
-            m_cells[index(cellOf(samples[i]))].push_back(int(i));
-    }
-    double distance(const Vec2& p) const {
-        const auto [c, r] = cellOf(p);
-        double best = std::numeric_limits<double>::infinity();
-        // Rings of cells outwards until no nearer sample can be further out.
-        for (int ring = 0; ring <= std::max(m_columns, m_rows); ++ring) {
-            for (int dr = -ring; dr <= ring; ++dr)
-                for (int dc = -ring; dc <= ring; ++dc) {
-                    if (std::max(std::abs(dr), std::abs(dc)) != ring)
-                        continue;
-                    const int cc = c + dc, rr = r + dr;
-                    if (cc < 0 || rr < 0 || cc >= m_columns || rr >= m_rows)
-                        continue;
-                    for (int i : m_cells[index({cc, rr})])
-                        best = std::min(best, (m_samples[size_t(i)] - p).norm());
-                }
-            if (best <= ring * m_cell)
-                break;
-        }
-        return best;
-    }
-
-private:
-    std::pair<int, int> cellOf(const Vec2& p) const {
-        return {std::clamp(int((p.x() - m_box.min().x()) / m_cell), 0, m_columns - 1),
-                std::clamp(int((p.y() - m_box.min().y()) / m_cell), 0, m_rows - 1)};
-    }
-    size_t index(std::pair<int, int> cell) const {
-        return size_t(cell.second) * size_t(m_columns) + size_t(cell.first);
-    }
-    const std::vector<Vec2>& m_samples;
-    Eigen::AlignedBox2d m_box;
-    double m_cell = 1.0;
-    int m_columns = 1, m_rows = 1;
-    std::vector<std::vector<int>> m_cells;
-};
 
 Vec2 mirrored(const Vec2& p, double x) {
     return {2.0 * x - p.x(), p.y()};
@@ -133,14 +85,16 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
     if (std::abs(area) < 1e-12)
         return axis;
     cx /= 3.0 * area;
-    const SampleGrid grid(outline);
+    // A k-d tree: a mirrored point can land far from the outline (a comb's teeth mirrored
+    // onto its back), where a uniform grid scans ring after ring of empty cells.
+    const geometry::NearestSampleTree tree(outline);
     const double width = high - low;
     double bestMean = 1e300;
     for (int step = -10; step <= 10; ++step) {
         const double x = cx + 0.005 * width * step;
         double sum = 0.0, worst = 0.0;
         for (const Vec2& p : outline) {
-            const double d = grid.distance(mirrored(p, x));
+            const double d = tree.distance(mirrored(p, x));
             sum += d;
             worst = std::max(worst, d);
         }
@@ -183,9 +137,11 @@ std::vector<JointSite> symmetriseJointSites(const geometry::ShapeModel& shape,
                 const double width = pruned.radius[size_t(j.node)];
                 bool matched = false;
                 for (int other : limbs[to].joints)
-                    matched = matched ||
-                              (trial.joints[size_t(other)].position.head<2>() - place).norm() <=
-                                  0.5 * std::max(width, pruned.radius[size_t(trial.joints[size_t(other)].node)]);
+                    matched =
+                        matched ||
+                        (trial.joints[size_t(other)].position.head<2>() - place).norm() <=
+                            0.5 * std::max(width,
+                                           pruned.radius[size_t(trial.joints[size_t(other)].node)]);
                 if (matched || nodes.empty())
                     continue;
                 int best = nodes.front();
@@ -226,7 +182,8 @@ void symmetriseJointTypes(const geometry::ShapeModel& shape, Skeleton& skeleton)
             for (int other : to.joints) {
                 Joint& target = skeleton.joints[size_t(other)];
                 if ((target.position.head<2>() - place).norm() <=
-                    0.5 * std::max(pruned.radius[size_t(source.node)], pruned.radius[size_t(target.node)])) {
+                    0.5 * std::max(pruned.radius[size_t(source.node)],
+                                   pruned.radius[size_t(target.node)])) {
                     target.type = source.type;
                     target.limits = source.limits;
                 }

@@ -35,7 +35,9 @@ struct Shape {
 
 constexpr int kMinLoopSamples = 8;
 /// Samples allowed over all loops; a spacing that would need more is rejected.
-constexpr int kMaxContourSamples = 200000;
+/// (A shape of 176 000 samples, a 2 000-tooth comb, made 3.7 million vertices and took 26 s to
+/// rig; real drawings use a few hundred to a few thousand.)
+constexpr int kMaxContourSamples = 60000;
 
 /// Outline coordinates lie within ±kMaxSketchCoordinate sketch units (a drawing in pixels is
 /// within ±10^5): beyond, squared lengths overflow and the glTF's float coordinates lose the
@@ -46,12 +48,16 @@ constexpr double kMaxSketchCoordinate = 1e7;
 /// at most kMaxShapes separate shapes (a character with its separately drawn pieces) with at
 /// most kMaxDrawingSamples contour samples in all. Each shape is sampled relative to its own
 /// size, so the work and the memory grow with the number of shapes: about 9 ms and 1 MB each,
-/// 3 KB a sample. Past the bounds they grow with no use (a damaged image traced into
-/// thousands of pieces, a file of specks, a thousand zigzags).
+/// 30 µs and 5 KB a sample (1 000 pieces: 197 000 samples). Past the bounds they grow with no use
+/// (a damaged image traced into thousands of pieces, a file of specks, a thousand zigzags).
 constexpr int kMaxOutlines = 10000;
 constexpr long long kMaxOutlinePoints = 1'000'000;
 constexpr int kMaxShapes = 1000;
-constexpr int kMaxDrawingSamples = 1'000'000;
+constexpr int kMaxDrawingSamples = 300'000;
+/// Uniting overlapping outlines costs their points times how many lie on top of each other
+/// (the edges a horizontal line through each point crosses, summed): at most this, about 5 s.
+/// A drawing of 1 000 separate pieces makes 1.5e6, the doll 2e3.
+constexpr double kMaxUnionWork = 5e8;
 
 /// Fails with InvalidParameter, naming the parameter, when one is outside its documented range.
 Result<void> validateInflationParams(const InflationParams& params);

@@ -7,10 +7,11 @@
 
 namespace inkrig::io {
 
-/// The numbers an SVG's path data (`d`) and polygons (`points`) may hold: about 20 000 line
-/// segments. Qt's rasteriser takes some 2 ms a segment on long crossing ones, so a bound keeps
-/// a hostile file's rendering under a minute.
-constexpr long long kMaxSvgPathNumbers = 40'000;
+/// The numbers an SVG's path data (`d`) and polygons (`points`) may hold: about 5 000 line
+/// segments, 23 times what the largest real drawing here uses (425 numbers). Qt's rasteriser
+/// takes some 2 ms a segment on long crossing ones (40 000 numbers: 41 s), so the bound keeps
+/// a hostile file's rendering near 10 s.
+constexpr long long kMaxSvgPathNumbers = 10'000;
 
 /// Reads the silhouette of an SVG drawing: renders it (Qt SVG, SVG Tiny 1.2) on a
 /// transparent image options.rasterSize pixels on its long side, keeping the viewBox's
