@@ -50,6 +50,10 @@ COMMANDS = {
                 ('retarget-inkrig', 5)],
 }
 
+# Share of the random cases whose changes stay within every documented bound (so that most
+# are accepted and their outputs checked).
+EDGE_SHARE = {'bvh': 0.35, 'outline': 0.4, 'svg': 0.3, 'image': 0.3, 'project': 0.4}
+
 INPUT_NAMES = {'bvh': 'clip.bvh', 'outline': 'sketch.json', 'svg': 'drawing.svg',
                'image': 'image.png', 'project': 'project.inkrig'}
 
@@ -1674,6 +1678,397 @@ def project_specials(v5):
 
 
 # ----------------------------------------------------------------------------------------
+# Edge mutations: inputs that stay within every documented bound, so that most are accepted
+# and their outputs are checked (odd but legal values, degenerate but valid geometry).
+# ----------------------------------------------------------------------------------------
+
+def m_edge_numbers(rng, data):
+    """Numbers changed to legal extremes near their own value."""
+    matches = list(NUMBER_RE.finditer(data))
+    if not matches:
+        return data, 'edge numbers (none found)'
+    n = rng.choice([1, 1, 2, 5, 20])
+    chosen = sorted(rng.sample(matches, min(n, len(matches))), key=lambda m: m.start())
+    out = bytearray()
+    last = 0
+    what = []
+    for m in chosen:
+        try:
+            x = float(m.group())
+        except ValueError:
+            continue
+        kind = rng.choice(['eps', 'neg', 'x1000', '/1000', 'zero', 'near-bound', 'subnormal',
+                           'negzero', 'digits'])
+        value = {'eps': repr(x * (1 + 1e-12) + 1e-12), 'neg': repr(-x), 'x1000': repr(x * 1000),
+                 '/1000': repr(x / 1000), 'zero': '0', 'subnormal': '1e-310',
+                 'near-bound': rng.choice(['9999999', '-9999999', '9999999.999']),
+                 'negzero': '-0.0', 'digits': f'{x:.25f}'}[kind]
+        out += data[last:m.start()] + value.encode()
+        last = m.end()
+        what.append(f'{m.group().decode()}->{value}')
+    out += data[last:]
+    return bytes(out), 'edge numbers ' + ' '.join(what[:6])
+
+
+def edge_points(rng, points, label):
+    """A legal but awkward change of one outline's points, in place; the description."""
+    pts = [p for p in points if isinstance(p, list) and len(p) >= 2 and
+           all(isinstance(v, (int, float)) for v in p[:2])]
+    if len(pts) < 3 or len(pts) != len(points):
+        return None
+    kind = rng.choice(['near-duplicate', 'spike', 'reverse', 'rotate', 'collinear', 'jitter',
+                       'drop-points', 'notch', 'pressure'])
+    i = rng.randrange(len(pts))
+    if kind == 'near-duplicate':
+        p = pts[i]
+        points.insert(i + 1, [p[0] + 1e-12, p[1] - 1e-12] + p[2:])
+    elif kind == 'spike':
+        p, q = pts[i], pts[(i + 1) % len(pts)]
+        mid = [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2]
+        dx, dy = q[1] - p[1], p[0] - q[0]
+        reach = rng.choice([10, 1000, 100000])
+        norm = math.hypot(dx, dy) or 1.0
+        points.insert(i + 1, [mid[0] + dx / norm * reach, mid[1] + dy / norm * reach])
+    elif kind == 'reverse':
+        points.reverse()
+    elif kind == 'rotate':
+        points[:] = points[i:] + points[:i]
+    elif kind == 'collinear':
+        p, q = pts[i], pts[(i + 1) % len(pts)]
+        extra = [[p[0] + (q[0] - p[0]) * k / 50, p[1] + (q[1] - p[1]) * k / 50]
+                 for k in range(1, 50)]
+        points[i + 1:i + 1] = extra
+    elif kind == 'jitter':
+        r = random.Random(rng.random())
+        for p in points:
+            p[0] += r.uniform(-0.3, 0.3)
+            p[1] += r.uniform(-0.3, 0.3)
+    elif kind == 'drop-points':
+        keep = max(3, len(points) // rng.choice([2, 10, 50]))
+        step = max(1, len(points) // keep)
+        points[:] = points[::step]
+    elif kind == 'notch':
+        p, q = pts[i], pts[(i + 1) % len(pts)]
+        c = [sum(v[0] for v in pts) / len(pts), sum(v[1] for v in pts) / len(pts)]
+        mid = [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2]
+        t = rng.choice([0.5, 0.9, 0.99])
+        points.insert(i + 1, [mid[0] + (c[0] - mid[0]) * t, mid[1] + (c[1] - mid[1]) * t])
+    elif kind == 'pressure':
+        for p in points:
+            del p[2:]
+            p.append(rng.choice([0.0, 1.0, 0.5, 1e-9]))
+    return f'{label} {kind} at {i}'
+
+
+def scale_all(doc_points, factor, shift):
+    for pts in doc_points:
+        for p in pts:
+            if isinstance(p, list) and len(p) >= 2 and all(isinstance(v, (int, float))
+                                                           for v in p[:2]):
+                p[0] = p[0] * factor + shift
+                p[1] = p[1] * factor + shift
+
+
+def outline_edge(rng, data):
+    try:
+        doc = json.loads(data)
+        outlines = doc['outlines']
+        lists = [o['points'] if isinstance(o, dict) else o for o in outlines]
+    except (ValueError, KeyError, TypeError):
+        return m_edge_numbers(rng, data)
+    if not lists:
+        return m_edge_numbers(rng, data)
+    kind = rng.choice(['points', 'points', 'points', 'scale', 'numbers', 'hole', 'overlap',
+                       'far-apart', 'version'])
+    if kind == 'points':
+        i = rng.randrange(len(lists))
+        what = edge_points(rng, lists[i], f'outlines[{i}]')
+        if what:
+            return dump_json(doc), what
+    if kind == 'scale':
+        factor, shift = rng.choice([(1e-6, 0), (1e-4, 0), (1e3, 0), (1.0, 9.9e6),
+                                    (1.0, -9.9e6), (1e4, 0), (1.0, 0.1)])
+        scale_all(lists, factor, shift)
+        return dump_json(doc), f'every point x{factor} + {shift}'
+    if kind == 'hole':
+        pts = [p for p in lists[0] if isinstance(p, list) and len(p) >= 2]
+        if len(pts) >= 3:
+            cx = sum(p[0] for p in pts) / len(pts)
+            cy = sum(p[1] for p in pts) / len(pts)
+            r = rng.choice([0.5, 2.0, 5.0])
+            doc['outlines'].append({'points': [[cx + r * math.cos(a / 8 * math.pi),
+                                                cy + r * math.sin(a / 8 * math.pi)]
+                                               for a in range(16)], 'hole': True})
+            return dump_json(doc), f'a hole of radius {r} at the centroid'
+    if kind == 'overlap':
+        i = rng.randrange(len(lists))
+        dx = rng.choice([1e-9, 0.5, 5.0])
+        copy_pts = [[p[0] + dx, p[1]] + p[2:] for p in lists[i]
+                    if isinstance(p, list) and len(p) >= 2]
+        doc['outlines'].append(copy_pts)
+        return dump_json(doc), f'outlines[{i}] again, moved by {dx}'
+    if kind == 'far-apart':
+        i = rng.randrange(len(lists))
+        copy_pts = [[p[0] + 9e6, p[1] - 9e6] for p in lists[i]
+                    if isinstance(p, list) and len(p) >= 2]
+        doc['outlines'].append(copy_pts)
+        return dump_json(doc), f'outlines[{i}] again, 9e6 away'
+    if kind == 'version':
+        doc['version'] = 1
+        return dump_json(doc), 'version 1'
+    return m_edge_numbers(rng, data)
+
+
+PROJECT_EDGES = [
+    (('inflation', 'rings'), ['2', '64', '3']),
+    (('inflation', 'smoothingPasses'), ['0', '20']),
+    (('inflation', 'amount'), ['0.001', '100', '0.05']),
+    (('inflation', 'relativeSpacing'), ['0.001', '0.2', '0.05']),
+    (('inflation', 'mode'), ['"teddy"', '"smooth"']),
+    (('inflation', 'prune'), ['false']),
+    (('inflation', 'fillHoles'), ['false']),
+    (('joints', 'sensitivity'), ['0.01', '100', '5']),
+    (('joints', 'chains'), ['false']),
+    (('joints', 'symmetric'), ['false', 'true']),
+    (('joints', 'bendAngle'), ['0', '3.14']),
+    (('jointTypes', 'hingeLimit'), ['0', '3.141592653589793']),
+    (('jointTypes', 'chainLimit'), ['0', '3.141592653589793']),
+    (('jointTypes', 'ballSwing'), ['0', '3.141592653589793']),
+    (('jointTypes', 'ballTwist'), ['0', '3.141592653589793']),
+    (('weights', 'method'), ['"paper"', '"smooth"']),
+    (('animation', 'framesPerSecond'), ['1', '1000', '24']),
+    (('animation', 'looping'), ['true']),
+    (('animation', 'length'), ['0', '0.001', '100']),
+    (('motion', 'plane'), ['"3d"', '"sketch"']),
+    (('motion', 'view'), ['"front"', '"side"']),
+]
+
+
+def project_edge(rng, data):
+    try:
+        doc = json.loads(data)
+    except ValueError:
+        return m_edge_numbers(rng, data)
+    if not isinstance(doc, dict):
+        return m_edge_numbers(rng, data)
+    kind = rng.choice(['field', 'field', 'stroke', 'stroke', 'numbers', 'pose'])
+    if kind == 'field':
+        path, values = rng.choice(PROJECT_EDGES)
+        parent = doc
+        for p in path[:-1]:
+            parent = parent.get(p) if isinstance(parent, dict) else None
+        if isinstance(parent, dict) and path[-1] in parent:
+            value = rng.choice(values)
+            parent[path[-1]] = Raw(value)
+            return dump_json(doc), f'{path_text(path)} = {value}'
+    if kind == 'stroke' and isinstance(doc.get('strokes'), list) and doc['strokes']:
+        i = rng.randrange(len(doc['strokes']))
+        stroke = doc['strokes'][i]
+        if isinstance(stroke, dict) and isinstance(stroke.get('points'), list):
+            what = edge_points(rng, stroke['points'], f'strokes[{i}].points')
+            if what:
+                return dump_json(doc), what
+    if kind == 'pose' and isinstance(doc.get('poses'), list) and doc['poses']:
+        pose = doc['poses'][0]
+        if isinstance(pose, dict) and isinstance(pose.get('rotations'), list):
+            for q in pose['rotations']:
+                if isinstance(q, list) and len(q) == 4:
+                    q[:] = rng.choice([[0, 0, 1, 0], [0.5, 0.5, 0.5, 0.5], [1e-9, 0, 0, 1],
+                                       [0, 0, 0, -1], [0, 0, 1e6, 1e6]])
+            return dump_json(doc), 'poses[0] rotations: odd but valid quaternions'
+    return m_edge_numbers(rng, data)
+
+
+def bvh_columns(head):
+    """[(line index, first column, channel count)] of the CHANNELS lines, in order."""
+    out = []
+    column = 0
+    for i, line in enumerate(lines_of(head)):
+        parts = line.split()
+        if parts and parts[0] == b'CHANNELS' and len(parts) > 1 and parts[1].isdigit():
+            out.append((i, column, int(parts[1])))
+            column += int(parts[1])
+    return out
+
+
+def bvh_edge(rng, data):
+    head, motion = bvh_split(data)
+    if not motion:
+        return m_edge_numbers(rng, data)
+    hlines = lines_of(head)
+    mlines = lines_of(motion)
+    rows = [i for i, x in enumerate(mlines)
+            if x.strip() and not x.strip().startswith((b'MOTION', b'Frames', b'Frame Time'))]
+    kind = rng.choice(['zero-offset', 'tiny-offset', 'big-rotation', 'still', 'add-position',
+                       'remove-channels', 'reorder', 'numbers', 'fast', 'slow'])
+    if kind in ('zero-offset', 'tiny-offset'):
+        offs = [i for i, x in enumerate(hlines) if x.strip().startswith(b'OFFSET')]
+        if offs:
+            i = rng.choice(offs)
+            hlines[i] = b'\tOFFSET ' + (b'0 0 0' if kind == 'zero-offset' else
+                                         b'1e-12 -1e-12 0')
+            return b'\n'.join(hlines) + motion, f'{kind} at line {i + 1}'
+    if kind == 'big-rotation' and rows:
+        value = rng.choice(['1000000', '-9999999', '360', '720.5', '1e-300'])
+        n = 0
+        for i in rows:
+            parts = mlines[i].split()
+            for j in range(3, len(parts), rng.choice([3, 7, 11])):
+                parts[j] = value.encode()
+                n += 1
+            mlines[i] = b' '.join(parts)
+        return head + b'\n'.join(mlines), f'{n} rotation values = {value}'
+    if kind == 'still' and rows:
+        first = mlines[rows[0]]
+        for i in rows:
+            mlines[i] = first
+        return head + b'\n'.join(mlines), 'every row the same (no motion)'
+    cols = bvh_columns(head)
+    if kind in ('add-position', 'remove-channels', 'reorder') and cols and rows:
+        line, start, count = rng.choice(cols)
+        parts = hlines[line].split()
+        names = parts[2:2 + count]
+        if kind == 'add-position' and b'Xposition' not in names:
+            hlines[line] = b'\tCHANNELS %d Xposition Yposition Zposition ' % (count + 3) + \
+                b' '.join(names)
+            extra = rng.choice([b'0 0 0', b'0 1000 0', b'9999999 0 0'])
+            for i in rows:
+                values = mlines[i].split()
+                values[start:start] = extra.split()
+                mlines[i] = b' '.join(values)
+            return b'\n'.join(hlines) + b'\n'.join(mlines), \
+                f'position channels ({extra.decode()}) added at line {line + 1}'
+        if kind == 'remove-channels' and count:
+            hlines[line] = b'\tCHANNELS 0'
+            for i in rows:
+                values = mlines[i].split()
+                del values[start:start + count]
+                mlines[i] = b' '.join(values)
+            return b'\n'.join(hlines) + b'\n'.join(mlines), \
+                f'channels of line {line + 1} removed (with their columns)'
+        if kind == 'reorder' and count > 1:
+            shuffled = list(names)
+            rng.shuffle(shuffled)
+            hlines[line] = b'\tCHANNELS %d ' % count + b' '.join(shuffled)
+            return b'\n'.join(hlines) + motion, f'channel order at line {line + 1} shuffled'
+    if kind in ('fast', 'slow'):
+        value = b'0.001' if kind == 'fast' else b'1'
+        for i, x in enumerate(mlines):
+            if x.strip().startswith(b'Frame Time'):
+                mlines[i] = b'Frame Time: ' + value
+        return head + b'\n'.join(mlines), f'Frame Time: {value.decode()}'
+    return m_edge_numbers(rng, data)
+
+
+def svg_edge(rng, data):
+    text = data.decode('utf-8', errors='replace')
+    i = text.find('<svg')
+    j = text.find('>', i)
+    if i < 0 or j < 0:
+        return m_edge_numbers(rng, data)
+    kind = rng.choice(['stroke-only', 'opacity', 'evenodd', 'wrap-transform', 'aspect',
+                       'far-viewbox', 'numbers', 'units'])
+    body_start = j + 1
+    body_end = text.rfind('</svg>')
+    if body_end < body_start:
+        return m_edge_numbers(rng, data)
+    body = text[body_start:body_end]
+    if kind == 'stroke-only':
+        body = f'<g fill="none" stroke="black" stroke-width="{rng.choice([1, 5, 20])}">' + \
+            body + '</g>'
+        what = 'drawn as strokes only'
+    elif kind == 'opacity':
+        body = f'<g opacity="{rng.choice([0.5, 0.1, 0.01])}">' + body + '</g>'
+        what = 'under a group opacity'
+    elif kind == 'evenodd':
+        body = '<g fill-rule="evenodd">' + body + '</g>'
+        what = 'even-odd fill'
+    elif kind == 'wrap-transform':
+        t = rng.choice(['rotate(45 50 50)', 'scale(0.001)', 'scale(1000)', 'skewX(60)',
+                        'translate(1e6 1e6)', 'scale(-1 1)', 'matrix(0 1 1 0 0 0)'])
+        body = f'<g transform="{t}">' + body + '</g>'
+        what = f'wrapped in transform {t}'
+    elif kind == 'aspect':
+        tag = text[i:j] + ' preserveAspectRatio="none"'
+        tag = re.sub(r'\s(width|height)="[^"]*"', '', tag)
+        tag += rng.choice([' width="1000" height="1"', ' width="1" height="1000"',
+                           ' width="10000" height="10000"'])
+        return (text[:i] + tag + text[j:]).encode(), 'stretched by width/height'
+    elif kind == 'far-viewbox':
+        m = re.search(r'viewBox="([^"]*)"', text[i:j])
+        if m:
+            parts = m.group(1).replace(',', ' ').split()
+            if len(parts) == 4:
+                try:
+                    x, y = float(parts[0]) + 1e6, float(parts[1]) + 1e6
+                except ValueError:
+                    return m_edge_numbers(rng, data)
+                body = '<g transform="translate(1000000 1000000)">' + body + '</g>'
+                tag = text[i:j].replace(m.group(0), f'viewBox="{x} {y} {parts[2]} {parts[3]}"')
+                return (text[:i] + tag + '>' + body + text[body_end:]).encode(), \
+                    'viewBox and drawing moved by 1e6'
+        return m_edge_numbers(rng, data)
+    elif kind == 'units':
+        tag = re.sub(r'\s(width|height)="[^"]*"', '', text[i:j])
+        tag += rng.choice([' width="10mm" height="10mm"', ' width="100%" height="50%"',
+                           ' width="2in" height="1pt"', ' width="0.5" height="0.5"'])
+        return (text[:i] + tag + text[j:]).encode(), 'width/height in other units'
+    else:
+        return m_edge_numbers(rng, data)
+    return (text[:body_start] + body + text[body_end:]).encode(), what
+
+
+def image_edge(rng, data, seeds):
+    """A legal variant of a synthetic silhouette: other PNG kinds, specks, borders, sizes."""
+    grids = seeds.grids
+    name, grid = rng.choice(grids)
+    kind = rng.choice(['ct4', '16-bit', 'trns', 'invert', 'specks', 'border', 'tiny', 'big',
+                       'thin-line', 'gif'])
+    h, w = len(grid), len(grid[0])
+    if kind == 'ct4':
+        rows = [b'\x00' + b''.join(b'\x10\xff' if v else b'\xf0\x00' for v in row)
+                for row in grid]
+        return png_from_rows(w, h, lambda y: rows[y], 4, 8), f'{name}: grey+alpha PNG'
+    if kind == '16-bit':
+        rows = [b'\x00' + b''.join(b'\x00\x00' if v else b'\xff\xff' for v in row)
+                for row in grid]
+        return png_from_rows(w, h, lambda y: rows[y], 0, 16), f'{name}: 16-bit grey PNG'
+    if kind == 'trns':
+        rows = [b'\x00' + bytes(1 if v else 0 for v in row) for row in grid]
+        extra = png_chunk(b'PLTE', b'\xff\xff\xff\x10\x10\x10') + png_chunk(b'tRNS', b'\x00')
+        return png_from_rows(w, h, lambda y: rows[y], 3, 8, extra), f'{name}: palette + tRNS'
+    if kind == 'invert':
+        return png_from_grid([[not v for v in row] for row in grid], 0), \
+            f'{name}: inverted (figure is the ground)'
+    if kind == 'specks':
+        r = random.Random(rng.random())
+        g = [list(row) for row in grid]
+        for _ in range(r.choice([5, 50, 500])):
+            g[r.randrange(h)][r.randrange(w)] ^= True
+        return png_from_grid(g, 0), f'{name}: with random specks'
+    if kind == 'border':
+        g = [list(row) for row in grid]
+        for x in range(w):
+            g[0][x] = g[h - 1][x] = True
+        for y in range(h):
+            g[y][0] = g[y][w - 1] = True
+        return png_from_grid(g, 0), f'{name}: a 1-pixel frame around'
+    if kind == 'tiny':
+        size = rng.choice([1, 2, 3, 4])
+        return png_from_grid([[True] * size for _ in range(size)], 0), f'{size}x{size} figure'
+    if kind == 'big':
+        g = [[v for v in row for _ in range(8)] for row in grid for _ in range(8)]
+        return png_from_grid(g, 6), f'{name}: scaled x8 ({w * 8}x{h * 8} RGBA)'
+    if kind == 'thin-line':
+        g = [list(row) for row in grid]
+        y = h // 2
+        for x in range(w):
+            g[y][x] = True
+        return png_from_grid(g, 0), f'{name}: a 1-pixel line across'
+    return gif_from_grid(grid), f'{name}: GIF'
+
+
+# ----------------------------------------------------------------------------------------
 # Seeds
 # ----------------------------------------------------------------------------------------
 
@@ -1748,6 +2143,7 @@ class Seeds:
                              open(path, 'rb').read(), 'image' + ext)
         # Silhouettes of the bundled sketches, in several PNG kinds and as GIF.
         sketches = ['egg', 'doll', 'hand', 'sea_star']
+        self.grids = []
         kinds = [(0, 'grey'), (6, 'rgba'), (3, 'palette'), (1, '1-bit')]
         for i, name in enumerate(sketches):
             path = os.path.join(checkout, 'resources/sketches', name + '.json')
@@ -1757,6 +2153,7 @@ class Seeds:
             outlines = [o['points'] if isinstance(o, dict) else o for o in doc['outlines']]
             outlines = [[p[:2] for p in o] for o in outlines]
             grid = rasterize(outlines, 96)
+            self.grids.append((name, grid))
             ctype, label = kinds[i % len(kinds)]
             self.add('image', f'synthetic {name} silhouette PNG ({label})',
                      png_from_grid(grid, ctype), 'image.png')
@@ -1871,8 +2268,9 @@ class Generator:
             return Input(data, 'special: ' + name, input_name), 'special'
         seed_name, data, input_name = rng.choice(self.seeds.by_format[fmt])
         what = []
+        edge = rng.random() < EDGE_SHARE[fmt]
         for _ in range(rng.choice([1, 1, 1, 2, 2, 3])):
-            new, text = self.mutate(rng, fmt, data, input_name)
+            new, text = self.mutate(rng, fmt, data, input_name, edge)
             if len(new) > MAX_MUTATED_BYTES:
                 # Stacked amplifications (x1000 of x1000) make files no one would test.
                 what.append(f'({text}: skipped, {len(new) >> 20} MB)')
@@ -1881,10 +2279,14 @@ class Generator:
             what.append(text)
             if len(data) > STOP_STACKING_BYTES:
                 break
-        return Input(data, f'seed {seed_name}: ' + ' | '.join(what), input_name), seed_name
+        kind = 'edge' if edge else 'mutated'
+        return (Input(data, f'{kind} seed {seed_name}: ' + ' | '.join(what), input_name),
+                seed_name)
 
-    def mutate(self, rng, fmt, data, input_name):
+    def mutate(self, rng, fmt, data, input_name, edge=False):
         try:
+            if edge:
+                return self._edge(rng, fmt, data)
             return self._mutate(rng, fmt, data, input_name)
         except (KeyError, IndexError, TypeError, ValueError, AttributeError) as e:
             # A structural change that does not fit this document: change its bytes instead.
@@ -1910,6 +2312,17 @@ class Generator:
             return json_structural(rng, data, project_targeted) if structural else \
                 generic_text(rng, data)
         raise ValueError(fmt)
+
+    def _edge(self, rng, fmt, data):
+        if fmt == 'bvh':
+            return bvh_edge(rng, data)
+        if fmt == 'outline':
+            return outline_edge(rng, data)
+        if fmt == 'svg':
+            return svg_edge(rng, data)
+        if fmt == 'image':
+            return image_edge(rng, data, self.seeds)
+        return project_edge(rng, data)
 
 
 # ----------------------------------------------------------------------------------------
@@ -1960,6 +2373,7 @@ class Runner:
         proc.returncode = 0  # reaped above; keep Popen from waiting again
         elapsed = time.monotonic() - start
         result = {'argv': argv, 'seconds': round(elapsed, 3),
+                  'cpu_seconds': round(usage.ru_utime + usage.ru_stime, 3),
                   'max_rss_mb': round(usage.ru_maxrss / 1024.0, 1), 'timed_out': timed_out}
         if os.WIFSIGNALED(status):
             result['signal'] = os.WTERMSIG(status)
@@ -1985,7 +2399,8 @@ MEMORY_WORDS = re.compile(r'bad_alloc|out of memory|cannot allocate|Cannot alloc
 def classify(run, stderr, memory_limit_mb):
     """accepted / refused / crash / timeout / memory, and a detail."""
     if run['timed_out']:
-        return 'timeout', f'still running after {run["seconds"]:.1f} s (killed)'
+        return 'timeout', (f'still running after {run["seconds"]:.1f} s (killed; '
+                           f'{run["cpu_seconds"]:.1f} s of CPU by then)')
     if run['signal'] is not None:
         sig = run['signal']
         name = signal.Signals(sig).name if sig in signal.Signals._value2member_map_ else str(sig)
@@ -2275,6 +2690,19 @@ def table(results):
                          f' | {c["glb validated"]} |')
     lines.append('| **total** | | ' + ' | '.join(f'**{total[k]}**' for k in COLUMNS) +
                  f' | {total["glb validated"]} |')
+    kinds = collections.OrderedDict((k, collections.Counter()) for k in
+                                    ('special', 'mutated', 'edge'))
+    for r in results:
+        kind = r['what'].split(' ', 1)[0].rstrip(':')
+        c = kinds.setdefault(kind, collections.Counter())
+        c['cases'] += 1
+        c[{'invalid': 'invalid output'}.get(r['outcome'], r['outcome'])] += 1
+    lines += ['', '| kind of case | ' + ' | '.join(k for k in COLUMNS if k != 'refused exit 1')
+              + ' |', '|' + '---|' * len(COLUMNS)]
+    for kind, c in kinds.items():
+        if c['cases']:
+            lines.append(f'| {kind} | ' + ' | '.join(str(c[k]) for k in COLUMNS
+                                                     if k != 'refused exit 1') + ' |')
     return '\n'.join(lines), total
 
 
@@ -2519,8 +2947,13 @@ def main():
     print(text)
     print()
     slow = sorted(results, key=lambda r: -r['run']['seconds'])[:8]
-    print('slowest runs: ' + '; '.join(f'{r["id"]} {r["run"]["seconds"]:.1f} s '
-                                       f'({r["outcome"]})' for r in slow))
+    print('slowest runs: ' + '; '.join(f'{r["id"]} {r["run"]["seconds"]:.1f} s wall, '
+                                       f'{r["run"]["cpu_seconds"]:.1f} s CPU ({r["outcome"]})'
+                                       for r in slow))
+    try:
+        print('load average at the end: %.2f %.2f %.2f' % os.getloadavg())
+    except OSError:
+        pass
     big = sorted(results, key=lambda r: -r['run']['max_rss_mb'])[:8]
     print('largest peak memory: ' + '; '.join(f'{r["id"]} {r["run"]["max_rss_mb"]:.0f} MB '
                                               f'({r["outcome"]})' for r in big))
