@@ -787,15 +787,18 @@ def outline_specials():
         ('comb of 2000 long teeth', json.dumps({'outlines': [comb]}).encode()),
         ('101 disjoint triangles [refuse]', json.dumps({'outlines': disjoint}).encode()),
         ('100 disjoint triangles (at the bound)', json.dumps({'outlines': disjoint100}).encode()),
-        ('10001 triangles on top of each other [refuse]', json.dumps({'outlines': [tri] * 10001}).encode()),
+        ('10001 triangles on top of each other [refuse]',
+         json.dumps({'outlines': [tri] * 10001}).encode()),
         ('circle of 1000000 points (at the bound)',
          json.dumps({'outlines': [circle(1000000, 500.0)]}).encode()),
-        ('circle of 1000001 points [refuse]', json.dumps({'outlines': [circle(1000001, 500.0)]}).encode()),
+        ('circle of 1000001 points [refuse]',
+         json.dumps({'outlines': [circle(1000001, 500.0)]}).encode()),
         ('circle of 200000 points, radius 1e7', json.dumps(
             {'outlines': [circle(200000, 9.9e6)]}).encode()),
         ('triangle with a 1e300 coordinate [refuse]',
          b'{"outlines": [[[0,0],[1e300,0],[0,10]]]}'),
-        ('triangle with 1e309 (inf) coordinate [refuse]', b'{"outlines": [[[0,0],[1e309,0],[0,10]]]}'),
+        ('triangle with 1e309 (inf) coordinate [refuse]',
+         b'{"outlines": [[[0,0],[1e309,0],[0,10]]]}'),
         ('NaN coordinates [refuse]', b'{"outlines": [[[NaN,0],[10,0],[0,10]]]}'),
         ('tiny triangle 1e-300', b'{"outlines": [[[0,0],[1e-300,0],[0,1e-300]]]}'),
         ('thin sliver 1e7 x 1e-7', b'{"outlines": [[[0,0],[1e7,0],[1e7,1e-7]]]}'),
@@ -862,7 +865,9 @@ def svg_specials(png_seed, png_bomb):
     uses = ''.join(
         f'<g id="u{i}"><use href="#u{i - 1}"/><use href="#u{i - 1}" x="1"/></g>'
         for i in range(1, 31))
-    deep_g = lambda n: svg_doc('<g>' * n + '<circle cx="50" cy="50" r="40"/>' + '</g>' * n)
+    def deep_g(n):
+        return svg_doc('<g>' * n + '<circle cx="50" cy="50" r="40"/>' + '</g>' * n)
+
     many = ''.join(f'<circle cx="{(k % 100) * 10 + 5}" cy="{(k // 100) * 10 + 5}" r="3"/>'
                    for k in range(10000))
     return [
@@ -1637,8 +1642,8 @@ def project_specials(v5):
         'length', Raw('1e6')))
     variant('framesPerSecond 1e-300 (issue 17 #2) [refuse]', lambda d: d['animation'].__setitem__(
         'framesPerSecond', Raw('1e-300')))
-    variant('jointTypes.hingeLimit -1 (issue 17 #7) [refuse]', lambda d: d['jointTypes'].__setitem__(
-        'hingeLimit', -1))
+    variant('jointTypes.hingeLimit -1 (issue 17 #7) [refuse]',
+            lambda d: d['jointTypes'].__setitem__('hingeLimit', -1))
     variant('nextStrokeId 0', lambda d: d.__setitem__('nextStrokeId', 0))
     def strokes(d, n, dx):
         d['strokes'] = [{'id': k + 1, 'hole': False,
@@ -1669,8 +1674,9 @@ def project_specials(v5):
             0, [[k / 1000.0, 0, 0, 0, 1, 'linear'] for k in range(1000000)]),
         d['animation'].__setitem__('length', 1000)))
     variant('keys out of order', lambda d: d['animation']['tracks'][0].reverse())
-    out.append(('deep nesting 100000 [refuse]', b'{"format": "inkrig-project", "version": 5, "x": ' +
-                b'[' * 100000 + b']' * 100000 + b'}'))
+    out.append(('deep nesting 100000 [refuse]',
+                b'{"format": "inkrig-project", "version": 5, "x": ' + b'[' * 100000 +
+                b']' * 100000 + b'}'))
     out.append(('empty object [refuse]', b'{}'))
     out.append(('empty file [refuse]', b''))
     out.append(('just a number [refuse]', b'1e308'))
