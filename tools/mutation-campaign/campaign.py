@@ -771,8 +771,8 @@ def outline_specials():
         comb += [[k * 2.0, 0.0], [k * 2.0 + 1.0, 1000.0]]
     comb += [[4000.0, -10.0], [0.0, -10.0]]
     tri = [[0, 0], [10, 0], [0, 10]]
-    disjoint = [[[p[0] + 30 * k, p[1]] for p in tri] for k in range(101)]
-    disjoint100 = disjoint[:100]
+    disjoint = [[[p[0] + 30 * (k % 40), p[1] + 30 * (k // 40)] for p in tri] for k in range(1001)]
+    disjoint1000 = disjoint[:1000]
     return [
         ('empty object [refuse]', b'{}'),
         ('empty outlines [refuse]', b'{"outlines": []}'),
@@ -785,8 +785,8 @@ def outline_specials():
         ('scribble of 100000 random points (issue 17 #4) [refuse]',
          json.dumps({'outlines': [scribble]}).encode()),
         ('comb of 2000 long teeth', json.dumps({'outlines': [comb]}).encode()),
-        ('101 disjoint triangles [refuse]', json.dumps({'outlines': disjoint}).encode()),
-        ('100 disjoint triangles (at the bound)', json.dumps({'outlines': disjoint100}).encode()),
+        ('1001 disjoint triangles [refuse]', json.dumps({'outlines': disjoint}).encode()),
+        ('1000 disjoint triangles (at the bound)', json.dumps({'outlines': disjoint1000}).encode()),
         ('10001 triangles on top of each other [refuse]',
          json.dumps({'outlines': [tri] * 10001}).encode()),
         ('circle of 1000000 points (at the bound)',
@@ -941,9 +941,9 @@ def svg_specials(png_seed, png_bomb):
                                      'viewBox="0 0 -100 -100"')),
         ('viewBox 1 x 1e7', svg_doc('<rect width="1" height="1e7"/>',
                                     'viewBox="0 0 1 10000000"')),
-        ('path of 40000 numbers (at the bound)', svg_doc(
-            f'<path d="{svg_numbers_path(40000)}"/>')),
-        ('path of 40002 numbers [refuse]', svg_doc(f'<path d="{svg_numbers_path(40002)}"/>')),
+        ('path of 10000 numbers (at the bound)', svg_doc(
+            f'<path d="{svg_numbers_path(10000)}"/>')),
+        ('path of 10002 numbers [refuse]', svg_doc(f'<path d="{svg_numbers_path(10002)}"/>')),
         ('polyline of 39998 numbers, stroke 1e308', svg_doc(
             f'<path stroke="black" stroke-width="1e308" d="{svg_numbers_path(39998)}"/>')),
         ('arc of radius 1e308', svg_doc('<path d="M10 10 A1e308 1e308 0 1 1 90 90 Z"/>')),
@@ -1647,7 +1647,8 @@ def project_specials(v5):
     variant('nextStrokeId 0', lambda d: d.__setitem__('nextStrokeId', 0))
     def strokes(d, n, dx):
         d['strokes'] = [{'id': k + 1, 'hole': False,
-                         'points': [[dx * k, 0], [dx * k + 10, 0], [dx * k, 10]]}
+                         'points': [[dx * (k % 40), dx * (k // 40)], [dx * (k % 40) + 10, dx * (k // 40)],
+                                    [dx * (k % 40), dx * (k // 40) + 10]]}
                         for k in range(n)]
         d['nextStrokeId'] = n + 1
         d['poses'] = []
@@ -1656,8 +1657,8 @@ def project_specials(v5):
         d.pop('animation', None)
         d.pop('motion', None)
 
-    variant('101 disjoint strokes [refuse]', lambda d: strokes(d, 101, 30))
-    variant('100 disjoint strokes (at the bound)', lambda d: strokes(d, 100, 30))
+    variant('1001 disjoint strokes [refuse]', lambda d: strokes(d, 1001, 30))
+    variant('1000 disjoint strokes (at the bound)', lambda d: strokes(d, 1000, 30))
     variant('10001 strokes on top of each other [refuse]', lambda d: strokes(d, 10001, 0))
     variant('stroke with a 1e300 point [refuse]', lambda d: d['strokes'][0]['points'].__setitem__(
         0, [Raw('1e300'), 0]))

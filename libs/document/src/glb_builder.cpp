@@ -1,7 +1,6 @@
 #include "glb_builder.h"
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 
 #include <QJsonDocument>

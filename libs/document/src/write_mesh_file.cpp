@@ -1,6 +1,5 @@
 #include "inkrig/document/write_mesh_file.h"
 
-#include <array>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
