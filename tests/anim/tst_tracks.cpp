@@ -294,13 +294,13 @@ private slots:
                      qPrintable(QString::number(fps)));
         }
         clip.framesPerSecond = 1000.0;
-        clip.length = 1000.0;
+        clip.length = 500.0;
         QCOMPARE(QString::fromStdString(clip.validate(3)), QString());
-        QCOMPARE(clip.frameCount(), size_t(1'000'001));
-        clip.length = 1000.002;
-        QVERIFY(QString::fromStdString(clip.validate(3)).contains("1 000 000 frames"));
+        QCOMPARE(clip.frameCount(), size_t(500'001));
+        clip.length = 500.002;
+        QVERIFY(QString::fromStdString(clip.validate(3)).contains("500 000 frames"));
         clip.length = 1e300;
-        QVERIFY(QString::fromStdString(clip.validate(3)).contains("1 000 000 frames"));
+        QVERIFY(QString::fromStdString(clip.validate(3)).contains("500 000 frames"));
     }
 
     void bakeAndKeyEveryFrameRoundTrip() {

@@ -279,14 +279,14 @@ private slots:
         const QString longer =
             withTiming("long.inkrig", "\"framesPerSecond\": 30, \"length\": 1e300,");
         const QString million =
-            withTiming("million.inkrig", "\"framesPerSecond\": 1000, \"length\": 1001,");
+            withTiming("million.inkrig", "\"framesPerSecond\": 1000, \"length\": 501,");
         QTest::newRow("export: fps 1e-300")
             << QStringList{"export", slow, "-o", m_dir.filePath("x.glb")}
             << "animation.framesPerSecond: must be from 1 to 1000, found 1e-300";
         QTest::newRow("info: length 1e300")
             << QStringList{"info", longer} << "animation.length: 1e+300 s at 30 frames a second";
-        QTest::newRow("info: 1 001 000 frames")
-            << QStringList{"info", million} << "more than 1 000 000 frames";
+        QTest::newRow("info: 501 000 frames")
+            << QStringList{"info", million} << "more than 500 000 frames";
         const QString negativeLimit = QString::fromUtf8(text).replace(
             QRegularExpression("\"hingeLimit\": [^,]*"), "\"hingeLimit\": -1");
         QVERIFY(negativeLimit.contains("\"hingeLimit\": -1,"));
@@ -465,17 +465,17 @@ private slots:
         QCOMPARE(QDir(folder.path()).entryList(QDir::Files), QStringList{"good." + output});
     }
 
-    // A drawing of many pieces takes seconds: on a terminal a progress line says how far the
+    // A drawing of 600 pieces takes seconds: on a terminal a progress line says how far the
     // work has got and is erased when done; in a pipe nothing of it appears.
     void longWorkShowsProgressOnATerminal() {
         QByteArray pieces = "{\"outlines\": [";
-        for (int i = 0; i < 200; ++i) {
+        for (int i = 0; i < 600; ++i) {
             pieces += i ? ",[" : "[";
             for (int k = 0; k < 24; ++k) {
                 const double a = 2.0 * M_PI * k / 24;
                 pieces += QByteArray(k ? "," : "") + "[" +
-                          QByteArray::number(40 * (i % 16) + 15 * std::cos(a)) + "," +
-                          QByteArray::number(40 * (i / 16) + 8 * std::sin(a)) + "]";
+                          QByteArray::number(40 * (i % 25) + 15 * std::cos(a)) + "," +
+                          QByteArray::number(40 * (i / 25) + 8 * std::sin(a)) + "]";
             }
             pieces += "]";
         }
@@ -490,9 +490,9 @@ private slots:
         QVERIFY(terminal.waitForFinished(120000));
         const QString shown = QString::fromUtf8(terminal.readAllStandardOutput());
         QVERIFY2(terminal.exitCode() == 0, qPrintable(shown));
-        QVERIFY2(shown.contains(QRegularExpression("inkrig: meshing shape \\d+ of 200, ")),
+        QVERIFY2(shown.contains(QRegularExpression("inkrig: meshing shape \\d+ of 600, ")),
                  qPrintable(shown));
-        QVERIFY2(shown.contains(QRegularExpression("inkrig: rigging shape \\d+ of 200, .* s left")),
+        QVERIFY2(shown.contains(QRegularExpression("inkrig: rigging shape \\d+ of 600, .* s left")),
                  qPrintable(shown));
         // Erased at the end: after the last erase only the report follows.
         const QString last = shown.mid(shown.lastIndexOf("\033[K"));

@@ -749,7 +749,8 @@ void ReadBvhTest::frameTimeOutOfRange() {
         expectParseError(replaced(kSimple, "Frame Time: 0.04", std::string("Frame Time: ") + time),
                          18, "Frame Time must be from 0.001 to 1 second");
     for (const char* time : {"1", "0.001"})
-        QVERIFY(bvh::readBvh(replaced(kSimple, "Frame Time: 0.04", std::string("Frame Time: ") + time)));
+        QVERIFY(bvh::readBvh(
+            replaced(kSimple, "Frame Time: 0.04", std::string("Frame Time: ") + time)));
 }
 
 // A finite but absurd offset (1e200) overflowed a norm to inf, and the chain finder's costs to
@@ -770,21 +771,22 @@ void ReadBvhTest::valuesBeyondRange() {
 // More rows than a clip has frames are refused before they are read, on one thread or several,
 // with the same message.
 void ReadBvhTest::tooManyFrames() {
-    std::string text = "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\n"
-                       "Frames: 1000001\nFrame Time: 0.01\n";
-    text.reserve(text.size() + 2'000'002);
-    for (int i = 0; i < 1'000'001; ++i)
+    std::string text =
+        "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\n"
+        "Frames: 500001\nFrame Time: 0.01\n";
+    text.reserve(text.size() + 1'000'002);
+    for (int i = 0; i < 500'001; ++i)
         text += "0\n";
     const auto refused = readBothWays(text);
     QVERIFY(!refused);
     QCOMPARE(refused.error().code, ErrorCode::ParseError);
     QVERIFY2(QString::fromStdString(refused.error().message)
-                 .contains("line 8: the motion has 1000001 rows: a clip has at most 1 000 000"),
+                 .contains("line 8: the motion has 500001 rows: a clip has at most 500 000"),
              refused.error().message.c_str());
-    text.resize(text.size() - 2);  // 1 000 000 rows: read
+    text.resize(text.size() - 2);  // 500 000 rows: read
     const auto read = bvh::readBvh(text);
     QVERIFY2(read, read ? "" : read.error().message.c_str());
-    QCOMPARE(read->clip.frameCount(), size_t(1'000'000));
+    QCOMPARE(read->clip.frameCount(), size_t(500'000));
 }
 
 void ReadBvhTest::tooFewValuesOnRow() {

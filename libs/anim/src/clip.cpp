@@ -19,7 +19,7 @@ std::string Clip::validate(size_t jointCount) const {
     if (!std::isfinite(length) || length < 0.0)
         return "the length must be finite and ≥ 0";
     if (!(length * framesPerSecond <= double(kMaxClipFrames)))
-        return "the clip is longer than 1 000 000 frames";
+        return "the clip is longer than 500 000 frames";
     if (rotations.size() != jointCount)
         return "the clip has " + std::to_string(rotations.size()) + " rotation tracks for " +
                std::to_string(jointCount) + " joints";

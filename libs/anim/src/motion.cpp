@@ -27,7 +27,7 @@ std::string MotionClip::validate() const {
     if (rotations.size() % joints.size() != 0 || translations.size() != rotations.size())
         return "rotations and translations must hold frames × joints entries";
     if (frameCount() > kMaxClipFrames)
-        return "the clip has more than 1 000 000 frames";
+        return "the clip has more than 500 000 frames";
     // One comparison a rotation: a NaN or infinite component fails it too.
     for (const Eigen::Quaterniond& q : rotations)
         if (!(std::abs(q.squaredNorm() - 1.0) <= 1e-6))

@@ -621,7 +621,7 @@ Result<void> checkClipTiming(double framesPerSecond, double length) {
         return fail(ErrorCode::ParseError,
                     "animation.length: " + shownNumber(length) + " s at " +
                         shownNumber(framesPerSecond) +
-                        " frames a second is more than 1 000 000 frames, the most a clip has");
+                        " frames a second is more than 500 000 frames, the most a clip has");
     return {};
 }
 

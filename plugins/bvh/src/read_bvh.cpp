@@ -820,7 +820,7 @@ Result<MotionImport> parse(std::string_view text, const ReadBvhOptions& options)
         std::min<size_t>(size_t(threads) * kPiecesPerThread, motionBytes / kMinPieceBytes);
     auto tooManyRows = [&](size_t rows) {
         return parseError(framesLine, "the motion has " + std::to_string(rows) +
-                                          " rows: a clip has at most 1 000 000 frames");
+                                          " rows: a clip has at most 500 000 frames");
     };
     size_t frames = 0;
     if (threads < 2) {
