@@ -1636,8 +1636,8 @@ def project_specials(v5):
 
     variant('animation.length 1e300 (issue 17 #3) [refuse]',
             lambda d: d['animation'].__setitem__('length', Raw('1e300')))
-    variant('animation.length 33333 at 30 fps (at the bound)',
-            lambda d: (d['animation'].__setitem__('length', 33333),
+    variant('animation.length 16666 at 30 fps (at the bound)',
+            lambda d: (d['animation'].__setitem__('length', 16666),
                        d['animation'].__setitem__('framesPerSecond', 30)))
     variant('animation.length 1e6 at 12 fps', lambda d: d['animation'].__setitem__(
         'length', Raw('1e6')))
