@@ -88,8 +88,12 @@ int runRetargetCommand(const QStringList& arguments) {
         "no-layering",
         "Sketch plane: leave every limb in the plane, even where it crosses the body (by default "
         "it passes in front of or behind it).");
-    parser.addOptions(
-        {output, plane, view, mapping, writeMapping, keepRoot, respectLimits, noLayering});
+    const QCommandLineOption slideFeet(
+        "slide-feet",
+        "Let feet slide as the transferred angles put them (by default a foot that is down in "
+        "the clip stays where it was put down).");
+    parser.addOptions({output, plane, view, mapping, writeMapping, keepRoot, respectLimits,
+                       noLayering, slideFeet});
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
     if (auto done =
@@ -113,6 +117,7 @@ int runRetargetCommand(const QStringList& arguments) {
     params.moveRoot = !parser.isSet(keepRoot);
     params.respectGuessedLimits = parser.isSet(respectLimits);
     params.layerLimbs = !parser.isSet(noLayering);
+    params.plantFeet = !parser.isSet(slideFeet);
     if (parser.value(view) == "front")
         params.view = anim::SketchView::Front;
     else if (parser.value(view) == "side")
@@ -235,6 +240,10 @@ int runRetargetCommand(const QStringList& arguments) {
             "depth            %zu limb-frames turned out of the plane to pass the body "
             "(at most %.0f°)\n",
             tally->layeredSamples, tally->maxLayerTiltDegrees);
+    if (params.plantFeet)
+        std::printf(
+            "feet             %zu footfalls held, %zu leg-frames planted (%zu out of reach)\n",
+            tally->footfalls, tally->plantedSamples, tally->unreachedSamples);
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
     for (const std::string& note : tally->notes)
         std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());

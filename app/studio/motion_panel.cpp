@@ -55,8 +55,9 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
                          const plugins::PluginRegistry& plugins, QWidget* parent)
     : QWidget(parent), m_document(document), m_runner(runner), m_plugins(plugins) {
     auto* layout = new QVBoxLayout(this);
-    m_info = new QLabel(tr("No motion loaded: File ▸ Import Motion, or drop a motion file "
-                           "on the window."));
+    m_info =
+        new QLabel(tr("No motion loaded: File ▸ Import Motion, or drop a motion file "
+                      "on the window."));
     m_info->setWordWrap(true);
     m_info->setObjectName("motionInfo");
     layout->addWidget(m_info);
@@ -66,13 +67,15 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     m_plane->addItem(tr("Sketch plane, seen from the front"));
     m_plane->addItem(tr("Sketch plane, seen from the side"));
     m_plane->addItem(tr("Full 3D"));
-    m_plane->setToolTip(tr("A drawn character is flat: in the sketch plane its bones never turn "
-                           "towards the viewer"));
+    m_plane->setToolTip(
+        tr("A drawn character is flat: in the sketch plane its bones never turn "
+           "towards the viewer"));
     form->addRow(tr("Motion"), m_plane);
     // Each limb group's view, chosen automatically or by hand.
     for (anim::LimbGroup group : anim::kLimbGroups) {
         auto* box = new QComboBox;
-        box->setObjectName(QString("view-%1").arg(QString::fromStdString(std::string(anim::limbGroupName(group)))));
+        box->setObjectName(QString("view-%1").arg(
+            QString::fromStdString(std::string(anim::limbGroupName(group)))));
         box->addItem(tr("Auto"));
         box->addItem(tr("Front"));
         box->addItem(tr("Side"));
@@ -99,14 +102,22 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     m_moveRoot->setChecked(true);
     form->addRow(QString(), m_moveRoot);
     m_layer = new QCheckBox(tr("Limbs pass the body"));
-    m_layer->setToolTip(tr("Limbs that cross the body in the drawing pass in front of or behind "
-                           "it, as the performer's do, instead of sinking into it"));
+    m_layer->setToolTip(
+        tr("Limbs that cross the body in the drawing pass in front of or behind "
+           "it, as the performer's do, instead of sinking into it"));
     m_layer->setChecked(true);
     form->addRow(QString(), m_layer);
+    m_plantFeet = new QCheckBox(tr("Feet stay planted"));
+    m_plantFeet->setToolTip(
+        tr("A foot that is down in the clip stays where it was put down (the "
+           "hip and the knee bend to keep it there) instead of sliding"));
+    m_plantFeet->setChecked(true);
+    form->addRow(QString(), m_plantFeet);
     m_respectLimits = new QCheckBox(tr("Hold guessed limits"));
-    m_respectLimits->setToolTip(tr("Hold the joint limits guessed from the drawing. Off: the "
-                                   "character follows the performer's range; limits set by hand "
-                                   "always hold"));
+    m_respectLimits->setToolTip(
+        tr("Hold the joint limits guessed from the drawing. Off: the "
+           "character follows the performer's range; limits set by hand "
+           "always hold"));
     form->addRow(QString(), m_respectLimits);
     m_preview = new QCheckBox(tr("Show the clip beside the character"));
     m_preview->setChecked(true);
@@ -172,8 +183,8 @@ void MotionPanel::preparePreview() {
         return;
     // The figure moves as the retargeting will see it: standing, facing forward, each group of
     // limbs in its view.
-    auto view = anim::PerformerView::of(*m_clip, m_document.rigs().front().skeleton, m_mapping,
-                                        params());
+    auto view =
+        anim::PerformerView::of(*m_clip, m_document.rigs().front().skeleton, m_mapping, params());
     if (!view)
         return;
     m_view = std::move(*view);
@@ -255,13 +266,14 @@ void MotionPanel::adoptDocumentSource() {
     m_mappingEdited = true;
     const QSignalBlocker a(m_plane), b(m_moveRoot);
     m_plane->setCurrentIndex(source.params.plane == anim::RetargetPlane::Full3D ? 3
-                             : source.params.view == anim::SketchView::Front ? 1
-                             : source.params.view == anim::SketchView::Side  ? 2
-                                                                             : 0);
+                             : source.params.view == anim::SketchView::Front    ? 1
+                             : source.params.view == anim::SketchView::Side     ? 2
+                                                                                : 0);
     m_moveRoot->setChecked(source.params.moveRoot);
     {
-        const QSignalBlocker c(m_layer), d(m_respectLimits);
+        const QSignalBlocker c(m_layer), d(m_respectLimits), e(m_plantFeet);
         m_layer->setChecked(source.params.layerLimbs);
+        m_plantFeet->setChecked(source.params.plantFeet);
         m_respectLimits->setChecked(source.params.respectGuessedLimits);
     }
     preparePreview();
@@ -322,8 +334,8 @@ void MotionPanel::rebuildTable() {
             for (int j = from + 1; j < int(m_clip->joints.size()); ++j)
                 if (descends(*m_clip, j, from))
                     towards->addItem(QString::fromStdString(m_clip->joints[j].name), j);
-            towards->setCurrentIndex(std::max(
-                0, towards->findData(motionJointIndex(*m_clip, entry->motionEndJoint))));
+            towards->setCurrentIndex(
+                std::max(0, towards->findData(motionJointIndex(*m_clip, entry->motionEndJoint))));
         }
         towards->setEnabled(from >= 0 && !root);
         mirror->setChecked(entry && entry->mirrored);
@@ -376,6 +388,7 @@ anim::RetargetParams MotionPanel::params() const {
                                 : anim::SketchView::Auto;
     params.moveRoot = m_moveRoot->isChecked();
     params.layerLimbs = m_layer->isChecked();
+    params.plantFeet = m_plantFeet->isChecked();
     params.respectGuessedLimits = m_respectLimits->isChecked();
     return params;
 }
@@ -410,6 +423,8 @@ bool MotionPanel::retarget() {
                              viewText(tally->views[anim::LimbGroup::Legs]));
         if (tally->layeredSamples > 0)
             text += tr("; %1 limb-frames kept out of the body").arg(tally->layeredSamples);
+        if (tally->plantedSamples > 0)
+            text += tr("; %1 footfalls held in place").arg(tally->footfalls);
         if (tally->clampedSamples > 0)
             text += tr("; %1 samples held at a joint's limits").arg(tally->clampedSamples);
         if (!tally->notes.empty())
@@ -458,18 +473,18 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
         return {};
     const Placement& place = *m_placement;
     const size_t frames = m_view->frameCount();
-    const size_t frame = size_t(std::clamp<double>(
-        std::round(std::max(0.0, timeSeconds) * m_view->framesPerSecond()), 0.0,
-        double(frames - 1)));
+    const size_t frame = size_t(
+        std::clamp<double>(std::round(std::max(0.0, timeSeconds) * m_view->framesPerSecond()), 0.0,
+                           double(frames - 1)));
     const std::vector<geometry::Vec3> now = m_view->positions(frame);
     const int hips = m_view->hips();
     const geometry::Vec3 travel = m_view->rootScale() * (now[size_t(hips)] - place.origin);
     auto at = [&](const geometry::Vec3& p) {
         const geometry::Vec3 pose = place.scale * (p - now[size_t(hips)]);
-        return geometry::Vec3(place.anchor.x() + travel.x() + pose.x(),
-                              place.anchor.y() + place.scale * (now[size_t(hips)].y() - place.lowest) +
-                                  pose.y(),
-                              pose.z());
+        return geometry::Vec3(
+            place.anchor.x() + travel.x() + pose.x(),
+            place.anchor.y() + place.scale * (now[size_t(hips)].y() - place.lowest) + pose.y(),
+            pose.z());
     };
     std::vector<std::array<geometry::Vec3, 2>> bones;
     // The body from the hips down (a file's root joint on the ground below them is no bone).

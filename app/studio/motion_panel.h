@@ -101,6 +101,7 @@ private:
     QComboBox* m_plane;
     QCheckBox* m_moveRoot;
     QCheckBox* m_layer;
+    QCheckBox* m_plantFeet;
     QCheckBox* m_respectLimits;
     std::array<QComboBox*, 3> m_groupViews{};
     QCheckBox* m_preview;

@@ -11,6 +11,7 @@ inkrig_add_library(anim SOURCES
   src/measure_retarget_quality.cpp
   src/motion.cpp
   src/performer_view.cpp
+  src/plant_feet.cpp
   src/prepare_motion_for_retarget.cpp
   src/rebase_on_standing_frame.cpp
   src/retarget_motion.cpp

@@ -9,6 +9,7 @@
 #include "inkrig/anim/make_procedural_motion.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/measure_retarget_quality.h"
+#include "inkrig/anim/plant_feet.h"
 #include "inkrig/anim/retarget_motion.h"
 #include "inkrig/rig/pose.h"
 #include "rig_fixtures.h"
@@ -621,6 +622,157 @@ private slots:
         const auto still = retargetMotion(clip, doll, *mapping, rp);
         for (const auto& key : still->clip.rootTranslation.keys())
             QCOMPARE(key.value, Vector3d::Zero());
+    }
+
+    // A foot that is down in the clip stays where it was put down (the measure of foot sliding
+    // goes under 0.1 leg lengths a second), on samples whose legs have three joints (the doll),
+    // one (the robot) and two below a body joint (the deer), in the sketch plane and in 3D.
+    void feetStayPlanted_data() {
+        QTest::addColumn<QString>("sample");
+        QTest::addColumn<RetargetPlane>("plane");
+        QTest::newRow("doll") << "doll" << RetargetPlane::Sketch;
+        QTest::newRow("doll, 3d") << "doll" << RetargetPlane::Full3D;
+        QTest::newRow("robot") << "robot" << RetargetPlane::Sketch;
+        QTest::newRow("deer") << "deer" << RetargetPlane::Sketch;
+    }
+    void feetStayPlanted() {
+        QFETCH(QString, sample);
+        QFETCH(RetargetPlane, plane);
+        const test::Rigged rigged = test::rigFile(test::samplePath(sample));
+        const rig::Skeleton& skeleton = rigged.rigs[0].skeleton;
+        const MotionClip clip = makeProceduralMotion();
+        const auto mapping = mapMotionToSkeleton(clip, skeleton);
+        QVERIFY(mapping);
+        RetargetParams rp;
+        rp.plane = plane;
+        rp.plantFeet = false;
+        const auto sliding = retargetMotion(clip, skeleton, *mapping, rp);
+        QVERIFY(sliding);
+        const auto slid = measureRetargetQuality(clip, skeleton, *mapping, sliding->clip, rp);
+        QVERIFY(slid);
+        rp.plantFeet = true;
+        const auto planted = retargetMotion(clip, skeleton, *mapping, rp);
+        QVERIFY(planted);
+        const auto held = measureRetargetQuality(clip, skeleton, *mapping, planted->clip, rp);
+        QVERIFY(held);
+        std::printf(
+            "%s: feet slide %.3f leg lengths/s, planted %.4f (%zu footfalls, %zu "
+            "leg-frames, %zu out of reach)\n",
+            qPrintable(QTest::currentDataTag()), slid->footSlideLegsPerSecond,
+            held->footSlideLegsPerSecond, planted->tally.footfalls, planted->tally.plantedSamples,
+            planted->tally.unreachedSamples);
+        QVERIFY(held->contactSamples > clip.frameCount() / 4);
+        QVERIFY(slid->footSlideLegsPerSecond > 0.1);  // there was sliding to stop
+        // In 3D the knee bends about the drawing's knee axis, across the stride when the legs
+        // swing towards the viewer: the foot cannot always reach, but slides less than half.
+        const double goal =
+            plane == RetargetPlane::Sketch ? 0.1 : 0.5 * slid->footSlideLegsPerSecond;
+        QVERIFY2(held->footSlideLegsPerSecond < goal,
+                 qPrintable(QString::number(held->footSlideLegsPerSecond)));
+        QVERIFY(planted->tally.footfalls >= 4);
+        QCOMPARE(sliding->tally.footfalls, size_t(0));
+        // The limbs still point as the performer's do.
+        QVERIFY(held->overall.within30 >= slid->overall.within30 - 0.02);
+    }
+
+    // plantFeet() itself: the foot's tip stays put through a contact, the knee keeps bending
+    // the way it did, the correction fades out around the contact, and limits the user set
+    // hold (the foot then stays short of its place, and says so).
+    void plantFeetHoldsTheTipWithinLimits() {
+        rig::Skeleton doll = dollSkeleton();
+        const MotionClip clip = makeProceduralMotion();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        RetargetParams rp;
+        rp.plantFeet = false;
+        rp.layerLimbs = false;
+        const auto result = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY(result);
+        const size_t frames = result->clip.frameCount();
+        const double fps = result->clip.framesPerSecond;
+        std::vector<std::vector<RotationKey>> keys;
+        for (const RotationTrack& track : result->clip.rotations)
+            keys.push_back(track.keys());
+        std::vector<Vector3d> root;
+        for (const auto& key : result->clip.rootTranslation.keys())
+            root.push_back(key.value);
+        // The left leg (its three joints) down over frames 10 to 20.
+        PlantedLeg leg;
+        for (size_t j = 0; j < doll.joints.size(); ++j)
+            if (doll.joints[j].name.rfind("limb_1_joint_", 0) == 0)
+                leg.joints.push_back(int(j));
+        QCOMPARE(leg.joints.size(), size_t(3));
+        const std::vector<rig::Vec3> ends = rig::restBoneEnds(doll);
+        const int last = leg.joints.back();
+        leg.tipLocal =
+            rig::normalizedOrIdentity(doll.joints[size_t(last)].orientation).conjugate() *
+            (ends[size_t(last)] - doll.joints[size_t(last)].position);
+        leg.down.assign(frames, false);
+        for (size_t f = 10; f <= 20; ++f)
+            leg.down[f] = true;
+        const auto tipAt = [&](const std::vector<std::vector<RotationKey>>& k, size_t f) {
+            rig::Pose pose = rig::Pose::rest(doll);
+            for (size_t j = 0; j < doll.joints.size(); ++j)
+                pose.rotations[j] = k[j][f].value;
+            pose.rootTranslation = root[f];
+            const auto posed = rig::posedTransforms(doll, pose);
+            return Vector3d(posed[size_t(last)] * leg.tipLocal);
+        };
+        const auto kneeBend = [&](const std::vector<std::vector<RotationKey>>& k, size_t f) {
+            rig::Pose pose = rig::Pose::rest(doll);
+            for (size_t j = 0; j < doll.joints.size(); ++j)
+                pose.rotations[j] = k[j][f].value;
+            const auto posed = rig::posedTransforms(doll, pose);
+            const Vector3d h = posed[size_t(leg.joints[0])].translation();
+            const Vector3d knee = posed[size_t(leg.joints[1])].translation();
+            const Vector3d e = posed[size_t(leg.joints[2])].translation();
+            return (knee - h).cross(e - knee).z();
+        };
+        PlantParams params;
+        params.blendSeconds = 4.0 / fps;
+        auto held = keys;
+        const PlantTally tally = plantFeet(doll, held, root, {leg}, fps, params);
+        QCOMPARE(tally.contacts, size_t(1));
+        QCOMPARE(tally.heldSamples, size_t(11));
+        QCOMPARE(tally.shortSamples, size_t(0));
+        Vector3d mean = Vector3d::Zero();
+        for (size_t f = 10; f <= 20; ++f)
+            mean += tipAt(keys, f) / 11.0;
+        for (size_t f = 10; f <= 20; ++f) {
+            QVERIFY2(
+                (tipAt(held, f) - mean).norm() < 1e-6,
+                qPrintable(QString("frame %1: %2 off").arg(f).arg((tipAt(held, f) - mean).norm())));
+            QVERIFY(kneeBend(held, f) * kneeBend(keys, 0) >= 0.0);
+        }
+        // Faded out 4 frames each side; untouched beyond, and the other joints never.
+        QVERIFY((tipAt(held, 7) - tipAt(keys, 7)).norm() > 1e-6);
+        for (size_t f : {size_t(0), size_t(5), size_t(25), frames - 1})
+            QVERIFY((tipAt(held, f) - tipAt(keys, f)).norm() < 1e-12);
+        for (size_t j = 0; j < doll.joints.size(); ++j)
+            if (std::find(leg.joints.begin(), leg.joints.end(), int(j)) == leg.joints.end())
+                for (size_t f = 0; f < frames; ++f)
+                    QCOMPARE(held[j][f].value.coeffs(), keys[j][f].value.coeffs());
+        // A knee the user fixed straight stops the foot short of its place.
+        rig::Joint& knee = doll.joints[size_t(leg.joints[1])];
+        knee.type = rig::JointType::Hinge;
+        knee.limits = {-0.01, 0.01, 0.0, 0.0};
+        knee.limitsSetByUser = true;
+        auto limited = keys;
+        for (size_t f = 0; f < frames; ++f)
+            limited[size_t(leg.joints[1])][f].value = Quaterniond::Identity();
+        const PlantTally stopped = plantFeet(doll, limited, root, {leg}, fps, params);
+        QVERIFY(stopped.shortSamples > 0);
+        for (size_t f = 0; f < frames; ++f) {
+            const Quaterniond& q = limited[size_t(leg.joints[1])][f].value;
+            QVERIFY(std::abs(q.x()) < 1e-12 && std::abs(q.y()) < 1e-12);
+            QVERIFY(std::abs(2.0 * std::atan2(q.z(), q.w())) <= 0.01 + 1e-12);
+        }
+        // Legs that do not fit are left alone.
+        PlantedLeg wrong = leg;
+        wrong.down.pop_back();
+        auto untouched = keys;
+        QCOMPARE(plantFeet(doll, untouched, root, {wrong}, fps, params).heldSamples, size_t(0));
+        QCOMPARE(untouched[size_t(leg.joints[0])][15].value.coeffs(),
+                 keys[size_t(leg.joints[0])][15].value.coeffs());
     }
 
     void badInputIsAnError() {

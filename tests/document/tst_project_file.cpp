@@ -95,6 +95,8 @@ document::MotionSource walkSource(const Document& doc, const anim::MotionClip& w
     // Version 4's fields, not at their defaults.
     source.mapping.views[anim::LimbGroup::Arms] = anim::SketchView::Side;
     source.params.respectGuessedLimits = true;
+    // Version 6's field, not at its default (older files read as false too).
+    source.params.plantFeet = false;
     return source;
 }
 
@@ -378,6 +380,45 @@ private slots:
             QVERIFY(doc.save(path("again5.inkrig")));
             COMPARE_FILES(readAll(path("again5.inkrig")), readAll(fixture("project-v5.inkrig")));
         }
+    }
+
+    // A file of the current version: saved again, the same bytes. When retargeting changes its
+    // arithmetic, INKRIG_WRITE_FIXTURES=1 writes the fixture anew (look at its diff first).
+    void versionSixFileKeepsLoading() {
+        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
+            Document made;
+            makeRetargetedDocument(made);
+            QVERIFY(made.save(fixture("project-v6.inkrig")));
+            QFile::remove(document::projectBackupPath(fixture("project-v6.inkrig")));
+        }
+        Document doc;
+        const auto opened = doc.open(fixture("project-v6.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(onlyModelWarnings(*opened));
+        QVERIFY(!doc.motionSource().params.plantFeet);
+        Document made;
+        makeRetargetedDocument(made);
+        QCOMPARE(doc.motionSource(), made.motionSource());
+        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
+        if (document::kProjectFormatVersion == 6) {
+            QVERIFY(doc.save(path("again6.inkrig")));
+            COMPARE_FILES(readAll(path("again6.inkrig")), readAll(fixture("project-v6.inkrig")));
+        }
+    }
+
+    // A motion source of a file before version 6 lets feet slide, as its keys were made.
+    void olderMotionSourcesLetFeetSlide() {
+        Document doc;
+        QVERIFY(doc.open(fixture("project-v5.inkrig")));
+        QVERIFY(!doc.motionSource().empty());
+        QVERIFY(!doc.motionSource().params.plantFeet);
+        QByteArray text = readAll(fixture("project-v5.inkrig"));
+        QVERIFY(text.contains("\"version\": 5"));
+        text.replace("\"version\": 5", "\"version\": 6");
+        writeAll(path("v6-without-field.inkrig"), text);
+        Document newer;
+        QVERIFY(newer.open(path("v6-without-field.inkrig")));
+        QVERIFY(newer.motionSource().params.plantFeet);
     }
 
     // An erased stroke's id is never given again, across undo, save and load.

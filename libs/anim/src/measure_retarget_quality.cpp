@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/rig/pose.h"
 #include "retarget_plan.h"
 
@@ -33,9 +34,9 @@ const MotionChain* chainOf(const MotionChains& chains, int joint) {
 // A character limb measured against the performer's limb it points as.
 struct MeasuredLimb {
     LimbFidelity fidelity;
-    int first = -1, last = -1;   // character joints
-    Vector3d tipLocal;           // the limb's tip in its last joint's rest frame
-    int base = -1, end = -1;     // mocap joints: the limb's real root, the chain's end
+    int first = -1, last = -1;  // character joints
+    Vector3d tipLocal;          // the limb's tip in its last joint's rest frame
+    int base = -1, end = -1;    // mocap joints: the limb's real root, the chain's end
     bool mirrored = false;
     Eigen::Matrix3d toView;      // the performer as the limb's group sees them
     std::vector<double> angles;  // degrees, one per measured frame
@@ -63,8 +64,7 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
                                                const rig::Skeleton& skeleton,
                                                const MotionMapping& mapping, const Clip& result,
                                                const RetargetParams& params) {
-    const detail::PreparedMotion prepared =
-        detail::prepareMotion(original, params, mapping.views);
+    const detail::PreparedMotion prepared = detail::prepareMotion(original, params, mapping.views);
     const MotionClip& clip = prepared.standing ? *prepared.standing : original;
     Result<detail::RetargetPlan> planned =
         detail::planPreparedRetarget(original, prepared, skeleton, mapping, params);
@@ -74,12 +74,9 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
     if (std::string problem = result.validate(skeleton.joints.size()); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "retargeted clip: " + problem);
 
-    // Each leg tip's point in its joint's rest frame: the end of the joint's longest bone.
+    // Rest frames, and the ends of the joints' longest bones.
     const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
     const std::vector<Vector3d> boneEnds = rig::restBoneEnds(skeleton);
-    std::vector<Vector3d> tipLocal;
-    for (int joint : plan.legLimbTips)
-        tipLocal.push_back(rest[size_t(joint)].inverse() * boneEnds[size_t(joint)]);
 
     // The limbs that point where an arm, a leg or the head points.
     std::vector<MeasuredLimb> measured;
@@ -115,11 +112,10 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
     const size_t frames = clip.frameCount();
     const std::vector<bool> hinge = hingeJoints(skeleton);
     const double fps = clip.framesPerSecond;
-    const Vector3d up = plan.chains.up;
     std::vector<Quaterniond> scratch;
     std::vector<Vector3d> positions;
-    std::vector<std::vector<Vector3d>> mocapFeet(frames), characterFeet(frames);
-    std::vector<double> lowestFoot(plan.legContactJoints.size(), 1e300);
+    std::vector<std::vector<Vector3d>> mocapFeet(plan.legs.size(), std::vector<Vector3d>(frames));
+    std::vector<std::vector<Vector3d>> characterFeet = mocapFeet;
     rig::Pose pose;
     RetargetQuality quality;
     double errorSum = 0.0, rawSum = 0.0;
@@ -129,8 +125,7 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
         samplePose(result, hinge, double(f) / fps, pose);
         const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
         for (MeasuredLimb& m : measured) {
-            Vector3d performer =
-                m.toView * (positions[size_t(m.end)] - positions[size_t(m.base)]);
+            Vector3d performer = m.toView * (positions[size_t(m.end)] - positions[size_t(m.base)]);
             if (m.mirrored)
                 performer.x() = -performer.x();
             const double full = performer.norm();
@@ -156,11 +151,11 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
             quality.maxTargetErrorDegrees = std::max(quality.maxTargetErrorDegrees, error);
             ++samples;
         }
-        for (size_t k = 0; k < plan.legLimbTips.size(); ++k) {
-            characterFeet[f].push_back(posed[size_t(plan.legLimbTips[k])] * tipLocal[k]);
-            const Vector3d foot = positions[size_t(plan.legContactJoints[k])];
-            mocapFeet[f].push_back(foot);
-            lowestFoot[k] = std::min(lowestFoot[k], foot.dot(up));
+        for (size_t k = 0; k < plan.legs.size(); ++k) {
+            const int last = plan.legs[k].joints.back();
+            characterFeet[k][f] = posed[size_t(last)].translation() +
+                                  posed[size_t(last)].linear() * plan.legs[k].tipLocal;
+            mocapFeet[k][f] = positions[size_t(plan.legs[k].contactJoint)];
         }
     }
     if (samples > 0) {
@@ -176,18 +171,16 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
     quality.overall.joint = "all";
     summarise(all, quality.overall);
 
-    const double legLength = plan.chains.legLength;
+    const std::vector<std::vector<bool>> down = detail::footDown(plan, mocapFeet, fps);
+    // The sketch's up is y, or z for a body drawn from above (it stands on the drawing's plane).
+    const int upAxis = findBodyPlan(skeleton).topView ? 2 : 1;
     double slideSum = 0.0;
-    for (size_t f = 0; f + 1 < frames; ++f)
-        for (size_t k = 0; k < plan.legLimbTips.size(); ++k) {
-            const Vector3d a = mocapFeet[f][k], b = mocapFeet[f + 1][k];
-            Vector3d step = b - a;
-            step -= step.dot(up) * up;
-            const bool low = std::max(a.dot(up), b.dot(up)) - lowestFoot[k] < 0.1 * legLength;
-            if (!low || step.norm() * fps >= 0.5 * legLength)
+    for (size_t k = 0; k < plan.legs.size(); ++k)
+        for (size_t f = 0; f + 1 < frames; ++f) {
+            if (!down[k][f])
                 continue;
-            Vector3d slide = characterFeet[f + 1][k] - characterFeet[f][k];
-            slide.y() = 0.0;  // the sketch's up
+            Vector3d slide = characterFeet[k][f + 1] - characterFeet[k][f];
+            slide[upAxis] = 0.0;  // along the ground only
             slideSum += slide.norm() * fps;
             ++quality.contactSamples;
         }

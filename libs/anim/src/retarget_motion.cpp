@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/layer_limbs_in_depth.h"
+#include "inkrig/anim/plant_feet.h"
 #include "inkrig/rig/pose.h"
 #include "retarget_plan.h"
 
@@ -53,9 +55,10 @@ Quaterniond jointRotation(const detail::JointPlan& joint, const Vector3d& v, boo
     if (cosine < joint.cosSwing) {
         clamped = true;
         const double s = axis.norm();  // only clamped swings
-        if (s < 1e-12) {  // straight back: swing about z (or y, for an aim along z)
-            const Vector3d about = std::abs(a.z()) < 0.9 ? Vector3d(a.cross(Vector3d::UnitZ()).cross(a))
-                                                          : Vector3d::UnitY();
+        if (s < 1e-12) {               // straight back: swing about z (or y, for an aim along z)
+            const Vector3d about = std::abs(a.z()) < 0.9
+                                       ? Vector3d(a.cross(Vector3d::UnitZ()).cross(a))
+                                       : Vector3d::UnitY();
             const Vector3d u = about.normalized() * joint.sinHalfSwing;
             return Quaterniond(joint.cosHalfSwing, u.x(), u.y(), u.z());
         }
@@ -84,10 +87,9 @@ Half planarRotation(const detail::JointPlan& joint, double vx, double vy, double
     if (w < 1e-12 * length) {  // straight back: a half turn, past any limit below π
         if (joint.hinge) {
             clamped = true;
-            const Quaterniond& limit = std::abs(joint.limits.maxAngle) >=
-                                               std::abs(joint.limits.minAngle)
-                                           ? joint.maxTurn
-                                           : joint.minTurn;
+            const Quaterniond& limit =
+                std::abs(joint.limits.maxAngle) >= std::abs(joint.limits.minAngle) ? joint.maxTurn
+                                                                                   : joint.minTurn;
             return {limit.w(), limit.z()};
         }
         if (joint.cosSwing > -1.0) {
@@ -149,8 +151,8 @@ struct Block {
 // every rotation a turn about z. `posed`: each joint's posed frame, joint j of frame b at
 // [j · kBlock + b].
 void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skeleton,
-                         const RetargetParams& params, const Block& block,
-                         std::vector<Half>& posed, RetargetTally& tally) {
+                         const RetargetParams& params, const Block& block, std::vector<Half>& posed,
+                         RetargetTally& tally) {
     const double blendStart = 0.5 * params.flatThreshold, blendWidth = 0.5 * params.flatThreshold;
     const double fullWeight2 = params.flatThreshold * params.flatThreshold;
     for (size_t j = 0; j < plan.joints.size(); ++j) {
@@ -173,17 +175,17 @@ void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& 
                 if (p.start >= 0) {
                     // The segment in the sketch frame; its flattened part decides the weight,
                     // with no square root unless the bone points at the viewer.
-                    Vector3d d =
-                        p.toView * (block.position(p.end, b) - block.position(p.start, b));
+                    Vector3d d = p.toView * (block.position(p.end, b) - block.position(p.start, b));
                     if (p.mirrored)
                         d.x() = -d.x();
                     const double full2 = d.squaredNorm(), length2 = d.x() * d.x() + d.y() * d.y();
                     double weight = 1.0;
                     if (!(length2 >= fullWeight2 * full2))
-                        weight = full2 > 0.0 ? std::clamp((std::sqrt(length2 / full2) - blendStart) /
-                                                              blendWidth,
-                                                          0.0, 1.0)
-                                             : 0.0;
+                        weight =
+                            full2 > 0.0
+                                ? std::clamp((std::sqrt(length2 / full2) - blendStart) / blendWidth,
+                                             0.0, 1.0)
+                                : 0.0;
                     if (weight > 0.0) {
                         // The target, not normalised (its length's root is off the chain).
                         const double length = std::sqrt(length2);
@@ -193,8 +195,8 @@ void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& 
                         const double fc = frame.w * frame.w - frame.z * frame.z;
                         const double fs = 2.0 * frame.w * frame.z;
                         bool clamped = false;
-                        rotation = planarRotation(p, fc * tx + fs * ty, -fs * tx + fc * ty,
-                                                  length, clamped);
+                        rotation = planarRotation(p, fc * tx + fs * ty, -fs * tx + fc * ty, length,
+                                                  clamped);
                         tally.clampedSamples += clamped;
                         if (weight < 1.0)
                             rotation = planarBlend(rotation, weight);
@@ -227,15 +229,14 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
             Quaterniond rotation = Quaterniond::Identity();
             if (parent < 0) {
                 if (plan.rootMotionJoint >= 0)
-                    rotation = detail::rootTurn(
-                        plan, block.motionRotation(plan.rootMotionJoint, b), p.restWorld);
+                    rotation = detail::rootTurn(plan, block.motionRotation(plan.rootMotionJoint, b),
+                                                p.restWorld);
                 out[b] = p.restWorld * rotation;
             } else {
                 const Quaterniond frame = parentPosed[b] * p.restLocal;
                 if (p.start >= 0) {
                     // detail::segmentDirection(), on the block's positions.
-                    Vector3d d = p.toView *
-                                 (block.position(p.end, b) - block.position(p.start, b));
+                    Vector3d d = p.toView * (block.position(p.end, b) - block.position(p.start, b));
                     if (p.mirrored)
                         d.x() = -d.x();
                     const double full = d.norm();
@@ -271,10 +272,8 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
 }  // namespace
 
 Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Skeleton& skeleton,
-                                      const MotionMapping& mapping,
-                                      const RetargetParams& params) {
-    const detail::PreparedMotion prepared =
-        detail::prepareMotion(original, params, mapping.views);
+                                      const MotionMapping& mapping, const RetargetParams& params) {
+    const detail::PreparedMotion prepared = detail::prepareMotion(original, params, mapping.views);
     const MotionClip& clip = prepared.standing ? *prepared.standing : original;
     Result<detail::RetargetPlan> planned =
         detail::planPreparedRetarget(original, prepared, skeleton, mapping, params);
@@ -312,6 +311,9 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     std::vector<Quaterniond> posed(plan.planar ? 0 : joints * kBlock);
     std::vector<Half> planar(plan.planar ? joints * kBlock : 0);
     const Vector3d up = plan.chains.up;
+    const bool plant = params.plantFeet && !plan.legs.empty();
+    std::vector<std::vector<Vector3d>> feet(plant ? plan.legs.size() : 0,
+                                            std::vector<Vector3d>(frames));
     const size_t motionJoints = clip.joints.size();
     Block block;
     block.framesPerSecond = fps;
@@ -330,6 +332,9 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             rootPositions[first + b] = plan.rootMotionJoint >= 0
                                            ? block.position(plan.rootMotionJoint, b)
                                            : Vector3d::Zero();
+        for (size_t k = 0; k < feet.size(); ++k)
+            for (size_t b = 0; b < block.count; ++b)
+                feet[k][first + b] = block.position(plan.legs[k].contactJoint, b);
         if (plan.planar)
             retargetPlanarBlock(plan, skeleton, params, block, planar, tally);
         else
@@ -358,12 +363,9 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
         tally.layeredSamples = layered.tiltedSamples;
         tally.maxLayerTiltDegrees = layered.maxTiltDegrees;
     }
-    for (size_t j = 0; j < joints; ++j)
-        result.clip.rotations[j].assign(std::move(keys[j]));
 
     // The root: horizontally from frame 0, vertically from the rest height above the ground.
-    std::vector<TranslationKey> translations;
-    translations.reserve(frames);
+    std::vector<Vector3d> moves(frames, Vector3d::Zero());
     const Vector3d origin = rootPositions.front();
     for (size_t f = 0; f < frames; ++f) {
         Vector3d move = Vector3d::Zero();
@@ -377,8 +379,40 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             if (!move.allFinite())
                 move = Vector3d::Zero();
         }
-        translations.push_back({double(f) / fps, move, Interpolation::Linear});
+        moves[f] = move;
     }
+
+    // Feet on the ground: held where they are put down while the performer's foot is down.
+    // Not for a body drawn from above: its legs reach out sideways in the ground's plane, most
+    // with one joint, and cannot reach far enough back to hold a foot over a stride.
+    if (plant && !findBodyPlan(skeleton).topView) {
+        const std::vector<std::vector<bool>> pairs = detail::footDown(plan, feet, fps);
+        std::vector<PlantedLeg> legs(plan.legs.size());
+        for (size_t k = 0; k < legs.size(); ++k) {
+            legs[k].joints = plan.legs[k].joints;
+            legs[k].tipLocal = plan.legs[k].tipLocal;
+            // A frame is down when either frame pair it is in is.
+            legs[k].down.assign(frames, false);
+            for (size_t f = 0; f < pairs[k].size(); ++f)
+                if (pairs[k][f])
+                    legs[k].down[f] = legs[k].down[f + 1] = true;
+        }
+        PlantParams planting;
+        planting.respectGuessedLimits = params.respectGuessedLimits;
+        planting.holdDepthFarthest = layer;
+        planting.tiltHinges = layer;  // as the layering turns them
+        const PlantTally planted = plantFeet(skeleton, keys, moves, legs, fps, planting);
+        tally.plantedSamples = planted.heldSamples;
+        tally.unreachedSamples = planted.shortSamples;
+        tally.footfalls = planted.contacts;
+    }
+
+    for (size_t j = 0; j < joints; ++j)
+        result.clip.rotations[j].assign(std::move(keys[j]));
+    std::vector<TranslationKey> translations;
+    translations.reserve(frames);
+    for (size_t f = 0; f < frames; ++f)
+        translations.push_back({double(f) / fps, moves[f], Interpolation::Linear});
     result.clip.rootTranslation.assign(std::move(translations));
     return result;
 }

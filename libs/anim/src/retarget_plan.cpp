@@ -96,7 +96,8 @@ void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size
                 continue;
             }
             const Quaterniond& parentRotation = rotations[size_t(parent) * stride + b];
-            positions[j * stride + b] = positions[size_t(parent) * stride + b] + parentRotation * t[j];
+            positions[j * stride + b] =
+                positions[size_t(parent) * stride + b] + parentRotation * t[j];
             if (plan.motionRotationNeeded[j])
                 rotations[j * stride + b] = parentRotation * r[j];
         }
@@ -135,8 +136,8 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     if (std::string problem = skeleton.validate(); !problem.empty())
         return fail(ErrorCode::InvalidParameter, "skeleton: " + problem);
     // Finding the chains validates the clip; chains already found were found on a valid one.
-    Result<MotionChains> chains = knownChains ? Result<MotionChains>(*knownChains)
-                                              : findMotionChains(clip);
+    Result<MotionChains> chains =
+        knownChains ? Result<MotionChains>(*knownChains) : findMotionChains(clip);
     if (!chains)
         return std::unexpected(chains.error());
     if (clip.frameCount() == 0)
@@ -300,20 +301,36 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         plan.limbDepths.push_back(depth);
         plan.limbFirstJoints.push_back(limb.joints.front());
     }
+    // Legs: the limbs whose first mapped joint follows a leg from its thigh (or its chain's
+    // first joint), from that joint down, with the leg's contact joint. The root motion's scale
+    // is the mean length of those that follow from their own first joint, unmirrored.
     double legSum = 0.0;
     int legs = 0;
     for (const CharacterLimb& limb : limbs) {
-        const JointPlan& first = plan.joints[size_t(limb.joints.front())];
-        if (first.start < 0 || first.mirrored)
+        const auto mapped = std::find_if(limb.joints.begin(), limb.joints.end(),
+                                         [&](int j) { return plan.joints[size_t(j)].start >= 0; });
+        if (mapped == limb.joints.end())
             continue;
+        const JointPlan& first = plan.joints[size_t(*mapped)];
         for (ChainKind kind : {ChainKind::LeftLeg, ChainKind::RightLeg}) {
             const MotionChain* chain = plan.chains.find(kind);
-            if (chain && chain->joints.front() == first.start) {
+            if (!chain || (chain->joints.front() != first.start &&
+                           chain->joints[chain->limbStart] != first.start))
+                continue;
+            if (mapped == limb.joints.begin() && !first.mirrored) {
                 legSum += limb.length;
                 ++legs;
-                plan.legLimbTips.push_back(limb.joints.back());
-                plan.legContactJoints.push_back(chain->contactJoint);
             }
+            if (chain->contactJoint < 0)
+                continue;
+            RetargetPlan::Leg leg;
+            leg.joints.assign(mapped, limb.joints.end());
+            leg.contactJoint = chain->contactJoint;
+            const int last = limb.joints.back();
+            leg.tipLocal =
+                rig::normalizedOrIdentity(skeleton.joints[size_t(last)].orientation).conjugate() *
+                (boneEnds[size_t(last)] - skeleton.joints[size_t(last)].position);
+            plan.legs.push_back(std::move(leg));
         }
     }
     if (legs > 0 && plan.chains.legLength > 0.0) {
@@ -341,6 +358,29 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     const size_t rootMotion = plan.rootMotionJoint >= 0 ? size_t(plan.rootMotionJoint) : 0;
     plan.restRootHeight = rest[rootMotion].dot(plan.chains.up) - lowest;
     return plan;
+}
+
+std::vector<std::vector<bool>> footDown(const RetargetPlan& plan,
+                                        const std::vector<std::vector<Vector3d>>& feet,
+                                        double framesPerSecond) {
+    const Vector3d up = plan.chains.up;
+    const double legLength = plan.chains.legLength;
+    std::vector<std::vector<bool>> down(feet.size());
+    for (size_t k = 0; k < feet.size(); ++k) {
+        const std::vector<Vector3d>& foot = feet[k];
+        double lowest = 1e300;
+        for (const Vector3d& p : foot)
+            lowest = std::min(lowest, p.dot(up));
+        down[k].assign(foot.empty() ? 0 : foot.size() - 1, false);
+        for (size_t f = 0; f + 1 < foot.size(); ++f) {
+            Vector3d step = foot[f + 1] - foot[f];
+            step -= step.dot(up) * up;
+            const bool low =
+                std::max(foot[f].dot(up), foot[f + 1].dot(up)) - lowest < 0.1 * legLength;
+            down[k][f] = low && step.norm() * framesPerSecond < 0.5 * legLength;
+        }
+    }
+    return down;
 }
 
 }  // namespace inkrig::anim::detail

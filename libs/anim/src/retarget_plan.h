@@ -20,7 +20,7 @@ struct JointPlan {
     LimbGroup group = LimbGroup::Body;  // of the chain it follows
     // File → sketch for the joint's segment: its group's view of the faced-forward performer.
     Eigen::Matrix3d toView = Eigen::Matrix3d::Identity();
-    double restSegmentLength = 0.0;           // mocap, file units
+    double restSegmentLength = 0.0;                             // mocap, file units
     Eigen::Quaterniond align = Eigen::Quaterniond::Identity();  // mocap rest dir → bone rest dir
     // The unit direction, in the joint's rest frame, that is turned onto the target: x for
     // relative entries and in planar plans (whose `align` carries the chord), the bone's chord
@@ -85,9 +85,16 @@ struct RetargetPlan {
     };
     std::vector<LimbDepth> limbDepths;
     std::vector<int> limbFirstJoints;  // per limb: its first joint
-    int hipsJoint = 0;  // the mocap joint depths are measured from
-    std::vector<int> legLimbTips;       // character joints whose bone tip is a foot
-    std::vector<int> legContactJoints;  // the mocap contact joint of each
+    int hipsJoint = 0;                 // the mocap joint depths are measured from
+    // The character's legs: the joints from the one that follows the performer's thigh down
+    // to the foot, the foot's tip in the last one's rest frame (the end of its longest bone),
+    // and the mocap joint that touches the ground for it.
+    struct Leg {
+        std::vector<int> joints;
+        Eigen::Vector3d tipLocal = Eigen::Vector3d::Zero();
+        int contactJoint = -1;
+    };
+    std::vector<Leg> legs;
     double characterLegLength = 0.0;
 };
 
@@ -112,6 +119,14 @@ void motionPositions(const RetargetPlan& plan, const MotionClip& clip, size_t fr
 void motionPositionsBlock(const RetargetPlan& plan, const MotionClip& clip, size_t first,
                           size_t count, size_t stride, std::vector<Eigen::Quaterniond>& rotations,
                           std::vector<Eigen::Vector3d>& positions);
+
+// Per leg (RetargetPlan::legs) and frame pair f → f + 1: whether the mocap foot is down, its
+// contact joint within 10 % of the leg length of its lowest height over the clip and moving
+// slower than half a leg length per second along the ground. `feet`: per leg, the contact
+// joint's world position (file units) at every frame.
+std::vector<std::vector<bool>> footDown(const RetargetPlan& plan,
+                                        const std::vector<std::vector<Eigen::Vector3d>>& feet,
+                                        double framesPerSecond);
 
 // A mapped joint's mocap segment in the sketch frame (mirrored, flattened as planned), not
 // normalised; `full` receives the unflattened length.

@@ -527,8 +527,11 @@ Result<anim::MotionMapping> readMapping(const Fields& fields) {
     return mapping;
 }
 
-Result<MotionSource> readMotion(const Fields& fields) {
+Result<MotionSource> readMotion(const Fields& fields, int version) {
     MotionSource motion;
+    // Before version 6 retargeting let feet slide: old projects' keys were made so.
+    if (version < 6)
+        motion.params.plantFeet = false;
     INKRIG_TRY(fields.text("clip", motion.clipPath));
     INKRIG_TRY(fields.choice("plane", std::array{"sketch", "3d"}, motion.params.plane));
     INKRIG_TRY(fields.choice("view", std::array{"auto", "front", "side"}, motion.params.view));
@@ -536,6 +539,7 @@ Result<MotionSource> readMotion(const Fields& fields) {
     INKRIG_TRY(fields.number("flatThreshold", motion.params.flatThreshold));
     INKRIG_TRY(fields.boolean("respectGuessedLimits", motion.params.respectGuessedLimits));
     INKRIG_TRY(fields.boolean("layerLimbs", motion.params.layerLimbs));
+    INKRIG_TRY(fields.boolean("plantFeet", motion.params.plantFeet));
     auto mapping = readMapping(fields);
     if (!mapping)
         return std::unexpected(mapping.error());
@@ -945,6 +949,8 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.boolean(motion.params.respectGuessedLimits);
         w.raw(", \"layerLimbs\": ");
         w.boolean(motion.params.layerLimbs);
+        w.raw(", \"plantFeet\": ");
+        w.boolean(motion.params.plantFeet);
         w.raw(",\n    \"views\": ");
         writeGroupViews(w, motion.mapping.views);
         w.raw(",\n    \"mapping\": ");
@@ -1052,7 +1058,7 @@ Result<ProjectFile> readProject(const QByteArray& data) {
     if (!motion.isNull() && !motion.isUndefined()) {
         if (!motion.isObject())
             return jsonTypeError("motion", "an object or null", motion);
-        auto source = readMotion(Fields(motion.toObject(), "motion"));
+        auto source = readMotion(Fields(motion.toObject(), "motion"), file.version);
         if (!source)
             return std::unexpected(source.error());
         project.motion = std::move(*source);

@@ -58,46 +58,44 @@ std::vector<Eigen::Matrix<float, 3, 4>> skinningMatrices(const Skeleton& skeleto
     return matrices;
 }
 
+Eigen::Quaterniond clampJointToLimits(const Joint& joint, const Eigen::Quaterniond& rotation) {
+    const Eigen::Quaterniond q = normalizedOrIdentity(rotation);
+    if (joint.parent < 0)
+        return q;  // the root moves freely
+    if (joint.type == JointType::Hinge) {
+        // The turn about z: the swing–twist decomposition's twist about the hinge axis.
+        double angle = 2.0 * std::atan2(q.z(), q.w());
+        if (angle > M_PI)
+            angle -= 2 * M_PI;
+        if (angle < -M_PI)
+            angle += 2 * M_PI;
+        angle = std::clamp(angle, joint.limits.minAngle, joint.limits.maxAngle);
+        return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
+    }
+    // Ball: twist about x (the bone) and the swing that carries x to its new direction.
+    Eigen::Quaterniond twist(q.w(), q.x(), 0.0, 0.0);
+    twist = twist.norm() > 1e-12 ? twist.normalized() : Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond swing = q * twist.conjugate();
+    double twistAngle = 2.0 * std::atan2(twist.x(), twist.w());
+    if (twistAngle > M_PI)
+        twistAngle -= 2 * M_PI;
+    if (twistAngle < -M_PI)
+        twistAngle += 2 * M_PI;
+    twistAngle = std::clamp(twistAngle, -joint.limits.twist, joint.limits.twist);
+    Eigen::AngleAxisd swingAxisAngle(swing);
+    double swingAngle = swingAxisAngle.angle();
+    if (swingAngle > M_PI)
+        swingAngle -= 2 * M_PI;
+    swingAngle = std::clamp(swingAngle, -joint.limits.swing, joint.limits.swing);
+    return Eigen::Quaterniond(Eigen::AngleAxisd(swingAngle, swingAxisAngle.axis())) *
+           Eigen::Quaterniond(Eigen::AngleAxisd(twistAngle, Vec3::UnitX()));
+}
+
 Pose clampToLimits(const Skeleton& skeleton, const Pose& pose) {
     Pose clamped = pose;
     clamped.rotations.resize(skeleton.joints.size(), Eigen::Quaterniond::Identity());
-    for (size_t j = 0; j < skeleton.joints.size(); ++j) {
-        const Joint& joint = skeleton.joints[j];
-        const Eigen::Quaterniond q = normalizedOrIdentity(clamped.rotations[j]);
-        if (joint.parent < 0) {
-            clamped.rotations[j] = q;  // the root moves freely
-            continue;
-        }
-        if (joint.type == JointType::Hinge) {
-            // The turn about z: the swing–twist decomposition's twist about the hinge axis.
-            double angle = 2.0 * std::atan2(q.z(), q.w());
-            if (angle > M_PI)
-                angle -= 2 * M_PI;
-            if (angle < -M_PI)
-                angle += 2 * M_PI;
-            angle = std::clamp(angle, joint.limits.minAngle, joint.limits.maxAngle);
-            clamped.rotations[j] = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
-            continue;
-        }
-        // Ball: twist about x (the bone) and the swing that carries x to its new direction.
-        Eigen::Quaterniond twist(q.w(), q.x(), 0.0, 0.0);
-        twist = twist.norm() > 1e-12 ? twist.normalized() : Eigen::Quaterniond::Identity();
-        Eigen::Quaterniond swing = q * twist.conjugate();
-        double twistAngle = 2.0 * std::atan2(twist.x(), twist.w());
-        if (twistAngle > M_PI)
-            twistAngle -= 2 * M_PI;
-        if (twistAngle < -M_PI)
-            twistAngle += 2 * M_PI;
-        twistAngle = std::clamp(twistAngle, -joint.limits.twist, joint.limits.twist);
-        Eigen::AngleAxisd swingAxisAngle(swing);
-        double swingAngle = swingAxisAngle.angle();
-        if (swingAngle > M_PI)
-            swingAngle -= 2 * M_PI;
-        swingAngle = std::clamp(swingAngle, -joint.limits.swing, joint.limits.swing);
-        clamped.rotations[j] =
-            Eigen::Quaterniond(Eigen::AngleAxisd(swingAngle, swingAxisAngle.axis())) *
-            Eigen::Quaterniond(Eigen::AngleAxisd(twistAngle, Vec3::UnitX()));
-    }
+    for (size_t j = 0; j < skeleton.joints.size(); ++j)
+        clamped.rotations[j] = clampJointToLimits(skeleton.joints[j], clamped.rotations[j]);
     return clamped;
 }
 

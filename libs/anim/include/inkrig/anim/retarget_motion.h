@@ -42,6 +42,10 @@ struct RetargetParams {
     /// behind it (the performer's depth order decides), turned out of the plane just enough
     /// (layerLimbsInDepth()). false leaves every limb in the plane.
     bool layerLimbs = true;
+    /// Feet that are down in the clip stay where they were put down: a two-bone inverse
+    /// kinematics pass per leg after the transfer (plantFeet()). false lets them slide as the
+    /// transferred angles and the scaled root motion put them.
+    bool plantFeet = true;
 
     bool operator==(const RetargetParams&) const = default;
 };
@@ -56,6 +60,9 @@ struct RetargetTally {
     size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
     size_t layeredSamples = 0;  ///< limb-frames turned out of the plane to pass the body
     double maxLayerTiltDegrees = 0.0;
+    size_t plantedSamples = 0;  ///< leg-frames whose foot was held where it was put down
+    size_t unreachedSamples = 0;  ///< of those, where the leg could not reach (it stretched)
+    size_t footfalls = 0;       ///< contacts held, over all legs
     double rootScale = 0.0;     ///< sketch units per mocap unit for the root motion
     /// Sketch plane: the view each limb group was seen from (all resolved); Front in 3D.
     GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};

@@ -16,8 +16,9 @@ namespace inkrig::document {
 /// are layered in depth, symmetric skeletons (joints.symmetric; older files read as false, so
 /// their skeletons stay as they were) and where pieces hang ("pieces"). Version 5 adds
 /// "nextStrokeId", so that an erased stroke's id is never given again (older files: one above
-/// their largest id).
-constexpr int kProjectFormatVersion = 5;
+/// their largest id). Version 6 adds whether retargeting holds feet where they are put down
+/// (motion.plantFeet; older files read as false, as their keys were made without).
+constexpr int kProjectFormatVersion = 6;
 
 /// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries
 /// only, and still loads.

@@ -40,4 +40,7 @@ std::vector<Eigen::Matrix<float, 3, 4>> skinningMatrices(const Skeleton& skeleto
 /// and its twist about the local x axis to ±twist.
 Pose clampToLimits(const Skeleton& skeleton, const Pose& pose);
 
+/// One joint's rotation inside its limits, by clampToLimits()' rule (the root's unchanged).
+Eigen::Quaterniond clampJointToLimits(const Joint& joint, const Eigen::Quaterniond& rotation);
+
 }  // namespace inkrig::rig

@@ -1,0 +1,300 @@
+#include "inkrig/anim/plant_feet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "inkrig/rig/pose.h"
+
+namespace inkrig::anim {
+namespace {
+
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+// A leg and the joints above it, as plantFeet() poses them: the path from the root to the
+// leg's last joint, each joint's rest rotation against its parent and its offset in the
+// parent's rest frame.
+struct Chain {
+    std::vector<int> path;  // root first; the leg's joints are the last `legJoints`
+    size_t legJoints = 0;
+    std::vector<Quaterniond> restLocal;
+    std::vector<Vector3d> offset;  // path[0]: its rest position
+    Vector3d tipLocal = Vector3d::Zero();
+    // Per leg joint: whether its limits hold, and whether it turns about its own axis only.
+    std::vector<bool> limited, onAxis;
+};
+
+// One frame of a chain posed: world rotations and positions along the path, and the tip.
+struct Posed {
+    std::vector<Quaterniond> rotation;
+    std::vector<Vector3d> position;
+    Vector3d tip = Vector3d::Zero();
+};
+
+void pose(const Chain& c, const std::vector<std::vector<RotationKey>>& keys, size_t frame,
+          const Vector3d& rootTranslation, Posed& out) {
+    const size_t n = c.path.size();
+    out.rotation.resize(n);
+    out.position.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const Quaterniond key = rig::normalizedOrIdentity(keys[size_t(c.path[i])][frame].value);
+        if (i == 0) {
+            out.rotation[0] = c.restLocal[0] * key;
+            out.position[0] = c.offset[0] + rootTranslation;
+        } else {
+            out.rotation[i] = out.rotation[i - 1] * c.restLocal[i] * key;
+            out.position[i] = out.position[i - 1] + out.rotation[i - 1] * c.offset[i];
+        }
+    }
+    out.tip = out.position.back() + out.rotation.back() * c.tipLocal;
+}
+
+// The angle about the unit axis n that turns a onto b, both taken in the plane across n.
+double angleAbout(const Vector3d& n, const Vector3d& a, const Vector3d& b) {
+    const Vector3d pa = a - a.dot(n) * n, pb = b - b.dot(n) * n;
+    return std::atan2(n.dot(pa.cross(pb)), pa.dot(pb));
+}
+
+// key · (a turn by `angle` about the world axis n, as seen from a joint whose world rotation is
+// `world`): the joint then turns about n in the world.
+Quaterniond turnedKey(const Quaterniond& key, const Quaterniond& world, const Vector3d& n,
+                      double angle) {
+    const Vector3d local = (world.conjugate() * n).normalized();
+    return (key * Quaterniond(Eigen::AngleAxisd(angle, local))).normalized();
+}
+
+// Leg joint i's new key as its joint allows it: about its axis only (its turn about z) and
+// within its limits when they hold. True when the key had to move.
+bool settle(const Chain& c, size_t i, const rig::Joint& joint, Quaterniond& key) {
+    const Quaterniond before = key;
+    if (c.onAxis[i]) {
+        const double norm = std::hypot(key.w(), key.z());
+        key = norm > 1e-12 ? Quaterniond(key.w() / norm, 0.0, 0.0, key.z() / norm)
+                           : Quaterniond::Identity();
+    }
+    if (c.limited[i])
+        key = rig::clampJointToLimits(joint, key);
+    return std::abs(before.dot(key)) < 1.0 - 1e-12;
+}
+
+// The weight of a contact's correction at frame f: 1 within [first, last], fading with a
+// smoothstep to 0 at `blend` frames outside it.
+double contactWeight(size_t f, size_t first, size_t last, size_t blend) {
+    if (f >= first && f <= last)
+        return 1.0;
+    const size_t away = f < first ? first - f : f - last;
+    if (away > blend || blend == 0)
+        return 0.0;
+    const double t = 1.0 - double(away) / double(blend + 1);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace
+
+PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<RotationKey>>& keys,
+                     const std::vector<Vector3d>& rootTranslations,
+                     const std::vector<PlantedLeg>& legs, double framesPerSecond,
+                     const PlantParams& params) {
+    PlantTally tally;
+    const size_t joints = skeleton.joints.size();
+    if (keys.size() != joints || keys.empty() || !(framesPerSecond > 0.0))
+        return tally;
+    const size_t frames = keys.front().size();
+    for (const auto& track : keys)
+        if (track.size() != frames)
+            return tally;
+    if (rootTranslations.size() != frames || frames == 0)
+        return tally;
+    const size_t blend = size_t(std::lround(std::max(params.blendSeconds, 0.0) * framesPerSecond));
+    const Vector3d up = params.up.norm() > 0.0 ? params.up.normalized() : Vector3d::UnitY();
+
+    for (const PlantedLeg& leg : legs) {
+        if (leg.joints.empty() || leg.down.size() != frames)
+            continue;
+        bool fits = true;
+        for (size_t k = 0; k < leg.joints.size(); ++k)
+            fits = fits && leg.joints[k] > 0 && size_t(leg.joints[k]) < joints &&
+                   (k == 0 || skeleton.joints[size_t(leg.joints[k])].parent == leg.joints[k - 1]);
+        if (!fits)
+            continue;
+
+        // The chain: the root down to the leg's last joint.
+        Chain c;
+        for (int j = skeleton.joints[size_t(leg.joints.front())].parent; j >= 0;
+             j = skeleton.joints[size_t(j)].parent)
+            c.path.push_back(j);
+        std::reverse(c.path.begin(), c.path.end());
+        c.path.insert(c.path.end(), leg.joints.begin(), leg.joints.end());
+        c.legJoints = leg.joints.size();
+        for (size_t i = 0; i < c.path.size(); ++i) {
+            const rig::Joint& joint = skeleton.joints[size_t(c.path[i])];
+            const Quaterniond world = rig::normalizedOrIdentity(joint.orientation);
+            if (i == 0) {
+                c.restLocal.push_back(world);
+                c.offset.push_back(joint.position);
+            } else {
+                const rig::Joint& parent = skeleton.joints[size_t(c.path[i - 1])];
+                const Quaterniond parentWorld = rig::normalizedOrIdentity(parent.orientation);
+                c.restLocal.push_back(parentWorld.conjugate() * world);
+                c.offset.push_back(parentWorld.conjugate() * (joint.position - parent.position));
+            }
+        }
+        c.tipLocal = leg.tipLocal;
+        for (int j : leg.joints) {
+            const rig::Joint& joint = skeleton.joints[size_t(j)];
+            const bool holds = joint.limitsSetByUser || params.respectGuessedLimits;
+            c.limited.push_back(holds);
+            c.onAxis.push_back(joint.type == rig::JointType::Hinge &&
+                               (holds || !params.tiltHinges));
+        }
+        const size_t hipAt = c.path.size() - c.legJoints;
+        const int hip = leg.joints[0];
+        const int knee = leg.joints.size() > 1 ? leg.joints[1] : -1;
+        const int below = leg.joints.size() > 2 ? leg.joints[2] : -1;
+
+        // Where the keys put the foot, and which way the knee bends over the clip.
+        std::vector<Vector3d> tips(frames);
+        Posed posed;
+        double bend = 0.0;
+        for (size_t f = 0; f < frames; ++f) {
+            pose(c, keys, f, rootTranslations[f], posed);
+            tips[f] = posed.tip;
+            if (knee >= 0) {
+                const Vector3d n = posed.rotation[hipAt + 1] * Vector3d::UnitZ();
+                const Vector3d end = below >= 0 ? posed.position[hipAt + 2] : posed.tip;
+                bend += n.dot((posed.position[hipAt + 1] - posed.position[hipAt])
+                                  .cross(end - posed.position[hipAt + 1]));
+            }
+        }
+        const double bendSign = bend >= 0.0 ? 1.0 : -1.0;
+
+        // The contacts: runs of frames with the foot down; each holds the foot at the mean of
+        // its tips. Per frame, the correction is the contacts' offsets, faded around them.
+        std::vector<Vector3d> correction(frames, Vector3d::Zero());
+        std::vector<bool> held(frames, false);
+        for (size_t f = 0; f < frames;) {
+            if (!leg.down[f]) {
+                ++f;
+                continue;
+            }
+            size_t last = f;
+            while (last + 1 < frames && leg.down[last + 1])
+                ++last;
+            Vector3d hold = Vector3d::Zero();
+            for (size_t g = f; g <= last; ++g)
+                hold += tips[g];
+            hold /= double(last - f + 1);
+            if (params.holdDepthFarthest) {
+                double depth = 0.0;
+                for (size_t g = f; g <= last; ++g)
+                    if (std::abs(tips[g].z()) > std::abs(depth))
+                        depth = tips[g].z();
+                hold.z() = depth;
+            }
+            ++tally.contacts;
+            const size_t from = f > blend ? f - blend : 0, to = std::min(frames - 1, last + blend);
+            for (size_t g = from; g <= to; ++g) {
+                const Vector3d offset = hold - tips[g < f ? f : (g > last ? last : g)];
+                correction[g] += contactWeight(g, f, last, blend) * offset;
+                held[g] = held[g] || (g >= f && g <= last);
+            }
+            f = last + 1;
+        }
+
+        // Each corrected frame: turn the hip and the knee so that the foot reaches its place.
+        for (size_t f = 0; f < frames; ++f) {
+            if (correction[f].squaredNorm() == 0.0)
+                continue;
+            tally.heldSamples += held[f];
+            pose(c, keys, f, rootTranslations[f], posed);
+            const Vector3d target = posed.tip + correction[f];
+            const Vector3d& h = posed.position[hipAt];
+            RotationKey& hipKey = keys[size_t(hip)][f];
+            bool reached = true;
+            if (knee < 0) {
+                // One joint: the leg swings at the hip so that its tip is where it was put down
+                // along the ground, at the height the leg's length leaves it (on the side of the
+                // hip it is on); about the hip's own axis only, when it is a hinge whose limits
+                // hold.
+                const Vector3d reach = posed.tip - h;
+                const double r = reach.norm();
+                const Vector3d toTarget = target - h;
+                const Vector3d ground = toTarget - toTarget.dot(up) * up;
+                const double g = ground.norm();
+                if (!(r > 0.0))
+                    continue;
+                Vector3d want = ground * (r / std::max(g, 1e-300));
+                if (g <= r)
+                    want =
+                        ground + (reach.dot(up) > 0.0 ? 1.0 : -1.0) * std::sqrt(r * r - g * g) * up;
+                else
+                    reached = false;
+                Quaterniond swing = Quaterniond::FromTwoVectors(reach, want);
+                if (c.onAxis[0]) {
+                    const Vector3d axis = (posed.rotation[hipAt] * Vector3d::UnitZ()).normalized();
+                    swing = Quaterniond(Eigen::AngleAxisd(angleAbout(axis, reach, want), axis));
+                }
+                const Quaterniond hipWorld = posed.rotation[hipAt];
+                hipKey.value =
+                    (hipKey.value * (hipWorld.conjugate() * swing * hipWorld)).normalized();
+                if (settle(c, 0, skeleton.joints[size_t(hip)], hipKey.value))
+                    reached = false;
+                tally.shortSamples += held[f] && !reached;
+                continue;
+            }
+            // Two bones: the hip H, the knee K and the end E (the joint below the knee, or the
+            // tip), E moved with the foot. The knee bends about its axis to make the leg as long
+            // as H to E's place, the way it bends in the clip; then the hip swings the leg onto
+            // it (about its own axis only, when it is a hinge whose limits hold).
+            const Vector3d n = (posed.rotation[hipAt + 1] * Vector3d::UnitZ()).normalized();
+            const Vector3d& k = posed.position[hipAt + 1];
+            const Vector3d e = below >= 0 ? posed.position[hipAt + 2] : posed.tip;
+            const Vector3d endTarget = e + (target - posed.tip);
+            const double a = (k - h).norm(), b = (e - k).norm();
+            double d = (endTarget - h).norm();
+            if (!(a > 0.0) || !(b > 0.0) || !(d > 0.0))
+                continue;
+            const double longest = (a + b) * (1.0 - 1e-9),
+                         shortest = std::abs(a - b) * (1.0 + 1e-9);
+            if (d > longest || d < shortest) {
+                reached = false;
+                d = std::clamp(d, shortest, longest);
+            }
+            // The knee's inner angle for that length, on the side the knee bends to: the angle
+            // about n from K→H to K→E is −bendSign times it.
+            const double inner =
+                std::acos(std::clamp((a * a + b * b - d * d) / (2.0 * a * b), -1.0, 1.0));
+            double kneeTurn = -bendSign * inner - angleAbout(n, h - k, e - k);
+            kneeTurn = std::remainder(kneeTurn, 2.0 * std::numbers::pi);
+            const Quaterniond kneeRotation(Eigen::AngleAxisd(kneeTurn, n));
+            const Vector3d bent = k + kneeRotation * (e - k);
+            Quaterniond swing = Quaterniond::FromTwoVectors(bent - h, endTarget - h);
+            if (c.onAxis[0]) {
+                const Vector3d axis = (posed.rotation[hipAt] * Vector3d::UnitZ()).normalized();
+                swing =
+                    Quaterniond(Eigen::AngleAxisd(angleAbout(axis, bent - h, endTarget - h), axis));
+            }
+            const Quaterniond hipWorld = posed.rotation[hipAt];
+            hipKey.value = (hipKey.value * (hipWorld.conjugate() * swing * hipWorld)).normalized();
+            RotationKey& kneeKey = keys[size_t(knee)][f];
+            kneeKey.value = turnedKey(kneeKey.value, posed.rotation[hipAt + 1], n, kneeTurn);
+            if (settle(c, 1, skeleton.joints[size_t(knee)], kneeKey.value))
+                reached = false;
+            if (settle(c, 0, skeleton.joints[size_t(hip)], hipKey.value))
+                reached = false;
+            if (below >= 0) {
+                // The joint below the knee keeps its world orientation.
+                const Quaterniond kneeWorld = swing * kneeRotation * posed.rotation[hipAt + 1];
+                keys[size_t(below)][f].value = (c.restLocal[hipAt + 2].conjugate() *
+                                                kneeWorld.conjugate() * posed.rotation[hipAt + 2])
+                                                   .normalized();
+                settle(c, 2, skeleton.joints[size_t(below)], keys[size_t(below)][f].value);
+            }
+            tally.shortSamples += held[f] && !reached;
+        }
+    }
+    return tally;
+}
+
+}  // namespace inkrig::anim
