@@ -117,20 +117,24 @@ void BM_RetargetWalk10k(benchmark::State& state) {
     RetargetParams retarget;
     retarget.plane = state.range(0) == 1 ? RetargetPlane::Full3D : RetargetPlane::Sketch;
     retarget.layerLimbs = state.range(0) != 2;
-    size_t mapped = 0;
+    retarget.plantFeet = state.range(0) != 3;
+    size_t mapped = 0, footfalls = 0;
     for (auto _ : state) {
         auto result = retargetMotion(clip, skeleton, mapping, retarget);
         mapped = result->tally.mappedJoints;
+        footfalls = result->tally.footfalls;
         benchmark::DoNotOptimize(result->clip.rotations.data());
     }
     state.counters["frames"] = double(clip.frameCount());
     state.counters["joints"] = double(skeleton.joints.size());
     state.counters["mapped"] = double(mapped);
+    state.counters["footfalls"] = double(footfalls);
     state.SetLabel(state.range(0) == 0   ? "sketch plane"
                    : state.range(0) == 1 ? "full 3D"
-                                         : "sketch plane, no layering");
+                   : state.range(0) == 2 ? "sketch plane, no layering"
+                                         : "sketch plane, feet sliding");
 }
-BENCHMARK(BM_RetargetWalk10k)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RetargetWalk10k)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 // The same 10 001-frame walk onto the bundled deer (19 joints, a quadruped: its hind legs
 // follow the performer's legs, the front legs the other side's, the head the neck).

@@ -1,6 +1,7 @@
 #include "inkrig/anim/plant_feet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -25,29 +26,44 @@ struct Chain {
     std::vector<bool> limited, onAxis;
 };
 
-// One frame of a chain posed: world rotations and positions along the path, and the tip.
+// A chain posed at the frames asked for: world rotations and positions along the path (path
+// joint i of frame f at [f · path size + i]), and the tip.
 struct Posed {
-    std::vector<Quaterniond> rotation;
-    std::vector<Vector3d> position;
-    Vector3d tip = Vector3d::Zero();
+    size_t joints = 0;
+    std::vector<Quaterniond> rotations;
+    std::vector<Vector3d> positions, tips;
 };
 
-void pose(const Chain& c, const std::vector<std::vector<RotationKey>>& keys, size_t frame,
-          const Vector3d& rootTranslation, Posed& out) {
-    const size_t n = c.path.size();
-    out.rotation.resize(n);
-    out.position.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        const Quaterniond key = rig::normalizedOrIdentity(keys[size_t(c.path[i])][frame].value);
-        if (i == 0) {
-            out.rotation[0] = c.restLocal[0] * key;
-            out.position[0] = c.offset[0] + rootTranslation;
-        } else {
-            out.rotation[i] = out.rotation[i - 1] * c.restLocal[i] * key;
-            out.position[i] = out.position[i - 1] + out.rotation[i - 1] * c.offset[i];
+// One frame of a Posed.
+struct PosedFrame {
+    const Quaterniond* rotation;
+    const Vector3d* position;
+    const Vector3d& tip;
+};
+
+Posed pose(const Chain& c, const std::vector<std::vector<RotationKey>>& keys,
+           const std::vector<Vector3d>& rootTranslations, const std::vector<bool>& wanted) {
+    const size_t n = c.path.size(), frames = rootTranslations.size();
+    Posed out;
+    out.joints = n;
+    out.rotations.resize(n * frames);
+    out.positions.resize(n * frames);
+    out.tips.resize(frames);
+    for (size_t f = 0; f < frames; ++f) {
+        if (!wanted[f])
+            continue;
+        Quaterniond* rotation = out.rotations.data() + f * n;
+        Vector3d* position = out.positions.data() + f * n;
+        // The keys are unit (as retargeting makes them).
+        rotation[0] = c.restLocal[0] * keys[size_t(c.path[0])][f].value;
+        position[0] = c.offset[0] + rootTranslations[f];
+        for (size_t i = 1; i < n; ++i) {
+            rotation[i] = rotation[i - 1] * (c.restLocal[i] * keys[size_t(c.path[i])][f].value);
+            position[i] = position[i - 1] + rotation[i - 1] * c.offset[i];
         }
+        out.tips[f] = position[n - 1] + rotation[n - 1] * c.tipLocal;
     }
-    out.tip = out.position.back() + out.rotation.back() * c.tipLocal;
+    return out;
 }
 
 // The angle about the unit axis n that turns a onto b, both taken in the plane across n.
@@ -153,13 +169,28 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
         const int knee = leg.joints.size() > 1 ? leg.joints[1] : -1;
         const int below = leg.joints.size() > 2 ? leg.joints[2] : -1;
 
-        // Where the keys put the foot, and which way the knee bends over the clip.
-        std::vector<Vector3d> tips(frames);
-        Posed posed;
-        double bend = 0.0;
+        // The frames solved: every frame of a clip of up to 2 500 frames; of a longer one
+        // evenly spaced frames (at least ten a second), the frames between turning by the same
+        // change interpolated. The chain is posed there and where contacts start and end.
+        const size_t step = std::max<size_t>(
+            1, std::min(size_t(std::floor(framesPerSecond / 10.0)), (frames + 2499) / 2500));
+        std::vector<bool> solved(frames, false), wanted(frames, false);
         for (size_t f = 0; f < frames; ++f) {
-            pose(c, keys, f, rootTranslations[f], posed);
-            tips[f] = posed.tip;
+            solved[f] = f % step == 0 || f + 1 == frames;
+            wanted[f] = solved[f] || (leg.down[f] && (f == 0 || !leg.down[f - 1])) ||
+                        (leg.down[f] && (f + 1 == frames || !leg.down[f + 1]));
+        }
+
+        // Where the keys put the foot, and which way the knee bends over the clip.
+        const Posed all = pose(c, keys, rootTranslations, wanted);
+        const std::vector<Vector3d>& tips = all.tips;
+        const auto frameOf = [&](size_t f) {
+            return PosedFrame{all.rotations.data() + f * all.joints,
+                              all.positions.data() + f * all.joints, all.tips[f]};
+        };
+        double bend = 0.0;
+        for (size_t f = 0; f < frames; f += step) {
+            const PosedFrame posed = frameOf(f);
             if (knee >= 0) {
                 const Vector3d n = posed.rotation[hipAt + 1] * Vector3d::UnitZ();
                 const Vector3d end = below >= 0 ? posed.position[hipAt + 2] : posed.tip;
@@ -170,7 +201,8 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
         const double bendSign = bend >= 0.0 ? 1.0 : -1.0;
 
         // The contacts: runs of frames with the foot down; each holds the foot at the mean of
-        // its tips. Per frame, the correction is the contacts' offsets, faded around them.
+        // its tips (at the posed frames). Per solved frame, the correction is the contacts'
+        // offsets, faded around them.
         std::vector<Vector3d> correction(frames, Vector3d::Zero());
         std::vector<bool> held(frames, false);
         for (size_t f = 0; f < frames;) {
@@ -182,32 +214,35 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
             while (last + 1 < frames && leg.down[last + 1])
                 ++last;
             Vector3d hold = Vector3d::Zero();
+            double count = 0.0, depth = 0.0;
             for (size_t g = f; g <= last; ++g)
-                hold += tips[g];
-            hold /= double(last - f + 1);
-            if (params.holdDepthFarthest) {
-                double depth = 0.0;
-                for (size_t g = f; g <= last; ++g)
+                if (wanted[g]) {
+                    hold += tips[g];
+                    count += 1.0;
                     if (std::abs(tips[g].z()) > std::abs(depth))
                         depth = tips[g].z();
+                }
+            hold /= count;  // the run's first frame is posed
+            if (params.holdDepthFarthest)
                 hold.z() = depth;
-            }
             ++tally.contacts;
             const size_t from = f > blend ? f - blend : 0, to = std::min(frames - 1, last + blend);
             for (size_t g = from; g <= to; ++g) {
+                held[g] = held[g] || (g >= f && g <= last);
+                if (!solved[g])
+                    continue;
                 const Vector3d offset = hold - tips[g < f ? f : (g > last ? last : g)];
                 correction[g] += contactWeight(g, f, last, blend) * offset;
-                held[g] = held[g] || (g >= f && g <= last);
             }
             f = last + 1;
         }
 
         // Each corrected frame: turn the hip and the knee so that the foot reaches its place.
-        for (size_t f = 0; f < frames; ++f) {
-            if (correction[f].squaredNorm() == 0.0)
-                continue;
-            tally.heldSamples += held[f];
-            pose(c, keys, f, rootTranslations[f], posed);
+        // `shortAt` counts the solved frames the leg could not reach.
+        size_t shortAt = 0;
+        const auto solve = [&](size_t f) {
+            // The keys above the leg do not change, nor this frame's before it is corrected.
+            const PosedFrame posed = frameOf(f);
             const Vector3d target = posed.tip + correction[f];
             const Vector3d& h = posed.position[hipAt];
             RotationKey& hipKey = keys[size_t(hip)][f];
@@ -223,7 +258,7 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
                 const Vector3d ground = toTarget - toTarget.dot(up) * up;
                 const double g = ground.norm();
                 if (!(r > 0.0))
-                    continue;
+                    return;
                 Vector3d want = ground * (r / std::max(g, 1e-300));
                 if (g <= r)
                     want =
@@ -240,8 +275,8 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
                     (hipKey.value * (hipWorld.conjugate() * swing * hipWorld)).normalized();
                 if (settle(c, 0, skeleton.joints[size_t(hip)], hipKey.value))
                     reached = false;
-                tally.shortSamples += held[f] && !reached;
-                continue;
+                shortAt += held[f] && !reached;
+                return;
             }
             // Two bones: the hip H, the knee K and the end E (the joint below the knee, or the
             // tip), E moved with the foot. The knee bends about its axis to make the leg as long
@@ -254,7 +289,7 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
             const double a = (k - h).norm(), b = (e - k).norm();
             double d = (endTarget - h).norm();
             if (!(a > 0.0) || !(b > 0.0) || !(d > 0.0))
-                continue;
+                return;
             const double longest = (a + b) * (1.0 - 1e-9),
                          shortest = std::abs(a - b) * (1.0 + 1e-9);
             if (d > longest || d < shortest) {
@@ -291,8 +326,48 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
                                                    .normalized();
                 settle(c, 2, skeleton.joints[size_t(below)], keys[size_t(below)][f].value);
             }
-            tally.shortSamples += held[f] && !reached;
+            shortAt += held[f] && !reached;
+        };
+        std::vector<size_t> at;  // the solved frames, in order
+        std::vector<std::array<Quaterniond, 3>> change;
+        for (size_t f = 0; f < frames; ++f) {
+            tally.heldSamples += held[f];
+            if (!solved[f])
+                continue;
+            std::array<Quaterniond, 3> before;
+            for (size_t i = 0; i < 3; ++i)
+                before[i] = i < leg.joints.size() ? keys[size_t(leg.joints[i])][f].value
+                                                  : Quaterniond::Identity();
+            if (correction[f].squaredNorm() != 0.0)
+                solve(f);
+            std::array<Quaterniond, 3>& turned = change.emplace_back();
+            for (size_t i = 0; i < 3; ++i)
+                turned[i] =
+                    i < leg.joints.size()
+                        ? Quaterniond(keys[size_t(leg.joints[i])][f].value * before[i].conjugate())
+                        : Quaterniond::Identity();
+            at.push_back(f);
         }
+        for (size_t s = 0; s + 1 < at.size(); ++s) {
+            if (correction[at[s]].squaredNorm() == 0.0 &&
+                correction[at[s + 1]].squaredNorm() == 0.0)
+                continue;  // no change at either end
+            for (size_t f = at[s] + 1; f < at[s + 1]; ++f) {
+                const double t = double(f - at[s]) / double(at[s + 1] - at[s]);
+                for (size_t i = 0; i < leg.joints.size() && i < 3; ++i) {
+                    const Quaterniond& a = change[s][i];
+                    Quaterniond b = change[s + 1][i];
+                    if (a.dot(b) < 0.0)
+                        b.coeffs() = -b.coeffs();
+                    // Close and small: a normalised lerp is as good as a slerp.
+                    Quaterniond between(((1.0 - t) * a.coeffs() + t * b.coeffs()).eval());
+                    between.normalize();
+                    Quaterniond& key = keys[size_t(leg.joints[i])][f].value;
+                    key = between * key;  // unit to rounding; the track normalises it
+                }
+            }
+        }
+        tally.shortSamples += shortAt * step;
     }
     return tally;
 }
