@@ -106,6 +106,38 @@ double contactWeight(size_t f, size_t first, size_t last, size_t blend) {
     return t * t * (3.0 - 2.0 * t);
 }
 
+// The chain of a leg that fits the skeleton: the root down to the leg's last joint.
+Chain chainOf(const rig::Skeleton& skeleton, const PlantedLeg& leg, const PlantParams& params) {
+    Chain c;
+    for (int j = skeleton.joints[size_t(leg.joints.front())].parent; j >= 0;
+         j = skeleton.joints[size_t(j)].parent)
+        c.path.push_back(j);
+    std::reverse(c.path.begin(), c.path.end());
+    c.path.insert(c.path.end(), leg.joints.begin(), leg.joints.end());
+    c.legJoints = leg.joints.size();
+    for (size_t i = 0; i < c.path.size(); ++i) {
+        const rig::Joint& joint = skeleton.joints[size_t(c.path[i])];
+        const Quaterniond world = rig::normalizedOrIdentity(joint.orientation);
+        if (i == 0) {
+            c.restLocal.push_back(world);
+            c.offset.push_back(joint.position);
+        } else {
+            const rig::Joint& parent = skeleton.joints[size_t(c.path[i - 1])];
+            const Quaterniond parentWorld = rig::normalizedOrIdentity(parent.orientation);
+            c.restLocal.push_back(parentWorld.conjugate() * world);
+            c.offset.push_back(parentWorld.conjugate() * (joint.position - parent.position));
+        }
+    }
+    c.tipLocal = leg.tipLocal;
+    for (int j : leg.joints) {
+        const rig::Joint& joint = skeleton.joints[size_t(j)];
+        const bool holds = joint.limitsSetByUser || params.respectGuessedLimits;
+        c.limited.push_back(holds);
+        c.onAxis.push_back(joint.type == rig::JointType::Hinge && (holds || !params.tiltHinges));
+    }
+    return c;
+}
+
 }  // namespace
 
 PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<RotationKey>>& keys,
@@ -135,35 +167,7 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
         if (!fits)
             continue;
 
-        // The chain: the root down to the leg's last joint.
-        Chain c;
-        for (int j = skeleton.joints[size_t(leg.joints.front())].parent; j >= 0;
-             j = skeleton.joints[size_t(j)].parent)
-            c.path.push_back(j);
-        std::reverse(c.path.begin(), c.path.end());
-        c.path.insert(c.path.end(), leg.joints.begin(), leg.joints.end());
-        c.legJoints = leg.joints.size();
-        for (size_t i = 0; i < c.path.size(); ++i) {
-            const rig::Joint& joint = skeleton.joints[size_t(c.path[i])];
-            const Quaterniond world = rig::normalizedOrIdentity(joint.orientation);
-            if (i == 0) {
-                c.restLocal.push_back(world);
-                c.offset.push_back(joint.position);
-            } else {
-                const rig::Joint& parent = skeleton.joints[size_t(c.path[i - 1])];
-                const Quaterniond parentWorld = rig::normalizedOrIdentity(parent.orientation);
-                c.restLocal.push_back(parentWorld.conjugate() * world);
-                c.offset.push_back(parentWorld.conjugate() * (joint.position - parent.position));
-            }
-        }
-        c.tipLocal = leg.tipLocal;
-        for (int j : leg.joints) {
-            const rig::Joint& joint = skeleton.joints[size_t(j)];
-            const bool holds = joint.limitsSetByUser || params.respectGuessedLimits;
-            c.limited.push_back(holds);
-            c.onAxis.push_back(joint.type == rig::JointType::Hinge &&
-                               (holds || !params.tiltHinges));
-        }
+        const Chain c = chainOf(skeleton, leg, params);
         const size_t hipAt = c.path.size() - c.legJoints;
         const int hip = leg.joints[0];
         const int knee = leg.joints.size() > 1 ? leg.joints[1] : -1;
