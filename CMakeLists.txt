@@ -14,6 +14,13 @@ endif()
 
 option(INKRIG_BUILD_TESTS "Build the test suite" ON)
 option(INKRIG_BUILD_BENCHMARKS "Build the inkrig-bench benchmark target" ON)
+# OFF leaves out what needs VTK or a display: libs/viewport, the studio and their tests
+# (the sanitizer tree, scripts/sanitize, builds without them).
+option(INKRIG_BUILD_STUDIO "Build the studio, its VTK viewport and their tests" ON)
+# OFF leaves out the tests that open our exports in Blender (label interop).
+option(INKRIG_BUILD_INTEROP_TESTS "Build the Blender interoperability tests" ON)
+# libFuzzer targets in fuzz/ (clang only; scripts/fuzz builds and runs them).
+option(INKRIG_BUILD_FUZZERS "Build the libFuzzer targets" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(InkrigDependencies)
@@ -43,7 +50,9 @@ add_subdirectory(libs/io)
 add_subdirectory(libs/document)
 add_subdirectory(plugins)
 add_subdirectory(tools/make-motions)
-add_subdirectory(libs/viewport)
+if(INKRIG_BUILD_STUDIO)
+  add_subdirectory(libs/viewport)
+endif()
 add_subdirectory(app)
 
 if(INKRIG_BUILD_TESTS)
@@ -52,4 +61,7 @@ if(INKRIG_BUILD_TESTS)
 endif()
 if(INKRIG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(INKRIG_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -9,11 +9,13 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 # The viewport's renderer. Debian's VTK config needs the C language (project() enables it) and
 # named components; its Qt module is built against Qt 5 and is not used (DESIGN.md).
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingFreeType
-  InteractionStyle FiltersSources)
-# The renderer asks the X server for GLX before VTK opens a window (which aborts without one).
-find_package(X11 REQUIRED)
+if(INKRIG_BUILD_STUDIO)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingFreeType
+    InteractionStyle FiltersSources)
+  # The renderer asks the X server for GLX before VTK opens a window (which aborts without one).
+  find_package(X11 REQUIRED)
+endif()
 if(INKRIG_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
