@@ -1,5 +1,4 @@
 #include <cmath>
-#include <numbers>
 
 #include <QFile>
 #include <QTest>
@@ -24,8 +23,6 @@ Q_DECLARE_METATYPE(inkrig::anim::ProceduralMotionParams)
 Q_DECLARE_METATYPE(inkrig::anim::RetargetPlane)
 
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 ProceduralMotionParams motionParams(MotionNaming naming, bool zUp = false,
                                     MotionRestPose rest = MotionRestPose::TPose) {

@@ -272,7 +272,9 @@ __attribute__((target("avx2,fma"))) void skinDualQuaternionAvx2(const SkinningMe
 //
 // (GCC 12's own avx512fintrin.h trips -Wmaybe-uninitialized in some intrinsics.)
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #define INKRIG_AVX512 __attribute__((target("avx512f,avx2,fma,bmi,bmi2")))
 #define INKRIG_AVX512_INLINE \
