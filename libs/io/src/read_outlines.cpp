@@ -53,13 +53,18 @@ Result<OutlineFile> readOutlines(const QString& path, const ReadOptions& options
     const Result<QByteArray> read = readWholeFile(path, name);
     if (!read)
         return std::unexpected(read.error());
-    const QByteArray& data = *read;
+    return readOutlineData(*read, path, options);
+}
+
+Result<OutlineFile> readOutlineData(const QByteArray& data, const QString& fileName,
+                                    const ReadOptions& options) {
+    const std::string name = QDir::toNativeSeparators(fileName).toStdString();
     if (data.isEmpty())
         return fail(ErrorCode::EmptyInput, name + ": the file is empty");
 
     OutlineFormat format = detectOutlineFormat(data);
     if (format == OutlineFormat::Unknown)
-        format = outlineFormatFromExtension(path);
+        format = outlineFormatFromExtension(fileName);
     Result<OutlineFile> result;
     switch (format) {
         case OutlineFormat::Json:

@@ -18,6 +18,12 @@ namespace inkrig::io {
 /// (ParseError for malformed content, NoForeground, ...).
 Result<OutlineFile> readOutlines(const QString& path, const ReadOptions& options = {});
 
+/// readOutlines() on a file's content already in memory: `fileName`'s extension decides the
+/// type when the content does not, and the name starts error messages. Fails as
+/// readOutlines() does, except for the errors of reading the file.
+Result<OutlineFile> readOutlineData(const QByteArray& data, const QString& fileName,
+                                    const ReadOptions& options = {});
+
 /// The file types readOutlines() reads, for messages and file dialogs:
 /// "outline files (.json), SVG drawings (.svg) and images (.png, .gif, .jpg, .jpeg)".
 const char* supportedOutlineFormats();
