@@ -122,6 +122,24 @@ private slots:
         QCOMPARE(countPieces(*read), 1);
     }
 
+    // The same readers on bytes in memory: the name's extension decides only when the content
+    // does not, and starts the messages.
+    void readsDataInMemory() {
+        const auto png = inkrig::io::readOutlineData(pngOfDisc(), "disc.json");
+        QVERIFY2(png, qPrintable(messageOf(png)));
+        QCOMPARE(countPieces(*png), 1);
+        const auto json = inkrig::io::readOutlineData(kSquareJson, "square");
+        QVERIFY2(json, qPrintable(messageOf(json)));
+        QCOMPARE(filledArea(*json), 16.0);
+        const auto garbage = inkrig::io::readOutlineData(kGarbage, "pasted.gif");
+        QVERIFY(!garbage);
+        QCOMPARE(garbage.error().code, ErrorCode::ParseError);
+        QVERIFY2(messageOf(garbage).startsWith("pasted.gif: not a readable GIF image"),
+                 qPrintable(messageOf(garbage)));
+        const auto empty = inkrig::io::readOutlineData({}, "nothing.svg");
+        QCOMPARE(empty.error().code, ErrorCode::EmptyInput);
+    }
+
     void jsonWrittenAndReadBack() {
         const std::vector<Outline> outlines = {{{{0, 0}, {3, 0}, {0, 3}}, {}, false}};
         const QString path = writeFile("written.json", inkrig::io::writeOutlineJson(outlines));
