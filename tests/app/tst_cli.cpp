@@ -33,7 +33,8 @@ class TestCli : public QObject {
                 setrlimit(RLIMIT_FSIZE, &limit);
             });
         process.start(INKRIG_CLI_PATH, arguments);
-        if (!process.waitForFinished(60000))
+        // Ten minutes: a sanitizer build (scripts/sanitize) runs the tool ten times slower.
+        if (!process.waitForFinished(600000))
             qFatal("inkrig did not finish");
         return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
                 QString::fromUtf8(process.readAllStandardError())};

@@ -195,7 +195,11 @@ class DocumentRandomWalkTest : public QObject {
 
 private slots:
     void tenThousandStepsEqualAReplayOfTheSurvivingCommands() {
-        constexpr int kSteps = 10000;
+        // INKRIG_RANDOM_WALK_STEPS shortens the walk: the sanitizer build (scripts/sanitize) runs
+        // its first 2000 steps, the whole walk taking it half an hour.
+        const int steps = qEnvironmentVariableIsSet("INKRIG_RANDOM_WALK_STEPS")
+                              ? qEnvironmentVariableIntValue("INKRIG_RANDOM_WALK_STEPS")
+                              : 10000;
         Document doc;
         doc.undoStack().setUndoLimit(0);
         // Coarse sampling keeps the walk quick; it is the first command on the stack.
@@ -239,7 +243,7 @@ private slots:
 
         Walk walk(20261213);
         int pushes = 0, failures = 0, undos = 0, redos = 0;
-        for (int step = 0; step < kSteps; ++step) {
+        for (int step = 0; step < steps; ++step) {
             const int choice = walk.pick(0, 9);
             if (choice < 2) {
                 if (doc.undoStack().canUndo()) {
@@ -276,7 +280,7 @@ private slots:
         }
         qInfo("%d edits (%d refused), %d undos, %d redos; %d steps survive", pushes, failures,
               undos, redos, doc.undoStack().index());
-        QVERIFY(pushes > 3000 && undos > 1000 && redos > 300);
+        QVERIFY(pushes > steps * 3 / 10 && undos > steps / 10 && redos > steps * 3 / 100);
 
         // Replaying the surviving edits on a new document gives the same state, to the bit.
         Document replay;
