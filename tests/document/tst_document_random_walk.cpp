@@ -282,11 +282,13 @@ private slots:
               undos, redos, doc.undoStack().index());
         QVERIFY(pushes > steps * 3 / 10 && undos > steps / 10 && redos > steps * 3 / 100);
 
-        // Replaying the surviving edits on a new document gives the same state, to the bit.
+        // Replaying the surviving edits on a new document gives the same state, to the bit. The
+        // steps above the stack's index were undone (a walk may end on undos): they do not survive.
+        QVERIFY(stack.size() >= size_t(doc.undoStack().index()));
         Document replay;
         std::map<int, document::DragId> replayDrags;
-        for (const auto& step : stack)
-            for (const Edit& edit : step) {
+        for (size_t step = 0; step < size_t(doc.undoStack().index()); ++step)
+            for (const Edit& edit : stack[step]) {
                 const auto result = edit(replay, replayDrags);
                 QVERIFY2(result, result ? "" : result.error().message.c_str());
             }
