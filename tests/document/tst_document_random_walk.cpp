@@ -7,6 +7,7 @@
 #include "document_fingerprint.h"
 #include "figure_strokes.h"
 #include "inkrig/document/document.h"
+#include "test_scale.h"
 
 using namespace inkrig;
 using document::Document;
@@ -195,11 +196,9 @@ class DocumentRandomWalkTest : public QObject {
 
 private slots:
     void tenThousandStepsEqualAReplayOfTheSurvivingCommands() {
-        // INKRIG_RANDOM_WALK_STEPS shortens the walk: the sanitizer build (scripts/sanitize) runs
-        // its first 2000 steps, the whole walk taking it half an hour.
-        const int steps = qEnvironmentVariableIsSet("INKRIG_RANDOM_WALK_STEPS")
-                              ? qEnvironmentVariableIntValue("INKRIG_RANDOM_WALK_STEPS")
-                              : 10000;
+        // INKRIG_TEST_SCALE shortens the walk to its first steps: the sanitizer build
+        // (scripts/sanitize, scale 0.2) walks 2000, the whole walk taking it half an hour.
+        const int steps = test::scaledCount(10000, 500);
         Document doc;
         doc.undoStack().setUndoLimit(0);
         // Coarse sampling keeps the walk quick; it is the first command on the stack.
@@ -278,8 +277,8 @@ private slots:
             if (doc.undoStack().count() == doc.undoStack().index())
                 QCOMPARE(static_cast<int>(stack.size()), doc.undoStack().index());
         }
-        qInfo("%d edits (%d refused), %d undos, %d redos; %d steps survive", pushes, failures,
-              undos, redos, doc.undoStack().index());
+        qInfo("%d steps: %d edits (%d refused), %d undos, %d redos; %d steps survive", steps,
+              pushes, failures, undos, redos, doc.undoStack().index());
         QVERIFY(pushes > steps * 3 / 10 && undos > steps / 10 && redos > steps * 3 / 100);
 
         // Replaying the surviving edits on a new document gives the same state, to the bit. The

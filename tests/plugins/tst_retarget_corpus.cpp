@@ -17,6 +17,7 @@
 #include "inkrig/bvh/read_bvh.h"
 #include "inkrig/rig/pose.h"
 #include "rig_fixtures.h"
+#include "test_scale.h"
 
 using namespace inkrig;
 
@@ -86,9 +87,12 @@ private slots:
         const auto quality =
             anim::measureRetargetQuality(clip, skeleton, *mapping, result->clip, params);
         QVERIFY2(quality, quality ? "" : quality.error().message.c_str());
-        // About 40 frames of each clip: the inside test skins and tests every limb vertex.
+        // About 40 frames of each clip: the inside test skins and tests every limb vertex, and
+        // is nine tenths of this test's time. INKRIG_TEST_SCALE measures fewer (the sanitizer
+        // build 8); the retargeting and its fidelity still cover every frame.
         anim::InterpenetrationParams measure;
-        measure.frameStride = std::max<size_t>(1, clip.frameCount() / 40);
+        measure.frameStride =
+            std::max<size_t>(1, clip.frameCount() / size_t(test::scaledCount(40, 4)));
         const auto inside = anim::measureInterpenetration(drawn.model.shapes[0].surface,
                                                           drawn.rigs[0], result->clip, measure);
         QVERIFY2(inside, inside ? "" : inside.error().message.c_str());
