@@ -488,7 +488,7 @@ private slots:
             "script", {"-qec", QString("'%1' rig '%2' -o '%3'").arg(INKRIG_CLI_PATH, input, output),
                        "/dev/null"});
         QVERIFY2(terminal.waitForStarted(), "script(1) (util-linux) is missing");
-        QVERIFY(terminal.waitForFinished(120000));
+        QVERIFY(terminal.waitForFinished(600000));  // as inkrig() waits: for the sanitizer build
         const QString shown = QString::fromUtf8(terminal.readAllStandardOutput());
         QVERIFY2(terminal.exitCode() == 0, qPrintable(shown));
         QVERIFY2(shown.contains(QRegularExpression("inkrig: meshing shape \\d+ of 600, ")),
