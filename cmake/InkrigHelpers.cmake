@@ -14,14 +14,16 @@ function(inkrig_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
-# inkrig_add_test(<lib> <unit> SOURCES ... LIBS ... [ENV ...] [XVFB]): one QtTest executable
-# tst_<lib>_<unit>, registered as <lib>::<unit> with label <lib>. XVFB: the test needs an X
-# display (rendering), so it runs under xvfb-run when that is installed (-a picks a free
-# server, so parallel tests do not collide); without it the test runs plainly and skips what
-# needs the display.
+# inkrig_add_test(<lib> <unit> SOURCES ... LIBS ... [ENV ...] [XVFB] [COST <seconds>]): one
+# QtTest executable tst_<lib>_<unit>, registered as <lib>::<unit> with label <lib>. XVFB: the
+# test needs an X display (rendering), so it runs under xvfb-run when that is installed (-a
+# picks a free server, so parallel tests do not collide); without it the test runs plainly and
+# skips what needs the display. COST: about how long the test takes in the sanitizer build
+# (scripts/sanitize); ctest starts the costly ones first, so that a long one does not end up
+# running alone at the end of a fresh tree's first run (later runs order by measured times).
 find_program(INKRIG_XVFB_RUN xvfb-run)
 function(inkrig_add_test lib unit)
-  cmake_parse_arguments(ARG "XVFB" "" "SOURCES;LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "XVFB" "COST" "SOURCES;LIBS;ENV" ${ARGN})
   set(target tst_${lib}_${unit})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE Qt6::Test ${ARG_LIBS})
@@ -41,6 +43,9 @@ function(inkrig_add_test lib unit)
   endif()
   set_tests_properties(${lib}::${unit} PROPERTIES LABELS ${lib}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${ARG_ENV}")
+  if(ARG_COST)
+    set_tests_properties(${lib}::${unit} PROPERTIES COST ${ARG_COST})
+  endif()
 endfunction()
 
 # Every plugin is built into one folder, which the plugin registry searches in a build tree.

@@ -9,9 +9,9 @@ target_compile_definitions(tst_document_gltf_validator PRIVATE
   INKRIG_GLTF_VALIDATOR="${INKRIG_SOURCE_DIR}/tools/gltf-validator/validate.js")
 inkrig_add_test(document commands SOURCES tst_document_commands.cpp
   LIBS inkrig::document inkrig::test_support)
-inkrig_add_test(document project_file SOURCES tst_project_file.cpp
+inkrig_add_test(document project_file COST 45 SOURCES tst_project_file.cpp
   LIBS inkrig::document inkrig::test_support)
-inkrig_add_test(document random_walk SOURCES tst_document_random_walk.cpp
+inkrig_add_test(document random_walk COST 100 SOURCES tst_document_random_walk.cpp
   LIBS inkrig::document inkrig::test_support)
 inkrig_add_test(document autosave SOURCES tst_autosave.cpp
   LIBS inkrig::document inkrig::test_support)

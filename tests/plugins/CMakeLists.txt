@@ -11,5 +11,5 @@ inkrig_add_test(plugins bundled_motions SOURCES tst_bundled_motions.cpp
 target_include_directories(tst_plugins_bundled_motions PRIVATE
   "${INKRIG_SOURCE_DIR}/tools/make-motions")
 # The real clips of ../shared/data/bvh retargeted onto the doll: the quality measures.
-inkrig_add_test(plugins retarget_corpus SOURCES tst_retarget_corpus.cpp
+inkrig_add_test(plugins retarget_corpus COST 220 SOURCES tst_retarget_corpus.cpp
   LIBS inkrig::bvh inkrig::anim inkrig::io inkrig::test_support)
