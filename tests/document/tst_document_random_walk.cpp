@@ -7,6 +7,7 @@
 #include "document_fingerprint.h"
 #include "figure_strokes.h"
 #include "inkrig/document/document.h"
+#include "test_scale.h"
 
 using namespace inkrig;
 using document::Document;
@@ -195,7 +196,9 @@ class DocumentRandomWalkTest : public QObject {
 
 private slots:
     void tenThousandStepsEqualAReplayOfTheSurvivingCommands() {
-        constexpr int kSteps = 10000;
+        // INKRIG_TEST_SCALE shortens the walk to its first steps: the sanitizer build
+        // (scripts/sanitize, scale 0.2) walks 2000, the whole walk taking it half an hour.
+        const int steps = test::scaledCount(10000, 500);
         Document doc;
         doc.undoStack().setUndoLimit(0);
         // Coarse sampling keeps the walk quick; it is the first command on the stack.
@@ -239,7 +242,7 @@ private slots:
 
         Walk walk(20261213);
         int pushes = 0, failures = 0, undos = 0, redos = 0;
-        for (int step = 0; step < kSteps; ++step) {
+        for (int step = 0; step < steps; ++step) {
             const int choice = walk.pick(0, 9);
             if (choice < 2) {
                 if (doc.undoStack().canUndo()) {
@@ -274,15 +277,17 @@ private slots:
             if (doc.undoStack().count() == doc.undoStack().index())
                 QCOMPARE(static_cast<int>(stack.size()), doc.undoStack().index());
         }
-        qInfo("%d edits (%d refused), %d undos, %d redos; %d steps survive", pushes, failures,
-              undos, redos, doc.undoStack().index());
-        QVERIFY(pushes > 3000 && undos > 1000 && redos > 300);
+        qInfo("%d steps: %d edits (%d refused), %d undos, %d redos; %d steps survive", steps,
+              pushes, failures, undos, redos, doc.undoStack().index());
+        QVERIFY(pushes > steps * 3 / 10 && undos > steps / 10 && redos > steps * 3 / 100);
 
-        // Replaying the surviving edits on a new document gives the same state, to the bit.
+        // Replaying the surviving edits on a new document gives the same state, to the bit. The
+        // steps above the stack's index were undone (a walk may end on undos): they do not survive.
+        QVERIFY(stack.size() >= size_t(doc.undoStack().index()));
         Document replay;
         std::map<int, document::DragId> replayDrags;
-        for (const auto& step : stack)
-            for (const Edit& edit : step) {
+        for (size_t step = 0; step < size_t(doc.undoStack().index()); ++step)
+            for (const Edit& edit : stack[step]) {
                 const auto result = edit(replay, replayDrags);
                 QVERIFY2(result, result ? "" : result.error().message.c_str());
             }
