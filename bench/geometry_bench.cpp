@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -33,8 +34,16 @@ int contourSamples(double spacing) {
     InflationParams params;
     params.spacing = spacing;
     auto set = buildContours(lobsterOutlines(), params);
-    if (!set)
+    // A spacing so fine that it is refused (more samples than a shape may have, or than a
+    // drawing) has too many samples.
+    if (!set && (set.error().code == ErrorCode::InvalidParameter ||
+                 set.error().code == ErrorCode::TooLarge))
+        return std::numeric_limits<int>::max();
+    if (!set) {
+        std::fprintf(stderr, "lobster contours at spacing %g: %s\n", spacing,
+                     set.error().message.c_str());
         std::abort();
+    }
     int total = 0;
     for (const auto& shape : set->shapes)
         for (const auto& loop : shape.loops)

@@ -327,7 +327,13 @@ Result<ContourSet> buildContours(std::span<const Outline> outlines, const Inflat
             {WarningCode::DuplicatePoints,
              "removed " + std::to_string(removedPoints) + " repeated points"});
 
-    if (const double work = scanlineWork(cleaned); work > kMaxUnionWork) {
+    // The work is at most the points times the edges: below the bound, nothing to count.
+    size_t edges = 0;
+    for (const auto& polygon : cleaned)
+        edges += polygon.size();
+    if (const double work = double(edges) * double(edges) > kMaxUnionWork ? scanlineWork(cleaned)
+                                                                             : 0.0;
+        work > kMaxUnionWork) {
         char depth[32];
         std::snprintf(depth, sizeof depth, "%.0f", work / double(std::max<long long>(points, 1)));
         return fail(ErrorCode::TooLarge,
