@@ -89,20 +89,26 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
     // onto its back), where a uniform grid scans ring after ring of empty cells.
     const geometry::NearestSampleTree tree(outline);
     const double width = high - low;
-    double bestMean = 1e300;
-    for (int step = -10; step <= 10; ++step) {
+    // The candidates from the centroid outwards, so that the best is found early and the others
+    // stop as soon as their sum passes it; ties go to the lower step, as in a scan from −10.
+    double bestSum = 1e300;
+    int bestStep = 0;
+    for (int k = 0; k <= 20; ++k) {
+        const int step = k % 2 == 0 ? k / 2 : -(k + 1) / 2;  // 0, −1, 1, −2, 2, …
         const double x = cx + 0.005 * width * step;
         double sum = 0.0, worst = 0.0;
         for (const Vec2& p : outline) {
             const double d = tree.distance(mirrored(p, x));
             sum += d;
             worst = std::max(worst, d);
+            if (sum > bestSum)
+                break;
         }
-        const double mean = sum / double(outline.size());
-        if (mean < bestMean) {
-            bestMean = mean;
+        if (sum < bestSum || (sum == bestSum && step < bestStep)) {
+            bestSum = sum;
+            bestStep = step;
             axis.x = x;
-            axis.meanError = mean / size;
+            axis.meanError = sum / double(outline.size()) / size;
             axis.maxError = worst / size;
         }
     }
