@@ -13,7 +13,7 @@ add_library(inkrig_plugins STATIC
 add_library(inkrig::plugins ALIAS inkrig_plugins)
 target_link_libraries(inkrig_plugins PUBLIC inkrig::plugin_interface Qt6::Core)
 target_compile_definitions(inkrig_plugins PRIVATE
-  INKRIG_BUILD_PLUGIN_DIR="${INKRIG_PLUGIN_OUTPUT_DIR}")
+  INKRIG_BUILD_PLUGIN_DIR="${INKRIG_PLUGIN_OUTPUT_DIR}" INKRIG_BUILD_DIR="${CMAKE_BINARY_DIR}")
 inkrig_set_warnings(inkrig_plugins)
 
 add_subdirectory(bvh)

@@ -21,17 +21,30 @@ QByteArray readHead(QFile& file) {
 
 }  // namespace
 
+bool PluginRegistry::runsFromBuildTree() {
+#ifdef INKRIG_BUILD_DIR
+    if (!QCoreApplication::instance())
+        return true;
+    const QString build = QFileInfo(QStringLiteral(INKRIG_BUILD_DIR)).canonicalFilePath();
+    const QString app = QFileInfo(QCoreApplication::applicationDirPath()).canonicalFilePath();
+    return !build.isEmpty() && (app == build || app.startsWith(build + '/'));
+#else
+    return false;
+#endif
+}
+
 QStringList PluginRegistry::defaultSearchPaths() {
-    const QString fromEnvironment = qEnvironmentVariable("INKRIG_PLUGIN_PATH");
-    if (!fromEnvironment.isEmpty())
-        return fromEnvironment.split(QLatin1Char(':'), Qt::SkipEmptyParts);
-    QStringList paths;
+    QStringList paths =
+        qEnvironmentVariable("INKRIG_PLUGIN_PATH").split(QLatin1Char(':'), Qt::SkipEmptyParts);
     if (QCoreApplication::instance()) {
         const QString appDir = QCoreApplication::applicationDirPath();
         paths << appDir + "/plugins" << appDir + "/../plugins" << appDir + "/../lib/inkrig/plugins";
     }
+    // Only a program of this build tree looks into it: an installed copy, or one moved
+    // elsewhere, finds the plugins installed beside it and never those of a build.
 #ifdef INKRIG_BUILD_PLUGIN_DIR
-    paths << QStringLiteral(INKRIG_BUILD_PLUGIN_DIR);
+    if (runsFromBuildTree())
+        paths << QStringLiteral(INKRIG_BUILD_PLUGIN_DIR);
 #endif
     return paths;
 }

@@ -113,7 +113,7 @@ void PluginRegistryTest::brokenPluginIsReported() {
     QVERIFY(writeFile(dir.filePath("readme.txt"), "not a library name: ignored\n"));
     qputenv("INKRIG_PLUGIN_PATH", (dir.path() + ":" + INKRIG_PLUGIN_OUTPUT_DIR).toUtf8());
     const PluginRegistry registry;
-    QCOMPARE(registry.searchPaths(), (QStringList{dir.path(), INKRIG_PLUGIN_OUTPUT_DIR}));
+    QCOMPARE(registry.searchPaths().mid(0, 2), (QStringList{dir.path(), INKRIG_PLUGIN_OUTPUT_DIR}));
     QCOMPARE(registry.failures().size(), size_t(1));
     const PluginFailure& failure = registry.failures()[0];
     QCOMPARE(failure.filePath, dir.filePath("libbroken.so"));
@@ -131,8 +131,11 @@ void PluginRegistryTest::defaultSearchPaths() {
     const QString appDir = QCoreApplication::applicationDirPath();
     QCOMPARE(paths, (QStringList{appDir + "/plugins", appDir + "/../plugins",
                                  appDir + "/../lib/inkrig/plugins", INKRIG_PLUGIN_OUTPUT_DIR}));
+    // The test runs from the build tree, so the build's plugin folder is searched.
+    QVERIFY(PluginRegistry::runsFromBuildTree());
+    // $INKRIG_PLUGIN_PATH adds folders in front of the others.
     qputenv("INKRIG_PLUGIN_PATH", "/a/b::/c");
-    QCOMPARE(PluginRegistry::defaultSearchPaths(), (QStringList{"/a/b", "/c"}));
+    QCOMPARE(PluginRegistry::defaultSearchPaths(), (QStringList{"/a/b", "/c"} + paths));
     // The default registry finds the built plugin from the build tree.
     qunsetenv("INKRIG_PLUGIN_PATH");
     const PluginRegistry registry;

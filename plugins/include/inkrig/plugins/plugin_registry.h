@@ -31,11 +31,16 @@ struct MotionFormat {
 /// while any loader refers to it).
 class PluginRegistry {
 public:
-    /// The folders searched by default, in order: the colon-separated $INKRIG_PLUGIN_PATH if it
-    /// is set and not empty; otherwise <application dir>/plugins, <application dir>/../plugins,
-    /// <application dir>/../lib/inkrig/plugins (only when a QCoreApplication exists) and the
-    /// build tree's plugin folder, so programs run from a build tree find the built plugins.
+    /// The folders searched by default, in order: the colon-separated $INKRIG_PLUGIN_PATH (if
+    /// set); <application dir>/plugins, <application dir>/../plugins and
+    /// <application dir>/../lib/inkrig/plugins (the installed folder; only when a
+    /// QCoreApplication exists); and the build tree's plugin folder when the program runs from
+    /// the build tree (runsFromBuildTree()), so programs there find the built plugins without
+    /// installing, and an installed or moved copy never looks into a build.
     static QStringList defaultSearchPaths();
+    /// Whether the running program lies inside the build tree it was built in (true without a
+    /// QCoreApplication, where the program's folder is unknown).
+    static bool runsFromBuildTree();
 
     /// Loads every plugin in `searchPaths` (folders that do not exist are skipped; a file found
     /// twice, e.g. through a symlinked folder, is loaded once).
