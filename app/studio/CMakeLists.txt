@@ -1,6 +1,7 @@
 # The studio's windows and widgets, as a library that the UI tests link too.
 add_library(inkrig_studio STATIC
   command_runner.h
+  example_files.cpp example_files.h
   filmstrip.cpp filmstrip.h
   main_window.cpp main_window.h
   message_log.cpp message_log.h
@@ -11,14 +12,18 @@ add_library(inkrig_studio STATIC
   viewport_widget.cpp viewport_widget.h)
 target_include_directories(inkrig_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(inkrig_studio PUBLIC inkrig::document inkrig::viewport inkrig::io
-  inkrig::plugins Qt6::Widgets PRIVATE Qt6::Concurrent)
+  inkrig::plugins inkrig::version Qt6::Widgets PRIVATE Qt6::Concurrent)
 # Motion files are read by plugins: the studio builds the bundled ones.
 add_dependencies(inkrig_studio inkrig_bvh_plugin)
 target_compile_definitions(inkrig_studio PRIVATE INKRIG_RESOURCES_DIR="${INKRIG_RESOURCES_DIR}")
+target_include_directories(inkrig_studio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 set_target_properties(inkrig_studio PROPERTIES AUTOMOC ON)
 inkrig_set_warnings(inkrig_studio)
 
 add_executable(inkrig-studio main.cpp)
+# The window icon (the desktop's comes from the installed icon theme).
+qt_add_resources(inkrig-studio studio_icon PREFIX "/icons" BASE "${INKRIG_RESOURCES_DIR}/icons"
+  FILES "${INKRIG_RESOURCES_DIR}/icons/inkrig.svg")
 target_link_libraries(inkrig-studio PRIVATE inkrig_studio)
 inkrig_set_warnings(inkrig-studio)
 target_include_directories(inkrig-studio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -4,14 +4,16 @@
 #include <new>
 
 #include <QApplication>
-#include <QEventLoop>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QIcon>
 #include <QMessageBox>
 #include <QTimer>
 
 #include "filmstrip.h"
 #include "inkrig/base/tune_allocator.h"
+#include "inkrig/base/version.h"
 #include "main_window.h"
 #include "qt_environment.h"
 #include "studio_benchmark.h"
@@ -81,10 +83,14 @@ int main(int argc, char** argv) {
     StudioApplication app(argc, argv);
     QApplication::setOrganizationName("Inkrig");
     QApplication::setApplicationName("Inkrig Studio");
+    QApplication::setApplicationVersion(QString::fromLatin1(inkrig::kVersion));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/inkrig.svg")));
+    QGuiApplication::setDesktopFileName(QStringLiteral("inkrig-studio"));
 
     QCommandLineParser parser;
     parser.setApplicationDescription("Inkrig Studio: sketch a character, rig it, pose it.");
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addPositionalArgument("file", "A project (.inkrig) or an outline file, SVG or image.");
     const QCommandLineOption screenshot(
         "screenshot", "Open <file>, write a picture of the view to <png> and exit.", "png");
@@ -103,11 +109,12 @@ int main(int argc, char** argv) {
         "png");
     const QCommandLineOption frames("frames", "With --filmstrip: how many pictures (default 8).",
                                     "N", "8");
-    const QCommandLineOption tile("tile", "With --filmstrip: each picture's size (default 360x480).",
-                                  "WxH", "360x480");
+    const QCommandLineOption tile(
+        "tile", "With --filmstrip: each picture's size (default 360x480).", "WxH", "360x480");
     const QCommandLineOption turn(
-        "turn", "With --screenshot or --filmstrip: look from this yaw and pitch, degrees "
-                "(default 0,0: the drawing from the front).",
+        "turn",
+        "With --screenshot or --filmstrip: look from this yaw and pitch, degrees "
+        "(default 0,0: the drawing from the front).",
         "yaw,pitch", "0,0");
     const QCommandLineOption benchmark("benchmark",
                                        "Measure start-up, stroke-to-view and posing speed, "

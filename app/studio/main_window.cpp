@@ -27,15 +27,18 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "example_files.h"
 #include "inkrig/document/document_files.h"
 #include "inkrig/document/project_file.h"
 #include "inkrig/document/write_mesh_file.h"
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/io/read_outlines.h"
+#include "inkrig/viewport/scene_renderer.h"
 #include "message_log.h"
 #include "motion_panel.h"
 #include "properties_panel.h"
 #include "timeline_widget.h"
+#include "version_text.h"
 
 namespace inkrig::studio {
 namespace {
@@ -150,6 +153,9 @@ void MainWindow::createActions() {
     file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDocument);
     file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
     m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_examplesMenu = file->addMenu(tr("Open E&xample"));
+    m_examplesMenu->setObjectName("examplesMenu");
+    rebuildExamplesMenu();
     file->addAction(tr("&Import Outline…"), QKeySequence(tr("Ctrl+I")), this,
                     &MainWindow::importDialog);
     file->addAction(tr("Import &Motion…"), QKeySequence(tr("Ctrl+M")), this,
@@ -268,6 +274,12 @@ void MainWindow::createDocks() {
     // Keying and playing work wherever the focus is in the window (pose in the view, press I,
     // as in Blender); a text field that is being typed in keeps its letters.
     QMenu* animation = menuBar()->addMenu(tr("&Animation"));
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Inkrig Studio"), this, [this] {
+        const std::unique_ptr<QMessageBox> box(createAboutBox());
+        box->exec();
+    });
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
     QAction* insertKey = animation->addAction(tr("&Insert Key"), QKeySequence(tr("I")), this,
                                               [this] { m_timeline->keys().insertKeys(); });
     insertKey->setObjectName("insertKey");
@@ -476,6 +488,81 @@ void MainWindow::newDocument() {
     m_document.resetToState(document::DocumentState::empty());
     m_document.setFilePath(QString());
     m_viewport->frameAll();
+}
+
+namespace {
+
+// "sea_star" → "Sea Star".
+QString exampleTitle(const QString& path) {
+    QStringList words = QFileInfo(path).completeBaseName().split('_', Qt::SkipEmptyParts);
+    for (QString& word : words)
+        word[0] = word[0].toUpper();
+    return words.join(' ');
+}
+
+}  // namespace
+
+void MainWindow::rebuildExamplesMenu() {
+    m_examplesMenu->clear();
+    const QStringList sketches = exampleSketches(), motions = exampleMotions();
+    if (!sketches.isEmpty())
+        m_examplesMenu->addSection(tr("Sketches"));
+    for (const QString& path : sketches)
+        m_examplesMenu->addAction(exampleTitle(path), this, [this, path] { openExample(path); })
+            ->setStatusTip(path);
+    if (!motions.isEmpty())
+        m_examplesMenu->addSection(tr("Motion Clips"));
+    for (const QString& path : motions)
+        m_examplesMenu
+            ->addAction(tr("%1 (motion clip)").arg(exampleTitle(path)), this,
+                        [this, path] { openExample(path); })
+            ->setStatusTip(path);
+    m_examplesMenu->setEnabled(!sketches.isEmpty() || !motions.isEmpty());
+    if (!m_examplesMenu->isEnabled())
+        m_examplesMenu->setToolTip(tr("No examples are installed (share/inkrig)"));
+}
+
+// A sketch opens as a new, unsaved project (the installed file is never written); a clip goes
+// to the Motion panel, ready to retarget onto the drawing.
+void MainWindow::openExample(const QString& path) {
+    const bool motion = QFileInfo(path).suffix().toLower() == "bvh";
+    if (motion) {
+        if (auto imported = importMotion(path); !imported)
+            QMessageBox::warning(this, tr("Open Example"), errorText(imported.error()));
+        return;
+    }
+    if (!maybeSave())
+        return;
+    if (auto opened = openFile(path); !opened)
+        QMessageBox::warning(this, tr("Open Example"), errorText(opened.error()));
+}
+
+QString MainWindow::aboutText() const {
+    QStringList plugins;
+    for (const QString& file : m_plugins->loadedFiles())
+        plugins << file.toHtmlEscaped();
+    const QString examples = findResourceDirectory();
+    return tr("<h3>Inkrig Studio %1</h3>"
+              "<p>Sketch an outline; get a rigged, animated 3D character.</p>"
+              "<p><b>Libraries:</b> %2, VTK %3.</p>"
+              "<p><b>Motion plugins:</b> %4</p>"
+              "<p><b>Examples:</b> %5</p>")
+        .arg(QString::fromLatin1(kVersion), coreLibraryVersions().toHtmlEscaped(),
+             QString::fromStdString(viewport::SceneRenderer::vtkLibraryVersion()),
+             plugins.isEmpty() ? tr("none found") : plugins.join("<br>"),
+             examples.isEmpty() ? tr("none installed") : examples.toHtmlEscaped());
+}
+
+QMessageBox* MainWindow::createAboutBox() {
+    auto* box = new QMessageBox(this);
+    box->setWindowTitle(tr("About Inkrig Studio"));
+    box->setTextFormat(Qt::RichText);
+    box->setText(aboutText());
+    const QIcon icon = QApplication::windowIcon();
+    if (!icon.isNull())
+        box->setIconPixmap(icon.pixmap(96, 96));
+    box->setStandardButtons(QMessageBox::Ok);
+    return box;
 }
 
 void MainWindow::openDialog() {

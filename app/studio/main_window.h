@@ -15,6 +15,7 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
+class QMessageBox;
 
 namespace inkrig::studio {
 
@@ -67,6 +68,13 @@ public:
     /// The folder recovery files go to: $INKRIG_RECOVERY_DIR, or the per-user data folder.
     static QString recoveryDirectory();
     QStringList recentFiles() const;
+    /// The About box's text (rich text): the version, the libraries' versions, the motion
+    /// plugins loaded and where the examples are.
+    QString aboutText() const;
+    /// The About box (Help ▸ About Inkrig Studio), not yet shown; the caller owns it.
+    QMessageBox* createAboutBox();
+    /// File ▸ Open Example: the installed sample sketches, then the motion clips.
+    QMenu& examplesMenu() { return *m_examplesMenu; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -80,6 +88,8 @@ private:
     void updateActions();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
+    void rebuildExamplesMenu();
+    void openExample(const QString& path);
     bool maybeSave();
     void newDocument();
     void openDialog();
@@ -106,6 +116,7 @@ private:
     std::unique_ptr<QLockFile> m_recoveryLock;
     QLabel* m_rebuildLabel = nullptr;
     QMenu* m_recentMenu = nullptr;
+    QMenu* m_examplesMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QActionGroup* m_tools = nullptr;
     QAction* m_undo = nullptr;

@@ -9,6 +9,7 @@
 #include <QMouseEvent>
 #include <QThread>
 
+#include "example_files.h"
 #include "main_window.h"
 #include "timeline_widget.h"
 
@@ -29,7 +30,7 @@ double millisecondsSinceProcessStart() {
 }
 
 QString sample(const char* name) {
-    return QStringLiteral(INKRIG_RESOURCES_DIR "/sketches/") + name + ".json";
+    return findResourceDirectory() + "/sketches/" + name + ".json";
 }
 
 double median(std::vector<double> values) {

@@ -7,14 +7,13 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QUrl>
-#include <QFileInfo>
 #include <QMouseEvent>
-#include <QWheelEvent>
 #include <QPointingDevice>
 #include <QPushButton>
 #include <QStatusBar>
@@ -23,9 +22,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QUrl>
+#include <QWheelEvent>
 
 #include "document_fingerprint.h"
 #include "figure_strokes.h"
+#include "inkrig/base/version.h"
 #include "inkrig/document/project_file.h"
 #include "main_window.h"
 #include "message_log.h"
@@ -236,8 +238,9 @@ private slots:
         {
             QFile file(overlapping);
             QVERIFY(file.open(QIODevice::WriteOnly));
-            file.write("{\"outlines\": [[[0,0],[100,0],[100,100],[0,100]],"
-                       "[[50,50],[150,50],[150,150],[50,150]]]}");
+            file.write(
+                "{\"outlines\": [[[0,0],[100,0],[100,100],[0,100]],"
+                "[[50,50],[150,50],[150,150],[50,150]]]}");
         }
         MainWindow other;
         QVERIFY(other.openFile(overlapping));
@@ -293,11 +296,11 @@ private slots:
         QVERIFY(window().openFile(sample("doll")));
         const QByteArray before = test::fingerprint(doc().state());
         QStringList refusals;
-        const auto connection = connect(&window().runner(), &studio::CommandRunner::failed, this,
-                                        [&](const QString&, const QString& why) { refusals << why; });
-        const bool ran = window().runner().run("Huge import", []() -> Result<void> {
-            throw std::bad_alloc();
-        });
+        const auto connection =
+            connect(&window().runner(), &studio::CommandRunner::failed, this,
+                    [&](const QString&, const QString& why) { refusals << why; });
+        const bool ran =
+            window().runner().run("Huge import", []() -> Result<void> { throw std::bad_alloc(); });
         QVERIFY(!ran);
         QVERIFY(!window().runner().run("Broken call", []() -> Result<void> {
             throw std::logic_error("a precondition failed");
@@ -584,7 +587,8 @@ private slots:
         QCOMPARE(doc().undoStack().count(), steps + 1);
         QVERIFY(std::abs(doc().animation().rotations[joint].keys()[1].time - 1.5) < 0.05);
         // A box from empty space takes both keys.
-        const QPointF a = keys.keyPosition({joint, 0}) + QPointF(-7, -8);  // the names end 8 px left
+        const QPointF a =
+            keys.keyPosition({joint, 0}) + QPointF(-7, -8);  // the names end 8 px left
         const QPointF b = keys.keyPosition({joint, 1}) + QPointF(10, 8);
         tablet(&keys, &pen, QEvent::TabletPress, a, 0.5);
         tablet(&keys, &pen, QEvent::TabletMove, b, 0.5);
@@ -821,6 +825,61 @@ private slots:
         QCOMPARE(doc().undoStack().undoText(), QString("Change Inflation"));
         doc().undoStack().undo();
         QCOMPARE(amount->value(), 1.0);  // the field follows the document
+    }
+
+    // Help > About: the version, every library's version, the plugins and the examples.
+    // $INKRIG_UI_PICTURES names a folder to keep pictures of the box and the menu in.
+    void aboutBoxStatesTheVersions() {
+        const std::unique_ptr<QMessageBox> box(window().createAboutBox());
+        const QString text = box->text();
+        for (const QString& expected :
+             {QString("Inkrig Studio ") + inkrig::kVersion, QString("Qt 6."), QString("VTK 9."),
+              QString("CGAL 5."), QString("Eigen 3."), QString("Clipper 6."),
+              QString("libinkrig_bvh_plugin.so"), QString(INKRIG_RESOURCES_DIR)})
+            QVERIFY2(text.contains(expected), qPrintable(expected + " not in " + text));
+        bool found = false;
+        for (QAction* menu : window().menuBar()->actions())
+            if (menu->text() == "&Help")
+                for (QAction* action : menu->menu()->actions())
+                    found |= action->text() == "&About Inkrig Studio";
+        QVERIFY(found);
+        box->show();
+        QVERIFY(QTest::qWaitForWindowExposed(box.get()));
+        if (const QString folder = qEnvironmentVariable("INKRIG_UI_PICTURES"); !folder.isEmpty())
+            QVERIFY(box->grab().save(folder + "/about.png"));
+    }
+
+    // File > Open Example: the bundled sketches open as new, unsaved projects and the clips go
+    // to the Motion panel.
+    void openExampleListsTheSketchesAndClips() {
+        QMenu& examples = window().examplesMenu();
+        QVERIFY(examples.isEnabled());
+        QStringList titles;
+        QAction* doll = nullptr;
+        QAction* walk = nullptr;
+        for (QAction* action : examples.actions()) {
+            titles << action->text();
+            if (action->text() == "Doll")
+                doll = action;
+            if (action->text() == "Walk (motion clip)")
+                walk = action;
+        }
+        for (const QString& title :
+             {"Sketches", "Sea Star", "Desk Lamp", "Motion Clips", "Jump (motion clip)"})
+            QVERIFY2(titles.contains(title), qPrintable(titles.join(", ")));
+        QVERIFY(doll && walk);
+        if (const QString folder = qEnvironmentVariable("INKRIG_UI_PICTURES"); !folder.isEmpty()) {
+            examples.popup(window().mapToGlobal(QPoint(40, 40)));
+            QVERIFY(QTest::qWaitForWindowExposed(&examples));
+            QVERIFY(examples.grab().save(folder + "/open-example.png"));
+            examples.hide();
+        }
+        doll->trigger();
+        QCOMPARE(doc().strokes().size(), size_t(1));
+        QVERIFY(!doc().rigs().empty());
+        QVERIFY(doc().filePath().isEmpty());  // the installed file is never saved over
+        walk->trigger();
+        QVERIFY(window().motionPanel().hasMotion());
     }
 };
 

@@ -29,6 +29,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVersion.h>
 
 // Last: Xlib defines macros (None, Status, Success, …) that other headers use as names.
 #include <X11/Xlib.h>
@@ -366,6 +367,10 @@ SceneRenderer::SceneRenderer() : m_impl(std::make_unique<Impl>()) {
 }
 
 SceneRenderer::~SceneRenderer() = default;
+
+std::string SceneRenderer::vtkLibraryVersion() {
+    return ::vtkVersion::GetVTKVersion();
+}
 
 bool SceneRenderer::displayAvailable() {
     Display* display = openDisplay();

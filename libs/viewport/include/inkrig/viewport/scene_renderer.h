@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <QImage>
@@ -45,6 +46,8 @@ public:
     /// Checked before any VTK render window is created (creating one without a display aborts
     /// the process).
     static bool displayAvailable();
+    /// The version of the VTK library the program runs with ("9.1.0"), for About boxes.
+    static std::string vtkLibraryVersion();
     /// Whether this renderer has a render window; false when there was no display at
     /// construction. Then render() returns a null image and nothing else fails.
     bool available() const;
