@@ -103,9 +103,9 @@ std::optional<int> parseCommandLine(QCommandLineParser& parser, const QString& c
     if (!parser.parse(QStringList{"inkrig " + command} + arguments))
         return usageError(command, parser.errorText());
     if (parser.isSet("help")) {
+        // Qt's first line names the program's path and the positional arguments alone.
         QString help = parser.helpText();
-        help.replace("inkrig " + command + " [options]",
-                     "inkrig " + command + " [options] " + synopsis);
+        help = "Usage: inkrig " + command + " [options] " + synopsis + help.mid(help.indexOf('\n'));
         std::fputs(qPrintable(help), stdout);
         return kExitOk;
     }

@@ -54,6 +54,86 @@ void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skele
 
 }  // namespace
 
+RetargetOptions::RetargetOptions(QCommandLineParser& parser)
+    : m_plane("plane",
+              "sketch (default): the motion stays in the drawing's plane; 3d: it keeps depth.",
+              "sketch|3d", "sketch"),
+      m_view("view",
+             "Sketch plane: auto (default: the view in which the limbs move most), front (the "
+             "performer faces the viewer) or side (faces right: a walk crosses the drawing).",
+             "auto|front|side", "auto"),
+      m_keepRoot("keep-root", "Keep the root where it is drawn (no root motion)."),
+      m_respectLimits(
+          "respect-limits",
+          "Hold the joint limits guessed from the drawing too (by default retargeting follows "
+          "the performer's range; limits set by hand always hold)."),
+      m_noLayering(
+          "no-layering",
+          "Sketch plane: leave every limb in the plane, even where it crosses the body (by "
+          "default it passes in front of or behind it)."),
+      m_slideFeet("slide-feet",
+                  "Let feet slide as the transferred angles put them (by default a foot that is "
+                  "down in the clip stays where it was put down).") {
+    parser.addOptions({m_plane, m_view, m_keepRoot, m_respectLimits, m_noLayering, m_slideFeet});
+}
+
+std::expected<anim::RetargetParams, QString> RetargetOptions::read(
+    const QCommandLineParser& parser) const {
+    anim::RetargetParams params;
+    if (parser.value(m_plane) == "3d")
+        params.plane = anim::RetargetPlane::Full3D;
+    else if (parser.value(m_plane) != "sketch")
+        return std::unexpected("--plane is sketch or 3d, not '" + parser.value(m_plane) + "'");
+    params.moveRoot = !parser.isSet(m_keepRoot);
+    params.respectGuessedLimits = parser.isSet(m_respectLimits);
+    params.layerLimbs = !parser.isSet(m_noLayering);
+    params.plantFeet = !parser.isSet(m_slideFeet);
+    if (parser.value(m_view) == "front")
+        params.view = anim::SketchView::Front;
+    else if (parser.value(m_view) == "side")
+        params.view = anim::SketchView::Side;
+    else if (parser.value(m_view) != "auto")
+        return std::unexpected("--view is auto, front or side, not '" + parser.value(m_view) + "'");
+    return params;
+}
+
+Result<plugins::MotionImport> importMotionClip(const plugins::PluginRegistry& registry,
+                                               const QString& clipPath) {
+    auto imported = registry.importMotion(clipPath);
+    if (!imported && imported.error().code == ErrorCode::UnsupportedFormat &&
+        registry.motionImporters().empty())
+        return fail(ErrorCode::UnsupportedFormat,
+                    imported.error().message + " (no motion plugin was found in " +
+                        registry.searchPaths().join(", ").toStdString() + ")");
+    return imported;
+}
+
+Result<Retargeted> retargetOnto(document::Document& doc, const QString& input,
+                                const anim::MotionClip& clip, const QString& clipPath,
+                                const anim::RetargetParams& params,
+                                std::optional<anim::MotionMapping> mapping) {
+    if (doc.rigs().empty())
+        return fail(ErrorCode::EmptyInput, input.toStdString() + " has no drawing to animate");
+    document::MotionSource source;
+    source.clipPath = QFileInfo(clipPath).absoluteFilePath().toStdString();
+    source.params = params;
+    if (mapping) {
+        source.mapping = std::move(*mapping);
+    } else {
+        auto automatic = anim::mapMotionToSkeleton(clip, doc.rigs().front().skeleton);
+        if (!automatic)
+            return std::unexpected(automatic.error());
+        source.mapping = std::move(*automatic);
+    }
+    Retargeted retargeted;
+    retargeted.mapping = source.mapping;
+    auto tally = doc.retargetMotion(clip, std::move(source));
+    if (!tally)
+        return std::unexpected(tally.error());
+    retargeted.tally = std::move(*tally);
+    return retargeted;
+}
+
 int runRetargetCommand(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -65,35 +145,13 @@ int runRetargetCommand(const QStringList& arguments) {
     parser.addPositionalArgument("input", "Outline file, SVG, image or .inkrig project.");
     parser.addPositionalArgument("clip", "Motion file (BVH, or a format a plugin adds).");
     const QCommandLineOption output({"o", "output"}, "The .glb or .inkrig to write.", "file");
-    const QCommandLineOption plane(
-        "plane", "sketch (default): the motion stays in the drawing's plane; 3d: it keeps depth.",
-        "sketch|3d", "sketch");
-    const QCommandLineOption view(
-        "view",
-        "Sketch plane: auto (default: the view in which the limbs move most), front (the "
-        "performer faces the viewer) or side (faces right: a walk crosses the drawing).",
-        "auto|front|side", "auto");
     const QCommandLineOption mapping("mapping", "Take the mapping from this file (see README).",
                                      "map.json");
     const QCommandLineOption writeMapping(
         "write-mapping", "Also write the mapping used, to edit and pass back with --mapping.",
         "map.json");
-    const QCommandLineOption keepRoot("keep-root",
-                                      "Keep the root where it is drawn (no root motion).");
-    const QCommandLineOption respectLimits(
-        "respect-limits",
-        "Hold the joint limits guessed from the drawing too (by default retargeting follows the "
-        "performer's range; limits set by hand always hold).");
-    const QCommandLineOption noLayering(
-        "no-layering",
-        "Sketch plane: leave every limb in the plane, even where it crosses the body (by default "
-        "it passes in front of or behind it).");
-    const QCommandLineOption slideFeet(
-        "slide-feet",
-        "Let feet slide as the transferred angles put them (by default a foot that is down in "
-        "the clip stays where it was put down).");
-    parser.addOptions({output, plane, view, mapping, writeMapping, keepRoot, respectLimits,
-                       noLayering, slideFeet});
+    parser.addOptions({output, mapping, writeMapping});
+    const RetargetOptions retargetOptions(parser);
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
     if (auto done =
@@ -109,22 +167,10 @@ int runRetargetCommand(const QStringList& arguments) {
     const QString outputSuffix = QFileInfo(outputPath).suffix().toLower();
     if (outputSuffix != "glb" && outputSuffix != "inkrig")
         return usageError(kCommand, "cannot write '" + outputPath + "': use .glb or .inkrig");
-    anim::RetargetParams params;
-    if (parser.value(plane) == "3d")
-        params.plane = anim::RetargetPlane::Full3D;
-    else if (parser.value(plane) != "sketch")
-        return usageError(kCommand, "--plane is sketch or 3d, not '" + parser.value(plane) + "'");
-    params.moveRoot = !parser.isSet(keepRoot);
-    params.respectGuessedLimits = parser.isSet(respectLimits);
-    params.layerLimbs = !parser.isSet(noLayering);
-    params.plantFeet = !parser.isSet(slideFeet);
-    if (parser.value(view) == "front")
-        params.view = anim::SketchView::Front;
-    else if (parser.value(view) == "side")
-        params.view = anim::SketchView::Side;
-    else if (parser.value(view) != "auto")
-        return usageError(kCommand,
-                          "--view is auto, front or side, not '" + parser.value(view) + "'");
+    const auto retargetParams = retargetOptions.read(parser);
+    if (!retargetParams)
+        return usageError(kCommand, retargetParams.error());
+    const anim::RetargetParams& params = *retargetParams;
 
     // The character.
     const auto start = std::chrono::steady_clock::now();
@@ -143,11 +189,6 @@ int runRetargetCommand(const QStringList& arguments) {
         if (auto opened = openOutlines(doc, input, *inflationParams, *rigParams); !opened)
             return opened.error();
     }
-    if (doc.rigs().empty()) {
-        printError({ErrorCode::EmptyInput, input.toStdString() + " has no drawing to animate"});
-        return kExitBadInput;
-    }
-    const rig::Skeleton& skeleton = doc.rigs().front().skeleton;
 
     // The motion, through the plugins.
     const plugins::PluginRegistry registry;
@@ -155,13 +196,9 @@ int runRetargetCommand(const QStringList& arguments) {
         std::fprintf(stderr, "inkrig: warning: plugin not loaded: %s\n",
                      qPrintable(failure.message));
     const QString clipPath = positional[1];
-    auto imported = registry.importMotion(clipPath);
+    auto imported = importMotionClip(registry, clipPath);
     if (!imported) {
-        Error error = imported.error();
-        if (error.code == ErrorCode::UnsupportedFormat && registry.motionImporters().empty())
-            error.message += " (no motion plugin was found in " +
-                             registry.searchPaths().join(", ").toStdString() + ")";
-        printError(error);
+        printError(imported.error());
         return kExitBadInput;
     }
     for (const std::string& warning : imported->warnings)
@@ -169,30 +206,23 @@ int runRetargetCommand(const QStringList& arguments) {
                      qPrintable(QFileInfo(clipPath).fileName()), warning.c_str());
     const anim::MotionClip& clip = imported->clip;
 
-    document::MotionSource source;
-    source.clipPath = QFileInfo(clipPath).absoluteFilePath().toStdString();
-    source.params = params;
+    std::optional<anim::MotionMapping> givenMapping;
     if (parser.isSet(mapping)) {
         auto read = document::loadMotionMappingFile(parser.value(mapping));
         if (!read) {
             printError(read.error());
             return kExitBadInput;
         }
-        source.mapping = std::move(*read);
-    } else {
-        auto automatic = anim::mapMotionToSkeleton(clip, skeleton);
-        if (!automatic) {
-            printError(automatic.error());
-            return kExitBadInput;
-        }
-        source.mapping = std::move(*automatic);
+        givenMapping = std::move(*read);
     }
-    const anim::MotionMapping used = source.mapping;
-    auto tally = doc.retargetMotion(clip, std::move(source));
-    if (!tally) {
-        printError(tally.error());
+    auto retargeted = retargetOnto(doc, input, clip, clipPath, params, std::move(givenMapping));
+    if (!retargeted) {
+        printError(retargeted.error());
         return kExitBadInput;
     }
+    const anim::RetargetTally* tally = &retargeted->tally;
+    const anim::MotionMapping& used = retargeted->mapping;
+    const rig::Skeleton& skeleton = doc.rigs().front().skeleton;
     const double milliseconds = millisecondsSince(start);
     const auto quality =
         anim::measureRetargetQuality(clip, skeleton, used, doc.animation(), params);

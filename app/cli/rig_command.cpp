@@ -99,6 +99,12 @@ QByteArray rigReport(const std::vector<rig::ShapeRig>& rigs) {
 
 }  // namespace
 
+rig::SampledClip addDemoMotion(document::DocumentState& state) {
+    rig::SampledClip clip = rig::makeDemoMotion(state.rigs->front().skeleton);
+    state.animation = std::make_shared<const anim::Clip>(anim::keyEveryFrame(clip));
+    return clip;
+}
+
 int runRigCommand(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -142,10 +148,8 @@ int runRigCommand(const QStringList& arguments) {
     const std::vector<rig::ShapeRig>* rigs = state.rigs.get();
 
     rig::SampledClip clip;
-    if (parser.isSet(demoMotion)) {
-        clip = rig::makeDemoMotion(rigs->front().skeleton);
-        state.animation = std::make_shared<const anim::Clip>(anim::keyEveryFrame(clip));
-    }
+    if (parser.isSet(demoMotion))
+        clip = addDemoMotion(state);
     if (auto written = document::exportState(state, outputPath); !written) {
         printError(written.error());
         return kExitFailure;

@@ -1,5 +1,6 @@
 #include "terminal_progress.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <unistd.h>
@@ -24,8 +25,20 @@ void clearProgressLine() {
     g_lineShown = false;
 }
 
+bool progressLineWanted() {
+    return isatty(STDERR_FILENO);
+}
+
+void showProgressLine(std::string_view text) {
+    if (!progressLineWanted())
+        return;
+    std::fprintf(stderr, "\r\033[Kinkrig: %.*s", int(text.size()), text.data());
+    std::fflush(stderr);
+    g_lineShown = true;
+}
+
 TerminalProgress::TerminalProgress() {
-    if (isatty(STDERR_FILENO))
+    if (progressLineWanted())
         m_listener.emplace([this](std::string_view stage, std::size_t done, std::size_t total) {
             report(stage, done, total);
         });
@@ -43,12 +56,14 @@ void TerminalProgress::report(std::string_view stage, std::size_t done, std::siz
         return;
     m_lastShown = now;
     const double seconds = std::chrono::duration<double>(now - m_stageStart).count();
-    std::fprintf(stderr, "\r\033[Kinkrig: %.*s shape %zu of %zu, %.1f s", int(stage.size()),
-                 stage.data(), done + 1, total, seconds);
+    char line[160];
+    int length = std::snprintf(line, sizeof line, "%.*s shape %zu of %zu, %.1f s",
+                               int(std::min<size_t>(stage.size(), 40)), stage.data(), done + 1,
+                               total, seconds);
     if (done > 0)
-        std::fprintf(stderr, ", about %.0f s left", seconds / double(done) * double(total - done));
-    std::fflush(stderr);
-    g_lineShown = true;
+        std::snprintf(line + length, sizeof line - size_t(length), ", about %.0f s left",
+                      seconds / double(done) * double(total - done));
+    showProgressLine(line);
 }
 
 }  // namespace inkrig::cli

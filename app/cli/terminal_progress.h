@@ -27,4 +27,11 @@ private:
 /// Erases the progress line if one is shown, so that a message starts on a clean line.
 void clearProgressLine();
 
+/// Whether stderr is a terminal (progress lines are shown only there).
+bool progressLineWanted();
+
+/// Shows `text` as the progress line ("inkrig: " in front), replacing the one shown; nothing
+/// when stderr is not a terminal. Call from one thread only (the main thread).
+void showProgressLine(std::string_view text);
+
 }  // namespace inkrig::cli

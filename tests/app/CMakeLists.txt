@@ -1,3 +1,6 @@
 inkrig_add_test(app cli COST 150 SOURCES tst_cli.cpp LIBS Qt6::Gui)
 target_compile_definitions(tst_app_cli PRIVATE INKRIG_CLI_PATH="$<TARGET_FILE:inkrig>")
 add_dependencies(tst_app_cli inkrig)
+inkrig_add_test(app batch SOURCES tst_batch.cpp LIBS Qt6::Gui)
+target_compile_definitions(tst_app_batch PRIVATE INKRIG_CLI_PATH="$<TARGET_FILE:inkrig>")
+add_dependencies(tst_app_batch inkrig)
