@@ -54,6 +54,11 @@ if(INKRIG_BUILD_STUDIO)
   add_subdirectory(libs/viewport)
 endif()
 add_subdirectory(app)
+# What is installed and packaged is the studio and the tool together (cmake/InkrigInstall.cmake).
+if(INKRIG_BUILD_STUDIO)
+  add_subdirectory(tools/render-icon)
+  include(InkrigInstall)
+endif()
 
 if(INKRIG_BUILD_TESTS)
   enable_testing()

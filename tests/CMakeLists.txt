@@ -11,6 +11,8 @@ endif()
 add_subdirectory(app)
 if(INKRIG_BUILD_STUDIO)
   add_subdirectory(studio)
+  # The installed tree and the package hold the studio too.
+  add_subdirectory(install)
 endif()
 if(INKRIG_BUILD_INTEROP_TESTS)
   add_subdirectory(interop)
