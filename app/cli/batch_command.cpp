@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <set>
@@ -123,6 +124,9 @@ struct Shared {
     std::vector<size_t> done;  // indices of finished jobs, in finishing order
     size_t next = 0;           // the next job to start
     std::vector<bool> started;
+    // Set once a job's file is written, before its result is posted: when stopping at once,
+    // the table then counts a file that is on disk as written.
+    std::unique_ptr<std::atomic<bool>[]> written;
     std::atomic<bool> stopTaking{false};
     std::atomic<bool> stopNow{false};
     // Held shared while a file is written, exclusively by the main thread when it stops at
@@ -132,7 +136,8 @@ struct Shared {
 
 // One file: the same way in and out as `inkrig rig` and `inkrig retarget` (document_files.h,
 // retargetOnto()). Everything it touches is its own or read-only, so files run in parallel.
-JobResult rigOne(const Job& job, const Settings& settings, Shared& shared) {
+JobResult rigOne(const Job& job, const Settings& settings, Shared& shared,
+                 std::atomic<bool>& written) {
     const auto start = Clock::now();
     const bool project = QFileInfo(job.input).suffix().toLower() == "inkrig";
     auto opened = project ? document::loadProject(job.input)
@@ -165,8 +170,9 @@ JobResult rigOne(const Job& job, const Settings& settings, Shared& shared) {
             stopped.outcome = Outcome::Stopped;
             return stopped;
         }
-        if (auto written = document::exportState(state, job.output); !written)
-            return failed(Outcome::WriteFailed, written.error(), job.input);
+        if (auto exported = document::exportState(state, job.output); !exported)
+            return failed(Outcome::WriteFailed, exported.error(), job.input);
+        written = true;
     }
     result.outcome = Outcome::Written;
     result.shapes = state.model->shapes.size();
@@ -181,11 +187,12 @@ JobResult rigOne(const Job& job, const Settings& settings, Shared& shared) {
 }
 
 // rigOne() with no exception let out (a worker thread's exception would end the program).
-JobResult rigOneSafely(const Job& job, const Settings& settings, Shared& shared) {
+JobResult rigOneSafely(const Job& job, const Settings& settings, Shared& shared,
+                       std::atomic<bool>& written) {
     const auto start = Clock::now();
     JobResult result;
     try {
-        result = rigOne(job, settings, shared);
+        result = rigOne(job, settings, shared, written);
     } catch (const std::bad_alloc&) {
         result = failed(Outcome::BadInput,
                         {ErrorCode::TooLarge, "too large: it needs more memory than there is"},
@@ -211,7 +218,7 @@ void work(const std::vector<Job>& jobs, const Settings& settings, Shared& shared
             index = shared.next++;
             shared.started[index] = true;
         }
-        JobResult result = rigOneSafely(jobs[index], settings, shared);
+        JobResult result = rigOneSafely(jobs[index], settings, shared, shared.written[index]);
         const std::lock_guard lock(shared.mutex);
         results[index] = std::move(result);
         shared.done.push_back(index);
@@ -482,6 +489,7 @@ int runBatchCommand(const QStringList& arguments) {
     };
     Shared shared;
     shared.started.assign(jobs.size(), false);
+    shared.written = std::make_unique<std::atomic<bool>[]>(jobs.size());
     std::vector<JobResult> results(jobs.size());
     const InterruptHandler interrupts;
     std::vector<std::thread> workers;
@@ -519,10 +527,12 @@ int runBatchCommand(const QStringList& arguments) {
             shared.writing.lock();
             const std::lock_guard lock(shared.mutex);  // no worker posts a result meanwhile
             clearProgressLine();
-            std::fprintf(stderr, "inkrig batch: stopped\n");
+            std::fprintf(stderr,
+                         "inkrig batch: interrupted again: stopped at once (the files in "
+                         "progress are not written)\n");
             for (size_t i = 0; i < jobs.size(); ++i)
                 if (shared.started[i] && results[i].outcome == Outcome::NotStarted)
-                    results[i].outcome = Outcome::Stopped;
+                    results[i].outcome = shared.written[i] ? Outcome::Written : Outcome::Stopped;
             printSummary(jobs, results, skipped, secondsSinceStart(), threads);
             std::fflush(stdout);
             std::fflush(stderr);
