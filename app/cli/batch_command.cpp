@@ -440,22 +440,6 @@ int runBatchCommand(const QStringList& arguments) {
         return kExitBadInput;
     }
 
-    // The output folder, made and tried before any work.
-    const QString outFolder = parser.value(output);
-    if (!QDir().mkpath(outFolder) || !QFileInfo(outFolder).isDir()) {
-        std::fprintf(stderr, "inkrig batch: cannot create the output folder '%s'\n",
-                     qPrintable(outFolder));
-        return kExitFailure;
-    }
-    {
-        QTemporaryFile probe(QDir(outFolder).filePath(".inkrig-batch-XXXXXX"));
-        if (!probe.open()) {
-            std::fprintf(stderr, "inkrig batch: cannot write into the output folder '%s': %s\n",
-                         qPrintable(outFolder), qPrintable(probe.errorString()));
-            return kExitFailure;
-        }
-    }
-
     // The motion, read once through the plugins and shared by every worker.
     std::optional<plugins::PluginRegistry> registry;
     std::optional<plugins::MotionImport> imported;
@@ -475,6 +459,22 @@ int runBatchCommand(const QStringList& arguments) {
             std::fprintf(stderr, "inkrig: warning: %s: %s\n",
                          qPrintable(QFileInfo(settings.clipPath).fileName()), warning.c_str());
         settings.clip = &imported->clip;
+    }
+
+    // The output folder, made and tried before any work.
+    const QString outFolder = parser.value(output);
+    if (!QDir().mkpath(outFolder) || !QFileInfo(outFolder).isDir()) {
+        std::fprintf(stderr, "inkrig batch: cannot create the output folder '%s'\n",
+                     qPrintable(outFolder));
+        return kExitFailure;
+    }
+    {
+        QTemporaryFile probe(QDir(outFolder).filePath(".inkrig-batch-XXXXXX"));
+        if (!probe.open()) {
+            std::fprintf(stderr, "inkrig batch: cannot write into the output folder '%s': %s\n",
+                         qPrintable(outFolder), qPrintable(probe.errorString()));
+            return kExitFailure;
+        }
     }
 
     std::vector<Job> jobs;

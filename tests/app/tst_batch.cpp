@@ -208,7 +208,7 @@ private slots:
         const Run run = inkrig({"batch", sample("doll.json"), "-o", out, "--motion", clip});
         QCOMPARE(run.exitCode, 2);
         QVERIFY2(run.err.contains("broken.bvh: line 5"), qPrintable(run.err));
-        QVERIFY(QDir(out).entryList(QDir::Files).isEmpty());
+        QVERIFY(!QFileInfo::exists(out));  // not even the folder is made
     }
 
     // The same clip onto several drawings at once, and names that collide.
