@@ -58,7 +58,7 @@ private slots:
         const QString depends = field(info.out, "Depends");
         qInfo("Depends: %s", qPrintable(depends));
         // What the programs link, as dpkg-shlibdeps found it (with versions), not a hand list.
-        for (const QString& package :
+        for (const QString package :
              {"libc6 (>=", "libstdc++6 (>=", "libqt6core6 (>=", "libqt6gui6 (>=",
               "libqt6widgets6 (>=", "libqt6svg6 (>=", "libvtk9.1 (>=", "libx11-6"})
             QVERIFY2(depends.contains(package), qPrintable(package + " not in " + depends));
@@ -70,7 +70,7 @@ private slots:
         QStringList paths;
         for (const QString& line : contents.out.split('\n', Qt::SkipEmptyParts))
             paths << line.section(' ', -1);  // the path is the last field
-        for (const QString& path :
+        for (const QString path :
              {"./usr/bin/inkrig", "./usr/bin/inkrig-studio",
               "./usr/lib/inkrig/plugins/libinkrig_bvh_plugin.so",
               "./usr/share/inkrig/sketches/doll.json", "./usr/share/inkrig/motions/walk.bvh",

@@ -864,7 +864,7 @@ private slots:
             if (action->text() == "Walk (motion clip)")
                 walk = action;
         }
-        for (const QString& title :
+        for (const QString title :
              {"Sketches", "Sea Star", "Desk Lamp", "Motion Clips", "Jump (motion clip)"})
             QVERIFY2(titles.contains(title), qPrintable(titles.join(", ")));
         QVERIFY(doll && walk);
