@@ -47,7 +47,8 @@ extern "C" void countInterrupt(int) {
     g_interrupts.fetch_add(1, std::memory_order_relaxed);
 }
 
-// Installs countInterrupt() for SIGINT and SIGTERM while it lives.
+// Installs countInterrupt() for SIGINT and SIGTERM while it lives (and after, once it has counted
+// one).
 class InterruptHandler {
 public:
     InterruptHandler() {
@@ -58,7 +59,12 @@ public:
         sigaction(SIGINT, &action, &m_previousInt);
         sigaction(SIGTERM, &action, &m_previousTerm);
     }
+    // Once interrupted, the process is on its way out with the interrupted exit code: a later
+    // Ctrl+C (one that comes after the files in progress are done) is still only counted, so it
+    // cannot kill the process while it prints the table.
     ~InterruptHandler() {
+        if (g_interrupts.load(std::memory_order_relaxed) > 0)
+            return;
         sigaction(SIGINT, &m_previousInt, nullptr);
         sigaction(SIGTERM, &m_previousTerm, nullptr);
     }
