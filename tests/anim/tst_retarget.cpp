@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <QFile>
 #include <QTest>
@@ -154,6 +155,20 @@ private slots:
         QVERIFY(QString::fromStdString(clip.validate()).contains("beyond 10^7"));
         clip.translations[0].y() = 9.9e6;
         QCOMPARE(QString::fromStdString(clip.validate()), QString());
+        // Not-a-number anywhere in a component: a max over the components must not skip it.
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        for (int axis = 0; axis < 3; ++axis) {
+            clip = walk;
+            clip.translations.back()[axis] = nan;
+            QVERIFY(QString::fromStdString(clip.validate()).contains("beyond 10^7"));
+            clip = walk;
+            clip.joints.back().offset[axis] = nan;
+            QVERIFY(QString::fromStdString(clip.validate()).contains("beyond 10^7"));
+        }
+        clip = walk;
+        clip.rotations.back().w() = nan;
+        QVERIFY(QString::fromStdString(clip.validate()).contains("unit quaternion"));
+        clip = walk;
         for (const double fps : {0.0, 0.5, 1e-300, 1e308}) {
             clip.framesPerSecond = fps;
             QVERIFY(QString::fromStdString(clip.validate()).contains("frame rate"));

@@ -19,7 +19,7 @@ std::string MotionClip::validate() const {
             return "joint \"" + joint.name + "\" has a parent out of depth-first order";
         if (j > 0 && joints[size_t(joint.parent)].endSite)
             return "End Site \"" + joints[size_t(joint.parent)].name + "\" has a child";
-        if (!(joint.offset.cwiseAbs().maxCoeff() <= kMaxMotionCoordinate))
+        if (!(joint.offset.cwiseAbs().maxCoeff<Eigen::PropagateNaN>() <= kMaxMotionCoordinate))
             return "joint \"" + joint.name + "\" has an offset that is not finite or beyond 10^7";
     }
     if (!(framesPerSecond >= kMinFramesPerSecond && framesPerSecond <= kMaxFramesPerSecond))
@@ -28,30 +28,46 @@ std::string MotionClip::validate() const {
         return "rotations and translations must hold frames × joints entries";
     if (frameCount() > kMaxClipFrames)
         return "the clip has more than 500 000 frames";
-    // One comparison a rotation: a NaN or infinite component fails it too.
+    // One comparison a component (a NaN or an infinity fails it too), without a branch.
+    bool unit = true;
     for (const Eigen::Quaterniond& q : rotations)
-        if (!(std::abs(q.squaredNorm() - 1.0) <= 1e-6))
-            return "a rotation is not a finite unit quaternion";
+        unit &= std::abs(q.squaredNorm() - 1.0) <= 1e-6;
+    if (!unit)
+        return "a rotation is not a finite unit quaternion";
+    bool bounded = true;
     for (const Eigen::Vector3d& t : translations)
-        if (!(std::abs(t.x()) <= kMaxMotionCoordinate && std::abs(t.y()) <= kMaxMotionCoordinate &&
-              std::abs(t.z()) <= kMaxMotionCoordinate))
-            return "a translation is not finite or beyond 10^7";
+        bounded &= t.cwiseAbs().maxCoeff<Eigen::PropagateNaN>() <= kMaxMotionCoordinate;
+    if (!bounded)
+        return "a translation is not finite or beyond 10^7";
     return {};
 }
 
 std::vector<Eigen::Vector3d> motionJointPositions(const MotionClip& clip, size_t frame) {
     const size_t count = clip.joints.size();
-    const bool rest = frame >= clip.frameCount();
-    std::vector<Eigen::Isometry3d> world(count);
     std::vector<Eigen::Vector3d> positions(count);
+    if (frame >= clip.frameCount()) {
+        for (size_t j = 0; j < count; ++j) {
+            const int parent = clip.joints[j].parent;
+            positions[j] = clip.joints[j].offset;
+            if (parent >= 0)
+                positions[j] += positions[size_t(parent)];
+        }
+        return positions;
+    }
+    // World rotations as quaternions (the clip's are unit): a product and a rotated offset a
+    // joint.
+    const Eigen::Quaterniond* local = clip.rotations.data() + frame * count;
+    const Eigen::Vector3d* offset = clip.translations.data() + frame * count;
+    std::vector<Eigen::Quaterniond> world(count);
     for (size_t j = 0; j < count; ++j) {
-        Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
-        local.translation() = rest ? clip.joints[j].offset : clip.translation(frame, j);
-        if (!rest)
-            local.linear() = clip.rotation(frame, j).toRotationMatrix();
         const int parent = clip.joints[j].parent;
-        world[j] = parent < 0 ? local : world[size_t(parent)] * local;
-        positions[j] = world[j].translation();
+        if (parent < 0) {
+            world[j] = local[j];
+            positions[j] = offset[j];
+        } else {
+            world[j] = world[size_t(parent)] * local[j];
+            positions[j] = positions[size_t(parent)] + world[size_t(parent)] * offset[j];
+        }
     }
     return positions;
 }
