@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <numeric>
 #include <set>
 #include <shared_mutex>
 #include <thread>
@@ -127,8 +128,9 @@ JobResult failed(Outcome outcome, const Error& error, const QString& input) {
 struct Shared {
     std::mutex mutex;
     std::condition_variable finished;
-    std::vector<size_t> done;  // indices of finished jobs, in finishing order
-    size_t next = 0;           // the next job to start
+    std::vector<size_t> done;   // indices of finished jobs, in finishing order
+    std::vector<size_t> order;  // the jobs in the order they start: the largest input first
+    size_t next = 0;            // the next of `order` to start
     std::vector<bool> started;
     // Set once a job's file is written, before its result is posted: when stopping at once,
     // the table then counts a file that is on disk as written.
@@ -221,7 +223,7 @@ void work(const std::vector<Job>& jobs, const Settings& settings, Shared& shared
             const std::lock_guard lock(shared.mutex);
             if (shared.next >= jobs.size() || shared.stopTaking)
                 return;
-            index = shared.next++;
+            index = shared.order[shared.next++];
             shared.started[index] = true;
         }
         JobResult result = rigOneSafely(jobs[index], settings, shared, shared.written[index]);
@@ -495,6 +497,15 @@ int runBatchCommand(const QStringList& arguments) {
     };
     Shared shared;
     shared.started.assign(jobs.size(), false);
+    // The largest inputs first (by bytes, which the work follows roughly), so that the last
+    // file to finish is a small one and no thread idles long at the end.
+    std::vector<qint64> bytes;
+    for (const Job& job : jobs)
+        bytes.push_back(QFileInfo(job.input).size());
+    shared.order.resize(jobs.size());
+    std::iota(shared.order.begin(), shared.order.end(), size_t(0));
+    std::stable_sort(shared.order.begin(), shared.order.end(),
+                     [&](size_t a, size_t b) { return bytes[a] > bytes[b]; });
     shared.written = std::make_unique<std::atomic<bool>[]>(jobs.size());
     std::vector<JobResult> results(jobs.size());
     const InterruptHandler interrupts;
