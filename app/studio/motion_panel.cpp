@@ -440,7 +440,8 @@ bool MotionPanel::previewShown() const {
 
 void MotionPanel::placePreview() {
     m_placement.reset();
-    if (!m_view || m_view->frameCount() == 0 || m_document.model().shapes.empty())
+    if (!m_view || m_view->frameCount() == 0 || m_document.model().shapes.empty() ||
+        m_document.rigs().empty())
         return;
     // The character's box in the sketch plane.
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
@@ -465,6 +466,9 @@ void MotionPanel::placePreview() {
     // character's root does (by the retargeting's root scale), so that it stays beside it.
     place.anchor = geometry::Vec3(
         maxX + 0.15 * (maxX - minX) - place.scale * (left - place.origin.x()), minY, 0.0);
+    const anim::BodyPlan body = anim::findBodyPlan(m_document.rigs().front().skeleton);
+    if (body.topView)
+        place.heading = body.headDirection.normalized();
     m_placement = place;
 }
 
@@ -478,13 +482,15 @@ std::vector<std::array<geometry::Vec3, 2>> MotionPanel::previewBones(double time
                            double(frames - 1)));
     const std::vector<geometry::Vec3> now = m_view->positions(frame);
     const int hips = m_view->hips();
-    const geometry::Vec3 travel = m_view->rootScale() * (now[size_t(hips)] - place.origin);
+    // Forward as far as the character's root goes, its way.
+    const geometry::Vec3 travel =
+        m_view->rootScale() * (now[size_t(hips)] - place.origin).x() * place.heading;
     auto at = [&](const geometry::Vec3& p) {
         const geometry::Vec3 pose = place.scale * (p - now[size_t(hips)]);
-        return geometry::Vec3(
-            place.anchor.x() + travel.x() + pose.x(),
-            place.anchor.y() + place.scale * (now[size_t(hips)].y() - place.lowest) + pose.y(),
-            pose.z());
+        return geometry::Vec3(place.anchor.x() + travel.x() + pose.x(),
+                              place.anchor.y() + travel.y() +
+                                  place.scale * (now[size_t(hips)].y() - place.lowest) + pose.y(),
+                              pose.z());
     };
     std::vector<std::array<geometry::Vec3, 2>> bones;
     // The body from the hips down (a file's root joint on the ground below them is no bone).

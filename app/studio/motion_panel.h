@@ -90,6 +90,9 @@ private:
         double lowest = 0.0;    ///< the first frame's lowest point, sketch axes, file units
         geometry::Vec3 origin;  ///< the hips at frame 0, sketch axes, file units
         geometry::Vec3 anchor;  ///< model space
+        /// Where the character travels in the sketch plane: +x, or a body drawn from above
+        /// its head's way (unit).
+        geometry::Vec3 heading = geometry::Vec3::UnitX();
     };
     std::optional<Placement> m_placement;
     QString m_path;

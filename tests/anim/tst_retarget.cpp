@@ -364,10 +364,14 @@ private slots:
                                    ChainKind::LeftLeg, ChainKind::RightLeg})
                 QCOMPARE(kinds[size_t(kind)], 1);
         if (limbs == 8) {
-            int mirrored = 0;
-            for (const MappedJoint& entry : mapping->joints)
-                mirrored += entry.mirrored;
-            QVERIFY(mirrored > 0);
+            // The octopus stands on its eight arms (many-legged): they follow the performer's
+            // two legs in turn along the body, so that they swing in both phases, each from
+            // the direction it was drawn in.
+            QCOMPARE(findBodyPlan(skeleton).kind, BodyPlanKind::ManyLegged);
+            QVERIFY(kinds[size_t(ChainKind::LeftLeg)] >= 3);
+            QVERIFY(kinds[size_t(ChainKind::RightLeg)] >= 3);
+            for (const CharacterLimb& limb : found)
+                QVERIFY(mapping->find(skeleton.joints[size_t(limb.joints[0])].name)->relative);
         }
         const auto result = retargetMotion(clip, skeleton, *mapping);
         QVERIFY(result);

@@ -21,6 +21,74 @@
 
 using namespace inkrig;
 
+namespace {
+
+// The Pearson correlation of two series of one length.
+double correlation(const std::vector<double>& x, const std::vector<double>& y) {
+    double mx = 0.0, my = 0.0;
+    for (size_t f = 0; f < x.size(); ++f) {
+        mx += x[f] / double(x.size());
+        my += y[f] / double(y.size());
+    }
+    double xy = 0.0, xx = 0.0, yy = 0.0;
+    for (size_t f = 0; f < x.size(); ++f) {
+        xy += (x[f] - mx) * (y[f] - my);
+        xx += (x[f] - mx) * (x[f] - mx);
+        yy += (y[f] - my) * (y[f] - my);
+    }
+    return xy / std::sqrt(xx * yy);
+}
+
+double angleOf(const rig::Vec3& v) {
+    return std::atan2(v.y(), v.x());
+}
+
+// Per leg of `body` and frame of `clip`: the turn of its chord in the sketch plane (top joint
+// to foot) from its rest, counted towards the head (from above, the legs on either side reach to
+// opposite sides, so the same stride turns them opposite ways). `posedAt(f, posed)` is called
+// with each frame's joint transforms.
+template <class PerFrame>
+std::vector<std::vector<double>> legSwings(const rig::Skeleton& skeleton,
+                                           const anim::BodyPlan& body, const anim::Clip& clip,
+                                           int frames, PerFrame posedAt) {
+    const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
+    const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
+    const std::vector<bool> hinge = anim::hingeJoints(skeleton);
+    std::vector<std::vector<double>> swing(body.legs.size());
+    std::vector<double> forward(body.legs.size()), restAngle(body.legs.size());
+    for (size_t l = 0; l < body.legs.size(); ++l) {
+        const rig::Vec3 out =
+            body.legs[l].foot - skeleton.joints[size_t(body.legs[l].joints.front())].position;
+        restAngle[l] = angleOf(out);
+        forward[l] =
+            out.x() * body.headDirection.y() - out.y() * body.headDirection.x() > 0.0 ? 1.0 : -1.0;
+    }
+    rig::Pose pose;
+    for (int f = 0; f < frames; ++f) {
+        anim::samplePose(clip, hinge, f / clip.framesPerSecond, pose);
+        const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
+        for (size_t l = 0; l < body.legs.size(); ++l) {
+            const std::vector<int>& joints = body.legs[l].joints;
+            const int last = joints.back();
+            const rig::Vec3 foot =
+                posed[size_t(last)] * (rest[size_t(last)].inverse() * ends[size_t(last)]);
+            // From its rest chord, so that a leg reaching along −x does not wrap round.
+            const double turn =
+                angleOf(foot - posed[size_t(joints.front())].translation()) - restAngle[l];
+            swing[l].push_back(forward[l] * std::remainder(turn, 2.0 * std::numbers::pi));
+        }
+        posedAt(f, posed);
+    }
+    return swing;
+}
+
+double peakToPeakDegrees(const std::vector<double>& radians) {
+    const auto [low, high] = std::ranges::minmax(radians);
+    return (high - low) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
 // Every real clip in ../shared/data/bvh retargeted onto drawn humanoids with the automatic
 // mapping, seen as a person sees it: each limb's direction against the performer's in the
 // view retargeting chose for its group (the fidelity measure), and how much of the limbs ends
@@ -245,23 +313,10 @@ private slots:
         const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
         QVERIFY(result);
 
-        const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
-        const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
-        const std::vector<bool> hinge = anim::hingeJoints(skeleton);
         const int frames = int(std::min<size_t>(result->clip.frameCount(), 900));
-        // Per leg and frame: its chord's angle in the sketch plane (top joint to foot), and
-        // the line from the hind legs' tops to the front legs' tops (the body).
-        // Each leg's swing counts towards the head: from above, the legs of a pair reach to
-        // opposite sides, so the same stride turns them opposite ways.
-        std::vector<std::vector<double>> swing(4);
-        std::vector<double> forward(4);
-        for (size_t l = 0; l < 4; ++l) {
-            const rig::Vec3 out =
-                body.legs[l].foot - skeleton.joints[size_t(body.legs[l].joints.front())].position;
-            forward[l] = out.x() * body.headDirection.y() - out.y() * body.headDirection.x() > 0.0
-                             ? 1.0
-                             : -1.0;
-        }
+        // Per leg and frame its swing, and the line from the hind legs' tops to the front
+        // legs' tops (the body).
+        const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
         double worstBody = 0.0;
         const auto top = [&](const std::vector<int>& pair, const auto& transforms) {
             rig::Vec3 sum = rig::Vec3::Zero();
@@ -269,49 +324,24 @@ private slots:
                 sum += transforms[size_t(body.legs[size_t(leg)].joints.front())].translation();
             return rig::Vec3(0.5 * sum);
         };
-        const auto angleOf = [](const rig::Vec3& v) { return std::atan2(v.y(), v.x()); };
         const double restBody = angleOf(top(body.frontLegs, rest) - top(body.hindLegs, rest));
-        rig::Pose pose;
-        for (int f = 0; f < frames; ++f) {
-            anim::samplePose(result->clip, hinge, f / result->clip.framesPerSecond, pose);
-            const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
-            for (size_t l = 0; l < 4; ++l) {
-                const std::vector<int>& joints = body.legs[l].joints;
-                const int last = joints.back();
-                const rig::Vec3 foot =
-                    posed[size_t(last)] * (rest[size_t(last)].inverse() * ends[size_t(last)]);
-                swing[l].push_back(forward[l] *
-                                   angleOf(foot - posed[size_t(joints.front())].translation()));
-            }
-            const double turn = std::remainder(
-                angleOf(top(body.frontLegs, posed) - top(body.hindLegs, posed)) - restBody,
-                2.0 * std::numbers::pi);
-            worstBody = std::max(worstBody, std::abs(turn) * 180.0 / std::numbers::pi);
-        }
+        std::vector<std::vector<double>> swing = legSwings(
+            skeleton, body, result->clip, frames,
+            [&](int, const std::vector<Eigen::Isometry3d>& posed) {
+                const double turn = std::remainder(
+                    angleOf(top(body.frontLegs, posed) - top(body.hindLegs, posed)) - restBody,
+                    2.0 * std::numbers::pi);
+                worstBody = std::max(worstBody, std::abs(turn) * 180.0 / std::numbers::pi);
+            });
         QVERIFY2(worstBody < 20.0, qPrintable(QString("the body turned %1°").arg(worstBody)));
-        for (size_t l = 0; l < 4; ++l) {
-            const auto [low, high] = std::ranges::minmax(swing[l]);
-            QVERIFY2((high - low) * 180.0 / std::numbers::pi >= 10.0,
-                     qPrintable(QString("leg %1 swings %2°").arg(l).arg((high - low) * 57.3)));
-        }
-        const auto correlation = [&](int a, int b) {
-            const std::vector<double>& x = swing[size_t(a)];
-            const std::vector<double>& y = swing[size_t(b)];
-            double mx = 0.0, my = 0.0;
-            for (size_t f = 0; f < x.size(); ++f) {
-                mx += x[f] / x.size();
-                my += y[f] / y.size();
-            }
-            double xy = 0.0, xx = 0.0, yy = 0.0;
-            for (size_t f = 0; f < x.size(); ++f) {
-                xy += (x[f] - mx) * (y[f] - my);
-                xx += (x[f] - mx) * (x[f] - mx);
-                yy += (y[f] - my) * (y[f] - my);
-            }
-            return xy / std::sqrt(xx * yy);
-        };
-        const double hind = correlation(body.hindLegs[0], body.hindLegs[1]);
-        const double front = correlation(body.frontLegs[0], body.frontLegs[1]);
+        for (size_t l = 0; l < 4; ++l)
+            QVERIFY2(
+                peakToPeakDegrees(swing[l]) >= 10.0,
+                qPrintable(QString("leg %1 swings %2°").arg(l).arg(peakToPeakDegrees(swing[l]))));
+        const double hind =
+            correlation(swing[size_t(body.hindLegs[0])], swing[size_t(body.hindLegs[1])]);
+        const double front =
+            correlation(swing[size_t(body.frontLegs[0])], swing[size_t(body.frontLegs[1])]);
         std::printf(
             "quadruped: %s, %s: body within %.1f°, pair correlation hind %.2f front "
             "%.2f\n",
@@ -337,14 +367,76 @@ private slots:
         const Eigen::Vector3d travel = (anim::motionJointPositions(clip, size_t(frames - 1))[hips] -
                                         anim::motionJointPositions(clip, 0)[hips])
                                            .normalized();
-        swing.emplace_back();
+        std::vector<double> thighSwing;
         for (int f = 0; f < frames; ++f) {
             const auto positions = anim::motionJointPositions(clip, size_t(f));
-            swing.back().push_back((positions[to] - positions[from]).dot(travel));
+            thighSwing.push_back((positions[to] - positions[from]).dot(travel));
         }
-        const double stride = correlation(body.hindLegs[0], 4);
+        const double stride = correlation(swing[size_t(body.hindLegs[0])], thighSwing);
         std::printf("  the first hind leg against the performer's left thigh: %.2f\n", stride);
         QVERIFY2(stride > 0.5, qPrintable(QString::number(stride)));
+    }
+
+    // A lobster drawn from above walks on its six legs in a wave: its body stays as drawn,
+    // every leg swings, and each leg is half a cycle from its neighbours on its side and from
+    // the leg across from it.
+    void manyLeggedBodiesWalkInAWave_data() {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("bundled walk") << QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        QTest::newRow("Bandai walk")
+            << QString(INKRIG_SHARED_DATA_DIR) + "/bvh/bandai2_walk_elderly_002.bvh";
+    }
+    void manyLeggedBodiesWalkInAWave() {
+        QFETCH(QString, file);
+        const rig::Skeleton& skeleton = character("lobster.json").rigs[0].skeleton;
+        const anim::BodyPlan body = anim::findBodyPlan(skeleton);
+        QCOMPARE(body.kind, anim::BodyPlanKind::ManyLegged);
+        QVERIFY(body.topView);
+        QCOMPARE(body.leftLegs.size(), size_t(3));
+        QCOMPARE(body.rightLegs.size(), size_t(3));
+        QVERIFY2(body.headDirection.y() > 0.9, body.reason.c_str());  // the claws at the top
+        // Left and right as seen from above, head up; front first.
+        for (size_t k = 0; k < 3; ++k) {
+            const rig::Vec3& left = body.legs[size_t(body.leftLegs[k])].foot;
+            const rig::Vec3& right = body.legs[size_t(body.rightLegs[k])].foot;
+            QVERIFY(left.x() < right.x());
+            if (k > 0)
+                QVERIFY(left.y() < body.legs[size_t(body.leftLegs[k - 1])].foot.y());
+        }
+        const auto imported = bvh::readBvhFile(file.toStdString());
+        QVERIFY(imported);
+        const auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
+        QVERIFY(mapping);
+        const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
+        QVERIFY(result);
+        const int frames = int(std::min<size_t>(result->clip.frameCount(), 900));
+        // The body's turn in the sketch plane: the root's.
+        double worstBody = 0.0;
+        const std::vector<std::vector<double>> swing = legSwings(
+            skeleton, body, result->clip, frames,
+            [&](int, const std::vector<Eigen::Isometry3d>& posed) {
+                const rig::Vec3 x = posed[0].linear() * skeleton.joints[0].orientation.conjugate() *
+                                    rig::Vec3::UnitX();
+                worstBody = std::max(worstBody, std::abs(angleOf(x)) * 180.0 / std::numbers::pi);
+            });
+        QVERIFY2(worstBody < 20.0, qPrintable(QString("the body turned %1°").arg(worstBody)));
+        double weakest = 1e300, neighbours = -1.0, across = -1.0;
+        for (size_t l = 0; l < swing.size(); ++l)
+            weakest = std::min(weakest, peakToPeakDegrees(swing[l]));
+        for (const std::vector<int>* side : {&body.leftLegs, &body.rightLegs})
+            for (size_t k = 1; k < side->size(); ++k)
+                neighbours = std::max(neighbours, correlation(swing[size_t((*side)[k - 1])],
+                                                              swing[size_t((*side)[k])]));
+        for (size_t k = 0; k < 3; ++k)
+            across = std::max(across, correlation(swing[size_t(body.leftLegs[k])],
+                                                  swing[size_t(body.rightLegs[k])]));
+        std::printf(
+            "many-legged: lobster, %s: body within %.1f°, every leg swings %.1f° or more, "
+            "correlation at most %.2f between neighbours, %.2f across\n",
+            qPrintable(QFileInfo(file).fileName()), worstBody, weakest, neighbours, across);
+        QVERIFY2(weakest >= 10.0, qPrintable(QString::number(weakest)));
+        QVERIFY2(neighbours < -0.5, qPrintable(QString::number(neighbours)));
+        QVERIFY2(across < -0.5, qPrintable(QString::number(across)));
     }
 
     // Without layering, the same limbs sink into the body: the measure sees it.

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 
+#include <Eigen/Eigenvalues>
+
 namespace inkrig::anim {
 namespace {
 
@@ -142,6 +144,101 @@ std::optional<BodyPlan> quadrupedFromAbove(const rig::Skeleton& skeleton,
     return plan;
 }
 
+// A many-legged body drawn from above (a lobster, a beetle, a centipede): the limbs leave the
+// body along a line, the principal axis of where they start; the limbs that reach across it
+// (over 25° from it: a lobster's hind legs splay back) are the legs, without those more than
+// 1.8 times as long as the legs' median (claws, pincers). Five legs or more, at least two on
+// each side, make the plan; the head is at the end of the line where more of the other limbs
+// (antennae, claws, the head itself against one tail) reach, or on a tie away from the
+// longest of them. Nothing otherwise.
+std::optional<BodyPlan> manyLeggedFromAbove(const rig::Skeleton& skeleton,
+                                            const std::vector<Vec3>& ends) {
+    const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
+    if (limbs.size() < 5)
+        return std::nullopt;
+    const auto startOf = [&](const std::vector<int>& limb) {
+        return Eigen::Vector2d(skeleton.joints[size_t(limb.front())].position.head<2>());
+    };
+    const auto chordOf = [&](const std::vector<int>& limb) {
+        return Eigen::Vector2d(ends[size_t(limb.back())].head<2>() - startOf(limb));
+    };
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const std::vector<int>& limb : limbs)
+        mean += startOf(limb) / double(limbs.size());
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const std::vector<int>& limb : limbs)
+        scatter += (startOf(limb) - mean) * (startOf(limb) - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+    Eigen::Vector2d axis = solver.eigenvectors().col(1);  // the larger eigenvalue's
+    if (!(solver.eigenvalues()(1) > 1.5 * solver.eigenvalues()(0)))
+        return std::nullopt;  // the limbs start all round a point: no line to go by
+
+    std::vector<int> across, along;
+    std::vector<double> lengths;
+    for (int l = 0; l < int(limbs.size()); ++l) {
+        const Eigen::Vector2d chord = chordOf(limbs[size_t(l)]);
+        const double length = chord.norm();
+        if (!(length > 0.0))
+            continue;
+        if (std::abs(chord.dot(axis)) < std::cos(25.0 * std::numbers::pi / 180.0) * length) {
+            across.push_back(l);
+            lengths.push_back(length);
+        } else {
+            along.push_back(l);
+        }
+    }
+    if (across.size() < 5)
+        return std::nullopt;
+    std::vector<double> sorted = lengths;
+    std::ranges::nth_element(sorted, sorted.begin() + long(sorted.size() / 2));
+    const double median = sorted[sorted.size() / 2];
+    std::vector<int> legLimbs;
+    for (size_t k = 0; k < across.size(); ++k)
+        (lengths[k] <= 1.8 * median ? legLimbs : along).push_back(across[k]);
+    if (legLimbs.size() < 5)
+        return std::nullopt;
+    // The head's end: where more of the other limbs reach; on a tie, away from the longest of
+    // them (a tail, an abdomen).
+    int headward = 0;
+    double longestAlong = 0.0, longestWay = 0.0;
+    for (int l : along) {
+        const Eigen::Vector2d chord = chordOf(limbs[size_t(l)]);
+        headward += chord.dot(axis) > 0.0 ? 1 : -1;
+        if (chord.norm() > longestAlong) {
+            longestAlong = chord.norm();
+            longestWay = chord.dot(axis);
+        }
+    }
+    if (headward < 0 || (headward == 0 && longestWay > 0.0))
+        axis = -axis;
+
+    BodyPlan plan;
+    plan.kind = BodyPlanKind::ManyLegged;
+    plan.topView = true;
+    plan.headDirection = Vec3(axis.x(), axis.y(), 0.0);
+    std::vector<double> forward;
+    for (int l : legLimbs) {
+        DrawnLeg leg;
+        leg.joints = limbs[size_t(l)];
+        leg.foot = ends[size_t(leg.joints.back())];
+        const Eigen::Vector2d chord = chordOf(leg.joints);
+        const bool left = axis.x() * chord.y() - axis.y() * chord.x() > 0.0;
+        (left ? plan.leftLegs : plan.rightLegs).push_back(int(plan.legs.size()));
+        forward.push_back(startOf(leg.joints).dot(axis));
+        plan.legs.push_back(std::move(leg));
+    }
+    if (plan.leftLegs.size() < 2 || plan.rightLegs.size() < 2)
+        return std::nullopt;
+    for (std::vector<int>* side : {&plan.leftLegs, &plan.rightLegs})
+        std::ranges::sort(*side, std::greater{}, [&](int l) { return forward[size_t(l)]; });
+    plan.reason = std::to_string(plan.legs.size()) +
+                  " legs reaching out across a body drawn from above, " +
+                  std::to_string(plan.leftLegs.size()) + " on its left and " +
+                  std::to_string(plan.rightLegs.size()) + " on its right; the head towards (" +
+                  number(axis.x() * 100) + ", " + number(axis.y() * 100) + ")";
+    return plan;
+}
+
 }  // namespace
 
 std::string_view bodyPlanName(BodyPlanKind kind) {
@@ -204,11 +301,18 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
         return plan;
     }
     if (feet >= 5) {
+        // From the side the two sides' legs overlap: one row along the body, from the right.
         plan.kind = BodyPlanKind::ManyLegged;
+        for (int l = 0; l < int(feet); ++l)
+            plan.leftLegs.push_back(l);
+        std::ranges::sort(plan.leftLegs, std::greater{},
+                          [&](int l) { return plan.legs[size_t(l)].foot.x(); });
         return plan;
     }
     if (feet != 4) {
         if (auto above = quadrupedFromAbove(skeleton, ends))
+            return *above;
+        if (auto above = manyLeggedFromAbove(skeleton, ends))
             return *above;
         return plan;
     }

@@ -127,6 +127,28 @@ CharacterLimb limbAlong(const rig::Skeleton& skeleton, std::vector<int> joints,
     return limb;
 }
 
+// Leg `leg` of the drawing follows `chain` (nothing when the clip lacks it: an upper-body
+// clip leaves the leg at rest). A quadruped's drawn from the side points where the chain
+// points. Any other turns from its rest in the drawing's plane as the performer's leg swings
+// in the side view (where forward is +x, a forward swing counter-clockwise), mirrored where
+// counter-clockwise would take it away from the head: so the splayed legs of a body drawn from
+// above, or an octopus's arms, keep the directions they were drawn in.
+void followLeg(const MotionClip& clip, const MotionChain* chain, const rig::Skeleton& skeleton,
+               const BodyPlan& body, int leg, MotionMapping& mapping) {
+    if (!chain)
+        return;
+    const CharacterLimb limb = limbAlong(skeleton, body.legs[size_t(leg)].joints,
+                                         rig::restBoneEnds(skeleton), longestBones(skeleton));
+    const std::vector<int> followed = followedJoints(clip, *chain, limb);
+    if (!body.topView && body.kind == BodyPlanKind::Quadruped) {
+        mapLimb(clip, limb, skeleton, followed, false, false, mapping);
+        return;
+    }
+    const rig::Vec3 out = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
+    const bool mirrored = out.x() * body.headDirection.y() - out.y() * body.headDirection.x() < 0.0;
+    mapLimb(clip, limb, skeleton, followed, mirrored, true, mapping);
+}
+
 // A quadruped's mapping (after the root's entry): the hind legs follow the performer's legs,
 // the front legs the other side's, half a cycle apart as in a walk's diagonal gait; the head
 // follows the performer's neck and head from its own rest. The body keeps its drawn
@@ -134,37 +156,46 @@ CharacterLimb limbAlong(const rig::Skeleton& skeleton, std::vector<int> joints,
 // `hindLegs` and `frontLegs` are left then right, and the head is part of the body.)
 void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig::Skeleton& skeleton,
                   const BodyPlan& body, MotionMapping& mapping) {
-    const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
-    const std::vector<double> longest = longestBones(skeleton);
     const MotionChain* left = chains.find(ChainKind::LeftLeg);
     const MotionChain* right = chains.find(ChainKind::RightLeg);
-    const auto follow = [&](int leg, const MotionChain* chain) {
-        if (!chain)
-            return;  // an upper-body clip: the leg stays at rest
-        const CharacterLimb limb =
-            limbAlong(skeleton, body.legs[size_t(leg)].joints, ends, longest);
-        const std::vector<int> followed = followedJoints(clip, *chain, limb);
-        if (!body.topView) {
-            mapLimb(clip, limb, skeleton, followed, false, false, mapping);
-            return;
-        }
-        // From above, a leg swings in the drawing's plane as the performer's swings in the
-        // side view (where forward is +x, a forward swing counter-clockwise): it turns from
-        // its rest, mirrored where counter-clockwise would take it away from the head.
-        const rig::Vec3 out = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
-        const bool mirrored =
-            out.x() * body.headDirection.y() - out.y() * body.headDirection.x() < 0.0;
-        mapLimb(clip, limb, skeleton, followed, mirrored, true, mapping);
-    };
-    follow(body.hindLegs[0], left);
-    follow(body.hindLegs[1], right);
-    follow(body.frontLegs[0], right);
-    follow(body.frontLegs[1], left);
+    followLeg(clip, left, skeleton, body, body.hindLegs[0], mapping);
+    followLeg(clip, right, skeleton, body, body.hindLegs[1], mapping);
+    followLeg(clip, right, skeleton, body, body.frontLegs[0], mapping);
+    followLeg(clip, left, skeleton, body, body.frontLegs[1], mapping);
     const MotionChain* head = chains.find(ChainKind::Head);
     if (head && body.headLimb >= 0) {
         const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
-        const CharacterLimb limb = limbAlong(skeleton, limbs[size_t(body.headLimb)], ends, longest);
+        const CharacterLimb limb = limbAlong(skeleton, limbs[size_t(body.headLimb)],
+                                             rig::restBoneEnds(skeleton), longestBones(skeleton));
         mapLimb(clip, limb, skeleton, head->joints, false, true, mapping);
+    }
+}
+
+// A many-legged body's mapping (after the root's entry): the legs on each side follow the
+// performer's leg on that side and the other in turn, front to back (a wave gait: each leg
+// half a cycle from its neighbours and from the leg across from it). Its other limbs turn
+// from their drawn rest as the performer's head does (claws, antennae: those reaching towards
+// the head) or the spine (a tail); the body turns only with the root.
+void mapManyLegged(const MotionClip& clip, const MotionChains& chains,
+                   const rig::Skeleton& skeleton, const BodyPlan& body, MotionMapping& mapping) {
+    const MotionChain* left = chains.find(ChainKind::LeftLeg);
+    const MotionChain* right = chains.find(ChainKind::RightLeg);
+    for (size_t k = 0; k < body.leftLegs.size(); ++k)
+        followLeg(clip, k % 2 == 0 ? left : right, skeleton, body, body.leftLegs[k], mapping);
+    for (size_t k = 0; k < body.rightLegs.size(); ++k)
+        followLeg(clip, k % 2 == 0 ? right : left, skeleton, body, body.rightLegs[k], mapping);
+    const MotionChain* head = chains.find(ChainKind::Head);
+    const MotionChain* spine = chains.find(ChainKind::Spine);
+    std::vector<bool> leg(skeleton.joints.size(), false);
+    for (const DrawnLeg& drawn : body.legs)
+        leg[size_t(drawn.joints.front())] = true;
+    for (const CharacterLimb& limb : findCharacterLimbs(skeleton)) {
+        if (leg[size_t(limb.joints.front())])
+            continue;
+        const rig::Vec3 out = limb.tip - skeleton.joints[size_t(limb.joints.front())].position;
+        const MotionChain* chain = out.dot(body.headDirection) > 0.0 ? head : spine;
+        if (chain)
+            mapLimb(clip, limb, skeleton, chain->joints, false, true, mapping);
     }
 }
 
@@ -212,6 +243,10 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     const BodyPlan body = findBodyPlan(skeleton);
     if (body.kind == BodyPlanKind::Quadruped) {
         mapQuadruped(clip, chains, skeleton, body, mapping);
+        return mapping;
+    }
+    if (body.kind == BodyPlanKind::ManyLegged) {
+        mapManyLegged(clip, chains, skeleton, body, mapping);
         return mapping;
     }
     const MotionChain* spine = chains.find(ChainKind::Spine);

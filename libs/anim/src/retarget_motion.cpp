@@ -365,6 +365,10 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     }
 
     // The root: horizontally from frame 0, vertically from the rest height above the ground.
+    // A body drawn from above has the ground in the drawing's plane: the side view's forward
+    // (+x) goes where its head points, up (+y) towards the viewer, the side (+z) across.
+    const BodyPlan body = findBodyPlan(skeleton);
+    const Vector3d heading = body.headDirection.normalized();
     std::vector<Vector3d> moves(frames, Vector3d::Zero());
     const Vector3d origin = rootPositions.front();
     for (size_t f = 0; f < frames; ++f) {
@@ -374,6 +378,9 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             delta -= delta.dot(up) * up;
             delta += (rootPositions[f].dot(up) - ground - plan.restRootHeight) * up;
             move = plan.rootScale * (plan.toView[size_t(LimbGroup::Legs)] * delta);
+            if (body.topView)
+                move = move.x() * heading + move.y() * Vector3d::UnitZ() +
+                       move.z() * Vector3d(heading.y(), -heading.x(), 0.0);
             if (plan.flatten)
                 move.z() = 0.0;
             if (!move.allFinite())
@@ -385,7 +392,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     // Feet on the ground: held where they are put down while the performer's foot is down.
     // Not for a body drawn from above: its legs reach out sideways in the ground's plane, most
     // with one joint, and cannot reach far enough back to hold a foot over a stride.
-    if (plant && !findBodyPlan(skeleton).topView) {
+    if (plant && !body.topView) {
         const std::vector<std::vector<bool>> pairs = detail::footDown(plan, feet, fps);
         std::vector<PlantedLeg> legs(plan.legs.size());
         for (size_t k = 0; k < legs.size(); ++k) {

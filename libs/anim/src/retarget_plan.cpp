@@ -286,7 +286,7 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     for (const CharacterLimb& limb : limbs)
         if (plan.joints[size_t(limb.joints.front())].start < 0)
             plan.notes.push_back(skeleton.joints[size_t(limb.joints.front())].name +
-                                 ": stays at rest (the clip has no chain for this limb)");
+                                 ": stays at rest (the mapping gives it no chain of the clip)");
     for (const CharacterLimb& limb : limbs) {
         RetargetPlan::LimbDepth depth;
         const JointPlan& first = plan.joints[size_t(limb.joints.front())];

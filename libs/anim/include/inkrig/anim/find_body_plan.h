@@ -12,7 +12,7 @@ namespace inkrig::anim {
 enum class BodyPlanKind {
     Biped,       ///< two feet on the ground: a person
     Quadruped,   ///< four feet in a front and a hind pair under a horizontal body
-    ManyLegged,  ///< five feet or more
+    ManyLegged,  ///< five feet or more on the ground, or five legs or more seen from above
     Other,       ///< no feet, one or three: a chain, an object, a drawing standing otherwise
 };
 
@@ -32,7 +32,12 @@ struct DrawnLeg {
 /// at least a tenth of the drawing's width. Otherwise a quadruped drawn from above is looked
 /// for: the path between the two tips furthest apart is the body (the head at its end nearer
 /// the root), and four branches off it reaching across it (over 45° from its line, shorter than
-/// half of it), two on each side, are the legs.
+/// half of it), two on each side, are the legs. Five feet or more are many-legged; so is a
+/// body drawn from above whose limbs leave it along a line (the principal axis of where they
+/// start) with five or more reaching across it (over 25° from it), at least two on each
+/// side, leaving out those more than 1.8 times as long as their median (claws); its head is
+/// at the end of the line where more of the other limbs reach (on a tie, away from the
+/// longest of them).
 struct BodyPlan {
     BodyPlanKind kind = BodyPlanKind::Other;
     std::vector<DrawnLeg> legs;  ///< in joint order
@@ -40,6 +45,11 @@ struct BodyPlan {
     /// drawn from the side, each pair further back (away from the head) first; drawn from
     /// above, each pair the body's left leg first.
     std::vector<int> frontLegs, hindLegs;
+    /// Many-legged bodies: the legs (indices into `legs`) on the body's left and right (seen
+    /// from above, the head up), front first. Drawn from the side, where the two sides' legs
+    /// overlap, every leg is in `leftLegs`, from the right of the drawing, and `rightLegs` is
+    /// empty.
+    std::vector<int> leftLegs, rightLegs;
     /// Drawn from above (the legs reach out sideways in the drawing's plane).
     bool topView = false;
     /// Quadrupeds: the unit direction from the tail to the head (±x when drawn from the side).
