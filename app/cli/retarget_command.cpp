@@ -37,6 +37,11 @@ void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skele
     if (body.kind == anim::BodyPlanKind::Quadruped)
         std::printf("  legs           front %s; hind %s\n", legNames(body.frontLegs).c_str(),
                     legNames(body.hindLegs).c_str());
+    if (body.kind == anim::BodyPlanKind::ManyLegged && body.topView)
+        std::printf("  legs           left %s; right %s (front first)\n",
+                    legNames(body.leftLegs).c_str(), legNames(body.rightLegs).c_str());
+    else if (body.kind == anim::BodyPlanKind::ManyLegged)
+        std::printf("  legs           %s (from the right)\n", legNames(body.leftLegs).c_str());
     std::printf("mapping          %zu of %zu joints follow the motion\n", mapping.joints.size(),
                 skeleton.joints.size());
     for (const anim::MappedJoint& m : mapping.joints)

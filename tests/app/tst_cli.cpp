@@ -342,6 +342,24 @@ private slots:
         QCOMPARE(facts["animationFrames"].toInt(), 121);
     }
 
+    // The body plan and the legs' roles are printed: the lobster, drawn from above, walks on
+    // six legs, three a side, front first.
+    void retargetPrintsTheBodyPlanAndTheLegs() {
+        const Run run = inkrig({"retarget", sample("lobster.json"),
+                                QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh", "-o",
+                                m_dir.filePath("lobster.glb")});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        QVERIFY2(run.out.contains("body plan        many-legged: 6 legs reaching out across a "
+                                  "body drawn from above, 3 on its left and 3 on its right"),
+                 qPrintable(run.out));
+        QVERIFY2(run.out.contains("  legs           left limb_12_joint_1, limb_13_joint_1, "
+                                  "limb_1_joint_1; right limb_5_joint_1, limb_4_joint_1, "
+                                  "limb_3_joint_1 (front first)"),
+                 qPrintable(run.out));
+        QVERIFY2(run.out.contains("limb_12_joint_1  <- LeftUpLeg"), qPrintable(run.out));
+        QVERIFY2(run.out.contains("limb_13_joint_1  <- RightUpLeg"), qPrintable(run.out));
+    }
+
     // A clip with no chain for a limb (a test file of three joints) retargets what it can and
     // says, limb by limb, which stay at rest.
     void retargetSaysWhichLimbsStayAtRest() {
