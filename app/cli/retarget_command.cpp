@@ -279,6 +279,11 @@ int runRetargetCommand(const QStringList& arguments) {
         std::printf(
             "feet             %zu footfalls held, %zu leg-frames planted (%zu out of reach)\n",
             tally->footfalls, tally->plantedSamples, tally->unreachedSamples);
+    if (tally->wavedJoints > 0)
+        std::printf(
+            "wave             the performer's stride runs down the chain: %zu joints bent, "
+            "one wavelength every %.2f s\n",
+            tally->wavedJoints, tally->wavePeriodSeconds);
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
     for (const std::string& note : tally->notes)
         std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());

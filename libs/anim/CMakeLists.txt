@@ -1,5 +1,6 @@
 inkrig_add_library(anim SOURCES
   src/choose_sketch_views.cpp
+  src/chain_wave.cpp
   src/clip.cpp
   src/face_motion_forward.cpp
   src/find_body_plan.cpp

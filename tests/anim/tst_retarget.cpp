@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <QFile>
@@ -377,6 +378,76 @@ private slots:
         QVERIFY(result);
         QCOMPARE(QString::fromStdString(result->clip.validate(skeleton.joints.size())), QString());
         QCOMPARE(result->tally.skippedEntries, size_t(0));
+    }
+
+    // A chain without legs (a snake) takes the performer's stride as a wave that runs down
+    // it: every joint bends, one wavelength a stride, each joint later than the one before by
+    // its share of the chain; an upper-body clip (no stride) bends nothing.
+    void chainsTakeTheStrideAsATravellingWave() {
+        const rig::Skeleton skeleton = skeletonOf({test::capsule(600, 40)});
+        const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+        QCOMPARE(limbs.size(), size_t(1));
+        const CharacterLimb& limb = limbs[0];
+        QVERIFY2(limb.joints.size() >= 2, qPrintable(QString::number(limb.joints.size())));
+        ProceduralMotionParams params;
+        params.cycleSeconds = 1.2;
+        params.cycles = 5;
+        const MotionClip clip = makeProceduralMotion(params);
+        const auto mapping = mapMotionToSkeleton(clip, skeleton);
+        QVERIFY(mapping);
+        const auto result = retargetMotion(clip, skeleton, *mapping);
+        QVERIFY(result);
+        QCOMPARE(result->tally.wavedJoints, limb.joints.size());
+        QVERIFY2(std::abs(result->tally.wavePeriodSeconds - 1.2) < 0.1,
+                 qPrintable(QString::number(result->tally.wavePeriodSeconds)));
+        // Each joint's turn about the sketch normal, frame by frame, without its mean.
+        const std::vector<bool> hinge = hingeJoints(skeleton);
+        const size_t frames = result->clip.frameCount();
+        const auto bends = [&](int joint) {
+            std::vector<double> angles;
+            double mean = 0.0;
+            for (size_t f = 0; f < frames; ++f) {
+                const Eigen::Quaterniond q = result->clip.rotations[size_t(joint)].sample(
+                    double(f) / clip.framesPerSecond, hinge[size_t(joint)]);
+                angles.push_back(2.0 * std::atan2(q.z(), q.w()));
+                mean += angles.back() / double(frames);
+            }
+            for (double& a : angles)
+                a -= mean;
+            return angles;
+        };
+        const std::vector<double> head = bends(limb.joints.front());
+        const std::vector<double> tail = bends(limb.joints.back());
+        double swing = 0.0;
+        for (double a : tail)
+            swing = std::max(swing, std::abs(a));
+        QVERIFY2(swing > 5.0 * M_PI / 180.0, qPrintable(QString::number(swing * 180.0 / M_PI)));
+        // The lag at which the tail best repeats the head: the tail's later place.
+        const double period = 1.2 * clip.framesPerSecond;
+        const double expected = (limb.starts.back() - limb.starts.front()) * period;
+        int bestLag = 0;
+        double best = -1e300;
+        for (int lag = 0; lag < int(period); ++lag) {
+            double sum = 0.0;
+            for (size_t f = size_t(lag); f < frames; ++f)
+                sum += head[f - size_t(lag)] * tail[f];
+            if (sum > best) {
+                best = sum;
+                bestLag = lag;
+            }
+        }
+        std::printf(
+            "chain wave: %zu joints, period %.2f s, tail swings %.1f°, lags the head by "
+            "%d frames (its place: %.1f)\n",
+            limb.joints.size(), result->tally.wavePeriodSeconds, swing * 180.0 / M_PI, bestLag,
+            expected);
+        QVERIFY2(std::abs(bestLag - expected) <= 3.0,
+                 qPrintable(QString("lag %1, expected %2").arg(bestLag).arg(expected)));
+
+        const auto upper = retargetMotion(withoutLegs(clip), skeleton,
+                                          *mapMotionToSkeleton(withoutLegs(clip), skeleton));
+        QVERIFY(upper);
+        QCOMPARE(upper->tally.wavedJoints, size_t(0));
     }
 
     void retargetsTheWalk_data() {

@@ -208,6 +208,12 @@ const MappedJoint* MotionMapping::find(std::string_view joint) const {
     return nullptr;
 }
 
+bool isChainLike(const std::vector<CharacterLimb>& limbs) {
+    return limbs.size() == 1 ||
+           (limbs.size() == 2 &&
+            angleBetween(limbs[0].directionDegrees, limbs[1].directionDegrees) > 120.0);
+}
+
 std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton) {
     const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
     const std::vector<double> longest = longestBones(skeleton);
@@ -251,10 +257,7 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     }
     const MotionChain* spine = chains.find(ChainKind::Spine);
     const MotionChain* head = chains.find(ChainKind::Head);
-    const bool chainBody =
-        limbs.size() == 1 || (limbs.size() == 2 && angleBetween(limbs[0].directionDegrees,
-                                                                limbs[1].directionDegrees) > 120.0);
-    if (chainBody) {
+    if (isChainLike(limbs)) {
         // The spine above the hips and the head, as one chain.
         std::vector<int> body(spine->joints.begin() + 1, spine->joints.end());
         if (head)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "chain_wave.h"
 #include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/layer_limbs_in_depth.h"
 #include "inkrig/anim/plant_feet.h"
@@ -353,6 +354,17 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
                         plan.chains.height;
                 }
             }
+    }
+    // A chain-like drawing (a snake, a worm) has no limbs to take the performer's: their
+    // stride runs down it as a travelling wave.
+    {
+        const detail::Stride stride = detail::performerStride(plan, clip);
+        std::vector<bool> limits(joints);
+        for (size_t j = 0; j < joints; ++j)
+            limits[j] = skeleton.joints[j].limitsSetByUser || params.respectGuessedLimits;
+        tally.wavedJoints = detail::waveAlongChain(skeleton, stride, limits, keys);
+        if (tally.wavedJoints > 0)
+            tally.wavePeriodSeconds = stride.periodFrames / fps;
     }
     if (layer) {
         LayerParams layering;

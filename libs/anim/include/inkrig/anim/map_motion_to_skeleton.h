@@ -52,9 +52,9 @@ struct MappingParams {
     /// A limb takes a human chain only when its direction is within this of the chain's
     /// template direction; otherwise it copies the nearest chain.
     double maxAngleDegrees = 80.0;
-    double headDegrees = 90.0;       ///< template direction of the head
-    double armDegrees = 0.0;         ///< of the character's left arm (right arm: 180 − this)
-    double legDegrees = -70.0;       ///< of the character's left leg (right leg: −180 − this)
+    double headDegrees = 90.0;  ///< template direction of the head
+    double armDegrees = 0.0;    ///< of the character's left arm (right arm: 180 − this)
+    double legDegrees = -70.0;  ///< of the character's left leg (right leg: −180 − this)
 
     bool operator==(const MappingParams&) const = default;
 };
@@ -82,9 +82,10 @@ struct MappingParams {
 ///    phase), the next the chain itself, and so on, so that an octopus's extra arms swing in
 ///    both phases. The head has no other side: its copies all copy it.
 /// Tails follow relatively too. A clip without legs (an upper-body clip) leaves the drawing's
-/// legs (findBodyPlan()) at rest instead of copying an arm onto them. With one limb, or two pointing apart (more than 120°; a snake,
-/// a worm), every limb follows the mocap spine from above the hips to the head tip, relatively. A skeleton without limbs (an egg, a
-/// stone) gets an empty mapping. The root follows the hips whenever the mapping has a limb.
+/// legs (findBodyPlan()) at rest instead of copying an arm onto them. With one limb, or two
+/// pointing apart (more than 120°; a snake, a worm), every limb follows the mocap spine from above
+/// the hips to the head tip, relatively. A skeleton without limbs (an egg, a stone) gets an empty
+/// mapping. The root follows the hips whenever the mapping has a limb.
 ///
 /// Joints along a limb. An arm or a leg is followed from where the performer's limb itself
 /// starts, at the upper arm or the thigh (MotionChain::limbStart: past a collarbone or a hip
@@ -102,14 +103,18 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Ske
 
 /// A limb of a character skeleton, as the mapping sees it.
 struct CharacterLimb {
-    std::vector<int> joints;      ///< from the limb's first joint (a child of the root) down
-    std::vector<double> starts;   ///< arc-length fraction of each joint along the limb
+    std::vector<int> joints;            ///< from the limb's first joint (a child of the root) down
+    std::vector<double> starts;         ///< arc-length fraction of each joint along the limb
     rig::Vec3 tip = rig::Vec3::Zero();  ///< end of the last bone, model space
-    double length = 0.0;          ///< arc length, sketch units
-    double directionDegrees = 0.0;  ///< chord first joint → tip, 0 along +x, 90 up
+    double length = 0.0;                ///< arc length, sketch units
+    double directionDegrees = 0.0;      ///< chord first joint → tip, 0 along +x, 90 up
 };
 
 /// The limbs of a skeleton in joint order (see mapMotionToSkeleton()).
 std::vector<CharacterLimb> findCharacterLimbs(const rig::Skeleton& skeleton);
+
+/// Whether limbs (findCharacterLimbs()) make a chain: one limb, or two pointing apart by more
+/// than 120° (a snake, a worm, a snail).
+bool isChainLike(const std::vector<CharacterLimb>& limbs);
 
 }  // namespace inkrig::anim

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "inkrig/anim/choose_sketch_views.h"
 #include "inkrig/anim/clip.h"
 #include "inkrig/anim/map_motion_to_skeleton.h"
-#include "inkrig/anim/choose_sketch_views.h"
 #include "inkrig/anim/motion.h"
 #include "inkrig/anim/sketch_views.h"
 #include "inkrig/base/error.h"
@@ -60,10 +60,14 @@ struct RetargetTally {
     size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
     size_t layeredSamples = 0;  ///< limb-frames turned out of the plane to pass the body
     double maxLayerTiltDegrees = 0.0;
-    size_t plantedSamples = 0;  ///< leg-frames whose foot was held where it was put down
+    size_t plantedSamples = 0;    ///< leg-frames whose foot was held where it was put down
     size_t unreachedSamples = 0;  ///< of those, where the leg could not reach (it stretched)
-    size_t footfalls = 0;       ///< contacts held, over all legs
-    double rootScale = 0.0;     ///< sketch units per mocap unit for the root motion
+    size_t footfalls = 0;         ///< contacts held, over all legs
+    /// A chain-like drawing (isChainLike()): the joints a travelling wave bends with the
+    /// performer's stride, and the stride's period (0: no stride, no wave).
+    size_t wavedJoints = 0;
+    double wavePeriodSeconds = 0.0;
+    double rootScale = 0.0;  ///< sketch units per mocap unit for the root motion
     /// Sketch plane: the view each limb group was seen from (all resolved); Front in 3D.
     GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};
     /// How the automatic choice saw the clip (chooseSketchViews()), for the printout.

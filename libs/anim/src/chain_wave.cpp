@@ -1,0 +1,121 @@
+#include "chain_wave.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/rig/pose.h"
+
+namespace inkrig::anim::detail {
+
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+Stride performerStride(const RetargetPlan& plan, const MotionClip& clip) {
+    Stride stride;
+    const MotionChain* left = plan.chains.find(ChainKind::LeftLeg);
+    const MotionChain* right = plan.chains.find(ChainKind::RightLeg);
+    const size_t frames = clip.frameCount();
+    if (!left || !right || frames < 3)
+        return stride;
+    const Vector3d forward = plan.chains.forward, up = plan.chains.up;
+    const auto swing = [&](const MotionChain& leg, const std::vector<Vector3d>& positions) {
+        const Vector3d v =
+            positions[size_t(leg.joints.back())] -
+            positions[size_t(leg.joints[std::min(leg.limbStart, leg.joints.size() - 1)])];
+        return std::atan2(v.dot(forward), -v.dot(up));
+    };
+    std::vector<Quaterniond> rotations;
+    std::vector<Vector3d> positions;
+    std::vector<double> angle(frames);
+    double mean = 0.0;
+    for (size_t f = 0; f < frames; ++f) {
+        motionPositions(plan, clip, f, rotations, positions);
+        angle[f] = 0.5 * std::remainder(swing(*left, positions) - swing(*right, positions),
+                                        2.0 * std::numbers::pi);
+        mean += angle[f] / double(frames);
+    }
+    double variance = 0.0;
+    for (double a : angle)
+        variance += (a - mean) * (a - mean) / double(frames);
+    // Upward crossings of the mean, each past a band of a fifth of the spread, so that
+    // jitter about the mean does not count.
+    const double band = 0.2 * std::sqrt(variance);
+    std::vector<size_t> crossings;
+    bool below = false;
+    for (size_t f = 0; f < frames; ++f) {
+        if (angle[f] - mean < -band)
+            below = true;
+        else if (below && angle[f] - mean > band) {
+            crossings.push_back(f);
+            below = false;
+        }
+    }
+    if (crossings.size() < 2 || !(band > 0.0))
+        return stride;
+    std::vector<double> periods;
+    for (size_t k = 1; k < crossings.size(); ++k)
+        periods.push_back(double(crossings[k] - crossings[k - 1]));
+    std::ranges::nth_element(periods, periods.begin() + long(periods.size() / 2));
+    stride.periodFrames = periods[periods.size() / 2];
+    for (double& a : angle)
+        a -= mean;
+    stride.angle = std::move(angle);
+    return stride;
+}
+
+size_t waveAlongChain(const rig::Skeleton& skeleton, const Stride& stride,
+                      const std::vector<bool>& limits,
+                      std::vector<std::vector<RotationKey>>& keys) {
+    const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+    if (!isChainLike(limbs) || !(stride.periodFrames > 0.0) ||
+        keys.size() != skeleton.joints.size())
+        return 0;
+    const size_t frames = stride.angle.size();
+    size_t joints = 0;
+    double length = 0.0;
+    for (const CharacterLimb& limb : limbs) {
+        joints += limb.joints.size();
+        length += limb.length;
+    }
+    if (joints == 0 || !(length > 0.0))
+        return 0;
+    const double gain = 4.0 / double(joints), most = 60.0 * std::numbers::pi / 180.0;
+    size_t bent = 0;
+    for (size_t l = 0; l < limbs.size(); ++l) {
+        const CharacterLimb& limb = limbs[l];
+        for (size_t i = 0; i < limb.joints.size(); ++i) {
+            const size_t j = size_t(limb.joints[i]);
+            if (keys[j].size() != frames)
+                continue;
+            // The joint's place along the chain, from the head's end. One limb: the root is
+            // at the head (where Teddy's skeleton is widest), so out from it. Two: the first
+            // limb walked from its tip in, the second out from the root; a bend turns the first
+            // limb's part beyond it the other way round the chain, hence the sign.
+            const double arc = limb.starts[i] * limb.length;
+            const double place = limbs.size() == 1 ? arc / length
+                                 : l == 0          ? (limb.length - arc) / length
+                                                   : (limbs[0].length + arc) / length;
+            const double sign = l == 0 && limbs.size() == 2 ? -1.0 : 1.0;
+            const double delay = place * stride.periodFrames;
+            for (size_t f = 0; f < frames; ++f) {
+                // The stride `delay` frames before, a period later where that is before the
+                // clip starts (the gait repeats).
+                double at = double(f) - delay;
+                while (at < 0.0)
+                    at += stride.periodFrames;
+                const size_t k = std::min(frames - 1, size_t(std::lround(at)));
+                const double bend = std::clamp(sign * gain * stride.angle[k], -most, most);
+                Quaterniond& key = keys[j][f].value;
+                key = (key * Quaterniond(Eigen::AngleAxisd(bend, Vector3d::UnitZ()))).normalized();
+                if (j < limits.size() && limits[j])
+                    key = rig::clampJointToLimits(skeleton.joints[j], key);
+            }
+            ++bent;
+        }
+    }
+    return bent;
+}
+
+}  // namespace inkrig::anim::detail

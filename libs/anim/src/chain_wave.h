@@ -1,0 +1,29 @@
+#pragma once
+
+#include <vector>
+
+#include "inkrig/anim/track.h"
+#include "retarget_plan.h"
+
+namespace inkrig::anim::detail {
+
+/// The performer's stride frame by frame: half the angle between their thighs in the side
+/// view (thigh to the end of the leg's chain, radians, positive with the left leg forward),
+/// and the gait's period in frames, the median between the stride's upward crossings of its
+/// mean. Without two legs or two such crossings, `angle` is empty and the period 0.
+struct Stride {
+    std::vector<double> angle;
+    double periodFrames = 0.0;
+};
+Stride performerStride(const RetargetPlan& plan, const MotionClip& clip);
+
+/// A travelling wave along a chain-like drawing (isChainLike()): from the head's end (the
+/// root of a single limb, the tip of the first of two) to the other, each joint bends about the
+/// sketch normal as the stride did a fraction of a period before, that fraction its place along the
+/// chain, so that one wavelength runs down the body each stride; the bend is the stride's angle
+/// times 4 / (the chain's joints), at most 60°, within the joint's limits where they hold (`limits`
+/// per joint). Returns the joints bent.
+size_t waveAlongChain(const rig::Skeleton& skeleton, const Stride& stride,
+                      const std::vector<bool>& limits, std::vector<std::vector<RotationKey>>& keys);
+
+}  // namespace inkrig::anim::detail
