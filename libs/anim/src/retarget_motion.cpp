@@ -357,7 +357,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     }
     // A chain-like drawing (a snake, a worm) has no limbs to take the performer's: their
     // stride runs down it as a travelling wave.
-    {
+    if (isChainLike(findCharacterLimbs(skeleton))) {
         const detail::Stride stride = detail::performerStride(plan, clip);
         std::vector<bool> limits(joints);
         for (size_t j = 0; j < joints; ++j)
