@@ -48,6 +48,8 @@ add_subdirectory(libs/rig)
 add_subdirectory(libs/anim)
 add_subdirectory(libs/io)
 add_subdirectory(libs/document)
+# geometry, rig and anim are the core: they link no Qt, so that they serve any front end.
+inkrig_check_links_no_qt(inkrig_geometry inkrig_rig inkrig_anim)
 add_subdirectory(plugins)
 add_subdirectory(tools/make-motions)
 if(INKRIG_BUILD_STUDIO)

@@ -1,8 +1,9 @@
-# The plugin interface (headers only: what a plugin implements and returns).
+# The plugin interface (headers only: what a plugin implements and returns). A plugin is a Qt
+# plugin (QtPlugin, QString in the importer's interface), so the interface links Qt Core.
 add_library(inkrig_plugin_interface INTERFACE)
 add_library(inkrig::plugin_interface ALIAS inkrig_plugin_interface)
 target_include_directories(inkrig_plugin_interface INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(inkrig_plugin_interface INTERFACE inkrig::anim)
+target_link_libraries(inkrig_plugin_interface INTERFACE inkrig::anim Qt6::Core)
 
 # The plugin host: finds, loads and lists plugins (Qt Core only).
 add_library(inkrig_plugins STATIC

@@ -11,6 +11,7 @@
 #include "inkrig/document/document.h"
 #include "inkrig/document/document_files.h"
 #include "inkrig/document/write_mesh_file.h"
+#include "inkrig/rig/make_demo_motion.h"
 
 namespace inkrig::cli {
 namespace {

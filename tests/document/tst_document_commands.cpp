@@ -7,6 +7,7 @@
 #include "figure_strokes.h"
 #include "inkrig/document/document.h"
 #include "inkrig/document/project_file.h"
+#include "inkrig/rig/make_demo_motion.h"
 #include "synthetic_shapes.h"
 
 using namespace inkrig;
@@ -28,8 +29,8 @@ void drawFigure(Document& doc) {
 bool sameParts(const DocumentState& a, const DocumentState& b) {
     return a.strokes == b.strokes && a.inflation == b.inflation && a.rigParams == b.rigParams &&
            a.jointEdits == b.jointEdits && a.pieceEdits == b.pieceEdits && a.model == b.model &&
-           a.rigs == b.rigs &&
-           a.poses == b.poses && a.animation == b.animation && a.stale == b.stale;
+           a.rigs == b.rigs && a.poses == b.poses && a.animation == b.animation &&
+           a.stale == b.stale;
 }
 
 // A stroke's id dropped: the step checks only need to know whether it worked.
@@ -294,12 +295,15 @@ private slots:
         QCOMPARE(doc.rigs().size(), size_t(2));
         QVERIFY(doc.rigs()[1].attachedTo.attached());
         QCOMPARE(doc.rigs()[1].attachedTo.shape, 0);
-        CHECK_STEP(doc, [&] { return doc.attachPiece(1, -1, -1); }, "Free Piece 2");
+        CHECK_STEP(
+            doc, [&] { return doc.attachPiece(1, -1, -1); }, "Free Piece 2");
         QVERIFY(!doc.rigs()[1].attachedTo.attached());
         const int limb = limbJoint(doc);
-        const QString text = QString("Attach Piece 2 to %1")
-                                 .arg(QString::fromStdString(doc.rigs()[0].skeleton.joints[limb].name));
-        CHECK_STEP(doc, [&] { return doc.attachPiece(1, 0, limb); }, text);
+        const QString text =
+            QString("Attach Piece 2 to %1")
+                .arg(QString::fromStdString(doc.rigs()[0].skeleton.joints[limb].name));
+        CHECK_STEP(
+            doc, [&] { return doc.attachPiece(1, 0, limb); }, text);
         QCOMPARE(doc.rigs()[1].attachedTo, (rig::PieceAttachment{0, limb}));
         // The same choice again changes nothing and pushes nothing.
         const int steps = doc.undoStack().count();
@@ -312,8 +316,8 @@ private slots:
         QVERIFY(again.resetTo(file->project));
         QCOMPARE(again.rigs()[1].attachedTo, (rig::PieceAttachment{0, limb}));
         // Refused: the body, a piece hanging from itself or a smaller one, an unknown joint.
-        for (const auto& [piece, target, joint] :
-             {std::tuple{0, -1, -1}, std::tuple{1, 1, 0}, std::tuple{1, 0, 999}, std::tuple{5, 0, 0}}) {
+        for (const auto& [piece, target, joint] : {std::tuple{0, -1, -1}, std::tuple{1, 1, 0},
+                                                   std::tuple{1, 0, 999}, std::tuple{5, 0, 0}}) {
             const auto refused = doc.attachPiece(piece, target, joint);
             QVERIFY(!refused);
             QCOMPARE(refused.error().code, ErrorCode::InvalidEdit);
@@ -435,7 +439,6 @@ private slots:
         const double half = doc.animationPose(1.0).rotations[limb].angularDistance(turn);
         QVERIFY(half > 0.05 && half < 0.35);
     }
-
 
     void posingOnTheTimelineStartsFromTheAnimationAndAutoKeys() {
         Document doc;

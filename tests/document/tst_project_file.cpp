@@ -12,6 +12,7 @@
 #include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/document/document.h"
 #include "inkrig/document/project_file.h"
+#include "inkrig/rig/make_demo_motion.h"
 #include "synthetic_shapes.h"
 
 using namespace inkrig;

@@ -9,6 +9,7 @@
 
 #include "inkrig/document/write_rigged_gltf.h"
 #include "inkrig/io/read_outlines.h"
+#include "inkrig/rig/make_demo_motion.h"
 
 using namespace inkrig;
 

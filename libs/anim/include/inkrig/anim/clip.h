@@ -5,7 +5,7 @@
 
 #include "inkrig/anim/clip_bounds.h"
 #include "inkrig/anim/track.h"
-#include "inkrig/rig/make_demo_motion.h"
+#include "inkrig/rig/sampled_clip.h"
 #include "inkrig/rig/pose.h"
 
 namespace inkrig::anim {

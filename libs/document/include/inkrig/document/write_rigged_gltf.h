@@ -8,7 +8,7 @@
 #include "inkrig/base/error.h"
 #include "inkrig/geometry/build_model.h"
 #include "inkrig/rig/build_rig.h"
-#include "inkrig/rig/make_demo_motion.h"
+#include "inkrig/rig/sampled_clip.h"
 
 namespace inkrig::document {
 
