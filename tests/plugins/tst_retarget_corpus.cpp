@@ -82,6 +82,26 @@ std::vector<std::vector<double>> legSwings(const rig::Skeleton& skeleton,
     return swing;
 }
 
+// A BVH file retargeted onto a skeleton with the automatic mapping and the default
+// parameters: the clip, the mapping and the result, or what failed.
+struct Retargeted {
+    anim::MotionClip clip;
+    anim::MotionMapping mapping;
+    anim::RetargetResult result;
+};
+Result<Retargeted> retargetFileOnto(const QString& file, const rig::Skeleton& skeleton) {
+    auto imported = bvh::readBvhFile(file.toStdString());
+    if (!imported)
+        return std::unexpected(imported.error());
+    auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
+    if (!mapping)
+        return std::unexpected(mapping.error());
+    auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
+    if (!result)
+        return std::unexpected(result.error());
+    return Retargeted{std::move(imported->clip), std::move(*mapping), std::move(*result)};
+}
+
 double peakToPeakDegrees(const std::vector<double>& radians) {
     const auto [low, high] = std::ranges::minmax(radians);
     return (high - low) * 180.0 / std::numbers::pi;
@@ -306,12 +326,10 @@ private slots:
         for (int front : body.frontLegs)
             for (int hind : body.hindLegs)
                 QVERIFY(body.legs[size_t(front)].foot.x() > body.legs[size_t(hind)].foot.x());
-        const auto imported = bvh::readBvhFile(file.toStdString());
-        QVERIFY(imported);
-        const auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
-        QVERIFY(mapping);
-        const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
-        QVERIFY(result);
+        const auto retargeted = retargetFileOnto(file, skeleton);
+        QVERIFY2(retargeted, retargeted ? "" : retargeted.error().message.c_str());
+        const anim::MotionMapping* mapping = &retargeted->mapping;
+        const anim::RetargetResult* result = &retargeted->result;
 
         const int frames = int(std::min<size_t>(result->clip.frameCount(), 900));
         // Per leg and frame its swing, and the line from the hind legs' tops to the front
@@ -355,7 +373,7 @@ private slots:
         const anim::MappedJoint* thigh = mapping->find(
             skeleton.joints[size_t(body.legs[size_t(body.hindLegs[0])].joints.front())].name);
         QVERIFY(thigh);
-        const anim::MotionClip& clip = imported->clip;
+        const anim::MotionClip& clip = retargeted->clip;
         const auto index = [&](const std::string& name) {
             for (size_t j = 0; j < clip.joints.size(); ++j)
                 if (clip.joints[j].name == name)
@@ -403,12 +421,9 @@ private slots:
             if (k > 0)
                 QVERIFY(left.y() < body.legs[size_t(body.leftLegs[k - 1])].foot.y());
         }
-        const auto imported = bvh::readBvhFile(file.toStdString());
-        QVERIFY(imported);
-        const auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
-        QVERIFY(mapping);
-        const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, {});
-        QVERIFY(result);
+        const auto retargeted = retargetFileOnto(file, skeleton);
+        QVERIFY2(retargeted, retargeted ? "" : retargeted.error().message.c_str());
+        const anim::RetargetResult* result = &retargeted->result;
         const int frames = int(std::min<size_t>(result->clip.frameCount(), 900));
         // The body's turn in the sketch plane: the root's.
         double worstBody = 0.0;
