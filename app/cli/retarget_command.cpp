@@ -27,21 +27,8 @@ void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skele
     const anim::BodyPlan body = anim::findBodyPlan(skeleton);
     std::printf("body plan        %s: %s\n", std::string(anim::bodyPlanName(body.kind)).c_str(),
                 body.reason.c_str());
-    const auto legNames = [&](const std::vector<int>& legs) {
-        std::string names;
-        for (int leg : legs)
-            names += (names.empty() ? "" : ", ") +
-                     skeleton.joints[size_t(body.legs[size_t(leg)].joints.front())].name;
-        return names;
-    };
-    if (body.kind == anim::BodyPlanKind::Quadruped)
-        std::printf("  legs           front %s; hind %s\n", legNames(body.frontLegs).c_str(),
-                    legNames(body.hindLegs).c_str());
-    if (body.kind == anim::BodyPlanKind::ManyLegged && body.topView)
-        std::printf("  legs           left %s; right %s (front first)\n",
-                    legNames(body.leftLegs).c_str(), legNames(body.rightLegs).c_str());
-    else if (body.kind == anim::BodyPlanKind::ManyLegged)
-        std::printf("  legs           %s (from the right)\n", legNames(body.leftLegs).c_str());
+    if (const std::string legs = anim::describeLegs(body, skeleton); !legs.empty())
+        std::printf("  legs           %s\n", legs.c_str());
     std::printf("mapping          %zu of %zu joints follow the motion\n", mapping.joints.size(),
                 skeleton.joints.size());
     for (const anim::MappedJoint& m : mapping.joints)

@@ -217,6 +217,9 @@ void MotionPanel::showClipInfo() {
                     .arg(QString::fromUtf8(anim::bodyPlanName(body.kind).data(),
                                            qsizetype(anim::bodyPlanName(body.kind).size())),
                          QString::fromStdString(body.reason).toHtmlEscaped());
+        const std::string legs = anim::describeLegs(body, m_document.rigs().front().skeleton);
+        if (!legs.empty())
+            text += tr("<br>Legs: %1").arg(QString::fromStdString(legs).toHtmlEscaped());
     }
     m_info->setText(text);
 }

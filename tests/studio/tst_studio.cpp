@@ -703,6 +703,22 @@ private slots:
         QCOMPARE(doc().animation().rotations[joint].size(), size_t(1));
     }
 
+    // The Motion tab says how the drawing stands and which leg is which.
+    void motionTabShowsTheLegsRoles() {
+        QVERIFY(window().openFile(sample("lobster")));
+        const auto imported =
+            window().importMotion(QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh");
+        QVERIFY2(imported, imported ? "" : imported.error().message.c_str());
+        const auto* info = window().motionPanel().findChild<QLabel*>("motionInfo");
+        QVERIFY(info);
+        QVERIFY2(info->text().contains("Body plan: <b>many-legged</b> (6 legs reaching out"),
+                 qPrintable(info->text()));
+        QVERIFY2(info->text().contains("<br>Legs: left limb_12_joint_1, limb_13_joint_1, "
+                                       "limb_1_joint_1; right limb_5_joint_1, limb_4_joint_1, "
+                                       "limb_3_joint_1 (front first)"),
+                 qPrintable(info->text()));
+    }
+
     void motionImportMapRetargetAndPlay() {
         QVERIFY(window().openFile(sample("doll")));
         studio::MotionPanel& motion = window().motionPanel();
@@ -718,6 +734,8 @@ private slots:
         QVERIFY(info);
         QVERIFY2(info->text().contains("Body plan: <b>biped</b> (2 feet on the ground)"),
                  qPrintable(info->text()));
+        // A biped takes the human templates: no leg roles to list.
+        QVERIFY2(!info->text().contains("Legs:"), qPrintable(info->text()));
         // The table has a row per joint; the automatic mapping drives the limbs and the root.
         const auto& skeleton = doc().rigs()[0].skeleton;
         QCOMPARE(motion.table().rowCount(), int(skeleton.joints.size()));

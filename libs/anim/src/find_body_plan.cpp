@@ -255,6 +255,26 @@ std::string_view bodyPlanName(BodyPlanKind kind) {
     return "other";
 }
 
+std::string describeLegs(const BodyPlan& plan, const rig::Skeleton& skeleton) {
+    const auto names = [&](const std::vector<int>& legs) {
+        std::string text;
+        for (int leg : legs)
+            if (leg >= 0 && size_t(leg) < plan.legs.size() &&
+                !plan.legs[size_t(leg)].joints.empty())
+                text += (text.empty() ? "" : ", ") +
+                        skeleton.joints[size_t(plan.legs[size_t(leg)].joints.front())].name;
+        return text;
+    };
+    if (plan.kind == BodyPlanKind::Quadruped)
+        return "front " + names(plan.frontLegs) + "; hind " + names(plan.hindLegs);
+    if (plan.kind == BodyPlanKind::ManyLegged && plan.topView)
+        return "left " + names(plan.leftLegs) + "; right " + names(plan.rightLegs) +
+               " (front first)";
+    if (plan.kind == BodyPlanKind::ManyLegged)
+        return names(plan.leftLegs) + " (from the right)";
+    return {};
+}
+
 BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
     BodyPlan plan;
     const size_t count = skeleton.joints.size();

@@ -62,4 +62,9 @@ struct BodyPlan {
 
 BodyPlan findBodyPlan(const rig::Skeleton& skeleton);
 
+/// The legs' roles in words, each leg by its top joint's name: a quadruped's "front a, b;
+/// hind c, d", a many-legged body's "left a, b, c; right d, e, f (front first)" (from the
+/// side: "a, b, c (from the right)"); empty for other plans.
+std::string describeLegs(const BodyPlan& plan, const rig::Skeleton& skeleton);
+
 }  // namespace inkrig::anim
