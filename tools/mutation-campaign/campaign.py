@@ -1625,7 +1625,17 @@ def project_targeted(rng, doc):
     return None
 
 
-def project_specials(v5):
+def newest_project_version(checkout):
+    """kProjectFormatVersion, as the checkout's project_file.h says it."""
+    header = os.path.join(checkout, 'libs/document/include/inkrig/document/project_file.h')
+    with open(header, encoding='utf-8') as f:
+        found = re.search(r'constexpr int kProjectFormatVersion = (\d+);', f.read())
+    if not found:
+        raise SystemExit('campaign: no kProjectFormatVersion in ' + header)
+    return int(found.group(1))
+
+
+def project_specials(v5, newest):
     doc = json.loads(v5)
     out = []
 
@@ -1664,7 +1674,9 @@ def project_specials(v5):
     variant('stroke with a 1e300 point [refuse]', lambda d: d['strokes'][0]['points'].__setitem__(
         0, [Raw('1e300'), 0]))
     variant('no strokes', lambda d: strokes(d, 0, 0))
-    variant('version 6 (newer) [refuse]', lambda d: d.__setitem__('version', 6))
+    variant('version %d (newer than this build) [refuse]' % (newest + 1),
+            lambda d: d.__setitem__('version', newest + 1))
+    variant('version %d (the newest)' % newest, lambda d: d.__setitem__('version', newest))
     variant('smoothingPasses 1e9', lambda d: d['inflation'].__setitem__(
         'smoothingPasses', Raw('1000000000')))
     variant('rings 1e9', lambda d: d['inflation'].__setitem__('rings', Raw('1000000000')))
@@ -2253,7 +2265,8 @@ class Generator:
             'svg': lambda: svg_specials(seeds.png_seed, png_bomb(40000, 40000, 0, 1)),
             'image': lambda: image_specials(seeds.png_seed),
             'project': lambda: project_specials(open(os.path.join(
-                seeds.checkout, 'tests/document/data/project-v5.inkrig'), 'rb').read()),
+                seeds.checkout, 'tests/document/data/project-v5.inkrig'), 'rb').read(),
+                newest_project_version(seeds.checkout)),
         }
         self._lock = threading.Lock()
 
