@@ -89,10 +89,11 @@ size_t waveAlongChain(const rig::Skeleton& skeleton, const Stride& stride,
             const size_t j = size_t(limb.joints[i]);
             if (keys[j].size() != frames)
                 continue;
-            // The joint's place along the chain, from the head's end. One limb: the root is
-            // at the head (where Teddy's skeleton is widest), so out from it. Two: the first
-            // limb walked from its tip in, the second out from the root; a bend turns the first
-            // limb's part beyond it the other way round the chain, hence the sign.
+            // The joint's place along the chain, from the head's end. One limb: its root end
+            // is taken for the head (the skeleton's root is where the body is thickest), so
+            // out from it. Two: the first limb walked from its tip in, the second out from the
+            // root; a bend turns the first limb's part beyond it the other way round the
+            // chain, hence the sign.
             const double arc = limb.starts[i] * limb.length;
             const double place = limbs.size() == 1 ? arc / length
                                  : l == 0          ? (limb.length - arc) / length
