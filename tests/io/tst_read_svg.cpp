@@ -183,6 +183,45 @@ private slots:
                  qPrintable(messageOf(read)));
     }
 
+    // The fuzzer's find: an attribute with an undeclared prefix stopped the namespace-aware
+    // look for text at the <svg> element, while Qt's renderer (which reads without namespaces)
+    // went on, laid the text out and aborted. The looks read as the renderer does; where the
+    // XML itself breaks off, any text tag counts.
+    void textBehindAnUndeclaredPrefixWithoutGuiApplication_data() {
+        QTest::addColumn<QByteArray>("data");
+        QTest::newRow("undeclared prefix (the fuzzer's input)") << QByteArray(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" w:dth=\"10\" "
+            "height=\"10\"><text x=\"1\" y=\"8\">A</text><rect width=\"4\" "
+            "height=\"4\"/></svg>");
+        QTest::newRow("broken XML after the text") << QByteArray(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" "
+            "height=\"10\"><rect width=\"4\" height=\"4\"/>\n<text x=\"1\" "
+            "y=\"8\">A</text><rect width=\"4\" height=\"4\" & /></svg>");
+    }
+    void textBehindAnUndeclaredPrefixWithoutGuiApplication() {
+        QFETCH(QByteArray, data);
+        const auto read = readSvg(data);
+        QVERIFY(!read);
+        QCOMPARE(read.error().code, ErrorCode::UnsupportedFormat);
+        QVERIFY2(messageOf(read).contains("the drawing contains text"),
+                 qPrintable(messageOf(read)));
+    }
+
+    // The same prefix must not hide a linked image from the look for them either.
+    void linkedImageBehindAnUndeclaredPrefixIsNotRead() {
+        const QByteArray data =
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+            "xmlns:xlink=\"http://www.w3.org/1999/xlink\" w:dth=\"100\" height=\"100\" "
+            "viewBox=\"0 0 100 100\">\n<rect x=\"20\" y=\"20\" width=\"60\" height=\"60\"/>\n"
+            "<image xlink:href=\"/etc/hostname\" width=\"100\" height=\"100\"/></svg>";
+        const auto read = readSvg(data);
+        QVERIFY2(read, qPrintable(messageOf(read)));
+        bool dropped = false;
+        for (const inkrig::Warning& warning : read->warnings)
+            dropped = dropped || warning.code == inkrig::WarningCode::LinkedFileIgnored;
+        QVERIFY(dropped);
+    }
+
     void compressedSvg() {
         const auto read = readSvg(QByteArray("\x1f\x8b\x08\x00rest of a gzip stream"));
         QVERIFY(!read);

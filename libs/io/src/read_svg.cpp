@@ -19,6 +19,7 @@ namespace {
 // aborts the whole process, so look for text before handing the drawing to Qt.
 std::optional<qint64> findTextElement(const QByteArray& data) {
     QXmlStreamReader xml(data);
+    xml.setNamespaceProcessing(false);  // as Qt's renderer reads it
     while (!xml.atEnd()) {
         if (xml.readNext() != QXmlStreamReader::StartElement)
             continue;
@@ -26,6 +27,12 @@ std::optional<qint64> findTextElement(const QByteArray& data) {
         if (name == u"text" || name == u"textArea" || name == u"tspan" || name == u"tbreak")
             return xml.lineNumber();
     }
+    // Where the XML breaks off the renderer may still have gone on: any text element's tag
+    // anywhere counts (rendering text without fonts aborts the process).
+    if (xml.hasError())
+        for (const char* tag : {"<text", "<tspan", "<tbreak"})
+            if (const qsizetype at = data.indexOf(tag); at >= 0)
+                return qint64(data.left(at).count('\n')) + 1;
     return std::nullopt;
 }
 
@@ -47,6 +54,7 @@ bool isLinkedImage(const QXmlStreamReader& xml) {
 // drawing from someone else must not make us do. Each one dropped is a warning with its line.
 QByteArray withoutLinkedImages(const QByteArray& data, Warnings& warnings) {
     QXmlStreamReader probe(data);
+    probe.setNamespaceProcessing(false);  // as Qt's renderer reads it
     bool linked = false;
     while (!probe.atEnd() && !linked)
         linked = probe.readNext() == QXmlStreamReader::StartElement && isLinkedImage(probe);
@@ -56,6 +64,7 @@ QByteArray withoutLinkedImages(const QByteArray& data, Warnings& warnings) {
     QByteArray kept;
     QXmlStreamWriter writer(&kept);
     QXmlStreamReader xml(data);
+    xml.setNamespaceProcessing(false);
     while (!xml.atEnd()) {
         if (xml.readNext() == QXmlStreamReader::Invalid)
             return data;
@@ -98,6 +107,7 @@ qint64 countNumbers(QStringView text) {
 // minutes. The line where the count passes the bound, or nothing.
 std::optional<qint64> findTooMuchPathData(const QByteArray& data) {
     QXmlStreamReader xml(data);
+    xml.setNamespaceProcessing(false);  // as Qt's renderer reads it
     qint64 numbers = 0;
     while (!xml.atEnd()) {
         if (xml.readNext() != QXmlStreamReader::StartElement)
