@@ -170,41 +170,47 @@ private slots:
         QVERIFY2(messageOf(read).contains("no figure"), qPrintable(messageOf(read)));
     }
 
-    // Without a QGuiApplication Qt has no fonts and would abort on text: it is refused.
+    // Without a QGuiApplication Qt has no fonts and would abort on text: it is refused. The
+    // fuzzer's find: an attribute with an undeclared prefix stopped the namespace-aware look
+    // for text at the <svg> element, while Qt's renderer (which reads without namespaces) went
+    // on, laid the text out and aborted. The looks read as the renderer does; where the XML
+    // itself breaks off, any text tag counts.
+    void textWithoutGuiApplication_data() {
+        QTest::addColumn<QByteArray>("data");
+        QTest::addColumn<int>("line");
+        QTest::newRow("text")
+            << QByteArray(
+                   "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">\n"
+                   "<rect width=\"10\" height=\"10\"/>\n"
+                   "<text x=\"10\" y=\"50\" font-size=\"40\">Hi</text></svg>")
+            << 3;
+        QTest::newRow("behind an undeclared prefix (the fuzzer's input)")
+            << QByteArray(
+                   "<svg xmlns=\"http://www.w3.org/2000/svg\" w:dth=\"10\" "
+                   "height=\"10\"><text x=\"1\" y=\"8\">A</text><rect width=\"4\" "
+                   "height=\"4\"/></svg>")
+            << 1;
+        QTest::newRow("broken XML after the text")
+            << QByteArray(
+                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" "
+                   "height=\"10\"><rect width=\"4\" height=\"4\"/>\n<text x=\"1\" "
+                   "y=\"8\">A</text><rect width=\"4\" height=\"4\" & /></svg>")
+            << 2;
+    }
     void textWithoutGuiApplication() {
-        const QByteArray data =
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">\n"
-            "<rect width=\"10\" height=\"10\"/>\n"
-            "<text x=\"10\" y=\"50\" font-size=\"40\">Hi</text></svg>";
+        QFETCH(QByteArray, data);
+        QFETCH(int, line);
         const auto read = readSvg(data);
         QVERIFY(!read);
         QCOMPARE(read.error().code, ErrorCode::UnsupportedFormat);
-        QVERIFY2(messageOf(read).contains("line 3: the drawing contains text"),
+        QVERIFY2(messageOf(read).contains(QString("line %1: the drawing contains text").arg(line)),
                  qPrintable(messageOf(read)));
     }
 
-    // The fuzzer's find: an attribute with an undeclared prefix stopped the namespace-aware
-    // look for text at the <svg> element, while Qt's renderer (which reads without namespaces)
-    // went on, laid the text out and aborted. The looks read as the renderer does; where the
-    // XML itself breaks off, any text tag counts.
-    void textBehindAnUndeclaredPrefixWithoutGuiApplication_data() {
-        QTest::addColumn<QByteArray>("data");
-        QTest::newRow("undeclared prefix (the fuzzer's input)") << QByteArray(
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" w:dth=\"10\" "
-            "height=\"10\"><text x=\"1\" y=\"8\">A</text><rect width=\"4\" "
-            "height=\"4\"/></svg>");
-        QTest::newRow("broken XML after the text") << QByteArray(
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" "
-            "height=\"10\"><rect width=\"4\" height=\"4\"/>\n<text x=\"1\" "
-            "y=\"8\">A</text><rect width=\"4\" height=\"4\" & /></svg>");
-    }
-    void textBehindAnUndeclaredPrefixWithoutGuiApplication() {
-        QFETCH(QByteArray, data);
-        const auto read = readSvg(data);
+    void compressedSvg() {
+        const auto read = readSvg(QByteArray("\x1f\x8b\x08\x00rest of a gzip stream"));
         QVERIFY(!read);
         QCOMPARE(read.error().code, ErrorCode::UnsupportedFormat);
-        QVERIFY2(messageOf(read).contains("the drawing contains text"),
-                 qPrintable(messageOf(read)));
     }
 
     // The same prefix must not hide a linked image from the look for them either.
@@ -220,12 +226,6 @@ private slots:
         for (const inkrig::Warning& warning : read->warnings)
             dropped = dropped || warning.code == inkrig::WarningCode::LinkedFileIgnored;
         QVERIFY(dropped);
-    }
-
-    void compressedSvg() {
-        const auto read = readSvg(QByteArray("\x1f\x8b\x08\x00rest of a gzip stream"));
-        QVERIFY(!read);
-        QCOMPARE(read.error().code, ErrorCode::UnsupportedFormat);
     }
 
     // An <image> that names a file is left out with a warning, never read: a drawing from

@@ -65,10 +65,9 @@ Stride performerStride(const RetargetPlan& plan, const MotionClip& clip) {
     return stride;
 }
 
-size_t waveAlongChain(const rig::Skeleton& skeleton, const Stride& stride,
-                      const std::vector<bool>& limits,
+size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<CharacterLimb>& limbs,
+                      const Stride& stride, const std::vector<bool>& limits,
                       std::vector<std::vector<RotationKey>>& keys) {
-    const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
     if (!isChainLike(limbs) || !(stride.periodFrames > 0.0) ||
         keys.size() != skeleton.joints.size())
         return 0;

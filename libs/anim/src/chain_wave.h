@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "inkrig/anim/map_motion_to_skeleton.h"
 #include "inkrig/anim/track.h"
 #include "retarget_plan.h"
 
@@ -22,8 +23,9 @@ Stride performerStride(const RetargetPlan& plan, const MotionClip& clip);
 /// sketch normal as the stride did a fraction of a period before, that fraction its place along the
 /// chain, so that one wavelength runs down the body each stride; the bend is the stride's angle
 /// times 4 / (the chain's joints), at most 60°, within the joint's limits where they hold (`limits`
-/// per joint). Returns the joints bent.
-size_t waveAlongChain(const rig::Skeleton& skeleton, const Stride& stride,
-                      const std::vector<bool>& limits, std::vector<std::vector<RotationKey>>& keys);
+/// per joint). `limbs`: findCharacterLimbs(skeleton). Returns the joints bent.
+size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<CharacterLimb>& limbs,
+                      const Stride& stride, const std::vector<bool>& limits,
+                      std::vector<std::vector<RotationKey>>& keys);
 
 }  // namespace inkrig::anim::detail

@@ -133,12 +133,13 @@ CharacterLimb limbAlong(const rig::Skeleton& skeleton, std::vector<int> joints,
 // in the side view (where forward is +x, a forward swing counter-clockwise), mirrored where
 // counter-clockwise would take it away from the head: so the splayed legs of a body drawn from
 // above, or an octopus's arms, keep the directions they were drawn in.
+// `ends` and `longest`: rig::restBoneEnds() and longestBones() of the skeleton.
 void followLeg(const MotionClip& clip, const MotionChain* chain, const rig::Skeleton& skeleton,
+               const std::vector<rig::Vec3>& ends, const std::vector<double>& longest,
                const BodyPlan& body, int leg, MotionMapping& mapping) {
     if (!chain)
         return;
-    const CharacterLimb limb = limbAlong(skeleton, body.legs[size_t(leg)].joints,
-                                         rig::restBoneEnds(skeleton), longestBones(skeleton));
+    const CharacterLimb limb = limbAlong(skeleton, body.legs[size_t(leg)].joints, ends, longest);
     const std::vector<int> followed = followedJoints(clip, *chain, limb);
     if (!body.topView && body.kind == BodyPlanKind::Quadruped) {
         mapLimb(clip, limb, skeleton, followed, false, false, mapping);
@@ -156,17 +157,18 @@ void followLeg(const MotionClip& clip, const MotionChain* chain, const rig::Skel
 // `hindLegs` and `frontLegs` are left then right, and the head is part of the body.)
 void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig::Skeleton& skeleton,
                   const BodyPlan& body, MotionMapping& mapping) {
+    const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
+    const std::vector<double> longest = longestBones(skeleton);
     const MotionChain* left = chains.find(ChainKind::LeftLeg);
     const MotionChain* right = chains.find(ChainKind::RightLeg);
-    followLeg(clip, left, skeleton, body, body.hindLegs[0], mapping);
-    followLeg(clip, right, skeleton, body, body.hindLegs[1], mapping);
-    followLeg(clip, right, skeleton, body, body.frontLegs[0], mapping);
-    followLeg(clip, left, skeleton, body, body.frontLegs[1], mapping);
+    followLeg(clip, left, skeleton, ends, longest, body, body.hindLegs[0], mapping);
+    followLeg(clip, right, skeleton, ends, longest, body, body.hindLegs[1], mapping);
+    followLeg(clip, right, skeleton, ends, longest, body, body.frontLegs[0], mapping);
+    followLeg(clip, left, skeleton, ends, longest, body, body.frontLegs[1], mapping);
     const MotionChain* head = chains.find(ChainKind::Head);
     if (head && body.headLimb >= 0) {
         const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
-        const CharacterLimb limb = limbAlong(skeleton, limbs[size_t(body.headLimb)],
-                                             rig::restBoneEnds(skeleton), longestBones(skeleton));
+        const CharacterLimb limb = limbAlong(skeleton, limbs[size_t(body.headLimb)], ends, longest);
         mapLimb(clip, limb, skeleton, head->joints, false, true, mapping);
     }
 }
@@ -178,12 +180,16 @@ void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig:
 // the head) or the spine (a tail); the body turns only with the root.
 void mapManyLegged(const MotionClip& clip, const MotionChains& chains,
                    const rig::Skeleton& skeleton, const BodyPlan& body, MotionMapping& mapping) {
+    const std::vector<rig::Vec3> ends = rig::restBoneEnds(skeleton);
+    const std::vector<double> longest = longestBones(skeleton);
     const MotionChain* left = chains.find(ChainKind::LeftLeg);
     const MotionChain* right = chains.find(ChainKind::RightLeg);
     for (size_t k = 0; k < body.leftLegs.size(); ++k)
-        followLeg(clip, k % 2 == 0 ? left : right, skeleton, body, body.leftLegs[k], mapping);
+        followLeg(clip, k % 2 == 0 ? left : right, skeleton, ends, longest, body, body.leftLegs[k],
+                  mapping);
     for (size_t k = 0; k < body.rightLegs.size(); ++k)
-        followLeg(clip, k % 2 == 0 ? right : left, skeleton, body, body.rightLegs[k], mapping);
+        followLeg(clip, k % 2 == 0 ? right : left, skeleton, ends, longest, body, body.rightLegs[k],
+                  mapping);
     const MotionChain* head = chains.find(ChainKind::Head);
     const MotionChain* spine = chains.find(ChainKind::Spine);
     std::vector<bool> leg(skeleton.joints.size(), false);

@@ -357,12 +357,12 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     }
     // A chain-like drawing (a snake, a worm) has no limbs to take the performer's: their
     // stride runs down it as a travelling wave.
-    if (isChainLike(findCharacterLimbs(skeleton))) {
+    if (const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton); isChainLike(limbs)) {
         const detail::Stride stride = detail::performerStride(plan, clip);
         std::vector<bool> limits(joints);
         for (size_t j = 0; j < joints; ++j)
             limits[j] = skeleton.joints[j].limitsSetByUser || params.respectGuessedLimits;
-        tally.wavedJoints = detail::waveAlongChain(skeleton, stride, limits, keys);
+        tally.wavedJoints = detail::waveAlongChain(skeleton, limbs, stride, limits, keys);
         if (tally.wavedJoints > 0)
             tally.wavePeriodSeconds = stride.periodFrames / fps;
     }
