@@ -303,6 +303,43 @@ private slots:
         QVERIFY(QString::fromStdString(clip.validate(3)).contains("500 000 frames"));
     }
 
+    // A saved clip is read back through assign(): the keys it made must come back to the bit,
+    // whatever the scale of the quaternions it was given (the project fuzzer found keys that
+    // normalised to another last bit on every load).
+    void assigningTheKeysOfATrackAgainChangesNothing() {
+        std::mt19937_64 random(11);
+        std::uniform_real_distribution<double> component(-1.0, 1.0);
+        std::uniform_int_distribution<int> exponent(-40, 40);
+        std::vector<RotationKey> keys;
+        // Keys of every scale, a zero one and ones from the fuzzer's kind (whole numbers).
+        keys.push_back({0.0, Quaterniond(0, 0, 0, 0), Interpolation::Linear});
+        keys.push_back({0.5,
+                        Quaterniond(6.8107683401697976, -12.316147976653301, -11.952293416444832,
+                                    8.2067300149556353),
+                        Interpolation::Smooth});
+        keys.push_back({1.0, Quaterniond(3, 0, 0, 7), Interpolation::Smooth});
+        for (int k = 0; k < 20000; ++k) {
+            const double scale = std::ldexp(1.0, exponent(random));
+            keys.push_back({2.0 + k * 0.01,
+                            Quaterniond(component(random) * scale, component(random) * scale,
+                                        component(random) * scale, component(random) * scale),
+                            Interpolation::Smooth});
+        }
+        RotationTrack track;
+        track.assign(keys);
+        RotationTrack again;
+        again.assign(track.keys());
+        QCOMPARE(again.keys().size(), track.keys().size());
+        int changed = 0;
+        for (size_t k = 0; k < track.keys().size(); ++k)
+            changed +=
+                !(again.keys()[k].value.coeffs().array() == track.keys()[k].value.coeffs().array())
+                     .all();
+        QCOMPARE(changed, 0);
+        for (size_t k = 1; k < track.keys().size(); ++k)
+            QVERIFY(std::abs(track.keys()[k].value.norm() - 1.0) < 1e-15);
+    }
+
     void bakeAndKeyEveryFrameRoundTrip() {
         rig::Skeleton skeleton;
         skeleton.joints.resize(3);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -24,6 +25,41 @@ Quaternion slerpDirect(const Quaternion& a, const Quaternion& b, double u) {
     const double s = std::sin(theta);
     const double wa = std::sin((1.0 - u) * theta) / s, wb = std::sin(u * theta) / s;
     return Quaternion(wa * a.coeffs() + wb * b.coeffs());
+}
+
+// A quaternion's squared norm this close to 1 counts as unit: what one division by the norm
+// leaves (a few units in the last place).
+constexpr double kUnitSquaredNorm = 4 * std::numeric_limits<double>::epsilon();
+
+bool isExactlyUnit(const Quaternion& q) {
+    const double norm2 = q.squaredNorm();
+    return norm2 == 1.0 || std::sqrt(norm2) == 1.0;
+}
+
+// Makes `q` a unit quaternion (a zero one stays zero), as a fixed point: normalising the result
+// again changes no bit, so a saved and reloaded clip keeps its keys to the bit. Dividing by the
+// norm until it is exactly 1 is not enough alone: 0.5 % of random keys do not get there in a
+// few divisions and would be divided again at the next load (the project fuzzer found such a
+// file). So a key is first brought within kUnitSquaredNorm (scaled by its largest component,
+// so that tiny and huge keys neither underflow nor overflow, then divided by its norm), and
+// then takes the exact unit a few more divisions reach, or stays as it is when they reach none.
+void makeUnit(Quaternion& q) {
+    const auto nearUnit = [](const Quaternion& p) {
+        return std::abs(p.squaredNorm() - 1.0) <= kUnitSquaredNorm;
+    };
+    if (!nearUnit(q)) {
+        const double largest = q.coeffs().cwiseAbs().maxCoeff();
+        if (!(largest > 0.0))
+            return;
+        q.coeffs() /= largest;
+        for (int pass = 0; pass < 3 && !nearUnit(q); ++pass)
+            q.coeffs() /= std::sqrt(q.squaredNorm());
+    }
+    Quaternion exact = q;
+    for (int pass = 0; pass < 4 && !isExactlyUnit(exact); ++pass)
+        exact.coeffs() /= std::sqrt(exact.squaredNorm());
+    if (isExactlyUnit(exact))
+        q = exact;
 }
 
 double hingeAngle(const Quaternion& q) {
@@ -123,18 +159,7 @@ void Track<T>::normalise(bool clampTimes) {
         m_arcs.resize(n);
         for (size_t i = 0; i < n; ++i) {
             Quaternion& q = m_keys[i].value;
-            // Normalising once is not idempotent in floating point (a normalised key can
-            // normalise to another last bit), so it is repeated until the norm is exactly 1:
-            // a saved and reloaded clip then keeps every key to the bit.
-            for (int pass = 0; pass < 4; ++pass) {
-                const double norm2 = q.squaredNorm();
-                if (norm2 == 1.0)
-                    break;
-                const double norm = std::sqrt(norm2);
-                if (norm == 1.0 || !(norm > 0.0))
-                    break;
-                q.coeffs() /= norm;
-            }
+            makeUnit(q);
             const bool flip = i == 0 ? q.w() < 0.0 : q.dot(m_keys[i - 1].value) < 0.0;
             if (flip)
                 q.coeffs() = -q.coeffs();
@@ -342,8 +367,9 @@ std::string Track<T>::validate() const {
     });
     bool cached = !smooth || m_tangents.size() == m_keys.size();
     if constexpr (std::is_same_v<T, Quaternion>)
-        cached = cached && m_arcs.size() == m_keys.size() &&
-                 (!smooth || (m_angles.size() == m_keys.size() && m_slopes.size() == m_keys.size()));
+        cached =
+            cached && m_arcs.size() == m_keys.size() &&
+            (!smooth || (m_angles.size() == m_keys.size() && m_slopes.size() == m_keys.size()));
     if (!cached)
         return "the interpolation cache does not match the keys";
     return {};
