@@ -713,7 +713,8 @@ private slots:
 
     // A foot that is down in the clip stays where it was put down (the measure of foot sliding
     // goes under 0.1 leg lengths a second), on samples whose legs have three joints (the doll),
-    // one (the robot) and two below a body joint (the deer), in the sketch plane and in 3D.
+    // one (the robot) and two below a body joint (the deer), in the sketch plane and in 3D, and
+    // on bodies drawn from above (the crocodile, the lobster).
     void feetStayPlanted_data() {
         QTest::addColumn<QString>("sample");
         QTest::addColumn<RetargetPlane>("plane");
@@ -721,6 +722,10 @@ private slots:
         QTest::newRow("doll, 3d") << "doll" << RetargetPlane::Full3D;
         QTest::newRow("robot") << "robot" << RetargetPlane::Sketch;
         QTest::newRow("deer") << "deer" << RetargetPlane::Sketch;
+        // Drawn from above: one-joint legs reaching out sideways, which the body's stride would
+        // stretch at a contact's ends; the foot is put down within their reach.
+        QTest::newRow("crocodile") << "crocodile" << RetargetPlane::Sketch;
+        QTest::newRow("lobster") << "lobster" << RetargetPlane::Sketch;
     }
     void feetStayPlanted() {
         QFETCH(QString, sample);
@@ -750,11 +755,9 @@ private slots:
             planted->tally.unreachedSamples);
         QVERIFY(held->contactSamples > clip.frameCount() / 4);
         QVERIFY(slid->footSlideLegsPerSecond > 0.1);  // there was sliding to stop
-        // In 3D the knee bends about the drawing's knee axis, across the stride when the legs
-        // swing towards the viewer: the foot cannot always reach, but slides less than half.
-        const double goal =
-            plane == RetargetPlane::Sketch ? 0.1 : 0.5 * slid->footSlideLegsPerSecond;
-        QVERIFY2(held->footSlideLegsPerSecond < goal,
+        // In 3D too, though the knee bends about the drawing's knee axis, across the stride when
+        // the legs swing towards the viewer: the foot is put down where the leg reaches it.
+        QVERIFY2(held->footSlideLegsPerSecond < 0.1,
                  qPrintable(QString::number(held->footSlideLegsPerSecond)));
         QVERIFY(planted->tally.footfalls >= 4);
         QCOMPARE(sliding->tally.footfalls, size_t(0));

@@ -106,6 +106,42 @@ double contactWeight(size_t f, size_t first, size_t last, size_t blend) {
     return t * t * (3.0 - 2.0 * t);
 }
 
+// Where a contact holds its foot so that the leg can reach it at every frame of the contact:
+// `hold` moved along the ground (across `up`) towards the leg's anchors, the points the foot's
+// place must stay within `reach` of (the hip, or the hip shifted by the foot's offset below the
+// end of a two-bone leg). A one-joint leg reaches any point within its length along the ground
+// (it lifts or lowers the foot for the rest: `alongGround`); a two-bone one in 3D. A body that
+// travels a stride over a contact would otherwise stretch the leg at the contact's ends and drag
+// the foot (a leg drawn reaching out sideways, as seen from above, most of all).
+Vector3d withinReach(Vector3d hold, const std::vector<Vector3d>& anchors, double reach,
+                     bool alongGround, const Vector3d& up) {
+    // A leg that reaches its place exactly (a straight leg at rest) is left as it is.
+    const double allowed = reach * (1.0 - 1e-6);
+    for (int pass = 0; pass < 8; ++pass) {
+        double worst = reach * (1.0 + 1e-6);
+        const Vector3d* far = nullptr;
+        for (const Vector3d& a : anchors) {
+            const Vector3d d = hold - a;
+            const double distance = alongGround ? (d - d.dot(up) * up).norm() : d.norm();
+            if (distance > worst) {
+                worst = distance;
+                far = &a;
+            }
+        }
+        if (far == nullptr)
+            break;
+        const Vector3d d = hold - *far;
+        const double height = alongGround ? 0.0 : d.dot(up);
+        const Vector3d ground = d - d.dot(up) * up;
+        const double g = ground.norm();
+        if (!(std::abs(height) < allowed) || !(g > 0.0))
+            break;  // above or below the hip by more than the leg: no place along the ground
+        const double wanted = std::sqrt(allowed * allowed - height * height) * (1.0 - 1e-6);
+        hold -= ground * (1.0 - wanted / g);
+    }
+    return hold;
+}
+
 // The chain of a leg that fits the skeleton: the root down to the leg's last joint.
 Chain chainOf(const rig::Skeleton& skeleton, const PlantedLeg& leg, const PlantParams& params) {
     Chain c;
@@ -192,6 +228,16 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
             return PosedFrame{all.rotations.data() + f * all.joints,
                               all.positions.data() + f * all.joints, all.tips[f]};
         };
+        // How far the leg reaches: a one-joint leg its tip's distance from the hip; a two-bone
+        // one its thigh and shin (to the joint below the knee, or the tip) end to end.
+        const auto reachOf = [&](const PosedFrame& posed) {
+            const Vector3d& h = posed.position[hipAt];
+            if (knee < 0)
+                return (posed.tip - h).norm();
+            const Vector3d& k = posed.position[hipAt + 1];
+            const Vector3d& e = below >= 0 ? posed.position[hipAt + 2] : posed.tip;
+            return (k - h).norm() + (e - k).norm();
+        };
         double bend = 0.0;
         for (size_t f = 0; f < frames; f += step) {
             const PosedFrame posed = frameOf(f);
@@ -229,6 +275,15 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
             hold /= count;  // the run's first frame is posed
             if (params.holdDepthFarthest)
                 hold.z() = depth;
+            std::vector<Vector3d> anchors;
+            for (size_t g = f; g <= last; ++g)
+                if (wanted[g]) {
+                    const PosedFrame posed = frameOf(g);
+                    const Vector3d& h = posed.position[hipAt];
+                    const Vector3d& e = below >= 0 ? posed.position[hipAt + 2] : posed.tip;
+                    anchors.push_back(knee < 0 ? h : Vector3d(h + (posed.tip - e)));
+                }
+            hold = withinReach(hold, anchors, reachOf(frameOf(f)), knee < 0, up);
             ++tally.contacts;
             const size_t from = f > blend ? f - blend : 0, to = std::min(frames - 1, last + blend);
             for (size_t g = from; g <= to; ++g) {
@@ -253,9 +308,9 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
             bool reached = true;
             if (knee < 0) {
                 // One joint: the leg swings at the hip so that its tip is where it was put down
-                // along the ground, at the height the leg's length leaves it (on the side of the
-                // hip it is on); about the hip's own axis only, when it is a hinge whose limits
-                // hold.
+                // along the ground, at the height the leg's length leaves it (below the hip,
+                // where a foot on the ground is); about the hip's own axis only, when it is a
+                // hinge whose limits hold.
                 const Vector3d reach = posed.tip - h;
                 const double r = reach.norm();
                 const Vector3d toTarget = target - h;
@@ -265,8 +320,7 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
                     return;
                 Vector3d want = ground * (r / std::max(g, 1e-300));
                 if (g <= r)
-                    want =
-                        ground + (reach.dot(up) > 0.0 ? 1.0 : -1.0) * std::sqrt(r * r - g * g) * up;
+                    want = ground - std::sqrt(r * r - g * g) * up;
                 else
                     reached = false;
                 Quaterniond swing = Quaterniond::FromTwoVectors(reach, want);

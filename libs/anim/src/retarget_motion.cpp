@@ -304,7 +304,10 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     double ground = 1e300;
 
     // Sketch plane: limbs pass in front of or behind the body, by the performer's depths.
-    const bool layer = plan.flatten && params.layerLimbs && plan.chains.height > 0.0;
+    // Not for a body drawn from above: its legs reach out beside the body, not across it, and
+    // out of the plane is up or down there (a leg turned to pass the body would stand up).
+    const bool layer =
+        plan.flatten && params.layerLimbs && plan.chains.height > 0.0 && !plan.topView;
     std::vector<std::vector<double>> depths(layer ? plan.limbDepths.size() : 0,
                                             std::vector<double>(frames, 0.0));
     std::vector<Quaterniond> motionRotations;
@@ -379,8 +382,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     // The root: horizontally from frame 0, vertically from the rest height above the ground.
     // A body drawn from above has the ground in the drawing's plane: the side view's forward
     // (+x) goes where its head points, up (+y) towards the viewer, the side (+z) across.
-    const BodyPlan body = findBodyPlan(skeleton);
-    const Vector3d heading = body.headDirection.normalized();
+    const Vector3d& heading = plan.heading;
     std::vector<Vector3d> moves(frames, Vector3d::Zero());
     const Vector3d origin = rootPositions.front();
     for (size_t f = 0; f < frames; ++f) {
@@ -390,7 +392,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             delta -= delta.dot(up) * up;
             delta += (rootPositions[f].dot(up) - ground - plan.restRootHeight) * up;
             move = plan.rootScale * (plan.toView[size_t(LimbGroup::Legs)] * delta);
-            if (body.topView)
+            if (plan.topView)
                 move = move.x() * heading + move.y() * Vector3d::UnitZ() +
                        move.z() * Vector3d(heading.y(), -heading.x(), 0.0);
             if (plan.flatten)
@@ -404,7 +406,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     // Feet on the ground: held where they are put down while the performer's foot is down.
     // Not for a body drawn from above: its legs reach out sideways in the ground's plane, most
     // with one joint, and cannot reach far enough back to hold a foot over a stride.
-    if (plant && !body.topView) {
+    if (plant) {
         const std::vector<std::vector<bool>> pairs = detail::footDown(plan, feet, fps);
         std::vector<PlantedLeg> legs(plan.legs.size());
         for (size_t k = 0; k < legs.size(); ++k) {
@@ -419,7 +421,11 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
         PlantParams planting;
         planting.respectGuessedLimits = params.respectGuessedLimits;
         planting.holdDepthFarthest = layer;
-        planting.tiltHinges = layer;  // as the layering turns them
+        if (plan.topView)
+            planting.up = Vector3d::UnitZ();
+        // As the layering turns them; drawn from above, so that a leg can put its foot down
+        // below the body within its reach.
+        planting.tiltHinges = layer || plan.topView;
         const PlantTally planted = plantFeet(skeleton, keys, moves, legs, fps, planting);
         tally.plantedSamples = planted.heldSamples;
         tally.unreachedSamples = planted.shortSamples;

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <unordered_map>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/rig/pose.h"
 
 namespace inkrig::anim::detail {
@@ -118,8 +119,11 @@ Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
 
 Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld,
                      const Quaterniond& rootRest) {
+    if (plan.topView && plan.flatten)
+        return Quaterniond::Identity();
     const Quaterniond& toView = plan.toViewRotation[size_t(LimbGroup::Body)];
     Quaterniond turn = toView * hipsWorld * toView.conjugate();
+    turn = plan.viewToDrawing * turn * plan.viewToDrawing.conjugate();
     if (plan.flatten) {
         // The twist about the sketch normal.
         Quaterniond twist(turn.w(), 0.0, 0.0, turn.z());
@@ -155,6 +159,14 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         plan.toViewRotation[size_t(group)] = Quaterniond(plan.toView[size_t(group)]).normalized();
     }
     plan.flatten = params.plane == RetargetPlane::Sketch;
+    if (const BodyPlan body = findBodyPlan(skeleton); body.topView) {
+        plan.topView = true;
+        plan.heading = body.headDirection.normalized();
+        const double heading = std::atan2(plan.heading.y(), plan.heading.x());
+        plan.viewToDrawing =
+            Quaterniond(Eigen::AngleAxisd(heading, Vector3d::UnitZ())) *
+            Quaterniond(Eigen::AngleAxisd(0.5 * std::numbers::pi, Vector3d::UnitX()));
+    }
     for (const MotionJoint& joint : clip.joints)
         plan.motionParents.push_back(joint.parent);
 

@@ -62,6 +62,16 @@ struct RetargetPlan {
     std::array<Eigen::Matrix3d, 3> toView;
     std::array<Eigen::Quaterniond, 3> toViewRotation;
     bool flatten = true;
+    // A body drawn from above (BodyPlan::topView) stands on the drawing's plane. In 3D the
+    // body's view turns into the drawing by `viewToDrawing` (its forward, +x, to where the head
+    // points, its up, +y, to +z), so that the root turns as the performer does about their
+    // vertical (and not as they lean forward). In the sketch plane the performer always faces
+    // forward (faceRootForward()) and what is left of their turn about the vertical is the
+    // pelvis's sway, which would swing the whole body about its root: the root keeps its
+    // drawn orientation there.
+    bool topView = false;
+    Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // BodyPlan::headDirection, unit
+    Eigen::Quaterniond viewToDrawing = Eigen::Quaterniond::Identity();
     // Flattened and every rest frame and alignment a turn about z: every rotation of every
     // frame is one too, and retargetMotion() works with half-angle unit complex numbers.
     bool planar = false;
@@ -136,8 +146,8 @@ Eigen::Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& join
 // The group of the chain a mocap joint is in; fingers and toes go with their arm or leg.
 LimbGroup limbGroupOf(const MotionChains& chains, const std::vector<int>& parents, int joint);
 
-// The mocap root's world rotation, as a turn of the character root (the body's view, flattened
-// to a turn about z as planned).
+// The mocap root's world rotation, as a turn of the character root (the body's view, turned
+// into a drawing from above, flattened to a turn about z as planned).
 Eigen::Quaterniond rootTurn(const RetargetPlan& plan, const Eigen::Quaterniond& hipsWorld,
                             const Eigen::Quaterniond& rootRest);
 

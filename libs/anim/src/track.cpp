@@ -31,11 +31,6 @@ Quaternion slerpDirect(const Quaternion& a, const Quaternion& b, double u) {
 // leaves (a few units in the last place).
 constexpr double kUnitSquaredNorm = 4 * std::numeric_limits<double>::epsilon();
 
-bool isExactlyUnit(const Quaternion& q) {
-    const double norm2 = q.squaredNorm();
-    return norm2 == 1.0 || std::sqrt(norm2) == 1.0;
-}
-
 // Makes `q` a unit quaternion (a zero one stays zero), as a fixed point: normalising the result
 // again changes no bit, so a saved and reloaded clip keeps its keys to the bit. Dividing by the
 // norm until it is exactly 1 is not enough alone: 0.5 % of random keys do not get there in a
@@ -44,22 +39,35 @@ bool isExactlyUnit(const Quaternion& q) {
 // so that tiny and huge keys neither underflow nor overflow, then divided by its norm), and
 // then takes the exact unit a few more divisions reach, or stays as it is when they reach none.
 void makeUnit(Quaternion& q) {
-    const auto nearUnit = [](const Quaternion& p) {
-        return std::abs(p.squaredNorm() - 1.0) <= kUnitSquaredNorm;
-    };
-    if (!nearUnit(q)) {
+    double norm2 = q.squaredNorm();
+    if (norm2 == 1.0)
+        return;  // most keys
+    if (!(std::abs(norm2 - 1.0) <= kUnitSquaredNorm)) {
         const double largest = q.coeffs().cwiseAbs().maxCoeff();
         if (!(largest > 0.0))
             return;
         q.coeffs() /= largest;
-        for (int pass = 0; pass < 3 && !nearUnit(q); ++pass)
+        for (int pass = 0; pass < 3 && !(std::abs(q.squaredNorm() - 1.0) <= kUnitSquaredNorm);
+             ++pass)
             q.coeffs() /= std::sqrt(q.squaredNorm());
+        norm2 = q.squaredNorm();
     }
     Quaternion exact = q;
-    for (int pass = 0; pass < 4 && !isExactlyUnit(exact); ++pass)
-        exact.coeffs() /= std::sqrt(exact.squaredNorm());
-    if (isExactlyUnit(exact))
-        q = exact;
+    for (int pass = 0; pass <= 4; ++pass) {
+        if (norm2 == 1.0) {
+            q = exact;
+            return;
+        }
+        const double norm = std::sqrt(norm2);
+        if (norm == 1.0) {
+            q = exact;
+            return;
+        }
+        if (pass == 4)
+            return;  // no exact unit within reach: q stays as it is
+        exact.coeffs() /= norm;
+        norm2 = exact.squaredNorm();
+    }
 }
 
 double hingeAngle(const Quaternion& q) {
