@@ -39,8 +39,11 @@ constexpr double kUnitSquaredNorm = 4 * std::numeric_limits<double>::epsilon();
 // so that tiny and huge keys neither underflow nor overflow, then divided by its norm), and
 // then takes the exact unit a few more divisions reach, or stays as it is when they reach none.
 void makeUnit(Quaternion& q) {
+    // Exactly unit: a squared norm of 1, or one whose square root rounds to 1 (those are 1 and
+    // 1 + 2^-52 alone), tested without the root.
+    const auto exactlyUnit = [](double norm2) { return norm2 >= 1.0 && norm2 <= 1.0 + 0x1p-52; };
     double norm2 = q.squaredNorm();
-    if (norm2 == 1.0)
+    if (exactlyUnit(norm2))
         return;  // most keys
     if (!(std::abs(norm2 - 1.0) <= kUnitSquaredNorm)) {
         const double largest = q.coeffs().cwiseAbs().maxCoeff();
@@ -53,21 +56,15 @@ void makeUnit(Quaternion& q) {
         norm2 = q.squaredNorm();
     }
     Quaternion exact = q;
-    for (int pass = 0; pass <= 4; ++pass) {
-        if (norm2 == 1.0) {
-            q = exact;
-            return;
-        }
-        const double norm = std::sqrt(norm2);
-        if (norm == 1.0) {
-            q = exact;
-            return;
-        }
-        if (pass == 4)
-            return;  // no exact unit within reach: q stays as it is
-        exact.coeffs() /= norm;
+    for (int pass = 0; pass < 4; ++pass) {
+        exact.coeffs() /= std::sqrt(norm2);
         norm2 = exact.squaredNorm();
+        if (exactlyUnit(norm2)) {
+            q = exact;
+            return;
+        }
     }
+    // No exact unit within reach: q stays as it is.
 }
 
 double hingeAngle(const Quaternion& q) {
