@@ -112,9 +112,11 @@ double contactWeight(size_t f, size_t first, size_t last, size_t blend) {
 // end of a two-bone leg). A one-joint leg reaches any point within its length along the ground
 // (it lifts or lowers the foot for the rest: `alongGround`); a two-bone one in 3D. A body that
 // travels a stride over a contact would otherwise stretch the leg at the contact's ends and drag
-// the foot (a leg drawn reaching out sideways, as seen from above, most of all).
+// the foot (a leg drawn reaching out sideways, as seen from above, most of all). `keepDepth`:
+// the hold keeps its depth (model z), where layering put a leg out of the plane to pass the
+// other (pulled back into the plane, the legs would run into each other).
 Vector3d withinReach(Vector3d hold, const std::vector<Vector3d>& anchors, double reach,
-                     bool alongGround, const Vector3d& up) {
+                     bool alongGround, const Vector3d& up, bool keepDepth) {
     // A leg that reaches its place exactly (a straight leg at rest) is left as it is.
     const double allowed = reach * (1.0 - 1e-6);
     for (int pass = 0; pass < 8; ++pass) {
@@ -131,13 +133,22 @@ Vector3d withinReach(Vector3d hold, const std::vector<Vector3d>& anchors, double
         if (far == nullptr)
             break;
         const Vector3d d = hold - *far;
-        const double height = alongGround ? 0.0 : d.dot(up);
+        // The part of the offset along the ground the hold may change (not its depth when it
+        // is kept), and the distance the rest leaves: the kept depth, and the height for a leg
+        // that reaches in 3D.
         const Vector3d ground = d - d.dot(up) * up;
-        const double g = ground.norm();
-        if (!(std::abs(height) < allowed) || !(g > 0.0))
-            break;  // above or below the hip by more than the leg: no place along the ground
-        const double wanted = std::sqrt(allowed * allowed - height * height) * (1.0 - 1e-6);
-        hold -= ground * (1.0 - wanted / g);
+        Vector3d moved = ground;
+        if (keepDepth)
+            moved.z() = 0.0;
+        const double height = alongGround ? 0.0 : d.dot(up);
+        const double fixed2 = (ground - moved).squaredNorm() + height * height;
+        const double m = moved.norm();
+        if (!(fixed2 < allowed * allowed) || !(m > 0.0))
+            break;  // too far above, below or out of the plane: no place along the ground
+        const double wanted = std::sqrt(allowed * allowed - fixed2) * (1.0 - 1e-6);
+        if (!(wanted < m))
+            break;
+        hold -= moved * (1.0 - wanted / m);
     }
     return hold;
 }
@@ -283,7 +294,8 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
                     const Vector3d& e = below >= 0 ? posed.position[hipAt + 2] : posed.tip;
                     anchors.push_back(knee < 0 ? h : Vector3d(h + (posed.tip - e)));
                 }
-            hold = withinReach(hold, anchors, reachOf(frameOf(f)), knee < 0, up);
+            hold = withinReach(hold, anchors, reachOf(frameOf(f)), knee < 0, up,
+                               params.holdDepthFarthest);
             ++tally.contacts;
             const size_t from = f > blend ? f - blend : 0, to = std::min(frames - 1, last + blend);
             for (size_t g = from; g <= to; ++g) {
