@@ -206,6 +206,96 @@ private slots:
         QCOMPARE(loaded.undoStack().count(), 0);
     }
 
+    // Every enum value is written with its own name and read back as itself: the names are the
+    // file's vocabulary, listed here by hand, so that reordering an enum (or a table) in the code
+    // cannot change what an old file means.
+    void everyEnumValueKeepsItsNameInTheFile() {
+        const auto written = [](const document::Project& project) {
+            return document::writeProject(project);
+        };
+        const auto readBack = [](const QByteArray& text) {
+            auto read = document::readProject(text);
+            return read ? read->project : document::Project{};
+        };
+        for (const auto& [mode, name] : {std::pair{geometry::InflationMode::Smooth, "smooth"},
+                                         std::pair{geometry::InflationMode::Teddy, "teddy"}}) {
+            document::Project project;
+            project.inflation.mode = mode;
+            const QByteArray text = written(project);
+            QVERIFY2(text.contains(QByteArray("\"mode\": \"") + name + "\""), name);
+            QCOMPARE(readBack(text).inflation.mode, mode);
+        }
+        for (const auto& [method, name] : {std::pair{rig::WeightMethod::Smooth, "smooth"},
+                                           std::pair{rig::WeightMethod::Paper, "paper"}}) {
+            document::Project project;
+            project.rig.weights.method = method;
+            const QByteArray text = written(project);
+            QVERIFY2(text.contains(QByteArray("\"method\": \"") + name + "\""), name);
+            QCOMPARE(readBack(text).rig.weights.method, method);
+        }
+        for (const auto& [kind, name] : {std::pair{rig::JointEditKind::Add, "add"},
+                                         std::pair{rig::JointEditKind::Remove, "remove"},
+                                         std::pair{rig::JointEditKind::SetType, "setType"}}) {
+            for (const auto& [type, typeName] : {std::pair{rig::JointType::Hinge, "hinge"},
+                                                 std::pair{rig::JointType::Ball, "ball"}}) {
+                document::Project project;
+                rig::JointEdit edit = rig::JointEdit::add(Vec2(1, 2));
+                edit.kind = kind;
+                edit.type = type;
+                project.jointEdits.push_back(edit);
+                const QByteArray text = written(project);
+                QVERIFY2(text.contains(QByteArray("\"kind\": \"") + name + "\""), name);
+                if (kind == rig::JointEditKind::SetType)
+                    QVERIFY2(text.contains(QByteArray("\"type\": \"") + typeName + "\""), typeName);
+                const document::Project read = readBack(text);
+                QCOMPARE(read.jointEdits.size(), size_t(1));
+                QCOMPARE(read.jointEdits[0].kind, kind);
+                if (kind == rig::JointEditKind::SetType)
+                    QCOMPARE(read.jointEdits[0].type, type);
+            }
+        }
+        for (const auto& [interpolation, name] :
+             {std::pair{anim::Interpolation::Constant, "constant"},
+              std::pair{anim::Interpolation::Linear, "linear"},
+              std::pair{anim::Interpolation::Smooth, "smooth"}}) {
+            document::Project project;
+            project.animation = anim::Clip::forJoints(1, 30.0, 1.0);
+            project.animation.rotations[0].setKey(0.5, Eigen::Quaterniond::Identity(),
+                                                  interpolation);
+            project.animation.rootTranslation.setKey(0.25, Eigen::Vector3d::Zero(), interpolation);
+            const QByteArray text = written(project);
+            QVERIFY2(text.contains(QByteArray("[0.5, 0, 0, 0, 1, \"") + name + "\"]"), name);
+            QVERIFY2(text.contains(QByteArray("[0.25, 0, 0, 0, \"") + name + "\"]"), name);
+            const document::Project read = readBack(text);
+            QCOMPARE(read.animation.rotations.size(), size_t(1));
+            QCOMPARE(read.animation.rotations[0].keys()[0].interpolation, interpolation);
+            QCOMPARE(read.animation.rootTranslation.keys()[0].interpolation, interpolation);
+        }
+        for (const auto& [plane, name] : {std::pair{anim::RetargetPlane::Sketch, "sketch"},
+                                          std::pair{anim::RetargetPlane::Full3D, "3d"}}) {
+            for (const auto& [view, viewName] : {std::pair{anim::SketchView::Auto, "auto"},
+                                                 std::pair{anim::SketchView::Front, "front"},
+                                                 std::pair{anim::SketchView::Side, "side"}}) {
+                document::Project project;
+                project.motion.clipPath = "walk.bvh";
+                project.motion.params.plane = plane;
+                project.motion.params.view = view;
+                project.motion.mapping.views[anim::LimbGroup::Arms] = view;
+                const QByteArray text = written(project);
+                QVERIFY2(text.contains(QByteArray("\"plane\": \"") + name + "\""), name);
+                QVERIFY2(text.contains(QByteArray("\"view\": \"") + viewName + "\""), viewName);
+                QVERIFY(text.contains(QByteArray("{\"group\": \"arms\", \"view\": \"") + viewName +
+                                      "\"}"));
+                QVERIFY(text.contains("{\"group\": \"body\", \"view\": \"auto\"}"));
+                QVERIFY(text.contains("{\"group\": \"legs\", \"view\": \"auto\"}"));
+                const document::Project read = readBack(text);
+                QCOMPARE(read.motion.params.plane, plane);
+                QCOMPARE(read.motion.params.view, view);
+                QCOMPARE(read.motion.mapping.views[anim::LimbGroup::Arms], view);
+            }
+        }
+    }
+
     void numbersSurviveExactly() {
         Document doc;
         geometry::Outline outline = test::circle(1.0 / 3.0, 40);

@@ -89,36 +89,43 @@ private:
     bool m_first = true;
 };
 
-const char* modeName(geometry::InflationMode mode) {
-    return mode == geometry::InflationMode::Teddy ? "teddy" : "smooth";
-}
+// ---- The file's vocabulary: one table per enum, read and written from the same pairs, so that
+// reordering an enum never changes what a file means.
 
-const char* methodName(rig::WeightMethod method) {
-    return method == rig::WeightMethod::Paper ? "paper" : "smooth";
-}
+template <class Enum>
+struct Named {
+    Enum value;
+    const char* name;
+};
 
-const char* interpolationName(anim::Interpolation interpolation) {
-    switch (interpolation) {
-        case anim::Interpolation::Constant:
-            return "constant";
-        case anim::Interpolation::Linear:
-            return "linear";
-        case anim::Interpolation::Smooth:
-            return "smooth";
-    }
-    return "smooth";
-}
+constexpr std::array kInflationModes{Named{geometry::InflationMode::Smooth, "smooth"},
+                                     Named{geometry::InflationMode::Teddy, "teddy"}};
+constexpr std::array kWeightMethods{Named{rig::WeightMethod::Smooth, "smooth"},
+                                    Named{rig::WeightMethod::Paper, "paper"}};
+constexpr std::array kInterpolations{Named{anim::Interpolation::Constant, "constant"},
+                                     Named{anim::Interpolation::Linear, "linear"},
+                                     Named{anim::Interpolation::Smooth, "smooth"}};
+constexpr std::array kJointEditKinds{Named{rig::JointEditKind::Add, "add"},
+                                     Named{rig::JointEditKind::Remove, "remove"},
+                                     Named{rig::JointEditKind::SetType, "setType"}};
+constexpr std::array kJointTypes{Named{rig::JointType::Hinge, "hinge"},
+                                 Named{rig::JointType::Ball, "ball"}};
+constexpr std::array kRetargetPlanes{Named{anim::RetargetPlane::Sketch, "sketch"},
+                                     Named{anim::RetargetPlane::Full3D, "3d"}};
+constexpr std::array kSketchViews{Named{anim::SketchView::Auto, "auto"},
+                                  Named{anim::SketchView::Front, "front"},
+                                  Named{anim::SketchView::Side, "side"}};
+constexpr std::array kLimbGroupNames{Named{anim::LimbGroup::Body, "body"},
+                                     Named{anim::LimbGroup::Arms, "arms"},
+                                     Named{anim::LimbGroup::Legs, "legs"}};
 
-const char* kindName(rig::JointEditKind kind) {
-    switch (kind) {
-        case rig::JointEditKind::Add:
-            return "add";
-        case rig::JointEditKind::Remove:
-            return "remove";
-        case rig::JointEditKind::SetType:
-            return "setType";
-    }
-    return "add";
+// The name of `value` in `table` (every enum value has one; the tests write each).
+template <class Enum, size_t N>
+const char* nameIn(const std::array<Named<Enum>, N>& table, Enum value) {
+    for (const Named<Enum>& entry : table)
+        if (entry.value == value)
+            return entry.name;
+    return table.front().name;
 }
 
 void writeStroke(Writer& w, const Stroke& stroke) {
@@ -214,9 +221,9 @@ void writeGroupViews(Writer& w, const anim::GroupViews& views) {
             w.raw(", ");
         w.inlineObject([&] {
             w.field("group");
-            w.name(std::string(anim::limbGroupName(group)).c_str());
+            w.name(nameIn(kLimbGroupNames, group));
             w.field("view");
-            w.name(std::string(anim::sketchViewName(views[group])).c_str());
+            w.name(nameIn(kSketchViews, views[group]));
         });
     }
     w.raw("]");
@@ -230,6 +237,22 @@ using io::jsonTypeError;
 // A number as a message shows it ("1e-300", "30").
 std::string shownNumber(double value) {
     return QString::number(value, 'g', 10).toStdString();
+}
+
+// `value` as one of the names in `table`, or an error naming them.
+template <class Enum, size_t N>
+Result<void> choiceOf(const QJsonValue& value, const std::string& path,
+                      const std::array<Named<Enum>, N>& table, Enum& out) {
+    const QString text = value.toString();
+    for (const Named<Enum>& entry : table)
+        if (value.isString() && text == QLatin1String(entry.name)) {
+            out = entry.value;
+            return {};
+        }
+    std::string expected = "one of";
+    for (size_t i = 0; i < N; ++i)
+        expected += std::string(i == 0 ? " \"" : ", \"") + table[i].name + "\"";
+    return jsonTypeError(path, expected.c_str(), value);
 }
 
 // The fields of one JSON object, read with their place in the file for messages.
@@ -297,22 +320,12 @@ public:
         out = v.toString().toStdString();
         return {};
     }
-    // One of `names`, by index.
+    // One of the names in `table`.
     template <class Enum, size_t N>
-    Result<void> choice(const char* key, const std::array<const char*, N>& names, Enum& out) const {
+    Result<void> choice(const char* key, const std::array<Named<Enum>, N>& table, Enum& out) const {
         if (!has(key))
             return {};
-        const QJsonValue v = value(key);
-        const QString text = v.toString();
-        for (size_t i = 0; i < N; ++i)
-            if (v.isString() && text == QLatin1String(names[i])) {
-                out = static_cast<Enum>(i);
-                return {};
-            }
-        std::string expected = "one of";
-        for (size_t i = 0; i < N; ++i)
-            expected += std::string(i == 0 ? " \"" : ", \"") + names[i] + "\"";
-        return jsonTypeError(at(key), expected.c_str(), v);
+        return choiceOf(value(key), at(key), table, out);
     }
     Result<QJsonArray> array(const char* key, bool required) const {
         if (!has(key)) {
@@ -434,7 +447,7 @@ Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string&
     if (!fields.has("at"))
         return std::unexpected(fields.missing("at").error());
     rig::JointEdit edit;
-    INKRIG_TRY(fields.choice("kind", std::array{"add", "remove", "setType"}, edit.kind));
+    INKRIG_TRY(fields.choice("kind", kJointEditKinds, edit.kind));
     auto at = readNumbers<2>(fields.value("at"), fields.at("at"), "[x, y]");
     if (!at)
         return std::unexpected(at.error());
@@ -442,7 +455,7 @@ Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string&
     if (edit.kind == rig::JointEditKind::SetType) {
         if (!fields.has("type"))
             return std::unexpected(fields.missing("type").error());
-        INKRIG_TRY(fields.choice("type", std::array{"hinge", "ball"}, edit.type));
+        INKRIG_TRY(fields.choice("type", kJointTypes, edit.type));
         auto limits = fields.object("limits");
         if (!limits)
             return std::unexpected(limits.error());
@@ -509,8 +522,8 @@ Result<anim::MotionMapping> readMapping(const Fields& fields) {
                 return std::unexpected(entry.missing(key).error());
         anim::LimbGroup group = anim::LimbGroup::Body;
         anim::SketchView view = anim::SketchView::Auto;
-        INKRIG_TRY(entry.choice("group", std::array{"body", "arms", "legs"}, group));
-        INKRIG_TRY(entry.choice("view", std::array{"auto", "front", "side"}, view));
+        INKRIG_TRY(entry.choice("group", kLimbGroupNames, group));
+        INKRIG_TRY(entry.choice("view", kSketchViews, view));
         if (seen[size_t(group)])
             return fail(ErrorCode::ParseError, path + ": the group \"" +
                                                    std::string(anim::limbGroupName(group)) +
@@ -533,8 +546,8 @@ Result<MotionSource> readMotion(const Fields& fields, int version) {
     if (version < 6)
         motion.params.plantFeet = false;
     INKRIG_TRY(fields.text("clip", motion.clipPath));
-    INKRIG_TRY(fields.choice("plane", std::array{"sketch", "3d"}, motion.params.plane));
-    INKRIG_TRY(fields.choice("view", std::array{"auto", "front", "side"}, motion.params.view));
+    INKRIG_TRY(fields.choice("plane", kRetargetPlanes, motion.params.plane));
+    INKRIG_TRY(fields.choice("view", kSketchViews, motion.params.view));
     INKRIG_TRY(fields.boolean("moveRoot", motion.params.moveRoot));
     INKRIG_TRY(fields.number("flatThreshold", motion.params.flatThreshold));
     INKRIG_TRY(fields.boolean("respectGuessedLimits", motion.params.respectGuessedLimits));
@@ -565,7 +578,7 @@ Result<void> readParameters(const Fields& root, int version, Project& project) {
     if (!inflation)
         return std::unexpected(inflation.error());
     geometry::InflationParams& i = project.inflation;
-    INKRIG_TRY(inflation->choice("mode", std::array{"smooth", "teddy"}, i.mode));
+    INKRIG_TRY(inflation->choice("mode", kInflationModes, i.mode));
     INKRIG_TRY(inflation->number("spacing", i.spacing));
     INKRIG_TRY(inflation->number("relativeSpacing", i.relativeSpacing));
     INKRIG_TRY(inflation->integer("smoothingPasses", i.smoothingPasses));
@@ -604,8 +617,7 @@ Result<void> readParameters(const Fields& root, int version, Project& project) {
     auto weights = root.object("weights");
     if (!weights)
         return std::unexpected(weights.error());
-    INKRIG_TRY(
-        weights->choice("method", std::array{"smooth", "paper"}, project.rig.weights.method));
+    INKRIG_TRY(weights->choice("method", kWeightMethods, project.rig.weights.method));
     INKRIG_TRY(weights->number("blend", project.rig.weights.blend));
     return {};
 }
@@ -648,14 +660,10 @@ Result<anim::Clip> readFrameAnimation(const Fields& clip) {
 }
 
 Result<anim::Interpolation> readInterpolation(const QJsonValue& value, const std::string& path) {
-    const QString text = value.toString();
-    if (text == "constant")
-        return anim::Interpolation::Constant;
-    if (text == "linear")
-        return anim::Interpolation::Linear;
-    if (text == "smooth")
-        return anim::Interpolation::Smooth;
-    return jsonTypeError(path, "\"constant\", \"linear\" or \"smooth\"", value);
+    anim::Interpolation interpolation = anim::Interpolation::Smooth;
+    if (auto read = choiceOf(value, path, kInterpolations, interpolation); !read)
+        return std::unexpected(read.error());
+    return interpolation;
 }
 
 // A key [time, value…, "interpolation"] with N numbers of value.
@@ -779,7 +787,7 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
     w.key("inflation");
     w.inlineObject([&] {
         w.field("mode");
-        w.name(modeName(i.mode));
+        w.name(nameIn(kInflationModes, i.mode));
         w.field("spacing");
         w.number(i.spacing);
         w.field("relativeSpacing");
@@ -833,7 +841,7 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
     w.key("weights");
     w.inlineObject([&] {
         w.field("method");
-        w.name(methodName(project.rig.weights.method));
+        w.name(nameIn(kWeightMethods, project.rig.weights.method));
         w.field("blend");
         w.number(project.rig.weights.blend);
     });
@@ -842,12 +850,12 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
     writeList(w, project.jointEdits, [&](const rig::JointEdit& edit) {
         w.inlineObject([&] {
             w.field("kind");
-            w.name(kindName(edit.kind));
+            w.name(nameIn(kJointEditKinds, edit.kind));
             w.field("at");
             w.numbers({edit.at.x(), edit.at.y()});
             if (edit.kind == rig::JointEditKind::SetType) {
                 w.field("type");
-                w.name(edit.type == rig::JointType::Hinge ? "hinge" : "ball");
+                w.name(nameIn(kJointTypes, edit.type));
                 w.field("limits");
                 w.inlineObject([&] {
                     w.field("min");
@@ -912,7 +920,7 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
                     w.raw(", ");
                 const Eigen::Quaterniond& q = keys[k].value;
                 w.numbersThen({keys[k].time, q.x(), q.y(), q.z(), q.w()},
-                              interpolationName(keys[k].interpolation));
+                              nameIn(kInterpolations, keys[k].interpolation));
             }
             w.raw(j + 1 < clip.rotations.size() ? "],\n" : "]\n");
         }
@@ -923,7 +931,7 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
                 w.raw(", ");
             const Eigen::Vector3d& p = root[k].value;
             w.numbersThen({root[k].time, p.x(), p.y(), p.z()},
-                          interpolationName(root[k].interpolation));
+                          nameIn(kInterpolations, root[k].interpolation));
         }
         w.raw("]\n  }");
     }
@@ -936,11 +944,9 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.raw("{\n    \"clip\": ");
         w.string(QString::fromStdString(motion.clipPath));
         w.raw(", \"plane\": ");
-        w.name(motion.params.plane == anim::RetargetPlane::Sketch ? "sketch" : "3d");
+        w.name(nameIn(kRetargetPlanes, motion.params.plane));
         w.raw(", \"view\": ");
-        w.name(motion.params.view == anim::SketchView::Auto    ? "auto"
-               : motion.params.view == anim::SketchView::Front ? "front"
-                                                               : "side");
+        w.name(nameIn(kSketchViews, motion.params.view));
         w.raw(", \"moveRoot\": ");
         w.boolean(motion.params.moveRoot);
         w.raw(", \"flatThreshold\": ");
