@@ -6,7 +6,9 @@ inkrig_add_library(document SOURCES
   src/document_files.cpp
   src/document_state.cpp
   src/glb_builder.cpp
+  src/motion_mapping_file.cpp
   src/project_file.cpp
+  src/write_project.cpp
   src/write_mesh_file.cpp
   src/write_rigged_gltf.cpp)
 set_target_properties(inkrig_document PROPERTIES AUTOMOC ON)

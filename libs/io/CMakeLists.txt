@@ -1,7 +1,9 @@
 inkrig_add_library(io SOURCES
   src/detect_outline_format.cpp
   src/find_foreground.cpp
+  src/json_fields.cpp
   src/json_values.cpp
+  src/json_writer.cpp
   src/march_squares.cpp
   src/nest_loops.cpp
   src/read_options.cpp
