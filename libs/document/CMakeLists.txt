@@ -3,6 +3,9 @@ inkrig_add_library(document SOURCES
   include/inkrig/document/autosave.h
   src/autosave.cpp
   src/document.cpp
+  src/document_joints.cpp
+  src/document_keys.cpp
+  src/document_strokes.cpp
   src/document_files.cpp
   src/document_state.cpp
   src/glb_builder.cpp

@@ -90,7 +90,8 @@ void dropEdits(Shared<std::vector<Edit>>& edits, const std::vector<rig::DroppedJ
 }
 
 Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit>* dropped) {
-    auto build = rig::buildRig(*state.model, *state.rigParams, *state.jointEdits, *state.pieceEdits);
+    auto build =
+        rig::buildRig(*state.model, *state.rigParams, *state.jointEdits, *state.pieceEdits);
     if (!build)
         return std::unexpected(build.error());
     dropEdits(state.jointEdits, build->dropped);
@@ -248,8 +249,7 @@ Result<DocumentState> stateOfProject(const Project& project, std::vector<std::st
                         "stroke id " + std::to_string(stroke.id) + " is 0 or repeated");
     const StrokeId aboveAll = ids.empty() ? 1 : *ids.rbegin() + 1;
     if (project.nextStrokeId != 0 && project.nextStrokeId < aboveAll)
-        return fail(ErrorCode::ParseError, "nextStrokeId: " +
-                                               std::to_string(project.nextStrokeId) +
+        return fail(ErrorCode::ParseError, "nextStrokeId: " + std::to_string(project.nextStrokeId) +
                                                " is not above stroke id " +
                                                std::to_string(aboveAll - 1));
     if (const std::string problem = rig::validateRigParams(project.rig); !problem.empty())
