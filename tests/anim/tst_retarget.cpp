@@ -673,6 +673,47 @@ private slots:
             QVERIFY(full->find(doll.joints[size_t(leg.joints.front())].name));
     }
 
+    // The same on the other body plans: a quadruped's and a many-legged body's legs, seen from
+    // the side or from above, take nothing from a clip without legs and stay at rest (the
+    // retargeting then leaves their keys at the identity), and the warning names them.
+    void upperBodyClipLeavesEveryBodyPlansLegsAtRest_data() {
+        QTest::addColumn<QString>("sample");
+        QTest::addColumn<BodyPlanKind>("kind");
+        QTest::newRow("deer") << "deer" << BodyPlanKind::Quadruped;
+        QTest::newRow("crocodile") << "crocodile" << BodyPlanKind::Quadruped;
+        QTest::newRow("lobster") << "lobster" << BodyPlanKind::ManyLegged;
+    }
+    void upperBodyClipLeavesEveryBodyPlansLegsAtRest() {
+        QFETCH(QString, sample);
+        QFETCH(BodyPlanKind, kind);
+        const test::Rigged rigged = test::rigFile(test::samplePath(sample));
+        const rig::Skeleton& skeleton = rigged.rigs[0].skeleton;
+        const BodyPlan body = findBodyPlan(skeleton);
+        QCOMPARE(body.kind, kind);
+        const MotionClip clip = withoutLegs(makeProceduralMotion());
+        const auto mapping = mapMotionToSkeleton(clip, skeleton);
+        QVERIFY(mapping);
+        const auto result = retargetMotion(clip, skeleton, *mapping);
+        QVERIFY(result);
+        const std::vector<std::string>& notes = result->tally.notes;
+        for (const DrawnLeg& leg : body.legs) {
+            // The limb the leg is (or ends), by its first joint, is said to stay at rest.
+            bool said = false;
+            for (int j = leg.joints.front(); j > 0; j = skeleton.joints[size_t(j)].parent)
+                for (const std::string& note : notes)
+                    said = said || note == skeleton.joints[size_t(j)].name +
+                                               ": stays at rest (the mapping gives it no chain "
+                                               "of the clip)";
+            QVERIFY2(said, skeleton.joints[size_t(leg.joints.front())].name.c_str());
+            for (int j : leg.joints) {
+                const std::string& name = skeleton.joints[size_t(j)].name;
+                QVERIFY2(!mapping->find(name), name.c_str());
+                for (const RotationKey& key : result->clip.rotations[size_t(j)].keys())
+                    QVERIFY(key.value.isApprox(Eigen::Quaterniond::Identity(), 1e-12));
+            }
+        }
+    }
+
     void rootMotionScalesWithLegLength() {
         const MotionClip clip = makeProceduralMotion();
         const rig::Skeleton& doll = dollSkeleton();
