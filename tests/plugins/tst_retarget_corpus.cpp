@@ -395,6 +395,78 @@ private slots:
         QVERIFY2(stride > 0.5, qPrintable(QString::number(stride)));
     }
 
+    // An animal drawn from the side with each pair's far leg hidden behind the near one (the
+    // Font Awesome horse) is a quadruped with one leg a pair: the body stays as drawn, the head
+    // is found at the right (where the drawing has it, though the tail reaches as high), the
+    // front and hind leg swing half a cycle apart and their feet stay planted.
+    void twoLeggedSideViewAnimalsWalkAsQuadrupeds_data() {
+        QTest::addColumn<QString>("shape");
+        QTest::addColumn<QString>("file");
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const QString bandai =
+            QString(INKRIG_SHARED_DATA_DIR) + "/bvh/bandai2_walk_elderly_002.bvh";
+        QTest::newRow("horse, bundled walk") << "fontawesome_horse.svg" << walk;
+        QTest::newRow("horse, Bandai walk") << "fontawesome_horse.svg" << bandai;
+    }
+    void twoLeggedSideViewAnimalsWalkAsQuadrupeds() {
+        QFETCH(QString, shape);
+        QFETCH(QString, file);
+        const rig::Skeleton& skeleton = character(shape).rigs[0].skeleton;
+        const anim::BodyPlan body = anim::findBodyPlan(skeleton);
+        QCOMPARE(body.kind, anim::BodyPlanKind::Quadruped);
+        QVERIFY(!body.topView);
+        QCOMPARE(body.legs.size(), size_t(2));
+        QCOMPARE(body.frontLegs.size(), size_t(1));
+        QCOMPARE(body.hindLegs.size(), size_t(1));
+        QVERIFY2(body.headDirection.x() > 0.0, body.reason.c_str());
+        QVERIFY(body.legs[size_t(body.frontLegs[0])].foot.x() >
+                body.legs[size_t(body.hindLegs[0])].foot.x());
+        const auto retargeted = retargetFileOnto(file, skeleton);
+        QVERIFY2(retargeted, retargeted ? "" : retargeted.error().message.c_str());
+        const anim::RetargetResult& result = retargeted->result;
+        // The head limb follows the performer's neck.
+        const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
+        QVERIFY(body.headLimb >= 0);
+        const anim::MappedJoint* head = retargeted->mapping.find(
+            skeleton.joints[size_t(limbs[size_t(body.headLimb)].front())].name);
+        QVERIFY(head && head->motionJoint.find("Neck") != std::string::npos);
+        const int frames = int(std::min<size_t>(result.clip.frameCount(), 900));
+        double worstBody = 0.0;
+        const std::vector<std::vector<double>> swing = legSwings(
+            skeleton, body, result.clip, frames,
+            [&](int, const std::vector<Eigen::Isometry3d>& posed) {
+                // The body: the line from the hind leg's top to the front leg's.
+                const rig::Vec3 line =
+                    posed[size_t(body.legs[size_t(body.frontLegs[0])].joints.front())]
+                        .translation() -
+                    posed[size_t(body.legs[size_t(body.hindLegs[0])].joints.front())].translation();
+                const rig::Vec3 rest =
+                    skeleton.joints[size_t(body.legs[size_t(body.frontLegs[0])].joints.front())]
+                        .position -
+                    skeleton.joints[size_t(body.legs[size_t(body.hindLegs[0])].joints.front())]
+                        .position;
+                const double turn =
+                    std::remainder(angleOf(line) - angleOf(rest), 2.0 * std::numbers::pi);
+                worstBody = std::max(worstBody, std::abs(turn) * 180.0 / std::numbers::pi);
+            });
+        const double pair = correlation(swing[0], swing[1]);
+        const auto quality = anim::measureRetargetQuality(retargeted->clip, skeleton,
+                                                          retargeted->mapping, result.clip);
+        QVERIFY(quality);
+        std::printf(
+            "two-legged quadruped: %s, %s: body within %.1f°, legs swing %.0f° and %.0f°, "
+            "correlation %.2f, feet slide %.4f leg lengths/s\n",
+            qPrintable(shape), qPrintable(QFileInfo(file).fileName()), worstBody,
+            peakToPeakDegrees(swing[0]), peakToPeakDegrees(swing[1]), pair,
+            quality->footSlideLegsPerSecond);
+        QVERIFY2(worstBody < 20.0, qPrintable(QString::number(worstBody)));
+        for (const std::vector<double>& leg : swing)
+            QVERIFY(peakToPeakDegrees(leg) >= 10.0);
+        QVERIFY2(pair < -0.5, qPrintable(QString::number(pair)));
+        QVERIFY2(quality->footSlideLegsPerSecond < 0.1,
+                 qPrintable(QString::number(quality->footSlideLegsPerSecond)));
+    }
+
     // A lobster drawn from above walks on its six legs in a wave: its body stays as drawn,
     // every leg swings, and each leg is half a cycle from its neighbours on its side and from
     // the leg across from it.

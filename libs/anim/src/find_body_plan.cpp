@@ -26,6 +26,56 @@ std::string number(double value) {
     return text;
 }
 
+// The head of a body drawn from the side: the limb (rig::limbChains() index) without a foot
+// that reaches highest; -1 when every limb has one.
+int highestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
+                           const std::vector<std::vector<int>>& limbs,
+                           const std::vector<Vec3>& ends) {
+    const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
+    std::vector<bool> hasLeg(limbs.size(), false);
+    for (const DrawnLeg& leg : legs)
+        if (const int limb = limbOf[size_t(leg.joints.front())]; limb >= 0)
+            hasLeg[size_t(limb)] = true;
+    int head = -1;
+    double headHeight = -1e300;
+    for (size_t l = 0; l < limbs.size(); ++l) {
+        if (hasLeg[l])
+            continue;
+        for (int j : limbs[l])
+            if (ends[size_t(j)].y() > headHeight) {
+                headHeight = ends[size_t(j)].y();
+                head = int(l);
+            }
+    }
+    return head;
+}
+
+// The head of an animal drawn from the side whose tail may reach as high (a horse's): the
+// limb without a foot that covers most of the drawing (its bones' half-widths along their
+// length); -1 when every limb has a foot.
+int largestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
+                           const std::vector<std::vector<int>>& limbs) {
+    const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
+    std::vector<bool> hasLeg(limbs.size(), false);
+    for (const DrawnLeg& leg : legs)
+        if (const int limb = limbOf[size_t(leg.joints.front())]; limb >= 0)
+            hasLeg[size_t(limb)] = true;
+    std::vector<double> area(limbs.size(), 0.0);
+    for (const rig::Bone& bone : skeleton.bones) {
+        const int limb = bone.joint >= 0 ? limbOf[size_t(bone.joint)] : -1;
+        if (limb < 0 || hasLeg[size_t(limb)])
+            continue;
+        for (size_t k = 1; k < bone.frames.size(); ++k)
+            area[size_t(limb)] += 0.5 * (bone.frames[k].radius + bone.frames[k - 1].radius) *
+                                  (bone.frames[k].arcLength - bone.frames[k - 1].arcLength);
+    }
+    int head = -1;
+    for (size_t l = 0; l < limbs.size(); ++l)
+        if (!hasLeg[l] && (head < 0 || area[l] > area[size_t(head)]))
+            head = int(l);
+    return head;
+}
+
 // A quadruped drawn from above (a crocodile, a lizard): the path through the skeleton between
 // the two tips furthest apart is the body, head to tail, the head at the end nearer the root;
 // four branches off it, two on each side, each reaching out across the body (over 45° from
@@ -317,6 +367,31 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
     const size_t feet = plan.legs.size();
     plan.reason = std::to_string(feet) + (feet == 1 ? " foot" : " feet") + " on the ground";
     if (feet == 2) {
+        // Two feet at the ends of a body wider than it is tall: an animal drawn from the side
+        // with each pair's far leg behind its near one (a horse icon, a dog's silhouette).
+        const DrawnLeg& a = plan.legs[0];
+        const DrawnLeg& b = plan.legs[1];
+        const double gap = std::abs(a.foot.x() - b.foot.x());
+        if (width >= 1.2 * height && gap >= 0.25 * width) {
+            const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
+            plan.headLimb = largestLimbWithoutFoot(skeleton, plan.legs, limbs);
+            if (plan.headLimb >= 0) {
+                const double middle = 0.5 * (a.foot.x() + b.foot.x());
+                const bool headRight =
+                    ends[size_t(limbs[size_t(plan.headLimb)].back())].x() > middle;
+                const int rightLeg = a.foot.x() > b.foot.x() ? 0 : 1;
+                plan.frontLegs = {headRight ? rightLeg : 1 - rightLeg};
+                plan.hindLegs = {headRight ? 1 - rightLeg : rightLeg};
+                plan.kind = BodyPlanKind::Quadruped;
+                plan.headDirection = headRight ? Vec3::UnitX() : Vec3(-Vec3::UnitX());
+                plan.reason += " " + number(gap) + " apart under a body " + number(width) +
+                               " wide and " + number(height) +
+                               " tall: a front and a hind leg, each pair drawn as one; the "
+                               "head at the " +
+                               (headRight ? "right" : "left");
+                return plan;
+            }
+        }
         plan.kind = BodyPlanKind::Biped;
         return plan;
     }
@@ -352,31 +427,15 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
     }
     const double gap = plan.legs[size_t(order[2])].foot.x() - plan.legs[size_t(order[1])].foot.x();
     const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
-    const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
-    std::vector<bool> hasLeg(limbs.size(), false);
-    for (const DrawnLeg& leg : plan.legs)
-        if (const int limb = limbOf[size_t(leg.joints.front())]; limb >= 0)
-            hasLeg[size_t(limb)] = true;
-    double headHeight = -1e300;
-    for (size_t l = 0; l < limbs.size(); ++l) {
-        if (hasLeg[l])
-            continue;
-        for (int j : limbs[l])
-            if (ends[size_t(j)].y() > headHeight) {
-                headHeight = ends[size_t(j)].y();
-                plan.headLimb = int(l);
-            }
-    }
+    plan.headLimb = highestLimbWithoutFoot(skeleton, plan.legs, limbs, ends);
     if (gap < 0.1 * width) {
         plan.reason += ", in pairs only " + number(gap) + " apart (" + number(width) + " wide)";
         return plan;
     }
-    double headX = 0.0;
-    if (plan.headLimb >= 0)
-        headX = ends[size_t(limbs[size_t(plan.headLimb)].back())].x();
     const double middle =
         0.5 * (plan.legs[size_t(order[1])].foot.x() + plan.legs[size_t(order[2])].foot.x());
-    const bool headRight = plan.headLimb >= 0 && headX > middle;
+    const bool headRight =
+        plan.headLimb >= 0 && ends[size_t(limbs[size_t(plan.headLimb)].back())].x() > middle;
     // Each pair further back first: away from the head.
     if (headRight) {
         plan.hindLegs = {order[0], order[1]};

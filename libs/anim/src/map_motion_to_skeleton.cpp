@@ -161,10 +161,14 @@ void mapQuadruped(const MotionClip& clip, const MotionChains& chains, const rig:
     const std::vector<double> longest = longestBones(skeleton);
     const MotionChain* left = chains.find(ChainKind::LeftLeg);
     const MotionChain* right = chains.find(ChainKind::RightLeg);
-    followLeg(clip, left, skeleton, ends, longest, body, body.hindLegs[0], mapping);
-    followLeg(clip, right, skeleton, ends, longest, body, body.hindLegs[1], mapping);
-    followLeg(clip, right, skeleton, ends, longest, body, body.frontLegs[0], mapping);
-    followLeg(clip, left, skeleton, ends, longest, body, body.frontLegs[1], mapping);
+    // A pair drawn as one leg (its far leg hidden) takes the pair's first chain: the hind leg
+    // the left, the front leg the right, still half a cycle apart.
+    for (size_t k = 0; k < body.hindLegs.size(); ++k)
+        followLeg(clip, k == 0 ? left : right, skeleton, ends, longest, body, body.hindLegs[k],
+                  mapping);
+    for (size_t k = 0; k < body.frontLegs.size(); ++k)
+        followLeg(clip, k == 0 ? right : left, skeleton, ends, longest, body, body.frontLegs[k],
+                  mapping);
     const MotionChain* head = chains.find(ChainKind::Head);
     if (head && body.headLimb >= 0) {
         const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);

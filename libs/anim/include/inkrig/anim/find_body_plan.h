@@ -27,7 +27,11 @@ struct DrawnLeg {
 /// A drawing's body plan, from its skeleton at rest. A foot is the tip of a leaf joint's bone
 /// in the lowest fifth of the drawing's height; its leg is that joint and the run of joints
 /// above it whose bones point down (within 50° of straight down), up to the first that does
-/// not, never the root. A leg of one joint counts only when its bone points down. Four feet
+/// not, never the root. A leg of one joint counts only when its bone points down. Two feet are
+/// a biped, unless they stand at least a quarter of the drawing's width apart under a drawing
+/// at least 1.2 times as wide as tall: an animal drawn from the side with each pair's far leg
+/// hidden, a quadruped with one leg a pair, its head the footless limb covering most of the
+/// drawing (its bones' half-widths along their length). Four feet
 /// are a quadruped when the widest gap between them (along x) splits them two and two and is
 /// at least a tenth of the drawing's width. Otherwise a quadruped drawn from above is looked
 /// for: the path between the two tips furthest apart is the body (the head at its end nearer
@@ -43,7 +47,7 @@ struct BodyPlan {
     std::vector<DrawnLeg> legs;  ///< in joint order
     /// Quadrupeds: the legs (indices into `legs`) of the pair nearer the head and of the other:
     /// drawn from the side, each pair further back (away from the head) first; drawn from
-    /// above, each pair the body's left leg first.
+    /// above, each pair the body's left leg first. A pair drawn as one leg has one.
     std::vector<int> frontLegs, hindLegs;
     /// Many-legged bodies: the legs (indices into `legs`) on the body's left and right (seen
     /// from above, the head up), front first. Drawn from the side, where the two sides' legs
