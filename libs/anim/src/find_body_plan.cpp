@@ -26,16 +26,23 @@ std::string number(double value) {
     return text;
 }
 
-// The head of a body drawn from the side: the limb (rig::limbChains() index) without a foot
-// that reaches highest; -1 when every limb has one.
-int highestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
-                           const std::vector<std::vector<int>>& limbs,
-                           const std::vector<Vec3>& ends) {
+// Per limb (rig::limbChains() index): whether one of `legs` is on it.
+std::vector<bool> limbsWithLegs(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
+                                const std::vector<std::vector<int>>& limbs) {
     const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
     std::vector<bool> hasLeg(limbs.size(), false);
     for (const DrawnLeg& leg : legs)
         if (const int limb = limbOf[size_t(leg.joints.front())]; limb >= 0)
             hasLeg[size_t(limb)] = true;
+    return hasLeg;
+}
+
+// The head of a body drawn from the side: the limb (rig::limbChains() index) without a foot
+// that reaches highest; -1 when every limb has one.
+int highestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
+                           const std::vector<std::vector<int>>& limbs,
+                           const std::vector<Vec3>& ends) {
+    const std::vector<bool> hasLeg = limbsWithLegs(skeleton, legs, limbs);
     int head = -1;
     double headHeight = -1e300;
     for (size_t l = 0; l < limbs.size(); ++l) {
@@ -56,10 +63,7 @@ int highestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<Draw
 int largestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
                            const std::vector<std::vector<int>>& limbs) {
     const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
-    std::vector<bool> hasLeg(limbs.size(), false);
-    for (const DrawnLeg& leg : legs)
-        if (const int limb = limbOf[size_t(leg.joints.front())]; limb >= 0)
-            hasLeg[size_t(limb)] = true;
+    const std::vector<bool> hasLeg = limbsWithLegs(skeleton, legs, limbs);
     std::vector<double> area(limbs.size(), 0.0);
     for (const rig::Bone& bone : skeleton.bones) {
         const int limb = bone.joint >= 0 ? limbOf[size_t(bone.joint)] : -1;
