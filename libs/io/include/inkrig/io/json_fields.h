@@ -24,6 +24,9 @@ struct Named {
     Enum value;
     const char* name;
 };
+// Spelled out for compilers without deduction for aggregates (clang before 17).
+template <class Enum>
+Named(Enum, const char*) -> Named<Enum>;
 
 /// The name of `value` in `table` (the table's first name when it has none).
 template <class Enum, size_t N>
