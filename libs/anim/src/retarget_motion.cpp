@@ -403,9 +403,8 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
         moves[f] = move;
     }
 
-    // Feet on the ground: held where they are put down while the performer's foot is down.
-    // Not for a body drawn from above: its legs reach out sideways in the ground's plane, most
-    // with one joint, and cannot reach far enough back to hold a foot over a stride.
+    // Feet on the ground: held where they are put down while the performer's foot is down (for
+    // a body drawn from above, on the drawing's plane, up being +z).
     if (plant) {
         const std::vector<std::vector<bool>> pairs = detail::footDown(plan, feet, fps);
         std::vector<PlantedLeg> legs(plan.legs.size());

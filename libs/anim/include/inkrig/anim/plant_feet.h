@@ -50,7 +50,9 @@ struct PlantTally {
 };
 
 /// Keeps feet from sliding while they are down: for each run of frames in which a leg's foot is
-/// down, the foot's tip is held at the mean of where the keys put it over the run, by a
+/// down, the foot's tip is held at the mean of where the keys put it over the run (moved along
+/// the ground towards the hip, keeping its depth with PlantParams::holdDepthFarthest, until
+/// the leg reaches it at every frame of the run), by a
 /// two-bone inverse kinematics pass at the hip and the knee that keeps the knee bending the way
 /// it bends in the clip, the joints below the knee keeping their world orientation. Around each
 /// run the correction fades out over PlantParams::blendSeconds, so that the foot lifts and lands

@@ -108,7 +108,10 @@ struct RetargetResult {
 ///    where RetargetParams::respectGuessedLimits asks for the guessed ones too;
 /// 3. the root turns as the hips turn (only about the sketch normal in Sketch mode) and moves
 ///    as the hips move, scaled (RetargetTally::rootScale), horizontally from frame 0 and
-///    vertically from the rest height above the lowest point any joint reaches in the clip.
+///    vertically from the rest height above the lowest point any joint reaches in the clip. A
+///    body drawn from above (BodyPlan::topView) stands on the drawing's plane: it travels where
+///    its head points, its up is +z, its root keeps its drawn orientation in Sketch mode and
+///    turns as the performer does about their vertical in 3D.
 /// Unmapped joints keep their rest pose relative to their parent.
 ///
 /// Fails with EmptyInput when the clip has no frames, InvalidParameter when the clip or the
