@@ -27,26 +27,26 @@ namespace inkrig::document::detail {
 // ---- The file's vocabulary: one table per enum, read and written from the same pairs, so that
 // reordering an enum never changes what a file means.
 
-constexpr std::array kInflationModes{io::Named{geometry::InflationMode::Smooth, "smooth"},
-                                     io::Named{geometry::InflationMode::Teddy, "teddy"}};
-constexpr std::array kWeightMethods{io::Named{rig::WeightMethod::Smooth, "smooth"},
-                                    io::Named{rig::WeightMethod::Paper, "paper"}};
-constexpr std::array kInterpolations{io::Named{anim::Interpolation::Constant, "constant"},
-                                     io::Named{anim::Interpolation::Linear, "linear"},
-                                     io::Named{anim::Interpolation::Smooth, "smooth"}};
-constexpr std::array kJointEditKinds{io::Named{rig::JointEditKind::Add, "add"},
-                                     io::Named{rig::JointEditKind::Remove, "remove"},
-                                     io::Named{rig::JointEditKind::SetType, "setType"}};
-constexpr std::array kJointTypes{io::Named{rig::JointType::Hinge, "hinge"},
-                                 io::Named{rig::JointType::Ball, "ball"}};
-constexpr std::array kRetargetPlanes{io::Named{anim::RetargetPlane::Sketch, "sketch"},
-                                     io::Named{anim::RetargetPlane::Full3D, "3d"}};
-constexpr std::array kSketchViews{io::Named{anim::SketchView::Auto, "auto"},
-                                  io::Named{anim::SketchView::Front, "front"},
-                                  io::Named{anim::SketchView::Side, "side"}};
-constexpr std::array kLimbGroupNames{io::Named{anim::LimbGroup::Body, "body"},
-                                     io::Named{anim::LimbGroup::Arms, "arms"},
-                                     io::Named{anim::LimbGroup::Legs, "legs"}};
+inline constexpr std::array kInflationModes{io::Named{geometry::InflationMode::Smooth, "smooth"},
+                                            io::Named{geometry::InflationMode::Teddy, "teddy"}};
+inline constexpr std::array kWeightMethods{io::Named{rig::WeightMethod::Smooth, "smooth"},
+                                           io::Named{rig::WeightMethod::Paper, "paper"}};
+inline constexpr std::array kInterpolations{io::Named{anim::Interpolation::Constant, "constant"},
+                                            io::Named{anim::Interpolation::Linear, "linear"},
+                                            io::Named{anim::Interpolation::Smooth, "smooth"}};
+inline constexpr std::array kJointEditKinds{io::Named{rig::JointEditKind::Add, "add"},
+                                            io::Named{rig::JointEditKind::Remove, "remove"},
+                                            io::Named{rig::JointEditKind::SetType, "setType"}};
+inline constexpr std::array kJointTypes{io::Named{rig::JointType::Hinge, "hinge"},
+                                        io::Named{rig::JointType::Ball, "ball"}};
+inline constexpr std::array kRetargetPlanes{io::Named{anim::RetargetPlane::Sketch, "sketch"},
+                                            io::Named{anim::RetargetPlane::Full3D, "3d"}};
+inline constexpr std::array kSketchViews{io::Named{anim::SketchView::Auto, "auto"},
+                                         io::Named{anim::SketchView::Front, "front"},
+                                         io::Named{anim::SketchView::Side, "side"}};
+inline constexpr std::array kLimbGroupNames{io::Named{anim::LimbGroup::Body, "body"},
+                                            io::Named{anim::LimbGroup::Arms, "arms"},
+                                            io::Named{anim::LimbGroup::Legs, "legs"}};
 
 /// The mapping's entries, one a line at `indent`: [{"joint": …, "source": …}, …].
 void writeMappingEntries(io::JsonWriter& w, const anim::MotionMapping& mapping, const char* indent);
