@@ -27,10 +27,10 @@ std::string number(double value) {
 }
 
 // Per limb (rig::limbChains() index): whether one of `legs` is on it.
-std::vector<bool> limbsWithLegs(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
-                                const std::vector<std::vector<int>>& limbs) {
-    const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
-    std::vector<bool> hasLeg(limbs.size(), false);
+// `limbOf`: rig::limbOfJoints().
+std::vector<bool> limbsWithLegs(const std::vector<int>& limbOf, const std::vector<DrawnLeg>& legs,
+                                size_t limbCount) {
+    std::vector<bool> hasLeg(limbCount, false);
     for (const DrawnLeg& leg : legs)
         if (const int limb = limbOf[size_t(leg.joints.front())]; limb >= 0)
             hasLeg[size_t(limb)] = true;
@@ -42,7 +42,8 @@ std::vector<bool> limbsWithLegs(const rig::Skeleton& skeleton, const std::vector
 int highestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
                            const std::vector<std::vector<int>>& limbs,
                            const std::vector<Vec3>& ends) {
-    const std::vector<bool> hasLeg = limbsWithLegs(skeleton, legs, limbs);
+    const std::vector<bool> hasLeg =
+        limbsWithLegs(rig::limbOfJoints(skeleton, limbs), legs, limbs.size());
     int head = -1;
     double headHeight = -1e300;
     for (size_t l = 0; l < limbs.size(); ++l) {
@@ -63,7 +64,7 @@ int highestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<Draw
 int largestLimbWithoutFoot(const rig::Skeleton& skeleton, const std::vector<DrawnLeg>& legs,
                            const std::vector<std::vector<int>>& limbs) {
     const std::vector<int> limbOf = rig::limbOfJoints(skeleton, limbs);
-    const std::vector<bool> hasLeg = limbsWithLegs(skeleton, legs, limbs);
+    const std::vector<bool> hasLeg = limbsWithLegs(limbOf, legs, limbs.size());
     std::vector<double> area(limbs.size(), 0.0);
     for (const rig::Bone& bone : skeleton.bones) {
         const int limb = bone.joint >= 0 ? limbOf[size_t(bone.joint)] : -1;

@@ -265,6 +265,7 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
         // its tips (at the posed frames). Per solved frame, the correction is the contacts'
         // offsets, faded around them.
         std::vector<Vector3d> correction(frames, Vector3d::Zero());
+        std::vector<Vector3d> anchors;  // a contact's, for withinReach()
         std::vector<bool> held(frames, false);
         for (size_t f = 0; f < frames;) {
             if (!leg.down[f]) {
@@ -286,7 +287,7 @@ PlantTally plantFeet(const rig::Skeleton& skeleton, std::vector<std::vector<Rota
             hold /= count;  // the run's first frame is posed
             if (params.holdDepthFarthest)
                 hold.z() = depth;
-            std::vector<Vector3d> anchors;
+            anchors.clear();
             for (size_t g = f; g <= last; ++g)
                 if (wanted[g]) {
                     const PosedFrame posed = frameOf(g);

@@ -29,10 +29,8 @@ void writeMappingEntries(JsonWriter& w, const anim::MotionMapping& mapping, cons
             w.string(QString::fromStdString(m.motionJoint));
             w.field("end");
             w.string(QString::fromStdString(m.motionEndJoint));
-            w.field("mirrored");
-            w.boolean(m.mirrored);
-            w.field("relative");
-            w.boolean(m.relative);
+            w.booleanField("mirrored", m.mirrored);
+            w.booleanField("relative", m.relative);
         });
         w.raw(i + 1 < mapping.joints.size() ? ",\n" : "\n");
     }
@@ -47,10 +45,8 @@ void writeGroupViews(JsonWriter& w, const anim::GroupViews& views) {
         if (group != anim::LimbGroup::Body)
             w.raw(", ");
         w.inlineObject([&] {
-            w.field("group");
-            w.name(nameIn(kLimbGroupNames, group));
-            w.field("view");
-            w.name(nameIn(kSketchViews, views[group]));
+            w.nameField("group", nameIn(kLimbGroupNames, group));
+            w.nameField("view", nameIn(kSketchViews, views[group]));
         });
     }
     w.raw("]");

@@ -15,10 +15,8 @@ using io::JsonWriter;
 
 void writeStroke(JsonWriter& w, const Stroke& stroke) {
     w.inlineObject([&] {
-        w.field("id");
-        w.integer(stroke.id);
-        w.field("hole");
-        w.boolean(stroke.outline.hole);
+        w.integerField("id", stroke.id);
+        w.booleanField("hole", stroke.outline.hole);
         w.field("points");
         w.raw("[");
         for (size_t i = 0; i < stroke.outline.points.size(); ++i) {
@@ -101,86 +99,58 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
     w.raw(",\n  ");
     w.key("inflation");
     w.inlineObject([&] {
-        w.field("mode");
-        w.name(nameIn(kInflationModes, i.mode));
-        w.field("spacing");
-        w.number(i.spacing);
-        w.field("relativeSpacing");
-        w.number(i.relativeSpacing);
-        w.field("smoothingPasses");
-        w.integer(i.smoothingPasses);
-        w.field("rings");
-        w.integer(i.rings);
-        w.field("amount");
-        w.number(i.amount);
-        w.field("prune");
-        w.boolean(i.prune);
-        w.field("fillHoles");
-        w.boolean(i.fillHoles);
+        w.nameField("mode", nameIn(kInflationModes, i.mode));
+        w.numberField("spacing", i.spacing);
+        w.numberField("relativeSpacing", i.relativeSpacing);
+        w.integerField("smoothingPasses", i.smoothingPasses);
+        w.integerField("rings", i.rings);
+        w.numberField("amount", i.amount);
+        w.booleanField("prune", i.prune);
+        w.booleanField("fillHoles", i.fillHoles);
     });
     const rig::JointParams& j = project.rig.joints;
     w.raw(",\n  ");
     w.key("joints");
     w.inlineObject([&] {
-        w.field("sensitivity");
-        w.number(j.sensitivity);
-        w.field("minPartSize");
-        w.number(j.minPartSize);
-        w.field("chains");
-        w.boolean(j.chains);
-        w.field("chainAspect");
-        w.number(j.chainAspect);
-        w.field("chainSpacing");
-        w.number(j.chainSpacing);
-        w.field("bendAngle");
-        w.number(j.bendAngle);
-        w.field("symmetric");
-        w.boolean(j.symmetric);
+        w.numberField("sensitivity", j.sensitivity);
+        w.numberField("minPartSize", j.minPartSize);
+        w.booleanField("chains", j.chains);
+        w.numberField("chainAspect", j.chainAspect);
+        w.numberField("chainSpacing", j.chainSpacing);
+        w.numberField("bendAngle", j.bendAngle);
+        w.booleanField("symmetric", j.symmetric);
     });
     const rig::JointTypeParams& t = project.rig.types;
     w.raw(",\n  ");
     w.key("jointTypes");
     w.inlineObject([&] {
-        w.field("hingeAspect");
-        w.number(t.hingeAspect);
-        w.field("hingeLimit");
-        w.number(t.hingeLimit);
-        w.field("chainLimit");
-        w.number(t.chainLimit);
-        w.field("ballSwing");
-        w.number(t.ballSwing);
-        w.field("ballTwist");
-        w.number(t.ballTwist);
+        w.numberField("hingeAspect", t.hingeAspect);
+        w.numberField("hingeLimit", t.hingeLimit);
+        w.numberField("chainLimit", t.chainLimit);
+        w.numberField("ballSwing", t.ballSwing);
+        w.numberField("ballTwist", t.ballTwist);
     });
     w.raw(",\n  ");
     w.key("weights");
     w.inlineObject([&] {
-        w.field("method");
-        w.name(nameIn(kWeightMethods, project.rig.weights.method));
-        w.field("blend");
-        w.number(project.rig.weights.blend);
+        w.nameField("method", nameIn(kWeightMethods, project.rig.weights.method));
+        w.numberField("blend", project.rig.weights.blend);
     });
     w.raw(",\n  ");
     w.key("jointEdits");
     writeList(w, project.jointEdits, [&](const rig::JointEdit& edit) {
         w.inlineObject([&] {
-            w.field("kind");
-            w.name(nameIn(kJointEditKinds, edit.kind));
+            w.nameField("kind", nameIn(kJointEditKinds, edit.kind));
             w.field("at");
             w.numbers({edit.at.x(), edit.at.y()});
             if (edit.kind == rig::JointEditKind::SetType) {
-                w.field("type");
-                w.name(nameIn(kJointTypes, edit.type));
+                w.nameField("type", nameIn(kJointTypes, edit.type));
                 w.field("limits");
                 w.inlineObject([&] {
-                    w.field("min");
-                    w.number(edit.limits.minAngle);
-                    w.field("max");
-                    w.number(edit.limits.maxAngle);
-                    w.field("swing");
-                    w.number(edit.limits.swing);
-                    w.field("twist");
-                    w.number(edit.limits.twist);
+                    w.numberField("min", edit.limits.minAngle);
+                    w.numberField("max", edit.limits.maxAngle);
+                    w.numberField("swing", edit.limits.swing);
+                    w.numberField("twist", edit.limits.twist);
                 });
             }
         });
@@ -192,8 +162,7 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
             w.field("piece");
             w.numbers({edit.piece.x(), edit.piece.y()});
             if (edit.free) {
-                w.field("free");
-                w.boolean(true);
+                w.booleanField("free", true);
             } else {
                 w.field("to");
                 w.numbers({edit.to.x(), edit.to.y()});

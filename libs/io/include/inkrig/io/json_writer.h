@@ -42,6 +42,23 @@ public:
     }
     /// The next field of an inline object: its separator and its key.
     void field(const char* name);
+    /// A field and its value, in one call.
+    void numberField(const char* name, double value) {
+        field(name);
+        number(value);
+    }
+    void integerField(const char* name, long long value) {
+        field(name);
+        integer(value);
+    }
+    void booleanField(const char* name, bool value) {
+        field(name);
+        boolean(value);
+    }
+    void nameField(const char* name, const char* text) {
+        field(name);
+        this->name(text);
+    }
 
 private:
     QByteArray m_out;
