@@ -260,7 +260,9 @@ private slots:
             ::kill(pid_t(process.processId()), SIGINT);
             QTest::qWait(5);
         }
-        QVERIFY(process.waitForFinished(120000));
+        // The batch may have finished already, during the waits between the interrupts, and
+        // waitForFinished() returns false for a process that has.
+        QVERIFY(process.state() == QProcess::NotRunning || process.waitForFinished(120000));
         const QString stdoutText = QString::fromUtf8(process.readAllStandardOutput());
         const QString stderrText = QString::fromUtf8(process.readAllStandardError());
         QCOMPARE(process.exitStatus(), QProcess::NormalExit);
