@@ -1,6 +1,9 @@
 #include <QtTest>
 
+#include <random>
+
 #include "inkrig/geometry/build_model.h"
+#include "inkrig/geometry/nearest_sample_tree.h"
 #include "synthetic_shapes.h"
 
 using namespace inkrig;
@@ -159,6 +162,38 @@ private slots:
             QVERIFY(pruned.radius[n] > 0);
         if (!prune)
             QCOMPARE(pruned.branches.size(), size_t(tri->countOf(TriangleClass::Terminal)));
+    }
+
+    // The k-d tree's nearest distances and labels are the brute-force ones, for queries far
+    // from the samples too: samples along two long thin spikes (the fuzz input that took
+    // minutes), queried from points mirrored off them and from random places.
+    void nearestSampleTreeMatchesBruteForce() {
+        std::vector<geometry::Vec2> points;
+        for (int i = 0; i < 4000; ++i) {
+            const double t = i / 4000.0;
+            points.emplace_back(500.0 + 53000.0 * t, 510.0 + 2.0 * std::sin(40.0 * t));
+            points.emplace_back(535.0 + 3.0 * std::cos(30.0 * t), 516.0 + 51000.0 * t);
+        }
+        for (int i = 0; i < 300; ++i)
+            points.emplace_back(250.0 + 100.0 * std::cos(i * 0.021),
+                                300.0 + 100.0 * std::sin(i * 0.021));
+        const geometry::NearestSampleTree tree(points);
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> coordinate(-60000.0, 60000.0);
+        std::vector<geometry::Vec2> queries;
+        for (int i = 0; i < 400; ++i) {
+            queries.emplace_back(coordinate(random), coordinate(random));
+            const geometry::Vec2& p = points[size_t(i) * points.size() / 400];
+            queries.emplace_back(2.0 * 18000.0 - p.x(), p.y());
+        }
+        for (const geometry::Vec2& q : queries) {
+            double best = std::numeric_limits<double>::infinity();
+            for (const geometry::Vec2& p : points)
+                best = std::min(best, (p - q).norm());
+            QCOMPARE(tree.distance(q), best);
+            QCOMPARE(tree.distance(q, best * 1.5), best);
+            QCOMPARE((points[size_t(tree.nearestLabel(q))] - q).norm(), best);
+        }
     }
 
     void pruningShortensTheAxis() {

@@ -18,6 +18,19 @@ NearestSampleTree::NearestSampleTree(const std::vector<Vec2>& points,
         m_points[i] = points[order[i]];
         m_labels[i] = labels.empty() ? order[i] : labels[order[i]];
     }
+    m_boxes.resize(m_points.size());
+    fitBoxes(0, static_cast<int>(m_points.size()));
+}
+
+Eigen::AlignedBox2d NearestSampleTree::fitBoxes(int begin, int end) {
+    if (begin >= end)
+        return {};
+    const int middle = (begin + end) / 2;
+    Eigen::AlignedBox2d box(m_points[size_t(middle)]);
+    box.extend(fitBoxes(begin, middle));
+    box.extend(fitBoxes(middle + 1, end));
+    m_boxes[size_t(middle)] = box;
+    return box;
 }
 
 void NearestSampleTree::build(std::vector<int>& order, int begin, int end, int depth) const {
@@ -36,6 +49,11 @@ void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, dou
     if (begin >= end)
         return;
     const int middle = (begin + end) / 2;
+    // A subtree's points all lie in its box: none can beat the best when the box is no nearer.
+    // (The split lines alone bound one axis only, and a query far from the samples, such as a
+    // point mirrored off a long spike, then visits most of the tree.)
+    if (m_boxes[size_t(middle)].squaredExteriorDistance(p) >= best2)
+        return;
     const Vec2& q = m_points[middle];
     if (const double d2 = (q - p).squaredNorm(); d2 < best2) {
         best2 = d2;
@@ -47,12 +65,10 @@ void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, dou
     // than the best so far.
     if (offset < 0.0) {
         search(begin, middle, depth + 1, p, best2, best);
-        if (offset * offset < best2)
-            search(middle + 1, end, depth + 1, p, best2, best);
+        search(middle + 1, end, depth + 1, p, best2, best);
     } else {
         search(middle + 1, end, depth + 1, p, best2, best);
-        if (offset * offset < best2)
-            search(begin, middle, depth + 1, p, best2, best);
+        search(begin, middle, depth + 1, p, best2, best);
     }
 }
 

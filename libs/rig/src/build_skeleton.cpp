@@ -44,54 +44,82 @@ std::vector<BoneFrame> framesAlong(const geometry::PrunedAxis& axis,
     return frames;
 }
 
-// Each frame's thickness: the highest surface point over the frame's point, within half the
-// part's radius of it (the surface is symmetric about the sketch plane). Vertices are binned
-// on a grid so that each frame looks at a few cells only.
-void measureThickness(const geometry::Surface& surface, std::vector<Bone>& bones) {
-    double cell = 0.0;
-    size_t count = 0;
-    for (const Bone& bone : bones)
-        for (const BoneFrame& f : bone.frames) {
-            cell += f.radius;
-            ++count;
-        }
-    if (count == 0 || surface.positions.empty() || !(cell > 0.0))
-        return;
-    cell /= double(count);
-    Eigen::AlignedBox2d box;
-    for (const Vec3& p : surface.positions)
-        box.extend(Vec2(p.x(), p.y()));
-    const int columns = std::max(1, int(std::ceil(box.sizes().x() / cell)) + 1);
-    const int rows = std::max(1, int(std::ceil(box.sizes().y() / cell)) + 1);
-    if (double(columns) * rows > 4e6)  // a degenerate spread: no thickness rather than a huge grid
-        return;
-    auto cellOf = [&](double x, double y) {
-        const int c = std::clamp(int((x - box.min().x()) / cell), 0, columns - 1);
-        const int r = std::clamp(int((y - box.min().y()) / cell), 0, rows - 1);
-        return std::pair{c, r};
-    };
-    std::vector<std::vector<int>> grid(size_t(columns) * size_t(rows));
-    for (int v = 0; v < int(surface.positions.size()); ++v) {
-        const Vec3& p = surface.positions[v];
-        if (p.z() <= 0.0)
-            continue;
-        const auto [c, r] = cellOf(p.x(), p.y());
-        grid[size_t(r) * size_t(columns) + size_t(c)].push_back(v);
+// The surface's front vertices in a 2D k-d tree whose nodes know their subtree's box and
+// highest point: the highest point within a disc skips each subtree outside the disc or no
+// higher than the best so far, and takes a subtree inside the disc whole. A frame of a wide
+// part (a radius of thousands of samples) costs about its disc's rim, not its area.
+class HeightTree {
+public:
+    explicit HeightTree(const geometry::Surface& surface) {
+        for (const Vec3& p : surface.positions)
+            if (p.z() > 0.0)
+                m_points.push_back(p);
+        m_boxes.resize(m_points.size());
+        m_highest.resize(m_points.size());
+        build(0, int(m_points.size()), 0);
     }
+
+    /// The highest z of the points within `radius` of `centre` (inclusive); 0 when none.
+    double highestWithin(const Vec2& centre, double radius) const {
+        double best = 0.0;
+        search(0, int(m_points.size()), centre, radius * radius, best);
+        return best;
+    }
+
+private:
+    void build(int begin, int end, int depth) {
+        if (begin >= end)
+            return;
+        const int middle = (begin + end) / 2;
+        const int axis = depth % 2;
+        std::nth_element(m_points.begin() + begin, m_points.begin() + middle,
+                         m_points.begin() + end,
+                         [axis](const Vec3& a, const Vec3& b) { return a[axis] < b[axis]; });
+        build(begin, middle, depth + 1);
+        build(middle + 1, end, depth + 1);
+        Eigen::AlignedBox2d box(m_points[size_t(middle)].head<2>());
+        double highest = m_points[size_t(middle)].z();
+        for (const auto& [from, to] : {std::pair{begin, middle}, std::pair{middle + 1, end}})
+            if (from < to) {
+                box.extend(m_boxes[size_t((from + to) / 2)]);
+                highest = std::max(highest, m_highest[size_t((from + to) / 2)]);
+            }
+        m_boxes[size_t(middle)] = box;
+        m_highest[size_t(middle)] = highest;
+    }
+
+    void search(int begin, int end, const Vec2& centre, double radius2, double& best) const {
+        if (begin >= end)
+            return;
+        const int middle = (begin + end) / 2;
+        const Eigen::AlignedBox2d& box = m_boxes[size_t(middle)];
+        if (m_highest[size_t(middle)] <= best || box.squaredExteriorDistance(centre) > radius2)
+            return;
+        const Vec2 far = (centre - box.min()).cwiseAbs().cwiseMax((centre - box.max()).cwiseAbs());
+        if (far.squaredNorm() <= radius2) {
+            best = m_highest[size_t(middle)];
+            return;
+        }
+        const Vec3& p = m_points[size_t(middle)];
+        if ((p.head<2>() - centre).squaredNorm() <= radius2)
+            best = std::max(best, p.z());
+        search(begin, middle, centre, radius2, best);
+        search(middle + 1, end, centre, radius2, best);
+    }
+
+    std::vector<Vec3> m_points;  // reordered into the tree: a range's median is its node
+    std::vector<Eigen::AlignedBox2d> m_boxes;  // per node: its subtree's box in the plane
+    std::vector<double> m_highest;             // per node: its subtree's highest z
+};
+
+// Each frame's thickness: the highest surface point over the frame's point, within half the
+// part's radius of it (the surface is symmetric about the sketch plane).
+void measureThickness(const geometry::Surface& surface, std::vector<Bone>& bones) {
+    const HeightTree tree(surface);
     for (Bone& bone : bones)
         for (BoneFrame& f : bone.frames) {
-            const double reach = std::max(0.5 * f.radius, 1e-9);
-            const auto [c0, r0] = cellOf(f.position.x() - reach, f.position.y() - reach);
-            const auto [c1, r1] = cellOf(f.position.x() + reach, f.position.y() + reach);
-            double highest = 0.0;
-            for (int r = r0; r <= r1; ++r)
-                for (int c = c0; c <= c1; ++c)
-                    for (int v : grid[size_t(r) * size_t(columns) + size_t(c)]) {
-                        const Vec3& p = surface.positions[v];
-                        if ((Vec2(p.x(), p.y()) - Vec2(f.position.x(), f.position.y())).norm() <=
-                            reach)
-                            highest = std::max(highest, p.z());
-                    }
+            const double highest =
+                tree.highestWithin(f.position.head<2>(), std::max(0.5 * f.radius, 1e-9));
             f.thickness = highest > 0.0 ? highest : f.radius;
         }
 }
@@ -243,7 +271,8 @@ std::vector<std::vector<int>> limbChains(const Skeleton& skeleton) {
     return limbs;
 }
 
-std::vector<int> limbOfJoints(const Skeleton& skeleton, const std::vector<std::vector<int>>& limbs) {
+std::vector<int> limbOfJoints(const Skeleton& skeleton,
+                              const std::vector<std::vector<int>>& limbs) {
     std::vector<int> limb(skeleton.joints.size(), -1);
     for (size_t l = 0; l < limbs.size(); ++l)
         for (int j : limbs[l])
@@ -259,7 +288,8 @@ std::vector<double> jointRadii(const Skeleton& skeleton) {
     std::vector<double> radius(skeleton.joints.size(), 0.0);
     for (const Bone& bone : skeleton.bones)
         if (!bone.frames.empty() && bone.joint >= 0 && size_t(bone.joint) < radius.size())
-            radius[size_t(bone.joint)] = std::max(radius[size_t(bone.joint)], bone.frames.front().radius);
+            radius[size_t(bone.joint)] =
+                std::max(radius[size_t(bone.joint)], bone.frames.front().radius);
     return radius;
 }
 

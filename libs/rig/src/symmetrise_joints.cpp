@@ -97,8 +97,15 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
         const int step = k % 2 == 0 ? k / 2 : -(k + 1) / 2;  // 0, −1, 1, −2, 2, …
         const double x = cx + 0.005 * width * step;
         double sum = 0.0, worst = 0.0;
-        for (const Vec2& p : outline) {
-            const double d = tree.distance(mirrored(p, x));
+        // The previous point's distance plus the step to this one bounds this one's (the
+        // slack keeps the bound from rounding below it), which lets the search skip most of
+        // the tree.
+        double previous = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < outline.size(); ++i) {
+            const Vec2& p = outline[i];
+            const double bound =
+                i == 0 ? previous : (previous + (p - outline[i - 1]).norm()) * (1.0 + 1e-9);
+            const double d = previous = tree.distance(mirrored(p, x), bound);
             sum += d;
             worst = std::max(worst, d);
             if (sum > bestSum)

@@ -24,9 +24,11 @@ public:
 
 private:
     void build(std::vector<int>& order, int begin, int end, int depth) const;
+    Eigen::AlignedBox2d fitBoxes(int begin, int end);
     void search(int begin, int end, int depth, const Vec2& p, double& best2, int& best) const;
     std::vector<Vec2> m_points;  // reordered into the tree: each range's median is its node
     std::vector<int> m_labels;   // in the tree's order
+    std::vector<Eigen::AlignedBox2d> m_boxes;  // each node's subtree's bounding box
 };
 
 }  // namespace inkrig::geometry
