@@ -1,5 +1,6 @@
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -23,10 +24,13 @@ const geometry::Model& lobsterModel() {
 }
 
 // Spine tree, joints, skeleton, binding and weights for the lobster-size model.
+// Arg: 0 smooth weights, 1 the paper's, 2 bone heat.
 void BM_RigStages(benchmark::State& state) {
     const geometry::ShapeModel& shape = lobsterModel().shapes[0];
     RigParams params;
-    params.weights.method = state.range(0) == 0 ? WeightMethod::Smooth : WeightMethod::Paper;
+    params.weights.method = state.range(0) == 0   ? WeightMethod::Smooth
+                            : state.range(0) == 1 ? WeightMethod::Paper
+                                                  : WeightMethod::Heat;
     size_t joints = 0;
     for (auto _ : state) {
         ShapeRig rig = buildShapeRig(shape, params);
@@ -35,7 +39,36 @@ void BM_RigStages(benchmark::State& state) {
     }
     state.counters["vertices"] = static_cast<double>(shape.surface.positions.size());
     state.counters["joints"] = static_cast<double>(joints);
-    state.SetLabel(state.range(0) == 0 ? "smooth weights" : "paper weights");
+    state.SetLabel(state.range(0) == 0   ? "smooth weights"
+                   : state.range(0) == 1 ? "paper weights"
+                                         : "bone heat");
+}
+
+// A round outline with two of its points pulled out 500 times its size, as the project
+// fuzzer did (fuzz/seeds/project/mirror-axis-spikes.inkrig): a shape of 44 000 contour
+// samples that is mostly one huge thin triangle, whose mirror test and part thickness once
+// took minutes. The rig stages with the falloff weights.
+void BM_RigSpikyOutline(benchmark::State& state) {
+    static const geometry::Model model = [] {
+        std::vector<geometry::Vec2> points;
+        for (int i = 0; i < 300; ++i) {
+            const double a = 2.0 * 3.14159265358979 * i / 300.0;
+            points.emplace_back(400.0 + 150.0 * std::cos(a), 350.0 + 150.0 * std::sin(a));
+        }
+        points[10] = geometry::Vec2(53743.0, 511.81);
+        points[11] = geometry::Vec2(535.55, 51612.0);
+        geometry::InflationParams params;
+        params.spacing = 4.0;
+        const std::vector<geometry::Outline> outlines{{points, {}, false}};
+        return *geometry::buildModel(outlines, params);
+    }();
+    RigParams params;
+    params.weights.method = WeightMethod::Smooth;
+    for (auto _ : state) {
+        ShapeRig rig = buildShapeRig(model.shapes[0], params);
+        benchmark::DoNotOptimize(rig);
+    }
+    state.counters["vertices"] = static_cast<double>(model.shapes[0].surface.positions.size());
 }
 
 // 100 000 vertices, every one with 4 influences, on the lobster's skeleton in a demo pose.
@@ -112,7 +145,8 @@ void BM_SkinDualQuaternion100k(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_RigStages)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigStages)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigSpikyOutline)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Copy100k)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLinear100k)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinDualQuaternion100k)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

@@ -49,7 +49,10 @@ RigOptions::RigOptions(QCommandLineParser& parser)
                     "Joint sensitivity: above 1 finds more joints, below 1 fewer (default 1, the "
                     "paper's rule).",
                     "S"),
-      m_weights("weights", "Skin weights: smooth (default) or paper.", "method", "smooth") {
+      m_weights("weights",
+                "Skin weights: heat (bone heat, the default), smooth (a falloff along the spine) "
+                "or paper (the paper's rule).",
+                "method", "heat") {
     parser.addOptions({m_sensitivity, m_weights});
 }
 
@@ -61,12 +64,14 @@ std::expected<rig::RigParams, QString> RigOptions::read(const QCommandLineParser
         return std::unexpected("--sensitivity needs a number, got '" + parser.value(m_sensitivity) +
                                "'");
     const QString method = parser.value(m_weights);
-    if (method == "smooth")
+    if (method == "heat")
+        params.weights.method = rig::WeightMethod::Heat;
+    else if (method == "smooth")
         params.weights.method = rig::WeightMethod::Smooth;
     else if (method == "paper")
         params.weights.method = rig::WeightMethod::Paper;
     else
-        return std::unexpected("unknown --weights '" + method + "': use smooth or paper");
+        return std::unexpected("unknown --weights '" + method + "': use heat, smooth or paper");
     return params;
 }
 

@@ -163,7 +163,14 @@ int runRigCommand(const QStringList& arguments) {
     }
 
     size_t joints = 0, hinges = 0, bones = 0, vertices = 0;
+    rig::WeightJumps jumps;
     for (size_t s = 0; s < rigs->size(); ++s) {
+        const rig::WeightJumps shape =
+            rig::measureWeightJumps(model.shapes[s].surface.triangles, (*rigs)[s].weights);
+        jumps.largest = std::max(jumps.largest, shape.largest);
+        jumps.edges += shape.edges;
+        jumps.overHalf += shape.overHalf;
+        jumps.overNineTenths += shape.overNineTenths;
         const rig::Skeleton& skeleton = (*rigs)[s].skeleton;
         joints += skeleton.joints.size();
         bones += skeleton.bones.size();
@@ -178,6 +185,9 @@ int runRigCommand(const QStringList& arguments) {
     std::printf("vertices         %zu\n", vertices);
     std::printf("joints           %zu (%zu hinge, %zu ball)\n", joints, hinges, joints - hinges);
     std::printf("bones            %zu\n", bones);
+    std::printf("weight jumps     largest %.3f across an edge; %d of %d edges above 0.5, %d above "
+                "0.9\n",
+                jumps.largest, jumps.overHalf, jumps.edges, jumps.overNineTenths);
     if (parser.isSet(demoMotion))
         std::printf("animation        %.1f s at %.0f fps\n", clip.durationSeconds(),
                     clip.framesPerSecond);

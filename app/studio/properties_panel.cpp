@@ -75,7 +75,8 @@ PropertiesPanel::PropertiesPanel(document::Document& document, CommandRunner& ru
     auto* skin = new QGroupBox(tr("Skin"));
     auto* skinForm = new QFormLayout(skin);
     m_weights = new QComboBox;
-    m_weights->addItems({tr("Smooth"), tr("Paper")});
+    // In WeightMethod's order.
+    m_weights->addItems({tr("Bone heat"), tr("Smooth falloff"), tr("Paper")});
     m_blend = numberField(0.05, 4, 0.1, 2, tr("Blend zone around a joint, in part radii"));
     skinForm->addRow(tr("Weights"), m_weights);
     skinForm->addRow(tr("Blend"), m_blend);
@@ -138,10 +139,10 @@ void PropertiesPanel::setSelectedJoint(JointRef joint) {
 
 void PropertiesPanel::refresh() {
     m_refreshing = true;
-    const QList<QWidget*> fields{m_mode,      m_amount,      m_rings,       m_spacing, m_prune,
-                                 m_fillHoles, m_sensitivity, m_minPartSize, m_chains,  m_weights,
-                                 m_blend,     m_jointType,   m_limitA,      m_limitB,
-                                 m_symmetric, m_pieceParent};
+    const QList<QWidget*> fields{m_mode,   m_amount,    m_rings,       m_spacing,
+                                 m_prune,  m_fillHoles, m_sensitivity, m_minPartSize,
+                                 m_chains, m_weights,   m_blend,       m_jointType,
+                                 m_limitA, m_limitB,    m_symmetric,   m_pieceParent};
     std::vector<std::unique_ptr<QSignalBlocker>> blockers;
     for (QWidget* field : fields)
         blockers.push_back(std::make_unique<QSignalBlocker>(field));
@@ -157,8 +158,9 @@ void PropertiesPanel::refresh() {
     m_minPartSize->setValue(rig.joints.minPartSize);
     m_chains->setChecked(rig.joints.chains);
     m_symmetric->setChecked(rig.joints.symmetric);
-    m_weights->setCurrentIndex(rig.weights.method == rig::WeightMethod::Paper ? 1 : 0);
+    m_weights->setCurrentIndex(static_cast<int>(rig.weights.method));
     m_blend->setValue(rig.weights.blend);
+    m_blend->setEnabled(rig.weights.method != rig::WeightMethod::Heat);
 
     const auto& rigs = m_document.rigs();
     const bool hasJoint =
@@ -191,7 +193,9 @@ void PropertiesPanel::refresh() {
         for (int t = 0; t < m_joint.shape; ++t)
             for (size_t j = 0; j < rigs[t].skeleton.joints.size(); ++j) {
                 m_pieceParent->addItem(
-                    tr("shape %1: %2").arg(t + 1).arg(QString::fromStdString(rigs[t].skeleton.joints[j].name)));
+                    tr("shape %1: %2")
+                        .arg(t + 1)
+                        .arg(QString::fromStdString(rigs[t].skeleton.joints[j].name)));
                 m_pieceTargets.push_back({t, int(j)});
                 if (now.shape == t && now.joint == int(j))
                     m_pieceParent->setCurrentIndex(m_pieceParent->count() - 1);
@@ -243,8 +247,7 @@ void PropertiesPanel::applyWeights() {
     if (m_refreshing)
         return;
     rig::WeightParams params = m_document.rigParams().weights;
-    params.method =
-        m_weights->currentIndex() == 1 ? rig::WeightMethod::Paper : rig::WeightMethod::Smooth;
+    params.method = static_cast<rig::WeightMethod>(m_weights->currentIndex());
     params.blend = m_blend->value();
     if (!m_runner.run(tr("Bind Skin"), [&] { return m_document.bindSkin(params); }))
         refresh();

@@ -5,6 +5,7 @@ inkrig_add_library(rig SOURCES
   src/build_spine_tree.cpp
   src/compute_weights.cpp
   src/find_joints.cpp
+  src/heat_weights.cpp
   src/joint_edits.cpp
   src/make_demo_motion.cpp
   src/measure_body_field.cpp

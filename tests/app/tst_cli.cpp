@@ -224,13 +224,13 @@ private slots:
         const Run info = inkrig({"info", project, "--json"});
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
-        QCOMPARE(facts["formatVersion"].toInt(), 6);
+        QCOMPARE(facts["formatVersion"].toInt(), 7);
         QCOMPARE(facts["strokes"].toInt(), 1);
         QVERIFY(facts["vertices"].toInt() > 1000);
         QVERIFY(facts["joints"].toInt() >= 6);  // head, arms, legs and the root
         QVERIFY(facts["animationSeconds"].toDouble() > 3.9);
         const Run text = inkrig({"info", project});
-        QVERIFY(text.out.contains("format version 6"));
+        QVERIFY(text.out.contains("format version 7"));
 
         const QString glb = m_dir.filePath("doll-export.glb");
         const Run exported = inkrig({"export", project, "-o", glb});

@@ -108,8 +108,15 @@ anim::MotionClip shortWalk() {
     return anim::makeProceduralMotion(params);
 }
 
-void makeRetargetedDocument(Document& doc) {
+// `weights`: files before version 7 hold the falloff weights, the default then.
+void makeRetargetedDocument(Document& doc, rig::WeightMethod weights = rig::WeightMethod::Heat) {
     makeRichDocument(doc);
+    if (weights != doc.rigParams().weights.method) {
+        rig::WeightParams params = doc.rigParams().weights;
+        params.method = weights;
+        if (!doc.bindSkin(params))
+            qFatal("bind skin refused");
+    }
     const anim::MotionClip walk = shortWalk();
     if (!doc.retargetMotion(walk, walkSource(doc, walk)))
         qFatal("retarget refused");
@@ -433,7 +440,7 @@ private slots:
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
         QVERIFY(onlyModelWarnings(*opened));
         Document made;
-        makeRetargetedDocument(made);
+        makeRetargetedDocument(made, rig::WeightMethod::Smooth);
         QCOMPARE(doc.motionSource(), made.motionSource());
         QCOMPARE(doc.motionSource().mapping.views[anim::LimbGroup::Arms], anim::SketchView::Side);
         QVERIFY(doc.motionSource().params.respectGuessedLimits);
@@ -449,21 +456,13 @@ private slots:
         QCOMPARE(doc.project().nextStrokeId, largest + 1);
     }
 
-    // When retargeting changes its arithmetic, INKRIG_WRITE_FIXTURES=1 writes the newest
-    // fixture anew (look at its diff before committing it).
     void versionFiveFileKeepsLoading() {
-        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
-            Document made;
-            makeRetargetedDocument(made);
-            QVERIFY(made.save(fixture("project-v5.inkrig")));
-            QFile::remove(document::projectBackupPath(fixture("project-v5.inkrig")));
-        }
         Document doc;
         const auto opened = doc.open(fixture("project-v5.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
         QVERIFY(onlyModelWarnings(*opened));
         Document made;
-        makeRetargetedDocument(made);
+        makeRetargetedDocument(made, rig::WeightMethod::Smooth);
         QCOMPARE(doc.motionSource(), made.motionSource());
         QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
         QCOMPARE(doc.project().nextStrokeId, made.project().nextStrokeId);
@@ -473,27 +472,45 @@ private slots:
         }
     }
 
-    // A file of the current version: saved again, the same bytes. When retargeting changes its
-    // arithmetic, INKRIG_WRITE_FIXTURES=1 writes the fixture anew (look at its diff first).
+    // Version 6 held the falloff weights, the default then.
     void versionSixFileKeepsLoading() {
-        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
-            Document made;
-            makeRetargetedDocument(made);
-            QVERIFY(made.save(fixture("project-v6.inkrig")));
-            QFile::remove(document::projectBackupPath(fixture("project-v6.inkrig")));
-        }
         Document doc;
         const auto opened = doc.open(fixture("project-v6.inkrig"));
         QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
         QVERIFY(onlyModelWarnings(*opened));
         QVERIFY(!doc.motionSource().params.plantFeet);
+        QCOMPARE(doc.rigParams().weights.method, rig::WeightMethod::Smooth);
         Document made;
-        makeRetargetedDocument(made);
+        makeRetargetedDocument(made, rig::WeightMethod::Smooth);
         QCOMPARE(doc.motionSource(), made.motionSource());
         QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
         if (document::kProjectFormatVersion == 6) {
             QVERIFY(doc.save(path("again6.inkrig")));
             COMPARE_FILES(readAll(path("again6.inkrig")), readAll(fixture("project-v6.inkrig")));
+        }
+    }
+
+    // A file of the current version: saved again, the same bytes. When retargeting changes its
+    // arithmetic, INKRIG_WRITE_FIXTURES=1 writes the fixture anew (look at its diff first).
+    void versionSevenFileKeepsLoading() {
+        if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
+            Document made;
+            makeRetargetedDocument(made);
+            QVERIFY(made.save(fixture("project-v7.inkrig")));
+            QFile::remove(document::projectBackupPath(fixture("project-v7.inkrig")));
+        }
+        Document doc;
+        const auto opened = doc.open(fixture("project-v7.inkrig"));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(onlyModelWarnings(*opened));
+        QCOMPARE(doc.rigParams().weights.method, rig::WeightMethod::Heat);
+        Document made;
+        makeRetargetedDocument(made);
+        QCOMPARE(doc.motionSource(), made.motionSource());
+        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
+        if (document::kProjectFormatVersion == 7) {
+            QVERIFY(doc.save(path("again7.inkrig")));
+            COMPARE_FILES(readAll(path("again7.inkrig")), readAll(fixture("project-v7.inkrig")));
         }
     }
 
@@ -510,6 +527,23 @@ private slots:
         Document newer;
         QVERIFY(newer.open(path("v6-without-field.inkrig")));
         QVERIFY(newer.motionSource().params.plantFeet);
+    }
+
+    // A file that leaves out the weight method takes the default of its version: the falloff
+    // before version 7, bone heat since.
+    void leftOutWeightMethodTakesItsVersionsDefault() {
+        QByteArray text = readAll(fixture("project-v6.inkrig"));
+        QVERIFY(text.contains("\"method\": \"smooth\", "));
+        text.replace("\"method\": \"smooth\", ", "");
+        writeAll(path("v6-no-method.inkrig"), text);
+        Document six;
+        QVERIFY(six.open(path("v6-no-method.inkrig")));
+        QCOMPARE(six.rigParams().weights.method, rig::WeightMethod::Smooth);
+        text.replace("\"version\": 6", "\"version\": 7");
+        writeAll(path("v7-no-method.inkrig"), text);
+        Document seven;
+        QVERIFY(seven.open(path("v7-no-method.inkrig")));
+        QCOMPARE(seven.rigParams().weights.method, rig::WeightMethod::Heat);
     }
 
     // An erased stroke's id is never given again, across undo, save and load.
@@ -675,8 +709,10 @@ private slots:
 
     void newerVersion() {
         QByteArray data = validProject();
-        data.replace(currentVersion(), "\"version\": 7,");
-        checkRefused(data, ErrorCode::NewerVersion, "newer Inkrig (project format 7)");
+        const QByteArray newer = QByteArray::number(document::kProjectFormatVersion + 1);
+        data.replace(currentVersion(), "\"version\": " + newer + ",");
+        checkRefused(data, ErrorCode::NewerVersion,
+                     qPrintable("newer Inkrig (project format " + newer + ")"));
     }
 
     void versionIsNotANumber() {

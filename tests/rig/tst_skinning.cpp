@@ -79,6 +79,8 @@ private slots:
                                       .entryInfoList(QDir::Files, QDir::Name))
             paths << f.filePath();
         for (const QString& path : paths) {
+            QTest::newRow(qPrintable(QFileInfo(path).fileName() + " heat"))
+                << path << WeightMethod::Heat;
             QTest::newRow(qPrintable(QFileInfo(path).fileName() + " smooth"))
                 << path << WeightMethod::Smooth;
             QTest::newRow(qPrintable(QFileInfo(path).fileName() + " paper"))
@@ -98,6 +100,43 @@ private slots:
                 rig.weights.validate(static_cast<int>(rig.skeleton.joints.size()));
             QVERIFY2(problem.empty(), problem.c_str());
         }
+    }
+
+    // Bone heat leaves no tear: across no edge of any drawing do the weights jump by more than
+    // 0.9 (the falloff along the spine does on 34 of these 48 drawings, by a whole bone's
+    // weight), and on the bundled samples by no more than 0.5. The goal is 0.35: half of the
+    // drawings reach it, the wide junctions (a butterfly's wings, a torso where five bones meet
+    // across a few long triangles) do not yet.
+    void heatWeightsDoNotTear_data() { weightsAreValidEverywhere_data(); }
+    void heatWeightsDoNotTear() {
+        QFETCH(QString, path);
+        QFETCH(WeightMethod, method);
+        if (method != WeightMethod::Heat)
+            QSKIP("bone heat only");
+        const Rigged r = rigFile(path, {});
+        const bool bundled = path.startsWith(QString(INKRIG_RESOURCES_DIR));
+        for (size_t s = 0; s < r.rigs.size(); ++s) {
+            const WeightJumps jumps =
+                measureWeightJumps(r.model.shapes[s].surface.triangles, r.rigs[s].weights);
+            QVERIFY(jumps.edges > 0);
+            QVERIFY2(jumps.largest <= (bundled ? 0.5 : 0.75),
+                     qPrintable(QString("shape %1: %2").arg(s).arg(jumps.largest)));
+            QCOMPARE(jumps.overNineTenths, 0);
+        }
+    }
+
+    // The measure itself: a jump is half the L1 change of the weight vector.
+    void weightJumpsAreHalfTheChange() {
+        SkinWeights weights;
+        weights.joints = {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+        weights.weights = {{1.0f, 0, 0, 0}, {1.0f, 0, 0, 0}, {0.75f, 0.25f, 0, 0}};
+        const WeightJumps jumps = measureWeightJumps({{0, 1, 2}}, weights);
+        // A closed surface holds each edge once each way: the ones running up are counted,
+        // here 0-1 (a jump of 1) and 1-2 (0.75).
+        QCOMPARE(jumps.edges, 2);
+        QCOMPARE(jumps.largest, 1.0);
+        QCOMPARE(jumps.overHalf, 2);
+        QCOMPARE(jumps.overNineTenths, 1);
     }
 
     void restPoseReproducesTheMesh_data() {

@@ -239,8 +239,9 @@ Result<void> Document::bindSkin(const rig::WeightParams& params) {
     else
         after->stale = std::min(after->stale, Stage::Skin);
     return push(CommandId::BindSkin,
-                params.method == rig::WeightMethod::Smooth ? tr("Bind Skin (Smooth Weights)")
-                                                           : tr("Bind Skin (Paper Weights)"),
+                params.method == rig::WeightMethod::Heat     ? tr("Bind Skin (Bone Heat)")
+                : params.method == rig::WeightMethod::Smooth ? tr("Bind Skin (Smooth Weights)")
+                                                             : tr("Bind Skin (Paper Weights)"),
                 std::move(after));
 }
 

@@ -29,7 +29,8 @@ namespace inkrig::document::detail {
 
 inline constexpr std::array kInflationModes{io::Named{geometry::InflationMode::Smooth, "smooth"},
                                             io::Named{geometry::InflationMode::Teddy, "teddy"}};
-inline constexpr std::array kWeightMethods{io::Named{rig::WeightMethod::Smooth, "smooth"},
+inline constexpr std::array kWeightMethods{io::Named{rig::WeightMethod::Heat, "heat"},
+                                           io::Named{rig::WeightMethod::Smooth, "smooth"},
                                            io::Named{rig::WeightMethod::Paper, "paper"}};
 inline constexpr std::array kInterpolations{io::Named{anim::Interpolation::Constant, "constant"},
                                             io::Named{anim::Interpolation::Linear, "linear"},

@@ -200,6 +200,9 @@ Result<void> readParameters(const JsonFields& root, int version, Project& projec
     auto weights = root.object("weights");
     if (!weights)
         return std::unexpected(weights.error());
+    // Before version 7 the default was the falloff along the spine: old files keep it.
+    if (version < 7)
+        project.rig.weights.method = rig::WeightMethod::Smooth;
     INKRIG_TRY(weights->choice("method", kWeightMethods, project.rig.weights.method));
     INKRIG_TRY(weights->number("blend", project.rig.weights.blend));
     return {};

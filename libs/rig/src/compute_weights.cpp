@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "heat_weights.h"
+
 namespace inkrig::rig {
 namespace {
 
@@ -150,6 +152,11 @@ std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineT
 SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
                            const Skeleton& skeleton, const std::vector<Binding>& bindings,
                            const WeightParams& params) {
+    if (params.method == WeightMethod::Heat) {
+        // A surface the solver cannot factorise (none the pipeline makes) keeps the falloff.
+        if (SkinWeights heat = computeHeatWeights(shape, skeleton, bindings); !heat.joints.empty())
+            return heat;
+    }
     const geometry::PrunedAxis& axis = shape.prunedAxis;
     const JointMap map = mapJoints(tree, skeleton);
     const int J = static_cast<int>(skeleton.joints.size());
@@ -187,7 +194,7 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
         double wAbove = 0.0, wBelow = 0.0;
         const bool nearAbove = p.above >= 0 && p.fromJoint < halfWidth[p.joint];
         const bool nearBelow = p.below >= 0 && p.toBelow < halfWidth[p.below];
-        if (params.method == WeightMethod::Smooth) {
+        if (params.method != WeightMethod::Paper) {
             if (nearAbove)
                 wAbove = 1.0 - smoothstep((p.fromJoint + halfWidth[p.joint]) /
                                           (2.0 * halfWidth[p.joint]));
@@ -243,6 +250,42 @@ std::string SkinWeights::validate(int jointCount) const {
             return "vertex " + std::to_string(v) + " weights sum to " + std::to_string(sum);
     }
     return {};
+}
+
+WeightJumps measureWeightJumps(const std::vector<geometry::Tri>& triangles,
+                               const SkinWeights& weights) {
+    WeightJumps jumps;
+    for (const geometry::Tri& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+            // A closed surface holds each edge once in each direction.
+            if (a >= b || size_t(b) >= weights.joints.size())
+                continue;
+            std::array<std::pair<int, double>, 2 * kMaxInfluences> difference{};
+            int used = 0;
+            auto add = [&](int joint, double w) {
+                for (int i = 0; i < used; ++i)
+                    if (difference[size_t(i)].first == joint) {
+                        difference[size_t(i)].second += w;
+                        return;
+                    }
+                difference[size_t(used++)] = {joint, w};
+            };
+            for (int i = 0; i < kMaxInfluences; ++i) {
+                add(weights.joints[size_t(a)][size_t(i)], weights.weights[size_t(a)][size_t(i)]);
+                add(weights.joints[size_t(b)][size_t(i)],
+                    -double(weights.weights[size_t(b)][size_t(i)]));
+            }
+            double l1 = 0.0;
+            for (int i = 0; i < used; ++i)
+                l1 += std::abs(difference[size_t(i)].second);
+            const double jump = 0.5 * l1;
+            ++jumps.edges;
+            jumps.largest = std::max(jumps.largest, jump);
+            jumps.overHalf += jump > 0.5;
+            jumps.overNineTenths += jump > 0.9;
+        }
+    return jumps;
 }
 
 }  // namespace inkrig::rig

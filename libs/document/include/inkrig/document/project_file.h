@@ -17,8 +17,9 @@ namespace inkrig::document {
 /// their skeletons stay as they were) and where pieces hang ("pieces"). Version 5 adds
 /// "nextStrokeId", so that an erased stroke's id is never given again (older files: one above
 /// their largest id). Version 6 adds whether retargeting holds feet where they are put down
-/// (motion.plantFeet; older files read as false, as their keys were made without).
-constexpr int kProjectFormatVersion = 6;
+/// (motion.plantFeet; older files read as false, as their keys were made without). Version 7
+/// adds the bone-heat skin weights (weights.method "heat"), the default of new documents.
+constexpr int kProjectFormatVersion = 7;
 
 /// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries
 /// only, and still loads.

@@ -10,8 +10,12 @@
 namespace inkrig::rig {
 
 enum class WeightMethod {
+    /// Bone heat: each joint's weight diffuses over the surface (the cotangent Laplacian) from
+    /// its bones' curved centre lines, seen along the spine tree. Smooth across the whole
+    /// limb's width, with no crease. The default.
+    Heat,
     /// Falloff along the spine: a smoothstep across a zone around each joint as wide as the
-    /// part there. No crease at the zone's edges. The default.
+    /// part there, by arc length along the spine alone.
     Smooth,
     /// The paper's rule: near a joint, weights from the 2D distances to the two bones meeting
     /// there (equal distances give 0.5 each); bound rigidly elsewhere.
@@ -19,9 +23,9 @@ enum class WeightMethod {
 };
 
 struct WeightParams {
-    WeightMethod method = WeightMethod::Smooth;
-    /// Half-width of the blend zone around a joint, as a multiple of the part's radius there.
-    /// Never more than half the distance to the next joint. In (0, 4].
+    WeightMethod method = WeightMethod::Heat;
+    /// Smooth and Paper: half-width of the blend zone around a joint, as a multiple of the
+    /// part's radius there. Never more than half the distance to the next joint. In (0, 4].
     double blend = 1.0;
 
     bool operator==(const WeightParams&) const = default;
@@ -59,5 +63,19 @@ std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineT
 SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
                            const Skeleton& skeleton, const std::vector<Binding>& bindings,
                            const WeightParams& params);
+
+/// How sharply weights change across a surface: per edge, the weight jump is half the L1
+/// distance between its two vertices' weight vectors (0: the same weights, 1: wholly different
+/// joints). A jump near 1 shows as a tear or a crease when the joint bends.
+struct WeightJumps {
+    double largest = 0.0;
+    int edges = 0;           ///< edges measured, each once
+    int overHalf = 0;        ///< edges whose jump is above 0.5
+    int overNineTenths = 0;  ///< above 0.9
+};
+
+/// The weight jumps over the edges of `triangles` (vertex indices into `weights`).
+WeightJumps measureWeightJumps(const std::vector<geometry::Tri>& triangles,
+                               const SkinWeights& weights);
 
 }  // namespace inkrig::rig
