@@ -185,9 +185,10 @@ int runRigCommand(const QStringList& arguments) {
     std::printf("vertices         %zu\n", vertices);
     std::printf("joints           %zu (%zu hinge, %zu ball)\n", joints, hinges, joints - hinges);
     std::printf("bones            %zu\n", bones);
-    std::printf("weight jumps     largest %.3f across an edge; %d of %d edges above 0.5, %d above "
-                "0.9\n",
-                jumps.largest, jumps.overHalf, jumps.edges, jumps.overNineTenths);
+    std::printf(
+        "weight jumps     largest %.3f across an edge; %d of %d edges above 0.5, %d above "
+        "0.9\n",
+        jumps.largest, jumps.overHalf, jumps.edges, jumps.overNineTenths);
     if (parser.isSet(demoMotion))
         std::printf("animation        %.1f s at %.0f fps\n", clip.durationSeconds(),
                     clip.framesPerSecond);
