@@ -62,6 +62,50 @@ TwoBones twoBones() {
     return t;
 }
 
+// The skin around a joint bent by `angle` about the sketch normal, against its rest: the
+// volume of the cone from the joint to the triangles within 1.5 part radii of it (a collapse
+// or a candy wrapper loses it), and the triangles whose normal turned against their main
+// bone's turn (a fold through itself).
+struct Bend {
+    double volumeKept = 1.0;
+    int flipped = 0;
+};
+Bend bendJoint(const geometry::ShapeModel& shape, const Skeleton& skeleton,
+               const SkinWeights& weights, int joint, double angle, bool dualQuaternion) {
+    const geometry::Surface& surface = shape.surface;
+    const geometry::PrunedAxis& axis = shape.prunedAxis;
+    const SkinningMesh mesh = SkinningMesh::from(surface, weights);
+    Pose pose = Pose::rest(skeleton);
+    pose.rotations[size_t(joint)] = Eigen::AngleAxisd(angle, Vec3::UnitZ());
+    const auto matrices = skinningMatrices(skeleton, pose);
+    const std::vector<float> posed = skin(mesh, matrices, dualQuaternion);
+    const Vec3 centre = skeleton.joints[size_t(joint)].position;
+    const Vec3 moved = posedTransforms(skeleton, pose)[size_t(joint)].translation();
+    const double reach = 1.5 * axis.radius[size_t(skeleton.joints[size_t(joint)].node)];
+    auto at = [&](int v) {
+        return Vec3(posed[3 * size_t(v)], posed[3 * size_t(v) + 1], posed[3 * size_t(v) + 2]);
+    };
+    double rest = 0.0, bent = 0.0;
+    Bend bend;
+    for (const geometry::Tri& t : surface.triangles) {
+        const Vec3 &a = surface.positions[size_t(t[0])], &b = surface.positions[size_t(t[1])],
+                   &c = surface.positions[size_t(t[2])];
+        if ((a - centre).norm() > reach || (b - centre).norm() > reach ||
+            (c - centre).norm() > reach)
+            continue;
+        const Vec3 pa = at(t[0]), pb = at(t[1]), pc = at(t[2]);
+        rest += (a - centre).dot((b - centre).cross(c - centre)) / 6.0;
+        bent += (pa - moved).dot((pb - moved).cross(pc - moved)) / 6.0;
+        // The main bone of the triangle's first vertex turns its rest normal.
+        const Eigen::Matrix3d turn =
+            matrices[weights.joints[size_t(t[0])][0]].leftCols<3>().cast<double>();
+        if ((turn * (b - a).cross(c - a)).dot((pb - pa).cross(pc - pa)) < 0.0)
+            ++bend.flipped;
+    }
+    bend.volumeKept = rest > 0.0 ? bent / rest : 1.0;
+    return bend;
+}
+
 }  // namespace
 
 class TestSkinning : public QObject {
@@ -122,6 +166,56 @@ private slots:
             QVERIFY2(jumps.largest <= (bundled ? 0.5 : 0.75),
                      qPrintable(QString("shape %1: %2").arg(s).arg(jumps.largest)));
             QCOMPARE(jumps.overNineTenths, 0);
+        }
+    }
+
+    // Every joint of the bundled samples bent 90° each way in the drawing's plane: the skin
+    // within 1.5 part radii of the joint (its volume, its triangles turned inside out), with
+    // bone heat against the falloff along the spine, for linear blend skinning (what the glb
+    // carries) and dual quaternions (the studio's choice for volume). Bone heat folds fewer
+    // triangles in both, and with dual quaternions keeps at least 70% of the volume at every
+    // bend. (The goal is 80% and no fold; with linear blending bone heat's wider blend loses
+    // more volume than the falloff's narrow one.)
+    void bentJointsFoldLessWithBoneHeat_data() {
+        QTest::addColumn<QString>("sample");
+        for (const QFileInfo& f : QDir(QString(INKRIG_RESOURCES_DIR) + "/sketches")
+                                      .entryInfoList({"*.json"}, QDir::Files, QDir::Name))
+            QTest::newRow(qPrintable(f.baseName())) << f.baseName();
+    }
+    void bentJointsFoldLessWithBoneHeat() {
+        QFETCH(QString, sample);
+        struct Worst {
+            double least = 1.0;
+            int flipped = 0;
+        };
+        auto bendAll = [&](WeightMethod method, bool dualQuaternion) {
+            RigParams params;
+            params.weights.method = method;
+            const Rigged r = rigFile(samplePath(sample), params);
+            Worst worst;
+            for (size_t s = 0; s < r.rigs.size(); ++s) {
+                const Skeleton& skeleton = r.rigs[s].skeleton;
+                for (int j = 1; j < int(skeleton.joints.size()); ++j)
+                    for (const double angle : {M_PI / 2, -M_PI / 2}) {
+                        const Bend bend = bendJoint(r.model.shapes[s], skeleton, r.rigs[s].weights,
+                                                    j, angle, dualQuaternion);
+                        worst.least = std::min(worst.least, bend.volumeKept);
+                        worst.flipped += bend.flipped;
+                    }
+            }
+            return worst;
+        };
+        for (const bool dualQuaternion : {false, true}) {
+            const Worst heat = bendAll(WeightMethod::Heat, dualQuaternion);
+            const Worst smooth = bendAll(WeightMethod::Smooth, dualQuaternion);
+            qInfo(
+                "%s, %s: least volume kept %.1f%% with bone heat, %.1f%% with the falloff; "
+                "folded triangles %d and %d",
+                qPrintable(sample), dualQuaternion ? "dual quaternions" : "linear blending",
+                100.0 * heat.least, 100.0 * smooth.least, heat.flipped, smooth.flipped);
+            QVERIFY(heat.flipped <= smooth.flipped);
+            if (dualQuaternion)
+                QVERIFY2(heat.least >= 0.7, qPrintable(QString::number(heat.least)));
         }
     }
 
