@@ -27,14 +27,19 @@ Eigen::AlignedBox2d NearestSampleTree::fitBoxes(int begin, int end) {
         return {};
     const int middle = (begin + end) / 2;
     Eigen::AlignedBox2d box(m_points[size_t(middle)]);
-    box.extend(fitBoxes(begin, middle));
-    box.extend(fitBoxes(middle + 1, end));
+    if (end - begin <= kLeaf) {
+        for (int i = begin; i < end; ++i)
+            box.extend(m_points[size_t(i)]);
+    } else {
+        box.extend(fitBoxes(begin, middle));
+        box.extend(fitBoxes(middle + 1, end));
+    }
     m_boxes[size_t(middle)] = box;
     return box;
 }
 
 void NearestSampleTree::build(std::vector<int>& order, int begin, int end, int depth) const {
-    if (end - begin <= 1)
+    if (end - begin <= kLeaf)
         return;
     const int axis = depth % 2;
     const int middle = (begin + end) / 2;
@@ -54,6 +59,14 @@ void NearestSampleTree::search(int begin, int end, int depth, const Vec2& p, dou
     // point mirrored off a long spike, then visits most of the tree.)
     if (m_boxes[size_t(middle)].squaredExteriorDistance(p) >= best2)
         return;
+    if (end - begin <= kLeaf) {
+        for (int i = begin; i < end; ++i)
+            if (const double d2 = (m_points[size_t(i)] - p).squaredNorm(); d2 < best2) {
+                best2 = d2;
+                best = i;
+            }
+        return;
+    }
     const Vec2& q = m_points[middle];
     if (const double d2 = (q - p).squaredNorm(); d2 < best2) {
         best2 = d2;

@@ -42,15 +42,16 @@ ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& param
     ShapeRig rig;
     rig.tree = buildSpineTree(shape);
     std::vector<JointSite> sites = findJoints(shape, rig.tree, params.joints);
+    const MirrorAxis axis = params.joints.symmetric ? findMirrorAxis(shape.shape) : MirrorAxis{};
     if (params.joints.symmetric)
-        sites = symmetriseJointSites(shape, rig.tree, std::move(sites), params.types);
+        sites = symmetriseJointSites(shape, axis, rig.tree, std::move(sites), params.types);
     std::vector<DroppedJointEdit> ignored;
     std::vector<DroppedJointEdit>& report = dropped ? *dropped : ignored;
     if (!edits.empty())
         sites = applySiteEdits(shape, rig.tree, std::move(sites), edits, report);
     rig.skeleton = buildSkeleton(shape, rig.tree, sites, params.types);
     if (params.joints.symmetric)
-        symmetriseJointTypes(shape, rig.skeleton);
+        symmetriseJointTypes(shape, axis, rig.skeleton);
     if (!edits.empty())
         applyTypeEdits(shape, rig.skeleton, edits, report);
     bindSkin(shape, params.weights, rig);

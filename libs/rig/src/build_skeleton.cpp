@@ -67,10 +67,24 @@ public:
     }
 
 private:
+    // Ranges this small are leaves, searched point by point.
+    static constexpr int kLeaf = 8;
+
     void build(int begin, int end, int depth) {
         if (begin >= end)
             return;
         const int middle = (begin + end) / 2;
+        if (end - begin <= kLeaf) {
+            Eigen::AlignedBox2d box;
+            double highest = 0.0;
+            for (int i = begin; i < end; ++i) {
+                box.extend(m_points[size_t(i)].head<2>());
+                highest = std::max(highest, m_points[size_t(i)].z());
+            }
+            m_boxes[size_t(middle)] = box;
+            m_highest[size_t(middle)] = highest;
+            return;
+        }
         const int axis = depth % 2;
         std::nth_element(m_points.begin() + begin, m_points.begin() + middle,
                          m_points.begin() + end,
@@ -98,6 +112,13 @@ private:
         const Vec2 far = (centre - box.min()).cwiseAbs().cwiseMax((centre - box.max()).cwiseAbs());
         if (far.squaredNorm() <= radius2) {
             best = m_highest[size_t(middle)];
+            return;
+        }
+        if (end - begin <= kLeaf) {
+            for (int i = begin; i < end; ++i)
+                if (const Vec3& p = m_points[size_t(i)];
+                    (p.head<2>() - centre).squaredNorm() <= radius2)
+                    best = std::max(best, p.z());
             return;
         }
         const Vec3& p = m_points[size_t(middle)];

@@ -124,9 +124,9 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
 }
 
 std::vector<JointSite> symmetriseJointSites(const geometry::ShapeModel& shape,
-                                            const SpineTree& tree, std::vector<JointSite> sites,
+                                            const MirrorAxis& axis, const SpineTree& tree,
+                                            std::vector<JointSite> sites,
                                             const JointTypeParams& types) {
-    const MirrorAxis axis = findMirrorAxis(shape.shape);
     if (!axis.symmetric || tree.rigid || sites.size() < 3)
         return sites;
     const geometry::PrunedAxis& pruned = shape.prunedAxis;
@@ -178,8 +178,8 @@ std::vector<JointSite> symmetriseJointSites(const geometry::ShapeModel& shape,
     return sites;
 }
 
-void symmetriseJointTypes(const geometry::ShapeModel& shape, Skeleton& skeleton) {
-    const MirrorAxis axis = findMirrorAxis(shape.shape);
+void symmetriseJointTypes(const geometry::ShapeModel& shape, const MirrorAxis& axis,
+                          Skeleton& skeleton) {
     if (!axis.symmetric)
         return;
     const geometry::PrunedAxis& pruned = shape.prunedAxis;

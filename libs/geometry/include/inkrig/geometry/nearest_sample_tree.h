@@ -24,6 +24,7 @@ public:
 
 private:
     void build(std::vector<int>& order, int begin, int end, int depth) const;
+    static constexpr int kLeaf = 8;  // ranges this small are leaves, searched point by point
     Eigen::AlignedBox2d fitBoxes(int begin, int end);
     void search(int begin, int end, int depth, const Vec2& p, double& best2, int& best) const;
     std::vector<Vec2> m_points;  // reordered into the tree: each range's median is its node

@@ -33,13 +33,15 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape);
 /// joint at its mirrored place on the other (within half the part's width) gets one there, at
 /// the axis node nearest that place, with the same origin. Returns the sites in spine-tree
 /// pre-order; an asymmetric shape's sites unchanged. `types` builds the trial skeleton the limbs
-/// are read from.
+/// are read from; `axis` is findMirrorAxis() of the shape.
 std::vector<JointSite> symmetriseJointSites(const geometry::ShapeModel& shape,
-                                            const SpineTree& tree, std::vector<JointSite> sites,
+                                            const MirrorAxis& axis, const SpineTree& tree,
+                                            std::vector<JointSite> sites,
                                             const JointTypeParams& types);
 
 /// For a mirror-symmetric shape, each joint mirroring another (within half the part's width)
 /// takes the same type and limits: those of the one on the viewer's left.
-void symmetriseJointTypes(const geometry::ShapeModel& shape, Skeleton& skeleton);
+void symmetriseJointTypes(const geometry::ShapeModel& shape, const MirrorAxis& axis,
+                          Skeleton& skeleton);
 
 }  // namespace inkrig::rig
