@@ -1,8 +1,10 @@
 #include "heat_weights.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -22,30 +24,54 @@ double squaredSegmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
     return (a + t * ab - p).squaredNorm();
 }
 
-// Each joint's centre line: the frames of the bones it carries, as polylines.
-std::vector<std::vector<std::vector<Vec3>>> centreLines(const Skeleton& skeleton) {
-    std::vector<std::vector<std::vector<Vec3>>> lines(skeleton.joints.size());
-    for (const Bone& bone : skeleton.bones) {
-        std::vector<Vec3> line;
-        for (const BoneFrame& frame : bone.frames)
-            line.push_back(frame.position);
-        if (!line.empty() && bone.joint >= 0 && bone.joint < int(lines.size()))
-            lines[size_t(bone.joint)].push_back(std::move(line));
+// The squared distance from each vertex to the centre line of the joint it is bound to, near
+// the spine node it is bound to: the line's segments on either side of that node's frame (the
+// binding already found the nearest place along the spine). A joint's bones elsewhere count
+// only where the node is on none of them.
+std::vector<double> centreLineDistances(const geometry::Surface& surface, const Skeleton& skeleton,
+                                        const std::vector<Binding>& bindings, int nodeCount) {
+    const int J = int(skeleton.joints.size());
+    // Per node, up to two (bone, frame) places: a joint's node ends one bone and starts another.
+    std::vector<std::array<std::pair<int, int>, 2>> at(static_cast<size_t>(nodeCount),
+                                                       {std::pair{-1, -1}, std::pair{-1, -1}});
+    for (int b = 0; b < int(skeleton.bones.size()); ++b) {
+        const Bone& bone = skeleton.bones[size_t(b)];
+        for (int i = 0; i < int(bone.nodes.size()) && i < int(bone.frames.size()); ++i) {
+            const int n = bone.nodes[size_t(i)];
+            if (n < 0 || n >= nodeCount)
+                continue;
+            auto& slots = at[size_t(n)];
+            (slots[0].first < 0 ? slots[0] : slots[1]) = {b, i};
+        }
     }
-    return lines;
-}
-
-double squaredDistanceToLines(const std::vector<std::vector<Vec3>>& lines, const Vec3& fallback,
-                              const Vec3& p) {
-    double best =
-        lines.empty() ? (fallback - p).squaredNorm() : std::numeric_limits<double>::infinity();
-    for (const std::vector<Vec3>& line : lines) {
-        if (line.size() == 1)
-            best = std::min(best, (line.front() - p).squaredNorm());
-        for (size_t i = 0; i + 1 < line.size(); ++i)
-            best = std::min(best, squaredSegmentDistance(line[i], line[i + 1], p));
+    auto alongBone = [&](const Bone& bone, int i, const Vec3& p) {
+        double best = (bone.frames[size_t(i)].position - p).squaredNorm();
+        for (int k : {i - 1, i + 1})
+            if (k >= 0 && k < int(bone.frames.size()))
+                best = std::min(best, squaredSegmentDistance(bone.frames[size_t(i)].position,
+                                                             bone.frames[size_t(k)].position, p));
+        return best;
+    };
+    std::vector<double> distance(surface.positions.size());
+    for (size_t v = 0; v < distance.size(); ++v) {
+        const int joint = std::clamp(bindings[v].joint, 0, J - 1);
+        const Vec3& p = surface.positions[v];
+        double best = std::numeric_limits<double>::infinity();
+        const int node = bindings[v].node;
+        if (node >= 0 && node < nodeCount)
+            for (const auto& [b, i] : at[size_t(node)])
+                if (b >= 0 && skeleton.bones[size_t(b)].joint == joint)
+                    best = std::min(best, alongBone(skeleton.bones[size_t(b)], i, p));
+        if (!std::isfinite(best)) {  // not on its joint's bones: the whole of them
+            best = (skeleton.joints[size_t(joint)].position - p).squaredNorm();
+            for (const Bone& bone : skeleton.bones)
+                if (bone.joint == joint)
+                    for (int i = 0; i < int(bone.frames.size()); ++i)
+                        best = std::min(best, alongBone(bone, i, p));
+        }
+        distance[v] = best;
     }
-    return best;
+    return distance;
 }
 
 // The cotangent weights of the edges, each clamped at 0 so that the heat stays in [0, 1] on
@@ -81,6 +107,50 @@ void cotangentLaplacian(const geometry::Surface& surface, SparseMatrix& weights,
             it.valueRef() = std::max(it.value(), 0.0);
 }
 
+// Each vertex's unknown: its own, or for a back vertex (z < 0) its front twin's, the vertex at
+// exactly its mirrored place (the back is made by negating the front's z). Every vertex its
+// own when some back vertex has no twin.
+std::vector<int> mirrorFold(const geometry::Surface& surface) {
+    const int V = int(surface.positions.size());
+    std::vector<int> fold(static_cast<size_t>(V));
+    std::iota(fold.begin(), fold.end(), 0);
+    struct Hash {
+        size_t operator()(const Vec3& p) const {
+            size_t h = 0;
+            for (int k = 0; k < 3; ++k)
+                h = h * 1000003u ^ std::hash<double>()(p[k]);
+            return h;
+        }
+    };
+    struct Equal {
+        bool operator()(const Vec3& a, const Vec3& b) const { return a == b; }
+    };
+    std::unordered_map<Vec3, int, Hash, Equal> front;
+    front.reserve(static_cast<size_t>(V));
+    for (int v = 0; v < V; ++v)
+        if (surface.positions[size_t(v)].z() > 0.0)
+            front.emplace(surface.positions[size_t(v)], v);
+    std::vector<int> twin(static_cast<size_t>(V), -1);
+    for (int v = 0; v < V; ++v) {
+        const Vec3& p = surface.positions[size_t(v)];
+        if (!(p.z() < 0.0))
+            continue;
+        const auto found = front.find(Vec3(p.x(), p.y(), -p.z()));
+        if (found == front.end())
+            return fold;
+        twin[size_t(v)] = found->second;
+    }
+    // The front and the rim numbered first, in order; the back takes its twin's number.
+    int next = 0;
+    for (int v = 0; v < V; ++v)
+        if (twin[size_t(v)] < 0)
+            fold[size_t(v)] = next++;
+    for (int v = 0; v < V; ++v)
+        if (twin[size_t(v)] >= 0)
+            fold[size_t(v)] = fold[size_t(twin[size_t(v)])];
+    return fold;
+}
+
 float quantize(double w) {
     return static_cast<float>(std::round(std::clamp(w, 0.0, 1.0) * 65536.0) / 65536.0);
 }
@@ -96,7 +166,6 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
         return {};
 
     // The heat each vertex gets from the joint it is bound to: 1/d².
-    const auto lines = centreLines(skeleton);
     Eigen::AlignedBox3d box;
     for (const Vec3& p : surface.positions)
         box.extend(p);
@@ -104,28 +173,30 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
     SparseMatrix laplacian;
     std::vector<double> area;
     cotangentLaplacian(surface, laplacian, area);
-
+    const std::vector<double> d2 =
+        centreLineDistances(surface, skeleton, bindings, int(shape.prunedAxis.nodes.size()));
     std::vector<double> heat(static_cast<size_t>(V), 0.0);
-    for (int v = 0; v < V; ++v) {
-        const int joint = std::clamp(bindings[size_t(v)].joint, 0, J - 1);
-        const double d2 =
-            squaredDistanceToLines(lines[size_t(joint)], skeleton.joints[size_t(joint)].position,
-                                   surface.positions[size_t(v)]);
-        heat[size_t(v)] = area[size_t(v)] / std::max(d2, floor2);
-    }
+    for (int v = 0; v < V; ++v)
+        heat[size_t(v)] = area[size_t(v)] / std::max(d2[size_t(v)], floor2);
 
     // (L + M H) w = M H p for every joint at once; L is the (positive) cotangent Laplacian.
+    // The surface is its own mirror image across the sketch plane, and so are the heat and
+    // the sources, so the solution is too: a back vertex takes its front twin's unknown (the
+    // system Pᵀ A P of the folded unknowns has the same solution in half the size).
+    const std::vector<int> fold = mirrorFold(surface);
+    const int R = 1 + *std::max_element(fold.begin(), fold.end());
+        fprintf(stderr, "V %d R %d\n", V, R);
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(size_t(laplacian.nonZeros()) + size_t(V));
     std::vector<double> diagonal(heat);
     for (int k = 0; k < laplacian.outerSize(); ++k)
         for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it) {
-            entries.emplace_back(int(it.row()), int(it.col()), -it.value());
+            entries.emplace_back(fold[size_t(it.row())], fold[size_t(it.col())], -it.value());
             diagonal[size_t(it.row())] += it.value();
         }
     for (int v = 0; v < V; ++v)
-        entries.emplace_back(v, v, diagonal[size_t(v)]);
-    SparseMatrix system(V, V);
+        entries.emplace_back(fold[size_t(v)], fold[size_t(v)], diagonal[size_t(v)]);
+    SparseMatrix system(R, R);
     system.setFromTriplets(entries.begin(), entries.end());
     Eigen::SimplicialLDLT<SparseMatrix> solver(system);
     if (solver.info() != Eigen::Success)
@@ -140,9 +211,9 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
             jointOfColumn.push_back(joint);
         }
     }
-    Eigen::MatrixXd sources = Eigen::MatrixXd::Zero(V, Eigen::Index(jointOfColumn.size()));
+    Eigen::MatrixXd sources = Eigen::MatrixXd::Zero(R, Eigen::Index(jointOfColumn.size()));
     for (int v = 0; v < V; ++v)
-        sources(v, column[size_t(std::clamp(bindings[size_t(v)].joint, 0, J - 1))]) =
+        sources(fold[size_t(v)], column[size_t(std::clamp(bindings[size_t(v)].joint, 0, J - 1))]) +=
             heat[size_t(v)];
     const Eigen::MatrixXd solution = solver.solve(sources);
     if (solver.info() != Eigen::Success || !solution.allFinite())
@@ -155,7 +226,7 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
     for (int v = 0; v < V; ++v) {
         influence.clear();
         for (Eigen::Index c = 0; c < solution.cols(); ++c)
-            if (const double w = solution(v, c); w >= kDropped)
+            if (const double w = solution(fold[size_t(v)], c); w >= kDropped)
                 influence.emplace_back(w, jointOfColumn[size_t(c)]);
         const int own = std::clamp(bindings[size_t(v)].joint, 0, J - 1);
         if (influence.empty())
