@@ -219,6 +219,21 @@ private slots:
                 }
                 QVERIFY(std::abs(sum - 1.0f) <= kWeightTolerance);
             }
+            // The weights as an application reads them jump across no edge by more than half a
+            // bone's weight (bone heat, the default; see tst_rig_skinning for every drawing).
+            double largestJump = 0.0;
+            for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const auto& a = weights[mesh->mFaces[f].mIndices[k]];
+                    const auto& b = weights[mesh->mFaces[f].mIndices[(k + 1) % 3]];
+                    double change = 0.0;
+                    for (const auto& [joint, weight] : a)
+                        change += std::abs(weight - (b.contains(joint) ? b.at(joint) : 0.0f));
+                    for (const auto& [joint, weight] : b)
+                        change += a.contains(joint) ? 0.0 : weight;
+                    largestJump = std::max(largestJump, 0.5 * change);
+                }
+            QVERIFY2(largestJump <= 0.5, qPrintable(QString::number(largestJump)));
         }
         qInfo("rest pose: largest rotation difference %.2g, translation %.2g", worstRotation,
               worstTranslation);
@@ -313,8 +328,8 @@ private slots:
         // The body turns and moves about its root, where the head hangs, as it walks.
         for (size_t k = 0; k < s.clip.frames.size(); ++k) {
             s.clip.frames[k].rootTranslation = geometry::Vec3(4.0 * k, std::sin(0.3 * k), 0.0);
-            s.clip.frames[k].rotations[0] =
-                Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * std::sin(0.2 * k), geometry::Vec3::UnitZ()));
+            s.clip.frames[k].rotations[0] = Eigen::Quaterniond(
+                Eigen::AngleAxisd(0.2 * std::sin(0.2 * k), geometry::Vec3::UnitZ()));
         }
         const rig::PieceAttachment& head = s.rigs[1].attachedTo;
         QVERIFY(head.attached());
@@ -330,8 +345,10 @@ private slots:
             channels[animation->mChannels[c]->mNodeName.C_Str()] = animation->mChannels[c];
         const rig::Skeleton& body = s.rigs[0].skeleton;
         const rig::Skeleton& piece = s.rigs[1].skeleton;
-        const aiNode* parent = scene->mRootNode->FindNode(body.joints[size_t(head.joint)].name.c_str());
-        const aiNode* root = scene->mRootNode->FindNode(riggedJointNodeName(1, piece.joints[0].name).c_str());
+        const aiNode* parent =
+            scene->mRootNode->FindNode(body.joints[size_t(head.joint)].name.c_str());
+        const aiNode* root =
+            scene->mRootNode->FindNode(riggedJointNodeName(1, piece.joints[0].name).c_str());
         QVERIFY(parent && root);
         QCOMPARE(root->mParent, parent);
         Eigen::AlignedBox3d box;
@@ -340,8 +357,8 @@ private slots:
         for (const auto& p : s.model.shapes[1].surface.positions)
             box.extend(p);
         const double height = box.sizes().y();
-        const geometry::Vec3 drawn = rig::restTransforms(body)[size_t(head.joint)].inverse() *
-                                     piece.joints[0].position;
+        const geometry::Vec3 drawn =
+            rig::restTransforms(body)[size_t(head.joint)].inverse() * piece.joints[0].position;
         double worst = 0.0;
         bool moved = false;
         for (unsigned k = 0; k < s.clip.frames.size(); ++k) {
@@ -352,9 +369,11 @@ private slots:
             const Eigen::Matrix4d own = worldOf(root, local);
             const geometry::Vec3 offset = (joint.inverse() * own).col(3).head<3>();
             worst = std::max(worst, (offset - drawn).norm());
-            moved = moved || (own.col(3).head<3>() - piece.joints[0].position).norm() > 0.01 * height;
+            moved =
+                moved || (own.col(3).head<3>() - piece.joints[0].position).norm() > 0.01 * height;
         }
-        qInfo("the head's offset from its joint: at most %.2g of the figure's height off", worst / height);
+        qInfo("the head's offset from its joint: at most %.2g of the figure's height off",
+              worst / height);
         QVERIFY(moved);  // the demo motion moves the body, and the head with it
         QVERIFY(worst < 0.01 * height);
     }
@@ -370,11 +389,10 @@ private slots:
         std::vector<int> every;
         for (int j = 0; j < int(skeleton.joints.size()); ++j)
             every.push_back(j);
-        const std::pair<double, anim::Interpolation> keys[] = {
-            {0.0, anim::Interpolation::Smooth},
-            {0.5, anim::Interpolation::Linear},
-            {1.0, anim::Interpolation::Constant},
-            {1.6, anim::Interpolation::Smooth}};
+        const std::pair<double, anim::Interpolation> keys[] = {{0.0, anim::Interpolation::Smooth},
+                                                               {0.5, anim::Interpolation::Linear},
+                                                               {1.0, anim::Interpolation::Constant},
+                                                               {1.6, anim::Interpolation::Smooth}};
         for (size_t k = 0; k < std::size(keys); ++k) {
             for (int j = 1; j < int(skeleton.joints.size()); ++j)
                 QVERIFY(doc.poseJoint(0, j,
