@@ -185,7 +185,6 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
     // system Pᵀ A P of the folded unknowns has the same solution in half the size).
     const std::vector<int> fold = mirrorFold(surface);
     const int R = 1 + *std::max_element(fold.begin(), fold.end());
-        fprintf(stderr, "V %d R %d\n", V, R);
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(size_t(laplacian.nonZeros()) + size_t(V));
     std::vector<double> diagonal(heat);
