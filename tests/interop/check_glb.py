@@ -1,14 +1,19 @@
 """Imports a rigged .glb into Blender and checks that the rig came through.
 
-    blender -b --factory-startup --python check_glb.py -- FILE.glb JOINTS VERTEX_GROUPS
+    blender -b --factory-startup --python check_glb.py -- FILE.glb JOINTS VERTEX_GROUPS [WEIGHTS_MS]
 
 VERTEX_GROUPS is a comma-separated count per skinned mesh (each shape's skin has its own joints).
+WEIGHTS_MS: how long Inkrig took to bind the first mesh's skin; given, Blender's automatic
+weights (bone heat) are made on the same mesh and armature and compared: the time and the
+largest weight jump across an edge (half the L1 change of a vertex's weights), which must be
+no worse than Blender's.
 Checks: exactly one armature, with JOINTS bones; the skinned meshes have those vertex group
 counts, all named like bones of the armature, and an armature modifier; its weights are
 non-zero and sum to 1 on every vertex; an action with f-curves exists, each action moves
 something, and playing it deforms the first skinned mesh. Prints what it found and exits 1 on any failure.
 """
 import sys
+import time
 
 # Blender 3.4's glTF importer uses numpy.bool, which numpy 1.24 removed.
 import numpy
@@ -17,12 +22,48 @@ numpy.bool = bool
 import bpy
 
 
+def weight_jumps(mesh):
+    """The largest weight jump across an edge of the mesh and how many edges jump by over 0.5."""
+    groups = mesh.vertex_groups
+    weights = []
+    for vertex in mesh.data.vertices:
+        w = {groups[e.group].name: e.weight for e in vertex.groups if e.weight > 0.0}
+        total = sum(w.values()) or 1.0
+        weights.append({name: x / total for name, x in w.items()})
+    jumps = []
+    for edge in mesh.data.edges:
+        a, b = weights[edge.vertices[0]], weights[edge.vertices[1]]
+        jumps.append(0.5 * sum(abs(a.get(k, 0.0) - b.get(k, 0.0)) for k in set(a) | set(b)))
+    return max(jumps, default=0.0), sum(1 for j in jumps if j > 0.5)
+
+
+def blender_automatic_weights(armature, mesh):
+    """Replaces the mesh's weights by Blender's bone heat on the armature's rest pose; seconds."""
+    armature.animation_data_clear()
+    for group in list(mesh.vertex_groups):
+        mesh.vertex_groups.remove(group)
+    for modifier in list(mesh.modifiers):
+        mesh.modifiers.remove(modifier)
+    world = mesh.matrix_world.copy()
+    mesh.parent = None
+    mesh.matrix_world = world
+    bpy.ops.object.select_all(action="DESELECT")
+    mesh.select_set(True)
+    armature.select_set(True)
+    bpy.context.view_layer.objects.active = armature
+    start = time.perf_counter()
+    result = bpy.ops.object.parent_set(type="ARMATURE_AUTO")
+    seconds = time.perf_counter() - start
+    return seconds if "FINISHED" in result else None
+
+
 def main(argv):
     args = argv[argv.index("--") + 1:] if "--" in argv else []
-    if len(args) != 3:
-        print("usage: blender -b --factory-startup --python check_glb.py -- FILE.glb JOINTS VERTEX_GROUPS")
+    if len(args) not in (3, 4):
+        print("usage: blender -b --factory-startup --python check_glb.py -- FILE.glb JOINTS VERTEX_GROUPS [WEIGHTS_MS]")
         return 2
     path, expected_joints = args[0], int(args[1])
+    inkrig_ms = float(args[3]) if len(args) == 4 else None
     expected_groups = sorted(int(n) for n in args[2].split(","))
     problems = []
 
@@ -107,6 +148,21 @@ def main(argv):
         print(f"  mesh {skinned[0].name!r} moves up to {moved:.3g} units during the action")
         if not moved > 1e-3:
             problems.append(f"mesh {skinned[0].name!r} does not move during the action")
+
+    if inkrig_ms is not None and skinned and armatures:
+        mesh = next((m for m in skinned if len(m.vertex_groups) == max(expected_groups)), skinned[0])
+        ours, ours_over = weight_jumps(mesh)
+        seconds = blender_automatic_weights(armatures[0], mesh)
+        if seconds is None:
+            problems.append("Blender's automatic weights failed")
+        else:
+            theirs, theirs_over = weight_jumps(mesh)
+            print(f"  weights of mesh {mesh.name!r} ({len(mesh.data.vertices)} vertices): Inkrig "
+                  f"{inkrig_ms:.1f} ms, Blender's automatic weights {1000 * seconds:.0f} ms "
+                  f"({1000 * seconds / inkrig_ms:.0f}x); largest jump across an edge Inkrig "
+                  f"{ours:.3f} ({ours_over} edges over 0.5), Blender {theirs:.3f} ({theirs_over})")
+            if ours > theirs + 1e-6:
+                problems.append(f"Inkrig's weights jump by {ours:.3f}, Blender's by {theirs:.3f}")
 
     for problem in problems:
         print(f"check_glb: FAIL: {problem}")

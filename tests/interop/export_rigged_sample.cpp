@@ -1,9 +1,13 @@
 // Writes a sketch as a rigged, animated .glb for the interop tests and prints what a viewer
-// should find in it: "joints=<bones of the armature> vertex_groups=<groups of each mesh>,…".
+// should find in it: "joints=<bones of the armature> vertex_groups=<groups of each mesh>,…",
+// and how long binding the first shape's skin takes (the median of 11): "weights_ms=<ms>".
 //
 //   export_rigged_sample SKETCH OUTPUT.glb
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <QString>
 
@@ -40,6 +44,16 @@ int main(int argc, char** argv) {
         joints += rig.skeleton.joints.size();
         groups += (groups.empty() ? "" : ",") + std::to_string(rig.skeleton.joints.size());
     }
-    std::printf("joints=%zu vertex_groups=%s\n", joints, groups.c_str());
+    std::vector<double> times;
+    for (int run = 0; run < 11; ++run) {
+        rig::ShapeRig again = (*rigs)[0];
+        const auto start = std::chrono::steady_clock::now();
+        rig::bindSkin(model->shapes[0], {}, again);
+        times.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
+    }
+    std::nth_element(times.begin(), times.begin() + 5, times.end());
+    std::printf("joints=%zu vertex_groups=%s weights_ms=%.2f\n", joints, groups.c_str(), times[5]);
     return 0;
 }

@@ -19,16 +19,17 @@ execute_process(COMMAND "${EXPORTER}" "${SKETCH}" "${OUTPUT}"
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "export failed (${result}): ${errors}")
 endif()
-if(NOT counts MATCHES "joints=([0-9]+) vertex_groups=([0-9,]+)")
+if(NOT counts MATCHES "joints=([0-9]+) vertex_groups=([0-9,]+) weights_ms=([0-9.]+)")
   message(FATAL_ERROR "unexpected exporter output: ${counts}")
 endif()
 set(joints "${CMAKE_MATCH_1}")
 set(groups "${CMAKE_MATCH_2}")
+set(weights_ms "${CMAKE_MATCH_3}")
 message(STATUS "${OUTPUT}: ${joints} joints, vertex groups per mesh: ${groups}")
 
 # --python-exit-code: a Python exception in the script fails the run too.
 execute_process(COMMAND "${BLENDER}" -b --factory-startup --python-exit-code 1
-    --python "${SCRIPT}" -- "${OUTPUT}" "${joints}" "${groups}"
+    --python "${SCRIPT}" -- "${OUTPUT}" "${joints}" "${groups}" "${weights_ms}"
   RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "Blender's check failed (${result})")
