@@ -24,16 +24,19 @@ const geometry::Model& lobsterModel() {
 }
 
 // Spine tree, joints, skeleton, binding and weights for the lobster-size model.
-// Arg: 0 smooth weights, 1 the paper's, 2 bone heat.
+// Arg: 0 smooth weights, 1 the paper's, 2 bone heat, 3 bone heat after a joint edit (the
+// surface unchanged: its factorised system used again).
 void BM_RigStages(benchmark::State& state) {
     const geometry::ShapeModel& shape = lobsterModel().shapes[0];
     RigParams params;
     params.weights.method = state.range(0) == 0   ? WeightMethod::Smooth
                             : state.range(0) == 1 ? WeightMethod::Paper
                                                   : WeightMethod::Heat;
+    const std::shared_ptr<const HeatSystem> previous =
+        state.range(0) == 3 ? buildShapeRig(shape, params).heat : nullptr;
     size_t joints = 0;
     for (auto _ : state) {
-        ShapeRig rig = buildShapeRig(shape, params);
+        ShapeRig rig = buildShapeRig(shape, params, {}, nullptr, previous);
         joints = rig.skeleton.joints.size();
         benchmark::DoNotOptimize(rig);
     }
@@ -41,7 +44,8 @@ void BM_RigStages(benchmark::State& state) {
     state.counters["joints"] = static_cast<double>(joints);
     state.SetLabel(state.range(0) == 0   ? "smooth weights"
                    : state.range(0) == 1 ? "paper weights"
-                                         : "bone heat");
+                   : state.range(0) == 2 ? "bone heat"
+                                         : "bone heat, system used again");
 }
 
 // A round outline with two of its points pulled out 500 times its size, as the project
@@ -145,7 +149,7 @@ void BM_SkinDualQuaternion100k(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_RigStages)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RigStages)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RigSpikyOutline)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Copy100k)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinLinear100k)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

@@ -219,6 +219,29 @@ private slots:
         }
     }
 
+    // A joint edit keeps the surface, the spine and the binding, so the bone-heat system is
+    // used again, and the weights are those a fresh one gives; another surface gets its own.
+    void heatSystemIsUsedAgainAfterAJointEdit() {
+        const Rigged r = rigFile(samplePath("doll"));
+        const ShapeRig& first = r.rigs[0];
+        QVERIFY(first.heat);
+        const geometry::ShapeModel& shape = r.model.shapes[0];
+        // A joint removed: its place is the first non-root joint's.
+        const JointEdit edit = JointEdit::remove(first.skeleton.joints[1].position.head<2>());
+        const std::vector<std::pair<int, JointEdit>> edits{{0, edit}};
+        const ShapeRig again = buildShapeRig(shape, {}, edits, nullptr, first.heat);
+        QVERIFY(again.skeleton.joints.size() < first.skeleton.joints.size());
+        QCOMPARE(again.heat.get(), first.heat.get());
+        const ShapeRig fresh = buildShapeRig(shape, {}, edits);
+        QVERIFY(fresh.heat.get() != first.heat.get());
+        QVERIFY(again.weights.joints == fresh.weights.joints);
+        QVERIFY(again.weights.weights == fresh.weights.weights);
+        const Rigged other = rigFile(samplePath("robot"));
+        const ShapeRig robot = buildShapeRig(other.model.shapes[0], {}, {}, nullptr, first.heat);
+        QVERIFY(robot.heat.get() != first.heat.get());
+        QVERIFY(robot.weights.weights == other.rigs[0].weights.weights);
+    }
+
     // The measure itself: a jump is half the L1 change of the weight vector.
     void weightJumpsAreHalfTheChange() {
         SkinWeights weights;

@@ -90,8 +90,11 @@ void dropEdits(Shared<std::vector<Edit>>& edits, const std::vector<rig::DroppedJ
 }
 
 Result<void> runSkeleton(DocumentState& state, std::vector<rig::DroppedJointEdit>* dropped) {
+    // The old rigs lend their bone-heat systems where the surface is the same.
+    const std::span<const rig::ShapeRig> old =
+        state.rigs ? std::span<const rig::ShapeRig>(*state.rigs) : std::span<const rig::ShapeRig>{};
     auto build =
-        rig::buildRig(*state.model, *state.rigParams, *state.jointEdits, *state.pieceEdits);
+        rig::buildRig(*state.model, *state.rigParams, *state.jointEdits, *state.pieceEdits, old);
     if (!build)
         return std::unexpected(build.error());
     dropEdits(state.jointEdits, build->dropped);

@@ -32,14 +32,16 @@ std::string validateRigParams(const RigParams& params) {
 
 void bindSkin(const geometry::ShapeModel& shape, const WeightParams& params, ShapeRig& rig) {
     rig.bindings = bindToSpine(shape, rig.tree, rig.skeleton);
-    rig.weights = computeWeights(shape, rig.tree, rig.skeleton, rig.bindings, params);
+    rig.weights = computeWeights(shape, rig.tree, rig.skeleton, rig.bindings, params, &rig.heat);
     rig.skeleton.body = measureBodyField(shape.surface, rig.bindings);
 }
 
 ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& params,
                        std::span<const std::pair<int, JointEdit>> edits,
-                       std::vector<DroppedJointEdit>* dropped) {
+                       std::vector<DroppedJointEdit>* dropped,
+                       std::shared_ptr<const HeatSystem> heat) {
     ShapeRig rig;
+    rig.heat = std::move(heat);
     rig.tree = buildSpineTree(shape);
     std::vector<JointSite> sites = findJoints(shape, rig.tree, params.joints);
     const MirrorAxis axis = params.joints.symmetric ? findMirrorAxis(shape.shape) : MirrorAxis{};
@@ -59,7 +61,8 @@ ShapeRig buildShapeRig(const geometry::ShapeModel& shape, const RigParams& param
 }
 
 Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
-                          std::span<const JointEdit> edits, std::span<const PieceEdit> pieceEdits) {
+                          std::span<const JointEdit> edits, std::span<const PieceEdit> pieceEdits,
+                          std::span<const ShapeRig> previous) {
     if (const std::string problem = validateRigParams(params); !problem.empty())
         return fail(ErrorCode::InvalidParameter, problem);
     const std::vector<int> shapeOf = shapeOfEdits(model, edits);
@@ -71,7 +74,9 @@ Result<RigBuild> buildRig(const geometry::Model& model, const RigParams& params,
         for (int e = 0; e < static_cast<int>(edits.size()); ++e)
             if (shapeOf[e] == s)
                 mine.emplace_back(e, edits[e]);
-        build.rigs.push_back(buildShapeRig(model.shapes[s], params, mine, &build.dropped));
+        build.rigs.push_back(
+            buildShapeRig(model.shapes[s], params, mine, &build.dropped,
+                          size_t(s) < previous.size() ? previous[size_t(s)].heat : nullptr));
         reportProgress("rigging", size_t(s) + 1, model.shapes.size());
     }
     for (int e = 0; e < static_cast<int>(edits.size()); ++e)

@@ -151,11 +151,14 @@ std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineT
 
 SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
                            const Skeleton& skeleton, const std::vector<Binding>& bindings,
-                           const WeightParams& params) {
+                           const WeightParams& params, std::shared_ptr<const HeatSystem>* heat) {
     if (params.method == WeightMethod::Heat) {
+        std::shared_ptr<const HeatSystem> once;
         // A surface the solver cannot factorise (none the pipeline makes) keeps the falloff.
-        if (SkinWeights heat = computeHeatWeights(shape, skeleton, bindings); !heat.joints.empty())
-            return heat;
+        if (SkinWeights weights =
+                computeHeatWeights(shape, tree, skeleton, bindings, heat ? *heat : once);
+            !weights.joints.empty())
+            return weights;
     }
     const geometry::PrunedAxis& axis = shape.prunedAxis;
     const JointMap map = mapJoints(tree, skeleton);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <unordered_map>
 
@@ -17,59 +18,32 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // Weights below this are dropped.
 constexpr double kDropped = 1.0 / 256.0;
 
-double squaredSegmentDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
-    const Vec3 ab = b - a;
-    const double l2 = ab.squaredNorm();
-    const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    return (a + t * ab - p).squaredNorm();
-}
-
-// The squared distance from each vertex to the centre line of the joint it is bound to, near
-// the spine node it is bound to: the line's segments on either side of that node's frame (the
-// binding already found the nearest place along the spine). A joint's bones elsewhere count
-// only where the node is on none of them.
-std::vector<double> centreLineDistances(const geometry::Surface& surface, const Skeleton& skeleton,
-                                        const std::vector<Binding>& bindings, int nodeCount) {
-    const int J = int(skeleton.joints.size());
-    // Per node, up to two (bone, frame) places: a joint's node ends one bone and starts another.
-    std::vector<std::array<std::pair<int, int>, 2>> at(static_cast<size_t>(nodeCount),
-                                                       {std::pair{-1, -1}, std::pair{-1, -1}});
-    for (int b = 0; b < int(skeleton.bones.size()); ++b) {
-        const Bone& bone = skeleton.bones[size_t(b)];
-        for (int i = 0; i < int(bone.nodes.size()) && i < int(bone.frames.size()); ++i) {
-            const int n = bone.nodes[size_t(i)];
-            if (n < 0 || n >= nodeCount)
-                continue;
-            auto& slots = at[size_t(n)];
-            (slots[0].first < 0 ? slots[0] : slots[1]) = {b, i};
-        }
-    }
-    auto alongBone = [&](const Bone& bone, int i, const Vec3& p) {
-        double best = (bone.frames[size_t(i)].position - p).squaredNorm();
-        for (int k : {i - 1, i + 1})
-            if (k >= 0 && k < int(bone.frames.size()))
-                best = std::min(best, squaredSegmentDistance(bone.frames[size_t(i)].position,
-                                                             bone.frames[size_t(k)].position, p));
-        return best;
-    };
-    std::vector<double> distance(surface.positions.size());
-    for (size_t v = 0; v < distance.size(); ++v) {
-        const int joint = std::clamp(bindings[v].joint, 0, J - 1);
-        const Vec3& p = surface.positions[v];
-        double best = std::numeric_limits<double>::infinity();
+// The squared distance from each vertex to the spine where it is bound (the closest point of
+// the spine edges around its node, in the sketch plane, where the curved bones lie): the
+// distance to the centre line of the bone that carries it. It depends on the surface and the
+// spine alone, not on where the joints are.
+std::vector<double> spineDistances(const geometry::ShapeModel& shape, const SpineTree& tree,
+                                   const std::vector<Binding>& bindings) {
+    const geometry::PrunedAxis& axis = shape.prunedAxis;
+    const int N = int(axis.nodes.size());
+    std::vector<double> distance(bindings.size(), 0.0);
+    for (size_t v = 0; v < bindings.size(); ++v) {
+        const Vec3& p = shape.surface.positions[v];
         const int node = bindings[v].node;
-        if (node >= 0 && node < nodeCount)
-            for (const auto& [b, i] : at[size_t(node)])
-                if (b >= 0 && skeleton.bones[size_t(b)].joint == joint)
-                    best = std::min(best, alongBone(skeleton.bones[size_t(b)], i, p));
-        if (!std::isfinite(best)) {  // not on its joint's bones: the whole of them
-            best = (skeleton.joints[size_t(joint)].position - p).squaredNorm();
-            for (const Bone& bone : skeleton.bones)
-                if (bone.joint == joint)
-                    for (int i = 0; i < int(bone.frames.size()); ++i)
-                        best = std::min(best, alongBone(bone, i, p));
+        Vec2 on = p.head<2>();
+        if (node >= 0 && node < N) {
+            on = axis.nodes[size_t(node)].position;
+            const int up = tree.parent[size_t(node)];
+            const double span =
+                up >= 0 ? tree.distance[size_t(node)] - tree.distance[size_t(up)] : 0.0;
+            if (up >= 0 && span > 0.0) {
+                const double t =
+                    std::clamp((bindings[v].arc - tree.distance[size_t(up)]) / span, 0.0, 1.0);
+                on = axis.nodes[size_t(up)].position +
+                     t * (axis.nodes[size_t(node)].position - axis.nodes[size_t(up)].position);
+            }
         }
-        distance[v] = best;
+        distance[v] = (p.head<2>() - on).squaredNorm() + p.z() * p.z();
     }
     return distance;
 }
@@ -157,15 +131,49 @@ float quantize(double w) {
 
 }  // namespace
 
-SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton& skeleton,
-                               const std::vector<Binding>& bindings) {
+struct HeatSystem {
+    // What it was made from, compared in full before it is used again.
+    std::vector<Vec3> positions;
+    std::vector<geometry::Tri> triangles;
+    std::vector<std::pair<int, double>> bindings;  // node, arc
+    std::vector<double> tree;                      // the spine's arc lengths
+    // The system: each vertex's unknown, the heat, and the factorisation.
+    std::vector<int> fold;
+    int unknowns = 0;
+    std::vector<double> heat;
+    Eigen::SimplicialLDLT<SparseMatrix> solver;
+
+    bool madeFrom(const geometry::ShapeModel& shape, const SpineTree& spine,
+                  const std::vector<Binding>& bound) const {
+        if (positions != shape.surface.positions || triangles != shape.surface.triangles ||
+            tree != spine.distance || bindings.size() != bound.size())
+            return false;
+        for (size_t v = 0; v < bound.size(); ++v)
+            if (bindings[v] != std::pair{bound[v].node, bound[v].arc})
+                return false;
+        return true;
+    }
+};
+
+namespace {
+
+// (L + M H) w = M H p, L the (positive) cotangent Laplacian, M the lumped areas, H = 1/d² at
+// each vertex. The surface is its own mirror image across the sketch plane, and so are the
+// heat and the sources, so the solution is too: a back vertex takes its front twin's unknown
+// (the system Pᵀ A P of the folded unknowns has the same solution in half the size).
+std::shared_ptr<const HeatSystem> makeHeatSystem(const geometry::ShapeModel& shape,
+                                                 const SpineTree& tree,
+                                                 const std::vector<Binding>& bindings) {
     const geometry::Surface& surface = shape.surface;
     const int V = int(surface.positions.size());
-    const int J = int(skeleton.joints.size());
-    if (V == 0 || J == 0 || bindings.size() != size_t(V))
-        return {};
+    auto system = std::make_shared<HeatSystem>();
+    system->positions = surface.positions;
+    system->triangles = surface.triangles;
+    system->tree = tree.distance;
+    system->bindings.reserve(bindings.size());
+    for (const Binding& b : bindings)
+        system->bindings.emplace_back(b.node, b.arc);
 
-    // The heat each vertex gets from the joint it is bound to: 1/d².
     Eigen::AlignedBox3d box;
     for (const Vec3& p : surface.positions)
         box.extend(p);
@@ -173,21 +181,17 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
     SparseMatrix laplacian;
     std::vector<double> area;
     cotangentLaplacian(surface, laplacian, area);
-    const std::vector<double> d2 =
-        centreLineDistances(surface, skeleton, bindings, int(shape.prunedAxis.nodes.size()));
-    std::vector<double> heat(static_cast<size_t>(V), 0.0);
+    const std::vector<double> d2 = spineDistances(shape, tree, bindings);
+    system->heat.resize(static_cast<size_t>(V));
     for (int v = 0; v < V; ++v)
-        heat[size_t(v)] = area[size_t(v)] / std::max(d2[size_t(v)], floor2);
+        system->heat[size_t(v)] = area[size_t(v)] / std::max(d2[size_t(v)], floor2);
 
-    // (L + M H) w = M H p for every joint at once; L is the (positive) cotangent Laplacian.
-    // The surface is its own mirror image across the sketch plane, and so are the heat and
-    // the sources, so the solution is too: a back vertex takes its front twin's unknown (the
-    // system Pᵀ A P of the folded unknowns has the same solution in half the size).
-    const std::vector<int> fold = mirrorFold(surface);
-    const int R = 1 + *std::max_element(fold.begin(), fold.end());
+    system->fold = mirrorFold(surface);
+    const std::vector<int>& fold = system->fold;
+    system->unknowns = 1 + *std::max_element(fold.begin(), fold.end());
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(size_t(laplacian.nonZeros()) + size_t(V));
-    std::vector<double> diagonal(heat);
+    std::vector<double> diagonal(system->heat);
     for (int k = 0; k < laplacian.outerSize(); ++k)
         for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it) {
             entries.emplace_back(fold[size_t(it.row())], fold[size_t(it.col())], -it.value());
@@ -195,11 +199,31 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
         }
     for (int v = 0; v < V; ++v)
         entries.emplace_back(fold[size_t(v)], fold[size_t(v)], diagonal[size_t(v)]);
-    SparseMatrix system(R, R);
-    system.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SimplicialLDLT<SparseMatrix> solver(system);
-    if (solver.info() != Eigen::Success)
+    SparseMatrix matrix(system->unknowns, system->unknowns);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    system->solver.compute(matrix);
+    if (system->solver.info() != Eigen::Success)
+        return nullptr;
+    return system;
+}
+
+}  // namespace
+
+SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
+                               const Skeleton& skeleton, const std::vector<Binding>& bindings,
+                               std::shared_ptr<const HeatSystem>& system) {
+    const geometry::Surface& surface = shape.surface;
+    const int V = int(surface.positions.size());
+    const int J = int(skeleton.joints.size());
+    if (V == 0 || J == 0 || bindings.size() != size_t(V))
         return {};
+    if (!system || !system->madeFrom(shape, tree, bindings))
+        system = makeHeatSystem(shape, tree, bindings);
+    if (!system)
+        return {};
+    const std::vector<int>& fold = system->fold;
+    const std::vector<double>& heat = system->heat;
+    const int R = system->unknowns;
 
     // Only the joints that heat some vertex have a column.
     std::vector<int> column(size_t(J), -1), jointOfColumn;
@@ -214,8 +238,8 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton
     for (int v = 0; v < V; ++v)
         sources(fold[size_t(v)], column[size_t(std::clamp(bindings[size_t(v)].joint, 0, J - 1))]) +=
             heat[size_t(v)];
-    const Eigen::MatrixXd solution = solver.solve(sources);
-    if (solver.info() != Eigen::Success || !solution.allFinite())
+    const Eigen::MatrixXd solution = system->solver.solve(sources);
+    if (system->solver.info() != Eigen::Success || !solution.allFinite())
         return {};
 
     SkinWeights result;

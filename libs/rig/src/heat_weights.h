@@ -1,5 +1,7 @@
 #pragma once
 
+#include <memory>
+
 #include "inkrig/rig/compute_weights.h"
 
 namespace inkrig::rig {
@@ -7,11 +9,14 @@ namespace inkrig::rig {
 /// Heat-class weights: each joint's weight is the steady heat on the surface, diffused by the
 /// cotangent Laplacian, from its bones' curved centre lines. A vertex is heated by the joint
 /// its spine binding gives it (what it sees along the spine tree), with strength 1/d² at its
-/// distance d from that joint's centre line (Baran and Popović, "Automatic rigging and
-/// animation of 3D characters", 2007). One sparse Cholesky factorisation per mesh serves every
-/// joint. The 4 largest weights are kept, those below 1/256 dropped, and the rest
-/// renormalised.
-SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const Skeleton& skeleton,
-                               const std::vector<Binding>& bindings);
+/// distance d from the spine where it is bound (Baran and Popović, "Automatic rigging and
+/// animation of 3D characters", 2007). One sparse Cholesky factorisation per surface serves
+/// every joint; `system` keeps it, and is used again when it was made from the same surface,
+/// spine and binding (a joint edit changes none of them), else replaced. The 4 largest weights
+/// are kept, those below 1/256 dropped, and the rest renormalised. Empty weights when the
+/// system cannot be factorised.
+SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
+                               const Skeleton& skeleton, const std::vector<Binding>& bindings,
+                               std::shared_ptr<const HeatSystem>& system);
 
 }  // namespace inkrig::rig

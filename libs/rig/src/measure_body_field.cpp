@@ -60,7 +60,8 @@ std::vector<double> distanceTo(const std::vector<bool>& target, int columns, int
     std::vector<double> f, out, z;
     std::vector<int> v;
     for (int r = 0; r < rows; ++r) {
-        f.assign(d.begin() + std::ptrdiff_t(r) * columns, d.begin() + std::ptrdiff_t(r + 1) * columns);
+        f.assign(d.begin() + std::ptrdiff_t(r) * columns,
+                 d.begin() + std::ptrdiff_t(r + 1) * columns);
         distanceLine(f, out, v, z);
         std::copy(out.begin(), out.end(), d.begin() + std::ptrdiff_t(r) * columns);
     }
@@ -83,8 +84,11 @@ double bilinear(const BodyField& field, const std::vector<float>& values, const 
         return outside;
     const int c = std::min(int(x), field.columns - 2), r = std::min(int(y), field.rows - 2);
     const double u = x - c, w = y - r;
-    auto at = [&](int cc, int rr) { return double(values[size_t(rr) * size_t(field.columns) + size_t(cc)]); };
-    return (1 - w) * ((1 - u) * at(c, r) + u * at(c + 1, r)) + w * ((1 - u) * at(c, r + 1) + u * at(c + 1, r + 1));
+    auto at = [&](int cc, int rr) {
+        return double(values[size_t(rr) * size_t(field.columns) + size_t(cc)]);
+    };
+    return (1 - w) * ((1 - u) * at(c, r) + u * at(c + 1, r)) +
+           w * ((1 - u) * at(c, r + 1) + u * at(c + 1, r + 1));
 }
 
 }  // namespace
@@ -146,8 +150,10 @@ BodyField measureBodyField(const geometry::Surface& surface, const std::vector<B
         if (!body[v])
             continue;
         const geometry::Vec3& p = surface.positions[v];
-        const int c = std::clamp(int(std::lround((p.x() - field.origin.x()) / field.cell)), 0, field.columns - 1);
-        const int r = std::clamp(int(std::lround((p.y() - field.origin.y()) / field.cell)), 0, field.rows - 1);
+        const int c = std::clamp(int(std::lround((p.x() - field.origin.x()) / field.cell)), 0,
+                                 field.columns - 1);
+        const int r = std::clamp(int(std::lround((p.y() - field.origin.y()) / field.cell)), 0,
+                                 field.rows - 1);
         marked[index(c, r)] = true;
         top[index(c, r)] = std::max(top[index(c, r)], float(std::abs(p.z())));
     }
@@ -166,7 +172,8 @@ BodyField measureBodyField(const geometry::Surface& surface, const std::vector<B
                     if (cc < 0 || rr < 0 || cc >= field.columns || rr >= field.rows)
                         continue;
                     dilated[index(cc, rr)] = true;
-                    dilatedTop[index(cc, rr)] = std::max(dilatedTop[index(cc, rr)], top[index(c, r)]);
+                    dilatedTop[index(cc, rr)] =
+                        std::max(dilatedTop[index(cc, rr)], top[index(c, r)]);
                 }
         }
     std::vector<bool> inside(cells, false);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "inkrig/rig/build_spine_tree.h"
@@ -59,10 +60,17 @@ struct Binding {
 std::vector<Binding> bindToSpine(const geometry::ShapeModel& shape, const SpineTree& tree,
                                  const Skeleton& skeleton);
 
-/// Weights from the bindings. Cannot fail.
+/// The factorised bone-heat system of a surface and its binding to the spine, which do not
+/// depend on the joints: kept with a rig so that binding its skin again after a joint edit
+/// skips the factorisation.
+struct HeatSystem;
+
+/// Weights from the bindings. Cannot fail. `heat`: where bone heat keeps its system between
+/// calls (see HeatSystem); null, it is made for this call alone.
 SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
                            const Skeleton& skeleton, const std::vector<Binding>& bindings,
-                           const WeightParams& params);
+                           const WeightParams& params,
+                           std::shared_ptr<const HeatSystem>* heat = nullptr);
 
 /// How sharply weights change across a surface: per edge, the weight jump is half the L1
 /// distance between its two vertices' weight vectors (0: the same weights, 1: wholly different
