@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <numeric>
 #include <unordered_map>
@@ -131,28 +133,60 @@ float quantize(double w) {
 
 }  // namespace
 
+namespace {
+
+// A 64-bit digest (FNV-1a over words, with a shift to mix the high bits down) of what a heat
+// system is made from: the surface, the spine's arc
+// lengths and each vertex's place on the spine. Two different inputs share one with
+// probability 2⁻⁶⁴, and the sizes are compared too.
+class Digest {
+public:
+    template <typename T>
+    void add(const std::vector<T>& items) {
+        add(items.size());
+        // Eight bytes at a time (FNV-1a's step on words), the tail padded with zeros.
+        const auto* bytes = reinterpret_cast<const unsigned char*>(items.data());
+        const size_t size = items.size() * sizeof(T);
+        for (size_t i = 0; i < size; i += 8) {
+            std::uint64_t word = 0;
+            std::memcpy(&word, bytes + i, std::min<size_t>(8, size - i));
+            add(word);
+        }
+    }
+    void add(std::uint64_t word) {
+        m_value = (m_value ^ word) * 1099511628211ull;
+        m_value ^= m_value >> 29;
+    }
+    std::uint64_t value() const { return m_value; }
+
+private:
+    std::uint64_t m_value = 14695981039346656037ull;
+};
+
+std::uint64_t digestOf(const geometry::ShapeModel& shape, const SpineTree& tree,
+                       const std::vector<Binding>& bindings) {
+    Digest digest;
+    digest.add(shape.surface.positions);
+    digest.add(shape.surface.triangles);
+    digest.add(tree.distance);
+    std::vector<std::pair<std::int64_t, double>> places;
+    places.reserve(bindings.size());
+    for (const Binding& b : bindings)
+        places.emplace_back(b.node, b.arc);
+    digest.add(places);
+    return digest.value();
+}
+
+}  // namespace
+
 struct HeatSystem {
-    // What it was made from, compared in full before it is used again.
-    std::vector<Vec3> positions;
-    std::vector<geometry::Tri> triangles;
-    std::vector<std::pair<int, double>> bindings;  // node, arc
-    std::vector<double> tree;                      // the spine's arc lengths
-    // The system: each vertex's unknown, the heat, and the factorisation.
+    std::uint64_t madeFrom = 0;  // digestOf() its surface, spine and binding
+    size_t vertices = 0;
+    // Each vertex's unknown, its heat, and the factorisation.
     std::vector<int> fold;
     int unknowns = 0;
     std::vector<double> heat;
     Eigen::SimplicialLDLT<SparseMatrix> solver;
-
-    bool madeFrom(const geometry::ShapeModel& shape, const SpineTree& spine,
-                  const std::vector<Binding>& bound) const {
-        if (positions != shape.surface.positions || triangles != shape.surface.triangles ||
-            tree != spine.distance || bindings.size() != bound.size())
-            return false;
-        for (size_t v = 0; v < bound.size(); ++v)
-            if (bindings[v] != std::pair{bound[v].node, bound[v].arc})
-                return false;
-        return true;
-    }
 };
 
 namespace {
@@ -167,12 +201,8 @@ std::shared_ptr<const HeatSystem> makeHeatSystem(const geometry::ShapeModel& sha
     const geometry::Surface& surface = shape.surface;
     const int V = int(surface.positions.size());
     auto system = std::make_shared<HeatSystem>();
-    system->positions = surface.positions;
-    system->triangles = surface.triangles;
-    system->tree = tree.distance;
-    system->bindings.reserve(bindings.size());
-    for (const Binding& b : bindings)
-        system->bindings.emplace_back(b.node, b.arc);
+    system->madeFrom = digestOf(shape, tree, bindings);
+    system->vertices = surface.positions.size();
 
     Eigen::AlignedBox3d box;
     for (const Vec3& p : surface.positions)
@@ -217,7 +247,8 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTre
     const int J = int(skeleton.joints.size());
     if (V == 0 || J == 0 || bindings.size() != size_t(V))
         return {};
-    if (!system || !system->madeFrom(shape, tree, bindings))
+    if (!system || system->vertices != surface.positions.size() ||
+        system->madeFrom != digestOf(shape, tree, bindings))
         system = makeHeatSystem(shape, tree, bindings);
     if (!system)
         return {};
