@@ -42,6 +42,29 @@ class TracksTest : public QObject {
     Q_OBJECT
 
 private slots:
+    // Clips, tracks and keys compare to the bit: the document tells an edit that changes
+    // nothing by them.
+    void equalityIsToTheBit() {
+        Clip a = Clip::forJoints(2, 30.0, 1.0);
+        const Quaterniond q(Eigen::AngleAxisd(0.3, Vector3d::UnitZ()));
+        a.rotations[1].setKey(0.5, q);
+        a.rootTranslation.setKey(0.25, Vector3d(1, 2, 3));
+        Clip b = a;
+        QVERIFY(a == b);
+        b.rotations[1].setKey(0.5, q, Interpolation::Linear);
+        QVERIFY(!(a == b));
+        b = a;
+        b.rootTranslation.setKey(0.25, Vector3d(1, 2, std::nextafter(3.0, 4.0)));
+        QVERIFY(!(a == b));
+        b = a;
+        b.looping = true;
+        QVERIFY(!(a == b));
+        RotationKey k{0.5, q, Interpolation::Smooth};
+        RotationKey opposite{0.5, Quaterniond(-q.coeffs()), Interpolation::Smooth};
+        QVERIFY(k == k);
+        QVERIFY(!(k == opposite));  // the same rotation, other coefficients
+    }
+
     // ---- Interpolation maths
 
     void slerpTakesTheShorterArc() {

@@ -14,58 +14,14 @@
 
 namespace inkrig::document {
 
-namespace detail {
-
-bool samePose(const rig::Pose& a, const rig::Pose& b) {
-    if (a.rotations.size() != b.rotations.size() || a.rootTranslation != b.rootTranslation)
-        return false;
-    for (size_t j = 0; j < a.rotations.size(); ++j)
-        if (a.rotations[j].coeffs() != b.rotations[j].coeffs())
-            return false;
-    return true;
-}
-
-bool samePoses(const std::vector<rig::Pose>& a, const std::vector<rig::Pose>& b) {
-    return std::ranges::equal(a, b, samePose);
-}
-
-}  // namespace detail
-
 namespace {
-
-using detail::samePoses;
-
-bool sameStrokes(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
-    return std::ranges::equal(a, b, [](const Stroke& x, const Stroke& y) {
-        return x.id == y.id && x.outline.points == y.outline.points &&
-               x.outline.pressure == y.outline.pressure && x.outline.hole == y.outline.hole;
-    });
-}
-
-template <class T>
-bool sameTrack(const anim::Track<T>& a, const anim::Track<T>& b) {
-    return std::ranges::equal(a.keys(), b.keys(), [](const auto& x, const auto& y) {
-        if constexpr (std::is_same_v<T, Eigen::Quaterniond>)
-            return x.time == y.time && x.value.coeffs() == y.value.coeffs() &&
-                   x.interpolation == y.interpolation;
-        else
-            return x.time == y.time && x.value == y.value && x.interpolation == y.interpolation;
-    });
-}
-
-bool sameClip(const anim::Clip& a, const anim::Clip& b) {
-    return a.framesPerSecond == b.framesPerSecond && a.length == b.length &&
-           a.looping == b.looping && sameTrack(a.rootTranslation, b.rootTranslation) &&
-           std::ranges::equal(a.rotations, b.rotations,
-                              [](const auto& x, const auto& y) { return sameTrack(x, y); });
-}
 
 // True when two states hold the same user data by value (the derived parts follow from it).
 bool sameUserData(const DocumentState& a, const DocumentState& b) {
-    return sameStrokes(*a.strokes, *b.strokes) && *a.inflation == *b.inflation &&
+    return *a.strokes == *b.strokes && *a.inflation == *b.inflation &&
            *a.rigParams == *b.rigParams && *a.jointEdits == *b.jointEdits &&
-           *a.pieceEdits == *b.pieceEdits && samePoses(*a.poses, *b.poses) &&
-           sameClip(*a.animation, *b.animation) && *a.motion == *b.motion && a.stale == b.stale;
+           *a.pieceEdits == *b.pieceEdits && *a.poses == *b.poses && *a.animation == *b.animation &&
+           *a.motion == *b.motion && a.stale == b.stale;
 }
 
 }  // namespace

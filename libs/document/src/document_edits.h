@@ -18,9 +18,6 @@ inline QString pointText(const geometry::Vec2& p) {
     return QStringLiteral("(%1, %2)").arg(p.x(), 0, 'f', 1).arg(p.y(), 0, 'f', 1);
 }
 
-// The same poses, to the bit.
-bool samePoses(const std::vector<rig::Pose>& a, const std::vector<rig::Pose>& b);
-
 // The refusal of an edit, with its reason.
 inline Result<void> invalidEdit(const QString& message) {
     return fail(ErrorCode::InvalidEdit, message.toStdString());

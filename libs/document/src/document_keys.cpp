@@ -14,7 +14,6 @@ namespace inkrig::document {
 
 using detail::invalidEdit;
 using detail::pointText;
-using detail::samePoses;
 using detail::share;
 
 // Pose and animation
@@ -86,7 +85,7 @@ Result<void> Document::resetPose() {
     std::vector<rig::Pose> poses;
     for (const rig::ShapeRig& rig : *m_state.rigs)
         poses.push_back(rig::Pose::rest(rig.skeleton));
-    if (samePoses(poses, *m_state.poses))
+    if (poses == *m_state.poses)
         return {};
     DocumentState state = m_state;
     state.poses = share(std::move(poses));

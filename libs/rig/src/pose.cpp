@@ -11,6 +11,15 @@ Eigen::Quaterniond normalizedOrIdentity(const Eigen::Quaterniond& q) {
     return Eigen::Quaterniond(q.coeffs() / n);
 }
 
+bool Pose::operator==(const Pose& other) const {
+    if (rotations.size() != other.rotations.size() || rootTranslation != other.rootTranslation)
+        return false;
+    for (size_t j = 0; j < rotations.size(); ++j)
+        if (rotations[j].coeffs() != other.rotations[j].coeffs())
+            return false;
+    return true;
+}
+
 Pose Pose::rest(const Skeleton& skeleton) {
     Pose pose;
     pose.rotations.assign(skeleton.joints.size(), Eigen::Quaterniond::Identity());

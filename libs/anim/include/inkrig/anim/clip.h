@@ -5,8 +5,8 @@
 
 #include "inkrig/anim/clip_bounds.h"
 #include "inkrig/anim/track.h"
-#include "inkrig/rig/sampled_clip.h"
 #include "inkrig/rig/pose.h"
+#include "inkrig/rig/sampled_clip.h"
 
 namespace inkrig::anim {
 
@@ -23,6 +23,8 @@ struct Clip {
     bool looping = false;
     std::vector<RotationTrack> rotations;
     TranslationTrack rootTranslation;
+
+    bool operator==(const Clip&) const = default;  ///< to the bit
 
     /// An empty clip for a skeleton of `joints` joints.
     static Clip forJoints(size_t joints, double framesPerSecond = 30.0, double length = 0.0);

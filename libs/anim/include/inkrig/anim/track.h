@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -25,6 +26,17 @@ struct Key {
     Interpolation interpolation = Interpolation::Smooth;
 };
 
+/// The same key to the bit (a rotation's four coefficients compared, not the rotation it
+/// stands for: q and −q differ).
+template <typename T>
+bool operator==(const Key<T>& a, const Key<T>& b) {
+    if constexpr (std::is_same_v<T, Eigen::Quaterniond>)
+        return a.time == b.time && a.value.coeffs() == b.value.coeffs() &&
+               a.interpolation == b.interpolation;
+    else
+        return a.time == b.time && a.value == b.value && a.interpolation == b.interpolation;
+}
+
 using RotationKey = Key<Eigen::Quaterniond>;
 using TranslationKey = Key<Eigen::Vector3d>;
 
@@ -42,6 +54,8 @@ template <class T>
 class Track {
 public:
     const std::vector<Key<T>>& keys() const { return m_keys; }
+    /// The same keys to the bit (the cubic data follows from them).
+    bool operator==(const Track& other) const { return m_keys == other.m_keys; }
     bool empty() const { return m_keys.empty(); }
     size_t size() const { return m_keys.size(); }
 

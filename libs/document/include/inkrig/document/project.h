@@ -20,6 +20,8 @@ using StrokeId = std::uint32_t;
 struct Stroke {
     StrokeId id = 0;
     geometry::Outline outline;
+
+    bool operator==(const Stroke&) const = default;  ///< to the bit
 };
 
 /// Where the animation came from when it was retargeted from motion capture, so that it can be

@@ -22,6 +22,8 @@ struct Outline {
     std::vector<Vec2> points;      ///< #P positions on the sketch plane
     std::vector<double> pressure;  ///< empty, or #P pen pressures in [0, 1]
     bool hole = false;             ///< true for an inner outline (a hole in an image or SVG)
+
+    bool operator==(const Outline&) const = default;  ///< to the bit
 };
 
 /// Twice the signed area of a closed polygon: positive when counter-clockwise.

@@ -17,6 +17,8 @@ struct Pose {
 
     /// The rest pose of a skeleton: every rotation the identity.
     static Pose rest(const Skeleton& skeleton);
+    /// The same pose to the bit (each rotation's four coefficients).
+    bool operator==(const Pose& other) const;
 };
 
 /// q normalised; a zero or non-finite quaternion becomes the identity. posedTransforms()
