@@ -1,5 +1,6 @@
 #include <QtTest>
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -211,6 +212,21 @@ private slots:
         QCOMPARE(run.exitCode, 2);
         QVERIFY(!run.err.isEmpty());
         QVERIFY(!QFile::exists("x.glb"));
+    }
+
+    // The project fuzzer's input that ran for minutes: a doll stroke with two points pulled out
+    // 500 times its size, a shape of 941 000 vertices. Its mirror test, its parts' thickness and
+X
+    // minute is a generous bound for a loaded machine and the sanitizer build).
+    void projectWithLongSpikesIsDescribedInTime() {
+        QElapsedTimer timer;
+        timer.start();
+        const Run info =
+            inkrig({"info", QString(INKRIG_TEST_DATA_DIR) + "/project-with-spikes.inkrig"});
+        const qint64 milliseconds = timer.elapsed();
+        QVERIFY2(info.exitCode == 0, qPrintable(info.err));
+        QVERIFY2(info.out.contains("941502"), qPrintable(info.out));
+        QVERIFY2(milliseconds < 60000, qPrintable(QString::number(milliseconds)));
     }
 
     void projectNewInfoExport() {

@@ -25,11 +25,20 @@ std::vector<BoneFrame> framesAlong(const geometry::PrunedAxis& axis,
     std::vector<BoneFrame> frames(count);
     for (size_t i = 0; i < count; ++i) {
         const double window = axis.radius[nodes[i]];
-        size_t behind = i, ahead = i;
-        while (behind > 0 && arc[i] - arc[behind] < window)
-            --behind;
-        while (ahead + 1 < count && arc[ahead] - arc[i] < window)
-            ++ahead;
+        // behind: the last node at least a window back (else the first), ahead: the first at
+        // least a window on (else the last). Found by bisection, not by walking: a wide part
+        // has thousands of nodes in its window.
+        const auto first = arc.begin();
+        const size_t back =
+            size_t(std::partition_point(first, first + ptrdiff_t(i) + 1,
+                                        [&](double a) { return arc[i] - a >= window; }) -
+                   first);
+        const size_t behind = back > 0 ? back - 1 : 0;
+        const size_t on =
+            size_t(std::partition_point(first + ptrdiff_t(i), arc.end(),
+                                        [&](double a) { return a - arc[i] < window; }) -
+                   first);
+        const size_t ahead = std::min(on, count - 1);
         Vec2 direction = axis.nodes[nodes[ahead]].position - axis.nodes[nodes[behind]].position;
         if (!(direction.squaredNorm() > 0.0))
             direction = Vec2(1, 0);  // a bone of one node
@@ -174,14 +183,20 @@ Skeleton buildSkeleton(const geometry::ShapeModel& shape, const SpineTree& tree,
         while (!stack.empty()) {
             std::vector<int> path = std::move(stack.back());
             stack.pop_back();
+            // Along a part without a fork the path grows in place: copying it at every node
+            // was quadratic in the part's length (minutes for a drawing with long spikes).
+            auto ends = [&](int last) {
+                return (path.size() > 1 && jointAt[last] >= 0) || tree.children[last].empty();
+            };
+            while (!ends(path.back()) && tree.children[path.back()].size() == 1)
+                path.push_back(tree.children[path.back()].front());
             const int last = path.back();
-            const bool end = path.size() > 1 && (jointAt[last] >= 0 || tree.children[last].empty());
-            if (end || (path.size() == 1 && tree.children[last].empty())) {
+            if (ends(last)) {
                 Bone bone;
                 bone.joint = j;
                 bone.endJoint = path.size() > 1 ? jointAt[last] : -1;
-                bone.nodes = path;
                 bone.frames = framesAlong(axis, path);
+                bone.nodes = std::move(path);
                 bone.length = bone.frames.back().arcLength;
                 skeleton.bones.push_back(std::move(bone));
                 continue;

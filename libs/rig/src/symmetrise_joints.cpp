@@ -91,8 +91,12 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
     const double width = high - low;
     // The candidates from the centroid outwards, so that the best is found early and the others
     // stop as soon as their sum passes it; ties go to the lower step, as in a scan from −10.
-    double bestSum = 1e300;
+    // A sum above the mean tolerance's cannot be symmetric, so no candidate goes on past it
+    // (an asymmetric outline of 44 000 samples stops early instead of measuring every point).
+    double bestSum = kMirrorMeanTolerance * double(outline.size()) * size;
     int bestStep = 0;
+    axis.x = cx;
+    axis.meanError = axis.maxError = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 20; ++k) {
         const int step = k % 2 == 0 ? k / 2 : -(k + 1) / 2;  // 0, −1, 1, −2, 2, …
         const double x = cx + 0.005 * width * step;
@@ -111,7 +115,8 @@ MirrorAxis findMirrorAxis(const geometry::Shape& shape) {
             if (sum > bestSum)
                 break;
         }
-        if (sum < bestSum || (sum == bestSum && step < bestStep)) {
+        if (sum < bestSum || (sum == bestSum && step < bestStep) ||
+            (sum == bestSum && !std::isfinite(axis.meanError))) {
             bestSum = sum;
             bestStep = step;
             axis.x = x;

@@ -16,6 +16,8 @@ struct MirrorAxis {
     double meanError = 0.0;  ///< mean distance of the mirrored outline from the outline, as a
                              ///< fraction of the shape's bounding-box diagonal
     double maxError = 0.0;   ///< the largest such distance, same units
+                             ///< (both infinite where every line is off by more than the mean
+                             ///< tolerance, which is not measured further)
 };
 
 /// Symmetric within these (fractions of the bounding-box diagonal): a hand-drawn doll is a
