@@ -216,8 +216,8 @@ private slots:
 
     // The project fuzzer's input that ran for minutes: a doll stroke with two points pulled out
     // 500 times its size, a shape of 941 000 vertices. Its mirror test, its parts' thickness and
-X
-    // minute is a generous bound for a loaded machine and the sanitizer build).
+    // frames and its bones' paths were quadratic; now it is described in under a second here
+    // (the minute is a generous bound for a loaded machine and the sanitizer build).
     void projectWithLongSpikesIsDescribedInTime() {
         QElapsedTimer timer;
         timer.start();
