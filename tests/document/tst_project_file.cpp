@@ -146,6 +146,27 @@ class ProjectFileTest : public QObject {
     QTemporaryDir m_dir;
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
+    // The fixture of `version` opens with no warning but the model's, holds `weights`, is the
+    // document made afresh with them, and, when it is the current version, saves again to the
+    // same bytes.
+    void fixtureIsAFreshDocument(int version, rig::WeightMethod weights) {
+        const QString name = QString("project-v%1.inkrig").arg(version);
+        Document doc;
+        const auto opened = doc.open(fixture(name));
+        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
+        QVERIFY(onlyModelWarnings(*opened));
+        QCOMPARE(doc.rigParams().weights.method, weights);
+        Document made;
+        makeRetargetedDocument(made, weights);
+        QCOMPARE(doc.motionSource(), made.motionSource());
+        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
+        if (document::kProjectFormatVersion == version) {
+            const QString again = path(QString("again%1.inkrig").arg(version));
+            QVERIFY(doc.save(again));
+            COMPARE_FILES(readAll(again), readAll(fixture(name)));
+        }
+    }
+
     // Opening `data` must fail with `code` and a message containing `words`, and leave the
     // open document exactly as it was.
     void checkRefused(const QByteArray& data, ErrorCode code, const QString& words) {
@@ -474,20 +495,10 @@ private slots:
 
     // Version 6 held the falloff weights, the default then.
     void versionSixFileKeepsLoading() {
+        fixtureIsAFreshDocument(6, rig::WeightMethod::Smooth);
         Document doc;
-        const auto opened = doc.open(fixture("project-v6.inkrig"));
-        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(onlyModelWarnings(*opened));
+        QVERIFY(doc.open(fixture("project-v6.inkrig")));
         QVERIFY(!doc.motionSource().params.plantFeet);
-        QCOMPARE(doc.rigParams().weights.method, rig::WeightMethod::Smooth);
-        Document made;
-        makeRetargetedDocument(made, rig::WeightMethod::Smooth);
-        QCOMPARE(doc.motionSource(), made.motionSource());
-        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
-        if (document::kProjectFormatVersion == 6) {
-            QVERIFY(doc.save(path("again6.inkrig")));
-            COMPARE_FILES(readAll(path("again6.inkrig")), readAll(fixture("project-v6.inkrig")));
-        }
     }
 
     // A file of the current version: saved again, the same bytes. When retargeting changes its
@@ -499,19 +510,7 @@ private slots:
             QVERIFY(made.save(fixture("project-v7.inkrig")));
             QFile::remove(document::projectBackupPath(fixture("project-v7.inkrig")));
         }
-        Document doc;
-        const auto opened = doc.open(fixture("project-v7.inkrig"));
-        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        QVERIFY(onlyModelWarnings(*opened));
-        QCOMPARE(doc.rigParams().weights.method, rig::WeightMethod::Heat);
-        Document made;
-        makeRetargetedDocument(made);
-        QCOMPARE(doc.motionSource(), made.motionSource());
-        QCOMPARE(test::fingerprint(doc.state()), test::fingerprint(made.state()));
-        if (document::kProjectFormatVersion == 7) {
-            QVERIFY(doc.save(path("again7.inkrig")));
-            COMPARE_FILES(readAll(path("again7.inkrig")), readAll(fixture("project-v7.inkrig")));
-        }
+        fixtureIsAFreshDocument(7, rig::WeightMethod::Heat);
     }
 
     // A motion source of a file before version 6 lets feet slide, as its keys were made.
