@@ -229,6 +229,21 @@ private slots:
         QVERIFY2(milliseconds < 60000, qPrintable(QString::number(milliseconds)));
     }
 
+    // The mutation campaign's input that ran out of time: an MPEG-7 elephant with a flipped bit
+    // and repeated ten times, 4 591 joints over 240 000 vertices. Bone heat would solve a column
+    // per joint (minutes, 8 GB); past its budget the shape keeps the falloff weights.
+    void drawingOfThousandsOfJointsIsRiggedInTime() {
+        QElapsedTimer timer;
+        timer.start();
+        const Run rig =
+            inkrig({"rig", QString(INKRIG_TEST_DATA_DIR) + "/elephant-of-many-joints.gif", "-o",
+                    m_dir.filePath("many-joints.glb")});
+        const qint64 milliseconds = timer.elapsed();
+        QVERIFY2(rig.exitCode == 0, qPrintable(rig.err));
+        QVERIFY2(rig.out.contains("4591"), qPrintable(rig.out));
+        QVERIFY2(milliseconds < 60000, qPrintable(QString::number(milliseconds)));
+    }
+
     void projectNewInfoExport() {
         const QString project = m_dir.filePath("doll.inkrig");
         const Run made = inkrig(

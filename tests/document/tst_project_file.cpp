@@ -706,6 +706,19 @@ private slots:
         checkRefused("[1, 2, 3]", ErrorCode::ParseError, "not an Inkrig project");
     }
 
+    // A hinge's limits that leave out its rest, or a ball's negative swing, make a skeleton
+    // nothing can export: refused at the field, as the studio refuses them.
+    void jointEditLimitsOutOfRange() {
+        const QByteArray data = validProject();
+        QVERIFY(data.contains("\"type\": \"hinge\", \"limits\": {\"min\": "));
+        QByteArray hinge = data;
+        const qsizetype at = hinge.indexOf("\"type\": \"hinge\", \"limits\": {\"min\": ");
+        const qsizetype value = hinge.indexOf("\"min\": ", at) + 7;
+        hinge.replace(value, hinge.indexOf(',', value) - value, "0.001");
+        checkRefused(hinge, ErrorCode::ParseError,
+                     "limits.min: must be an angle from -π to 0 (radians), found 0.001");
+    }
+
     void newerVersion() {
         QByteArray data = validProject();
         const QByteArray newer = QByteArray::number(document::kProjectFormatVersion + 1);

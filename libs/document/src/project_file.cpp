@@ -115,10 +115,23 @@ Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string&
         auto limits = fields.object("limits");
         if (!limits)
             return std::unexpected(limits.error());
-        INKRIG_TRY(limits->number("min", edit.limits.minAngle));
-        INKRIG_TRY(limits->number("max", edit.limits.maxAngle));
-        INKRIG_TRY(limits->number("swing", edit.limits.swing));
-        INKRIG_TRY(limits->number("twist", edit.limits.twist));
+        // The limits that apply to the type are held within their ranges here, as the studio
+        // holds them (rig::validJointLimits()): a hinge whose range leaves out its rest makes
+        // a skeleton nothing can export.
+        constexpr double kHalfTurn = std::numbers::pi;
+        constexpr const char* kNegative = "an angle from -π to 0 (radians)";
+        constexpr const char* kPositive = "an angle from 0 to π (radians)";
+        const bool hinge = edit.type == rig::JointType::Hinge;
+        // A hinge's min and max, a ball's swing and twist; the others are read as they are.
+        const auto angle = [&](bool applies, const char* key, double& out, double low,
+                               double high, const char* range) {
+            return applies ? limits->numberWithin(key, out, low, high, range)
+                           : limits->number(key, out);
+        };
+        INKRIG_TRY(angle(hinge, "min", edit.limits.minAngle, -kHalfTurn, 0.0, kNegative));
+        INKRIG_TRY(angle(hinge, "max", edit.limits.maxAngle, 0.0, kHalfTurn, kPositive));
+        INKRIG_TRY(angle(!hinge, "swing", edit.limits.swing, 0.0, kHalfTurn, kPositive));
+        INKRIG_TRY(angle(!hinge, "twist", edit.limits.twist, 0.0, kHalfTurn, kPositive));
     }
     return edit;
 }

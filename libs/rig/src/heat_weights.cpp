@@ -20,6 +20,10 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // Weights below this are dropped.
 constexpr double kDropped = 1.0 / 256.0;
 
+// At most this many unknowns × joints in one solve: 80 MB of solution, a second or so. The
+// lobster needs 340 000 of them; a drawing of 4 591 joints over 240 000 vertices needed 10⁹.
+constexpr double kHeatBudget = 1e7;
+
 // The squared distance from each vertex to the spine where it is bound (the closest point of
 // the spine edges around its node, in the sketch plane, where the curved bones lie): the
 // distance to the centre line of the bone that carries it. It depends on the surface and the
@@ -247,15 +251,6 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTre
     const int J = int(skeleton.joints.size());
     if (V == 0 || J == 0 || bindings.size() != size_t(V))
         return {};
-    if (!system || system->vertices != surface.positions.size() ||
-        system->madeFrom != digestOf(shape, tree, bindings))
-        system = makeHeatSystem(shape, tree, bindings);
-    if (!system)
-        return {};
-    const std::vector<int>& fold = system->fold;
-    const std::vector<double>& heat = system->heat;
-    const int R = system->unknowns;
-
     // Only the joints that heat some vertex have a column.
     std::vector<int> column(size_t(J), -1), jointOfColumn;
     for (const Binding& b : bindings) {
@@ -265,6 +260,22 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTre
             jointOfColumn.push_back(joint);
         }
     }
+    // One column of unknowns per joint: past the budget (thousands of joints on a mesh of a
+    // hundred thousand vertices) the solve would take minutes and gigabytes, and the caller
+    // keeps the falloff instead.
+    const size_t front = size_t(std::count_if(surface.positions.begin(), surface.positions.end(),
+                                              [](const Vec3& p) { return p.z() >= 0.0; }));
+    if (double(jointOfColumn.size()) * double(front) > kHeatBudget)
+        return {};
+    if (!system || system->vertices != surface.positions.size() ||
+        system->madeFrom != digestOf(shape, tree, bindings))
+        system = makeHeatSystem(shape, tree, bindings);
+    if (!system)
+        return {};
+    const std::vector<int>& fold = system->fold;
+    const std::vector<double>& heat = system->heat;
+    const int R = system->unknowns;
+
     Eigen::MatrixXd sources = Eigen::MatrixXd::Zero(R, Eigen::Index(jointOfColumn.size()));
     for (int v = 0; v < V; ++v)
         sources(fold[size_t(v)], column[size_t(std::clamp(bindings[size_t(v)].joint, 0, J - 1))]) +=

@@ -14,7 +14,8 @@ namespace inkrig::rig {
 /// every joint; `system` keeps it, and is used again when it was made from the same surface,
 /// spine and binding (a joint edit changes none of them), else replaced. The 4 largest weights
 /// are kept, those below 1/256 dropped, and the rest renormalised. Empty weights when the
-/// system cannot be factorised.
+/// system cannot be factorised, or when joints × unknowns pass 10⁷ (thousands of joints on a
+/// huge mesh, which would take minutes and gigabytes).
 SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTree& tree,
                                const Skeleton& skeleton, const std::vector<Binding>& bindings,
                                std::shared_ptr<const HeatSystem>& system);
