@@ -9,10 +9,6 @@
 namespace inkrig::rig {
 namespace {
 
-float quantize(double w) {
-    return static_cast<float>(std::round(std::clamp(w, 0.0, 1.0) * 65536.0) / 65536.0);
-}
-
 double smoothstep(double x) {
     x = std::clamp(x, 0.0, 1.0);
     return x * x * (3.0 - 2.0 * x);
@@ -212,9 +208,10 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
         }
         // Weights are multiples of 2⁻¹⁶, exact in float, and the carrying joint takes what is
         // left: the sum is exactly 1 in any order. Largest first.
-        std::array<std::pair<float, int>, 3> influences{{{0.0f, p.joint},
-                                                         {quantize(wAbove), std::max(p.above, 0)},
-                                                         {quantize(wBelow), std::max(p.below, 0)}}};
+        std::array<std::pair<float, int>, 3> influences{
+            {{0.0f, p.joint},
+             {quantizeWeight(wAbove), std::max(p.above, 0)},
+             {quantizeWeight(wBelow), std::max(p.below, 0)}}};
         influences[0].first = 1.0f - influences[1].first - influences[2].first;
         std::sort(influences.begin(), influences.end(),
                   [](const auto& a, const auto& b) { return a.first > b.first; });

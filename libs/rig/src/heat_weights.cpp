@@ -1,7 +1,6 @@
 #include "heat_weights.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -129,10 +128,6 @@ std::vector<int> mirrorFold(const geometry::Surface& surface) {
         if (twin[size_t(v)] >= 0)
             fold[size_t(v)] = fold[size_t(twin[size_t(v)])];
     return fold;
-}
-
-float quantize(double w) {
-    return static_cast<float>(std::round(std::clamp(w, 0.0, 1.0) * 65536.0) / 65536.0);
 }
 
 }  // namespace
@@ -315,7 +310,7 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTre
         float rest = 1.0f;
         int slot = 1;
         for (size_t k = 1; k < kept; ++k) {
-            const float w = quantize(influence[k].first / sum);
+            const float w = quantizeWeight(influence[k].first / sum);
             if (w <= 0.0f)
                 continue;
             joints[size_t(slot)] = static_cast<std::uint16_t>(influence[k].second);

@@ -1,10 +1,18 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "inkrig/rig/compute_weights.h"
 
 namespace inkrig::rig {
+
+/// A weight clamped to [0, 1] and rounded to a multiple of 2⁻¹⁶, exact in float, so that a
+/// vertex's weights sum to exactly 1 when the largest takes what the others leave.
+inline float quantizeWeight(double w) {
+    return static_cast<float>(std::round(std::clamp(w, 0.0, 1.0) * 65536.0) / 65536.0);
+}
 
 /// Heat-class weights: each joint's weight is the steady heat on the surface, diffused by the
 /// cotangent Laplacian, from its bones' curved centre lines. A vertex is heated by the joint
