@@ -2,6 +2,13 @@
 add_library(inkrig_bvh STATIC
   include/inkrig/bvh/read_bvh.h
   include/inkrig/bvh/write_bvh.h
+  src/bvh_hierarchy.cpp
+  src/bvh_hierarchy.h
+  src/bvh_motion.cpp
+  src/bvh_motion.h
+  src/bvh_text.cpp
+  src/bvh_text.h
+  src/bvh_tokens.h
   src/half_angle_sin_cos.cpp
   src/half_angle_sin_cos.h
   src/read_bvh.cpp
