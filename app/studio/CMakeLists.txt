@@ -6,8 +6,10 @@ add_library(inkrig_studio STATIC
   main_window.cpp main_window.h
   message_log.cpp message_log.h
   motion_panel.cpp motion_panel.h
+  posed_scene.cpp posed_scene.h
   properties_panel.cpp properties_panel.h
   studio_benchmark.cpp studio_benchmark.h
+  timeline_layout.cpp timeline_layout.h
   timeline_widget.cpp timeline_widget.h
   viewport_widget.cpp viewport_widget.h)
 target_include_directories(inkrig_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -16,8 +16,8 @@
 #include <QPainterPath>
 #include <QPushButton>
 #include <QScrollBar>
-#include <QTabletEvent>
 #include <QSignalBlocker>
+#include <QTabletEvent>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -75,42 +75,13 @@ void KeyArea::documentChanged(document::Changes changes) {
 
 void KeyArea::rebuildRows() {
     const auto& rigs = m_document.rigs();
-    const int joints = rigs.empty() ? 0 : int(rigs.front().skeleton.joints.size());
-    // The joint names' limb rule, from the topology (names may come from older files).
-    m_limbOf.assign(joints, 0);
-    std::vector<int> children(joints, 0);
-    m_limbs = 0;
-    for (int j = 1; j < joints; ++j) {
-        const int parent = rigs.front().skeleton.joints[j].parent;
-        const bool starts = parent <= 0 || children[parent] > 0;
-        m_limbOf[j] = starts ? ++m_limbs : m_limbOf[parent];
-        ++children[parent];
-    }
-    std::erase_if(m_collapsed, [&](int limb) { return limb > m_limbs; });
-    if (m_joint >= joints)
+    std::vector<int> parents;
+    if (!rigs.empty())
+        for (const rig::Joint& joint : rigs.front().skeleton.joints)
+            parents.push_back(joint.parent);
+    m_rows.rebuild(parents);
+    if (m_joint >= int(parents.size()))
         m_joint = -1;
-
-    m_rows.clear();
-    m_rowOfJoint.assign(joints, 0);
-    m_rows.push_back({Row::Kind::RootTranslation});
-    if (joints > 0) {
-        m_rowOfJoint[0] = int(m_rows.size());
-        m_rows.push_back({Row::Kind::Joint, 0, 0});
-    }
-    for (int limb = 1; limb <= m_limbs; ++limb) {
-        const int header = int(m_rows.size());
-        m_rows.push_back({Row::Kind::Limb, -1, limb});
-        for (int j = 1; j < joints; ++j) {
-            if (m_limbOf[j] != limb)
-                continue;
-            if (limbCollapsed(limb)) {
-                m_rowOfJoint[j] = header;
-            } else {
-                m_rowOfJoint[j] = int(m_rows.size());
-                m_rows.push_back({Row::Kind::Joint, j, limb});
-            }
-        }
-    }
     setScrollOffset(m_scroll);  // clamps to the new height
     emit contentHeightChanged();
     invalidate();
@@ -122,17 +93,15 @@ void KeyArea::invalidate() {
 }
 
 void KeyArea::setLimbCollapsed(int limb, bool collapsed) {
-    if (limb < 1 || limb > m_limbs || collapsed == limbCollapsed(limb))
+    if (!m_rows.setCollapsed(limb, collapsed))
         return;
-    if (collapsed)
-        m_collapsed.insert(limb);
-    else
-        m_collapsed.erase(limb);
-    rebuildRows();
+    setScrollOffset(m_scroll);  // clamps to the new height
+    emit contentHeightChanged();
+    invalidate();
 }
 
 int KeyArea::contentHeight() const {
-    return kRuler + int(m_rows.size()) * kRow;
+    return kRuler + int(m_rows.rows().size()) * kRow;
 }
 
 void KeyArea::setScrollOffset(int offset) {
@@ -144,59 +113,49 @@ void KeyArea::setScrollOffset(int offset) {
     invalidate();
 }
 
-double KeyArea::wholeLength() const {
-    return std::max(m_document.animation().length, 2.0);
+const TimeAxis& KeyArea::axis() const {
+    const auto& clip = m_document.animation();
+    m_axis.setClip(clip.length, clip.rotations.empty() ? 30.0 : clip.framesPerSecond);
+    m_axis.setTrack(kNames + 8, width() - kNames - 16);
+    return m_axis;
+}
+
+TimeAxis& KeyArea::axis() {
+    std::as_const(*this).axis();
+    return m_axis;
 }
 
 double KeyArea::visibleLength() const {
-    return m_viewLength > 0.0 ? std::min(m_viewLength, wholeLength()) : wholeLength();
+    return axis().visibleLength();
 }
 
 double KeyArea::viewStart() const {
-    return std::clamp(m_viewStart, 0.0, wholeLength() - visibleLength());
+    return axis().viewStart();
 }
 
 double KeyArea::xAt(double time) const {
-    return kNames + 8 + (time - viewStart()) / visibleLength() * std::max(1, width() - kNames - 16);
+    return axis().xAt(time);
 }
 
 double KeyArea::timeAt(double x) const {
-    return std::max(0.0, viewStart() + (x - kNames - 8) / std::max(1, width() - kNames - 16) *
-                                           visibleLength());
+    return axis().timeAt(x);
 }
 
 void KeyArea::zoom(double factor, double aroundTime) {
-    const double fps =
-        m_document.animation().rotations.empty() ? 30.0 : m_document.animation().framesPerSecond;
-    // From ten frames across to the whole clip; the time under the pointer stays under it.
-    const double before = visibleLength();
-    const double length = std::clamp(before / factor, 10.0 / fps, wholeLength());
-    const double fraction = (aroundTime - viewStart()) / before;
-    m_viewLength = length >= wholeLength() ? 0.0 : length;
-    m_viewStart = std::clamp(aroundTime - fraction * length, 0.0, wholeLength() - length);
+    axis().zoom(factor, aroundTime);
     invalidate();
 }
 
 void KeyArea::showWholeClip() {
-    m_viewLength = 0.0;
-    m_viewStart = 0.0;
+    axis().showWholeClip();
     invalidate();
-}
-
-double KeyArea::snap(double time) const {
-    const double fps =
-        m_document.animation().rotations.empty() ? 30.0 : m_document.animation().framesPerSecond;
-    return std::max(0.0, std::round(time * fps) / fps);
 }
 
 void KeyArea::setCurrentTime(double time) {
     m_time = std::max(0.0, time);
     // Zoomed in, the view pages along so that the cursor (playing, stepping) stays in it.
-    if (m_viewLength > 0.0 && (m_time < viewStart() || m_time > viewStart() + visibleLength())) {
-        m_viewStart = std::clamp(m_time - 0.1 * visibleLength(), 0.0,
-                                 wholeLength() - visibleLength());
+    if (axis().follow(m_time))
         invalidate();
-    }
     emit currentTimeChanged(m_time);
     update();
 }
@@ -234,7 +193,7 @@ double KeyArea::keyTime(const document::KeyRef& key) const {
 }
 
 int KeyArea::rowOfKey(const document::KeyRef& key) const {
-    return key.joint < 0 ? 0 : m_rowOfJoint[key.joint];
+    return m_rows.rowOfKey(key);
 }
 
 QPointF KeyArea::keyPosition(const document::KeyRef& key) const {
@@ -242,17 +201,15 @@ QPointF KeyArea::keyPosition(const document::KeyRef& key) const {
 }
 
 QPointF KeyArea::limbHeaderPosition(int limb) const {
-    for (size_t row = 0; row < m_rows.size(); ++row)
-        if (m_rows[row].kind == Row::Kind::Limb && m_rows[row].limb == limb)
-            return {kNames / 2.0, rowTop(int(row)) + kRow / 2.0};
-    return {};
+    const int row = m_rows.headerRow(limb);
+    return row < 0 ? QPointF() : QPointF(kNames / 2.0, rowTop(row) + kRow / 2.0);
 }
 
 int KeyArea::rowAt(double y) const {
     if (y < kRuler)
         return -1;
     const int row = int(std::floor((y + m_scroll - kRuler) / kRow));
-    return row < int(m_rows.size()) ? row : -1;
+    return row < int(m_rows.rows().size()) ? row : -1;
 }
 
 std::vector<document::KeyRef> KeyArea::allKeys() const {
@@ -260,7 +217,7 @@ std::vector<document::KeyRef> KeyArea::allKeys() const {
     std::vector<document::KeyRef> keys;
     for (size_t i = 0; i < clip.rootTranslation.size(); ++i)
         keys.push_back({-1, i});
-    for (int j = 0; j < int(clip.rotations.size()) && j < int(m_rowOfJoint.size()); ++j)
+    for (int j = 0; j < int(clip.rotations.size()) && j < int(m_rows.limbOfJoint().size()); ++j)
         for (size_t i = 0; i < clip.rotations[j].size(); ++i)
             keys.push_back({j, i});
     return keys;
@@ -287,7 +244,7 @@ std::vector<document::KeyRef> KeyArea::keysAt(const QPointF& pos) const {
     for (const document::KeyRef& key : allKeys())
         if (rowOfKey(key) == row && std::abs(keyTime(key) - *time) < kSameTime) {
             hit.push_back(key);
-            if (m_rows[row].kind != Row::Kind::Limb)
+            if (m_rows.rows()[row].kind != Row::Kind::Limb)
                 break;
         }
     return hit;
@@ -326,9 +283,9 @@ void KeyArea::paintKeys(QPainter& painter) {
     painter.save();
     painter.setClipRect(QRect(0, kRuler, width(), height() - kRuler));
     const int firstRow = std::max(0, m_scroll / kRow);
-    const int lastRow = std::min(int(m_rows.size()) - 1, (m_scroll + height()) / kRow);
+    const int lastRow = std::min(int(m_rows.rows().size()) - 1, (m_scroll + height()) / kRow);
     for (int row = firstRow; row <= lastRow; ++row) {
-        const Row& r = m_rows[row];
+        const Row& r = m_rows.rows()[row];
         const int y = rowTop(row);
         const bool header = r.kind == Row::Kind::Limb;
         if (header)
@@ -382,10 +339,10 @@ void KeyArea::paintKeys(QPainter& painter) {
         anim::Interpolation interpolation;
         bool allSelected;
     };
-    std::vector<std::vector<HeaderMark>> headers(m_rows.size());
+    std::vector<std::vector<HeaderMark>> headers(m_rows.rows().size());
     auto draw = [&](const document::KeyRef& key, double time, anim::Interpolation interpolation) {
         const int row = rowOfKey(key);
-        if (m_rows[row].kind != Row::Kind::Limb) {
+        if (m_rows.rows()[row].kind != Row::Kind::Limb) {
             mark(time, row, interpolation, selected(key));
             return;
         }
@@ -400,8 +357,8 @@ void KeyArea::paintKeys(QPainter& painter) {
     for (size_t i = 0; i < clip.rootTranslation.size(); ++i)
         draw({-1, i}, clip.rootTranslation.keys()[i].time,
              clip.rootTranslation.keys()[i].interpolation);
-    for (int j = 0; j < int(clip.rotations.size()) && j < int(m_rowOfJoint.size()); ++j) {
-        const int row = m_rowOfJoint[j];
+    for (int j = 0; j < int(clip.rotations.size()) && j < int(m_rows.limbOfJoint().size()); ++j) {
+        const int row = m_rows.rowOfKey({j, 0});
         const int y = rowTop(row);
         if (y + kRow < kRuler || y > height())
             continue;
@@ -418,18 +375,10 @@ void KeyArea::paintKeys(QPainter& painter) {
     // numbers every second.
     painter.fillRect(QRect(0, 0, width(), kRuler), QColor(58, 60, 68));
     painter.setPen(QColor(160, 160, 170));
-    const double fps = clip.rotations.empty() ? 30.0 : clip.framesPerSecond;
-    const double pixelsPerFrame = (xAt(1.0) - xAt(0.0)) / fps;
-    const int every =
-        std::max(1, static_cast<int>(std::ceil(6.0 / std::max(pixelsPerFrame, 1e-6))));
-    const double first = viewStart(), last = viewStart() + visibleLength();
-    for (int f = int(std::ceil(first * fps / every)) * every; f / fps <= last + 1e-9;
-         f += every) {
-        const double x = xAt(f / fps);
-        const bool second = std::abs(std::fmod(f, fps)) < 1e-6;
-        painter.drawLine(QPointF(x, kRuler - (second ? 10 : 4)), QPointF(x, kRuler));
-        if (second)
-            painter.drawText(QPointF(x + 2, 11), QString::number(f));
+    for (const TimeAxis::Tick& tick : axis().ticks()) {
+        painter.drawLine(QPointF(tick.x, kRuler - (tick.second ? 10 : 4)), QPointF(tick.x, kRuler));
+        if (tick.second)
+            painter.drawText(QPointF(tick.x + 2, 11), QString::number(tick.frame));
     }
     if (clip.length > 0.0) {
         painter.setPen(QPen(QColor(230, 120, 80), 1, Qt::DashLine));
@@ -483,12 +432,12 @@ void KeyArea::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
     const bool shift = modifiers & Qt::ShiftModifier;
     if (pos.y() < kRuler) {
         m_drag = Drag::Scrub;
-        setCurrentTime(snap(timeAt(pos.x())));
+        setCurrentTime(axis().snap(timeAt(pos.x())));
         return;
     }
     const int row = rowAt(pos.y());
     if (row >= 0 && pos.x() < kNames) {
-        const Row& r = m_rows[row];
+        const Row& r = m_rows.rows()[row];
         if (r.kind == Row::Kind::Limb) {
             setLimbCollapsed(r.limb, !limbCollapsed(r.limb));
         } else if (r.kind == Row::Kind::Joint) {
@@ -508,11 +457,13 @@ void KeyArea::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
         update();
         return;
     }
-    const bool allSelected = std::ranges::all_of(hit, [&](const auto& key) { return selected(key); });
+    const bool allSelected =
+        std::ranges::all_of(hit, [&](const auto& key) { return selected(key); });
     if (shift) {
         std::vector<document::KeyRef> keys = m_selection;
         if (allSelected)
-            std::erase_if(keys, [&](const auto& key) { return std::ranges::find(hit, key) != hit.end(); });
+            std::erase_if(
+                keys, [&](const auto& key) { return std::ranges::find(hit, key) != hit.end(); });
         else
             keys.insert(keys.end(), hit.begin(), hit.end());
         setSelection(std::move(keys));
@@ -522,19 +473,19 @@ void KeyArea::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
         setSelection(hit);
     }
     m_drag = Drag::Keys;
-    m_dragStartTime = snap(timeAt(pos.x()));
+    m_dragStartTime = axis().snap(timeAt(pos.x()));
     m_dragApplied = 0.0;
     m_dragId = m_document.beginDrag();
 }
 
 void KeyArea::move(const QPointF& pos) {
     if (m_drag == Drag::Scrub) {
-        setCurrentTime(snap(timeAt(pos.x())));
+        setCurrentTime(axis().snap(timeAt(pos.x())));
     } else if (m_drag == Drag::Box) {
         m_boxEnd = pos;
         update();
     } else if (m_drag == Drag::Keys) {
-        const double offset = snap(timeAt(pos.x())) - m_dragStartTime - m_dragApplied;
+        const double offset = axis().snap(timeAt(pos.x())) - m_dragStartTime - m_dragApplied;
         if (std::abs(offset) < 1e-9)
             return;
         std::vector<document::KeyRef> moved;
@@ -574,10 +525,9 @@ void KeyArea::wheelEvent(QWheelEvent* event) {
         zoom(std::pow(1.25, notches), timeAt(event->position().x()));
     } else if ((event->modifiers() & Qt::ShiftModifier) || event->angleDelta().x() != 0) {
         // Shift + wheel, or a sideways wheel, pans time.
-        const double pan = event->angleDelta().x() != 0 ? -event->angleDelta().x() / 120.0
-                                                         : -notches;
-        m_viewStart = std::clamp(viewStart() + pan * 0.1 * visibleLength(), 0.0,
-                                 wholeLength() - visibleLength());
+        const double pan =
+            event->angleDelta().x() != 0 ? -event->angleDelta().x() / 120.0 : -notches;
+        axis().pan(0.1 * pan);
         invalidate();
     } else {
         setScrollOffset(m_scroll - int(notches * 3 * kRow));
@@ -594,7 +544,7 @@ void KeyArea::insertKeys() {
             joints.push_back(j);
     }
     m_runner.run(tr("Insert Keyframe"),
-                 [&] { return m_document.insertKeys(joints, m_joint < 0, snap(m_time)); });
+                 [&] { return m_document.insertKeys(joints, m_joint < 0, axis().snap(m_time)); });
 }
 
 void KeyArea::deleteSelection() {
@@ -632,7 +582,8 @@ void KeyArea::copySelection() {
 }
 
 void KeyArea::paste() {
-    m_runner.run(tr("Paste Keys"), [&] { return m_document.pasteKeys(m_clipboard, snap(m_time)); });
+    m_runner.run(tr("Paste Keys"),
+                 [&] { return m_document.pasteKeys(m_clipboard, axis().snap(m_time)); });
 }
 
 void KeyArea::setSelectionInterpolation(anim::Interpolation interpolation) {
@@ -654,7 +605,8 @@ void KeyArea::fillKeyMenu(QMenu& menu) {
     menu.addSeparator();
     menu.addAction(tr("Zoom In on the Cursor"), QKeySequence(Qt::Key_Plus), this,
                    [this] { zoom(2.0, m_time); });
-    menu.addAction(tr("Zoom Out"), QKeySequence(Qt::Key_Minus), this, [this] { zoom(0.5, m_time); });
+    menu.addAction(tr("Zoom Out"), QKeySequence(Qt::Key_Minus), this,
+                   [this] { zoom(0.5, m_time); });
     menu.addAction(tr("Show the Whole Clip"), QKeySequence(Qt::Key_Home), this,
                    &KeyArea::showWholeClip);
     menu.addSeparator();
@@ -663,9 +615,9 @@ void KeyArea::fillKeyMenu(QMenu& menu) {
     bool mixed = false;
     const auto& clip = m_document.animation();
     for (const auto& key : m_selection) {
-        const anim::Interpolation i = key.joint < 0
-                                          ? clip.rootTranslation.keys()[key.index].interpolation
-                                          : clip.rotations[key.joint].keys()[key.index].interpolation;
+        const anim::Interpolation i =
+            key.joint < 0 ? clip.rootTranslation.keys()[key.index].interpolation
+                          : clip.rotations[key.joint].keys()[key.index].interpolation;
         mixed = mixed || (common && *common != i);
         common = i;
     }

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <optional>
-#include <set>
 #include <vector>
 
 #include <QPixmap>
@@ -9,6 +8,7 @@
 #include <QWidget>
 
 #include "inkrig/document/document.h"
+#include "timeline_layout.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -50,9 +50,9 @@ public:
 
     /// The limb of every joint of the first shape (0 for the root), as the joint names count
     /// them: a joint continues its parent's limb when it is the parent's first child.
-    const std::vector<int>& limbOfJoint() const { return m_limbOf; }
-    int limbCount() const { return m_limbs; }
-    bool limbCollapsed(int limb) const { return m_collapsed.contains(limb); }
+    const std::vector<int>& limbOfJoint() const { return m_rows.limbOfJoint(); }
+    int limbCount() const { return m_rows.limbCount(); }
+    bool limbCollapsed(int limb) const { return m_rows.collapsed(limb); }
     void setLimbCollapsed(int limb, bool collapsed);
 
     /// Where a key is drawn (for tests): the centre of its mark, on its limb's header row when
@@ -112,11 +112,7 @@ protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
-    struct Row {
-        enum class Kind { RootTranslation, Joint, Limb } kind;
-        int joint = -1;  ///< Joint rows
-        int limb = 0;    ///< Limb rows, and the limb of a Joint row
-    };
+    using Row = KeyRows::Row;
 
     void press(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void move(const QPointF& pos);
@@ -125,8 +121,9 @@ private:
     void rebuildRows();
     void invalidate();
     void paintKeys(QPainter& painter);
-    double wholeLength() const;
-    double snap(double time) const;
+    /// The time axis, told the clip and the track's width as they are now.
+    const TimeAxis& axis() const;
+    TimeAxis& axis();
     int rowTop(int row) const { return kRuler + row * kRow - m_scroll; }
     int rowAt(double y) const;
     /// The visible row showing a key: its joint's row, or its limb's header when folded.
@@ -145,14 +142,9 @@ private:
     std::vector<document::KeyRef> m_selection;
     document::KeyClipboard m_clipboard;
 
-    std::vector<int> m_limbOf;
-    int m_limbs = 0;
-    std::set<int> m_collapsed;
-    std::vector<Row> m_rows;
-    std::vector<int> m_rowOfJoint;  ///< visible row per joint (its header when folded)
+    KeyRows m_rows;
     int m_scroll = 0;
-    double m_viewStart = 0.0;   ///< seconds at the left edge when zoomed
-    double m_viewLength = 0.0;  ///< seconds across when zoomed; 0: the whole clip
+    mutable TimeAxis m_axis;
 
     // Rows and keys change far less often than the time: they are drawn once into a picture,
     // and scrubbing only draws the cursor over it.

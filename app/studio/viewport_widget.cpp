@@ -153,9 +153,9 @@ void ViewportWidget::setFollow(bool follow) {
 }
 
 geometry::Vec3 ViewportWidget::rootOffset() const {
-    if (m_posedJoints.empty() || m_posedJoints.front().empty() || m_document.rigs().empty())
+    if (m_scene.joints(0).empty() || m_document.rigs().empty())
         return geometry::Vec3::Zero();
-    return m_posedJoints.front().front() - m_document.rigs().front().skeleton.joints[0].position;
+    return m_scene.joints(0).front() - m_document.rigs().front().skeleton.joints[0].position;
 }
 
 void ViewportWidget::followRoot() {
@@ -195,30 +195,7 @@ void ViewportWidget::documentChanged(document::Changes changes) {
 }
 
 void ViewportWidget::rebuildSkinning() {
-    const auto& shapes = m_document.model().shapes;
-    const auto& rigs = m_document.rigs();
-    m_skins.clear();
-    m_posedPositions.assign(shapes.size(), {});
-    m_posedNormals.assign(shapes.size(), {});
-    std::vector<viewport::MeshData> meshes;
-    for (size_t s = 0; s < shapes.size(); ++s) {
-        const auto& surface = shapes[s].surface;
-        if (s < rigs.size())
-            m_skins.push_back(rig::SkinningMesh::from(surface, rigs[s].weights));
-        viewport::MeshData mesh;
-        mesh.positions.reserve(3 * surface.positions.size());
-        mesh.normals.reserve(3 * surface.normals.size());
-        for (const auto& p : surface.positions)
-            mesh.positions.insert(mesh.positions.end(), {float(p.x()), float(p.y()), float(p.z())});
-        for (const auto& n : surface.normals)
-            mesh.normals.insert(mesh.normals.end(), {float(n.x()), float(n.y()), float(n.z())});
-        mesh.triangles.reserve(3 * surface.triangles.size());
-        for (const auto& t : surface.triangles)
-            mesh.triangles.insert(mesh.triangles.end(), {t[0], t[1], t[2]});
-        m_posedPositions[s] = mesh.positions;
-        m_posedNormals[s] = mesh.normals;
-        meshes.push_back(std::move(mesh));
-    }
+    const auto meshes = m_scene.bind(m_document.model(), m_document.rigs());
     if (m_renderer)
         m_renderer->setMeshes(meshes);
     updatePosedMeshes();
@@ -245,46 +222,16 @@ rig::Pose ViewportWidget::shownPose(int shape) const {
 }
 
 void ViewportWidget::updatePosedMeshes() {
-    const auto& rigs = m_document.rigs();
     std::vector<rig::Pose> poses = m_document.poses();
     if (m_displayedPose && !poses.empty() &&
         m_displayedPose->rotations.size() == poses.front().rotations.size())
         poses.front() = *m_displayedPose;
-    m_posedJoints.assign(rigs.size(), {});
-    m_posedBones.assign(rigs.size(), {});
-    // Pieces move with the joints they hang from.
-    m_pieceMotions = rig::pieceMotions(rigs, poses);
-    for (size_t s = 0; s < rigs.size() && s < poses.size(); ++s) {
-        const rig::Skeleton& skeleton = rigs[s].skeleton;
-        const Eigen::Isometry3d& motion = m_pieceMotions[s];
-        const auto transforms = rig::posedTransforms(skeleton, poses[s]);
-        for (const auto& t : transforms)
-            m_posedJoints[s].push_back(motion * t.translation());
-        auto matrices = rig::skinningMatrices(skeleton, poses[s]);
-        if (!motion.isApprox(Eigen::Isometry3d::Identity())) {
-            const Eigen::Matrix<float, 3, 4> m = motion.matrix().topRows<3>().cast<float>();
-            for (auto& matrix : matrices) {
-                Eigen::Matrix4f full = Eigen::Matrix4f::Identity();
-                full.topRows<3>() = matrix;
-                matrix = m.leftCols<3>() * full.topRows<3>();
-                matrix.col(3) += m.col(3);
-            }
-        }
-        for (const rig::Bone& bone : skeleton.bones) {
-            std::vector<geometry::Vec3> points;
-            const Eigen::Matrix<double, 3, 4> m = matrices[bone.joint].cast<double>();
-            for (const rig::BoneFrame& frame : bone.frames)
-                points.push_back(m.leftCols<3>() * frame.position + m.col(3));
-            m_posedBones[s].push_back(std::move(points));
-        }
-        if (s < m_skins.size() && !m_skins[s].positions.empty()) {
-            rig::skinLinear(m_skins[s], matrices, m_posedPositions[s].data(),
-                            m_posedNormals[s].data());
-            if (m_renderer)
-                m_renderer->updateMesh(static_cast<int>(s), m_posedPositions[s].data(),
-                                       m_posedNormals[s].data());
-        }
-    }
+    m_scene.pose(m_document.rigs(), poses);
+    if (m_renderer)
+        for (size_t s = 0; s < m_scene.shapeCount() && s < m_document.rigs().size(); ++s)
+            if (!m_scene.positions(s).empty())
+                m_renderer->updateMesh(static_cast<int>(s), m_scene.positions(s).data(),
+                                       m_scene.normals(s).data());
 }
 
 void ViewportWidget::scheduleRender() {
@@ -318,9 +265,7 @@ bool ViewportWidget::interactive() const {
 }
 
 std::vector<geometry::Vec3> ViewportWidget::posedJointPositions(int shape) const {
-    return shape >= 0 && shape < static_cast<int>(m_posedJoints.size())
-               ? m_posedJoints[shape]
-               : std::vector<geometry::Vec3>{};
+    return shape >= 0 ? m_scene.joints(size_t(shape)) : std::vector<geometry::Vec3>{};
 }
 
 QPointF ViewportWidget::toScreen(const geometry::Vec3& point) const {
@@ -329,10 +274,10 @@ QPointF ViewportWidget::toScreen(const geometry::Vec3& point) const {
 }
 
 std::optional<QPointF> ViewportWidget::jointOnScreen(JointRef joint) const {
-    if (joint.shape < 0 || joint.shape >= static_cast<int>(m_posedJoints.size()) ||
-        joint.joint < 0 || joint.joint >= static_cast<int>(m_posedJoints[joint.shape].size()))
+    if (joint.shape < 0 || joint.joint < 0 ||
+        size_t(joint.joint) >= m_scene.joints(size_t(joint.shape)).size())
         return std::nullopt;
-    return toScreen(m_posedJoints[joint.shape][joint.joint]);
+    return toScreen(m_scene.joints(size_t(joint.shape))[joint.joint]);
 }
 
 std::optional<geometry::Vec2> ViewportWidget::toSketch(const QPointF& pos) const {
@@ -342,9 +287,9 @@ std::optional<geometry::Vec2> ViewportWidget::toSketch(const QPointF& pos) const
 JointRef ViewportWidget::jointAt(const QPointF& pos) const {
     JointRef best;
     double bestDistance = kJointPickPixels;
-    for (int s = 0; s < static_cast<int>(m_posedJoints.size()); ++s)
-        for (int j = 0; j < static_cast<int>(m_posedJoints[s].size()); ++j) {
-            const double d = screenDistance(toScreen(m_posedJoints[s][j]), pos);
+    for (int s = 0; s < static_cast<int>(m_scene.rigCount()); ++s)
+        for (int j = 0; j < static_cast<int>(m_scene.joints(size_t(s)).size()); ++j) {
+            const double d = screenDistance(toScreen(m_scene.joints(size_t(s))[j]), pos);
             if (d <= bestDistance) {
                 bestDistance = d;
                 best = {s, j};
@@ -591,12 +536,10 @@ void ViewportWidget::poseTo(const QPointF& pos) {
     // The joint's world rotation at the start of the drag: J = P · L · r.
     rig::Pose start = shownPose(m_dragJoint.shape);
     start.rotations[m_dragJoint.joint] = m_dragStartRotation;
-    const Eigen::Isometry3d motion = size_t(m_dragJoint.shape) < m_pieceMotions.size()
-                                         ? m_pieceMotions[size_t(m_dragJoint.shape)]
-                                         : Eigen::Isometry3d::Identity();
-    const Eigen::Quaterniond world(motion.rotation() *
-                                   rig::posedTransforms(skeleton, start)[m_dragJoint.joint].rotation());
-    const QPointF centre = toScreen(m_posedJoints[m_dragJoint.shape][m_dragJoint.joint]);
+    const Eigen::Isometry3d motion = m_scene.pieceMotion(size_t(m_dragJoint.shape));
+    const Eigen::Quaterniond world(
+        motion.rotation() * rig::posedTransforms(skeleton, start)[m_dragJoint.joint].rotation());
+    const QPointF centre = toScreen(m_scene.joints(size_t(m_dragJoint.shape))[m_dragJoint.joint]);
     Eigen::Quaterniond rotation;
     if (joint.type == rig::JointType::Hinge) {
         // The turn of the pointer about the joint on screen, about the hinge's axis.
@@ -730,14 +673,14 @@ void ViewportWidget::paintSkeleton(QPainter& painter) const {
     // slower than its one-pixel path: while the picture moves, bones are drawn a pixel wide.
     QPen bonePen(kBone, interactive() ? 1.0 : 1.5);
     bonePen.setCosmetic(true);
-    for (size_t s = 0; s < m_posedJoints.size() && s < rigs.size(); ++s) {
+    for (size_t s = 0; s < m_scene.rigCount() && s < rigs.size(); ++s) {
         painter.setPen(bonePen);
-        for (const auto& bone : m_posedBones[s])
+        for (const auto& bone : m_scene.bones(s))
             painter.drawPolyline(screenPolyline(
                 bone, [this](const geometry::Vec3& p) { return toScreen(p); }, 6.0));
         const auto& joints = rigs[s].skeleton.joints;
-        for (size_t j = 0; j < m_posedJoints[s].size(); ++j) {
-            const QPointF at = toScreen(m_posedJoints[s][j]);
+        for (size_t j = 0; j < m_scene.joints(size_t(s)).size(); ++j) {
+            const QPointF at = toScreen(m_scene.joints(size_t(s))[j]);
             const bool root = joints[j].parent < 0;
             const QColor fill = root                                      ? kRoot
                                 : joints[j].type == rig::JointType::Hinge ? kHinge
@@ -754,7 +697,7 @@ void ViewportWidget::paintSkeleton(QPainter& painter) const {
             QString::fromStdString(joint.name) +
             (joint.type == rig::JointType::Hinge ? tr("  (hinge)") : tr("  (ball)"));
         const QPointF at =
-            toScreen(m_posedJoints[m_hovered.shape][m_hovered.joint]) + QPointF(10, -10);
+            toScreen(m_scene.joints(size_t(m_hovered.shape))[m_hovered.joint]) + QPointF(10, -10);
         const QRectF box =
             QRectF(painter.fontMetrics().boundingRect(label)).adjusted(-4, -2, 4, 2).translated(at);
         painter.setPen(Qt::NoPen);

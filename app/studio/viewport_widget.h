@@ -1,9 +1,9 @@
 #pragma once
 
 #include <array>
-#include <memory>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -14,8 +14,8 @@
 #include <QWidget>
 
 #include "inkrig/document/document.h"
-#include "inkrig/rig/skin_mesh.h"
 #include "inkrig/viewport/orbit_camera.h"
+#include "posed_scene.h"
 
 class QTabletEvent;
 
@@ -171,11 +171,7 @@ private:
     std::optional<rig::Pose> m_displayedPose;
     std::function<std::optional<document::PoseTime>()> m_poseTime;
     std::vector<std::array<geometry::Vec3, 2>> m_motionPreview;
-    std::vector<rig::SkinningMesh> m_skins;
-    std::vector<std::vector<float>> m_posedPositions, m_posedNormals;
-    std::vector<std::vector<geometry::Vec3>> m_posedJoints;  // per shape
-    std::vector<Eigen::Isometry3d> m_pieceMotions;           // per shape: rig::pieceMotions()
-    std::vector<std::vector<std::vector<geometry::Vec3>>> m_posedBones;
+    PosedScene m_scene;
     QImage m_picture;
     bool m_pictureStale = true;
     QTimer m_settleTimer;  // ends the fast pictures of scrubbing and playback
