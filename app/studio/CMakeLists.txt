@@ -3,7 +3,8 @@ add_library(inkrig_studio STATIC
   command_runner.h
   example_files.cpp example_files.h
   filmstrip.cpp filmstrip.h
-  main_window.cpp main_window.h
+  key_area.cpp key_area_commands.cpp key_area.h
+  main_window.cpp main_window_files.cpp main_window.h
   message_log.cpp message_log.h
   motion_panel.cpp motion_panel.h
   posed_scene.cpp posed_scene.h
@@ -11,6 +12,7 @@ add_library(inkrig_studio STATIC
   studio_benchmark.cpp studio_benchmark.h
   timeline_layout.cpp timeline_layout.h
   timeline_widget.cpp timeline_widget.h
+  viewport_pointer.cpp
   viewport_widget.cpp viewport_widget.h)
 target_include_directories(inkrig_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(inkrig_studio PUBLIC inkrig::document inkrig::viewport inkrig::io
