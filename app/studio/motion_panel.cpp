@@ -42,6 +42,14 @@ bool descends(const anim::MotionClip& clip, int joint, int ancestor) {
     return false;
 }
 
+MotionPlaneChoice planeChoiceOf(const anim::RetargetParams& params) {
+    if (params.plane == anim::RetargetPlane::Full3D)
+        return MotionPlaneChoice::Full3D;
+    return params.view == anim::SketchView::Front  ? MotionPlaneChoice::SketchFront
+           : params.view == anim::SketchView::Side ? MotionPlaneChoice::SketchSide
+                                                   : MotionPlaneChoice::SketchAuto;
+}
+
 int motionJointIndex(const anim::MotionClip& clip, const std::string& name) {
     for (size_t j = 0; j < clip.joints.size(); ++j)
         if (clip.joints[j].name == name)
@@ -63,10 +71,12 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
     layout->addWidget(m_info);
     auto* form = new QFormLayout;
     m_plane = new QComboBox;
-    m_plane->addItem(tr("Sketch plane, the view it moves most in"));
-    m_plane->addItem(tr("Sketch plane, seen from the front"));
-    m_plane->addItem(tr("Sketch plane, seen from the side"));
-    m_plane->addItem(tr("Full 3D"));
+    m_plane->setObjectName("motionPlane");
+    m_plane->addItem(tr("Sketch plane, the view it moves most in"),
+                     int(MotionPlaneChoice::SketchAuto));
+    m_plane->addItem(tr("Sketch plane, seen from the front"), int(MotionPlaneChoice::SketchFront));
+    m_plane->addItem(tr("Sketch plane, seen from the side"), int(MotionPlaneChoice::SketchSide));
+    m_plane->addItem(tr("Full 3D"), int(MotionPlaneChoice::Full3D));
     m_plane->setToolTip(
         tr("A drawn character is flat: in the sketch plane its bones never turn "
            "towards the viewer"));
@@ -76,9 +86,9 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
         auto* box = new QComboBox;
         box->setObjectName(QString("view-%1").arg(
             QString::fromStdString(std::string(anim::limbGroupName(group)))));
-        box->addItem(tr("Auto"));
-        box->addItem(tr("Front"));
-        box->addItem(tr("Side"));
+        box->addItem(tr("Auto"), int(anim::SketchView::Auto));
+        box->addItem(tr("Front"), int(anim::SketchView::Front));
+        box->addItem(tr("Side"), int(anim::SketchView::Side));
         box->setToolTip(tr("The view the drawing shows this group of limbs from"));
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
         box->setMinimumContentsLength(8);
@@ -87,12 +97,10 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
                                                       : tr("Legs seen from"),
                      box);
         m_groupViews[size_t(group)] = box;
-        connect(box, &QComboBox::currentIndexChanged, this, [this, group](int index) {
+        connect(box, &QComboBox::currentIndexChanged, this, [this, group, box] {
             if (m_rebuilding)
                 return;
-            m_mapping.views[group] = index == 1   ? anim::SketchView::Front
-                                     : index == 2 ? anim::SketchView::Side
-                                                  : anim::SketchView::Auto;
+            m_mapping.views[group] = anim::SketchView(box->currentData().toInt());
             m_mappingEdited = true;
             preparePreview();
             emit previewChanged();
@@ -268,10 +276,7 @@ void MotionPanel::adoptDocumentSource() {
     m_mapping = source.mapping;
     m_mappingEdited = true;
     const QSignalBlocker a(m_plane), b(m_moveRoot);
-    m_plane->setCurrentIndex(source.params.plane == anim::RetargetPlane::Full3D ? 3
-                             : source.params.view == anim::SketchView::Front    ? 1
-                             : source.params.view == anim::SketchView::Side     ? 2
-                                                                                : 0);
+    m_plane->setCurrentIndex(m_plane->findData(int(planeChoiceOf(source.params))));
     m_moveRoot->setChecked(source.params.moveRoot);
     {
         const QSignalBlocker c(m_layer), d(m_respectLimits), e(m_plantFeet);
@@ -304,9 +309,8 @@ void MotionPanel::rebuildTable() {
     m_rebuilding = true;
     for (anim::LimbGroup group : anim::kLimbGroups) {
         const anim::SketchView view = m_mapping.views[group];
-        m_groupViews[size_t(group)]->setCurrentIndex(view == anim::SketchView::Front  ? 1
-                                                     : view == anim::SketchView::Side ? 2
-                                                                                      : 0);
+        QComboBox* box = m_groupViews[size_t(group)];
+        box->setCurrentIndex(box->findData(int(view)));
     }
     m_table->setRowCount(0);
     const auto& rigs = m_document.rigs();
@@ -384,11 +388,12 @@ void MotionPanel::rebuildTable() {
 
 anim::RetargetParams MotionPanel::params() const {
     anim::RetargetParams params;
-    const int choice = m_plane->currentIndex();
-    params.plane = choice == 3 ? anim::RetargetPlane::Full3D : anim::RetargetPlane::Sketch;
-    params.view = choice == 1   ? anim::SketchView::Front
-                  : choice == 2 ? anim::SketchView::Side
-                                : anim::SketchView::Auto;
+    const auto choice = MotionPlaneChoice(m_plane->currentData().toInt());
+    params.plane = choice == MotionPlaneChoice::Full3D ? anim::RetargetPlane::Full3D
+                                                       : anim::RetargetPlane::Sketch;
+    params.view = choice == MotionPlaneChoice::SketchFront  ? anim::SketchView::Front
+                  : choice == MotionPlaneChoice::SketchSide ? anim::SketchView::Side
+                                                            : anim::SketchView::Auto;
     params.moveRoot = m_moveRoot->isChecked();
     params.layerLimbs = m_layer->isChecked();
     params.plantFeet = m_plantFeet->isChecked();
@@ -405,7 +410,7 @@ bool MotionPanel::retarget() {
     source.clipPath = m_path.toStdString();
     source.mapping = m_mapping;
     source.params = params();
-    const int choice = m_plane->currentIndex();
+    const bool inSketchPlane = source.params.plane == anim::RetargetPlane::Sketch;
     std::optional<anim::RetargetTally> tally;
     const bool done = m_runner.run(tr("Retarget"), [&]() -> Result<void> {
         auto result = m_document.retargetMotion(*m_clip, std::move(source));
@@ -419,7 +424,7 @@ bool MotionPanel::retarget() {
                            .arg(tally->frames)
                            .arg(tally->mappedJoints)
                            .arg(tally->unmappedJoints);
-        if (choice != 3)
+        if (inSketchPlane)
             text += tr(" (body %1, arms %2, legs %3)")
                         .arg(viewText(tally->views[anim::LimbGroup::Body]),
                              viewText(tally->views[anim::LimbGroup::Arms]),

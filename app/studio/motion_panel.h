@@ -23,6 +23,14 @@ namespace inkrig::studio {
 
 class CommandRunner;
 
+/// The Motion box's choices (each item's data): how the clip reaches the drawing.
+enum class MotionPlaneChoice {
+    SketchAuto,   ///< in the sketch plane, each group seen from the view it moves most in
+    SketchFront,  ///< in the sketch plane, seen from the front
+    SketchSide,   ///< in the sketch plane, seen from the side
+    Full3D,       ///< the bones turn in 3D
+};
+
 /// The Motion dock: a motion-capture clip imported through the plugins, the mapping of the
 /// character's joints onto it as a table the user can change (each joint follows a segment of
 /// the mocap skeleton, from one joint towards a later one, or stays at rest), the transfer's
@@ -60,6 +68,9 @@ public:
 
     QTableWidget& table() { return *m_table; }
 
+    /// The retargeting parameters as the panel's boxes set them.
+    anim::RetargetParams params() const;
+
 signals:
     /// The clip or the preview setting changed: the viewport's figure must be drawn again.
     void previewChanged();
@@ -73,7 +84,6 @@ private:
     void preparePreview();
     void placePreview();
     /// The retargeting's parameters as the panel's fields set them.
-    anim::RetargetParams params() const;
     static QString viewText(anim::SketchView view);
 
     document::Document& m_document;

@@ -782,6 +782,49 @@ private slots:
         QVERIFY(doc().animation().rotations.empty() || doc().animation().rotations[1].empty());
     }
 
+    // The Motion box and the groups' view boxes say what they choose by value, not by place:
+    // the choice goes into the retarget's parameters, and a project brings it back.
+    void motionChoicesRoundTripByValue() {
+        QVERIFY(window().openFile(sample("doll")));
+        QVERIFY(window().importMotion(QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh"));
+        studio::MotionPanel& motion = window().motionPanel();
+        auto* plane = motion.findChild<QComboBox*>("motionPlane");
+        auto* arms = motion.findChild<QComboBox*>("view-arms");
+        QVERIFY(plane && arms);
+        QCOMPARE(plane->count(), 4);
+        const struct {
+            studio::MotionPlaneChoice choice;
+            anim::RetargetPlane plane;
+            anim::SketchView view;
+        } cases[] = {
+            {studio::MotionPlaneChoice::SketchSide, anim::RetargetPlane::Sketch,
+             anim::SketchView::Side},
+            {studio::MotionPlaneChoice::Full3D, anim::RetargetPlane::Full3D,
+             anim::SketchView::Auto},
+            {studio::MotionPlaneChoice::SketchFront, anim::RetargetPlane::Sketch,
+             anim::SketchView::Front},
+        };
+        for (const auto& c : cases) {
+            plane->setCurrentIndex(plane->findData(int(c.choice)));
+            QCOMPARE(motion.params().plane, c.plane);
+            QCOMPARE(motion.params().view, c.view);
+        }
+        arms->setCurrentIndex(arms->findData(int(anim::SketchView::Side)));
+        QCOMPARE(motion.mapping().views[anim::LimbGroup::Arms], anim::SketchView::Side);
+        QVERIFY(motion.retarget());
+        QCOMPARE(doc().motionSource().params.view, anim::SketchView::Front);
+        QCOMPARE(doc().motionSource().mapping.views[anim::LimbGroup::Arms], anim::SketchView::Side);
+        // Saved and opened again: the boxes show the same choices.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("walk.inkrig");
+        QVERIFY(window().saveTo(path));
+        QVERIFY(window().openFile(sample("doll")));
+        QVERIFY(window().openFile(path));
+        QCOMPARE(studio::MotionPlaneChoice(plane->currentData().toInt()),
+                 studio::MotionPlaneChoice::SketchFront);
+        QCOMPARE(anim::SketchView(arms->currentData().toInt()), anim::SketchView::Side);
+    }
+
     // View > Follow the Character: while the walk travels, the camera's target moves with the
     // root; off, the camera stays where it was.
     void followMovesTheViewWithTheCharacter() {
