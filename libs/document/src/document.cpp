@@ -90,14 +90,15 @@ void Document::setFilePath(const QString& path) {
     emit filePathChanged(path);
 }
 
-Result<void> Document::push(CommandId id, const QString& text, Result<DocumentState> after,
+Result<void> Document::push(const detail::UndoEntry& entry, Result<DocumentState> after,
                             DragId drag, const std::vector<rig::DroppedJointEdit>& dropped) {
     if (!after)
         return std::unexpected(after.error());
     if (sameUserData(m_state, *after) && after->model == m_state.model &&
         after->rigs == m_state.rigs)
         return {};
-    m_undoStack.push(new DocumentCommand(*this, id, text, m_state, std::move(*after), drag));
+    m_undoStack.push(
+        new DocumentCommand(*this, entry.id, entry.text, m_state, std::move(*after), drag));
     if (!dropped.empty()) {
         QStringList reasons;
         for (const auto& edit : dropped)

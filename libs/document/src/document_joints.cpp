@@ -11,6 +11,8 @@ namespace inkrig::document {
 using detail::invalidEdit;
 using detail::pointText;
 using detail::share;
+using detail::undoEntry;
+using detail::UndoStep;
 
 // Skeleton
 
@@ -19,8 +21,7 @@ Result<void> Document::computeSkeleton() {
         return {};
     DocumentState state = m_state;
     state.jointEdits = share(std::vector<rig::JointEdit>{});
-    return push(CommandId::ComputeSkeleton, tr("Compute Skeleton"),
-                recompute(std::move(state), Stage::Skeleton));
+    return push(undoEntry(UndoStep::ComputeSkeleton), recompute(std::move(state), Stage::Skeleton));
 }
 
 Result<void> Document::setJointParams(const rig::JointParams& params) {
@@ -38,8 +39,8 @@ Result<void> Document::setJointParams(const rig::JointParams& params) {
     DocumentState state = m_state;
     state.rigParams = share(rigParams);
     std::vector<rig::DroppedJointEdit> dropped;
-    return push(CommandId::SetJointParams,
-                sensitivityOnly ? tr("Set Joint Sensitivity") : tr("Change Joint Parameters"),
+    return push(undoEntry(sensitivityOnly ? UndoStep::SetJointSensitivity
+                                          : UndoStep::ChangeJointParameters),
                 withSkeletonInputs(std::move(state), dropped), 0, dropped);
 }
 
@@ -66,7 +67,7 @@ Result<void> Document::addJoint(const geometry::Vec2& at) {
         return invalidEdit(tr("joint %1 is already there").arg(jointName(place->shape, near)));
     std::vector<rig::JointEdit> edits = *m_state.jointEdits;
     edits.push_back(rig::JointEdit::add(at));
-    return push(CommandId::AddJoint, tr("Add Joint"), withJointEdits(std::move(edits)));
+    return push(undoEntry(UndoStep::AddJoint), withJointEdits(std::move(edits)));
 }
 
 namespace {
@@ -125,8 +126,7 @@ Result<void> Document::removeJoint(int shape, int joint) {
         state.jointEdits = share(std::move(edits));
         after = recompute(std::move(state), Stage::Skeleton);
     }
-    return push(CommandId::RemoveJoint, tr("Remove Joint %1").arg(jointName(shape, joint)),
-                std::move(after));
+    return push(undoEntry(UndoStep::RemoveJoint, {jointName(shape, joint)}), std::move(after));
 }
 
 Result<void> Document::moveJoint(int shape, int joint, const geometry::Vec2& to, DragId drag) {
@@ -151,7 +151,7 @@ Result<void> Document::moveJoint(int shape, int joint, const geometry::Vec2& to,
         typeEdit->at = to;
         edits.push_back(*typeEdit);
     }
-    return push(CommandId::MoveJoint, tr("Move Joint %1").arg(jointName(shape, joint)),
+    return push(undoEntry(UndoStep::MoveJoint, {jointName(shape, joint)}),
                 withJointEdits(std::move(edits)), drag);
 }
 
@@ -178,10 +178,10 @@ Result<void> Document::setJointType(int shape, int joint, rig::JointType type,
     std::vector<rig::Pose> poses = *after->poses;
     poses[shape] = rig::clampToLimits((*after->rigs)[shape].skeleton, poses[shape]);
     after->poses = share(std::move(poses));
-    return push(CommandId::SetJointType,
-                (type == rig::JointType::Hinge ? tr("Make %1 a Hinge") : tr("Make %1 a Ball Joint"))
-                    .arg(jointName(shape, joint)),
-                std::move(after));
+    return push(
+        undoEntry(type == rig::JointType::Hinge ? UndoStep::MakeHinge : UndoStep::MakeBallJoint,
+                  {jointName(shape, joint)}),
+        std::move(after));
 }
 
 Result<void> Document::attachPiece(int piece, int target, int joint) {
@@ -215,10 +215,9 @@ Result<void> Document::attachPiece(int piece, int target, int joint) {
         return std::unexpected(after.error());
     if ((*after->rigs)[size_t(piece)].attachedTo == rigs[size_t(piece)].attachedTo)
         return {};  // nothing changes
-    return push(CommandId::AttachPiece,
-                target < 0
-                    ? tr("Free Piece %1").arg(piece + 1)
-                    : tr("Attach Piece %1 to %2").arg(piece + 1).arg(jointName(target, joint)),
+    return push(target < 0 ? undoEntry(UndoStep::FreePiece, {QString::number(piece + 1)})
+                           : undoEntry(UndoStep::AttachPiece,
+                                       {QString::number(piece + 1), jointName(target, joint)}),
                 std::move(after));
 }
 
@@ -238,10 +237,9 @@ Result<void> Document::bindSkin(const rig::WeightParams& params) {
         after = recompute(std::move(state), Stage::Skin);
     else
         after->stale = std::min(after->stale, Stage::Skin);
-    return push(CommandId::BindSkin,
-                params.method == rig::WeightMethod::Heat     ? tr("Bind Skin (Bone Heat)")
-                : params.method == rig::WeightMethod::Smooth ? tr("Bind Skin (Smooth Weights)")
-                                                             : tr("Bind Skin (Paper Weights)"),
+    return push(undoEntry(params.method == rig::WeightMethod::Heat     ? UndoStep::BindSkinHeat
+                          : params.method == rig::WeightMethod::Smooth ? UndoStep::BindSkinSmooth
+                                                                       : UndoStep::BindSkinPaper),
                 std::move(after));
 }
 

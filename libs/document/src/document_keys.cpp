@@ -15,6 +15,8 @@ namespace inkrig::document {
 using detail::invalidEdit;
 using detail::pointText;
 using detail::share;
+using detail::undoEntry;
+using detail::UndoStep;
 
 // Pose and animation
 
@@ -64,8 +66,7 @@ Result<void> Document::poseJoint(int shape, int joint, const Eigen::Quaterniond&
         state.animation = share(std::move(clip));
     }
     state.poses = share(std::move(poses));
-    return push(CommandId::PoseJoint, tr("Pose Joint %1").arg(jointName(shape, joint)),
-                std::move(state), drag);
+    return push(undoEntry(UndoStep::PoseJoint, {jointName(shape, joint)}), std::move(state), drag);
 }
 
 Result<void> Document::setRootTranslation(int shape, const geometry::Vec3& translation,
@@ -78,7 +79,7 @@ Result<void> Document::setRootTranslation(int shape, const geometry::Vec3& trans
     poses[shape].rootTranslation = translation;
     DocumentState state = m_state;
     state.poses = share(std::move(poses));
-    return push(CommandId::PoseJoint, tr("Move Root"), std::move(state), drag);
+    return push(undoEntry(UndoStep::MoveRoot), std::move(state), drag);
 }
 
 Result<void> Document::resetPose() {
@@ -89,7 +90,7 @@ Result<void> Document::resetPose() {
         return {};
     DocumentState state = m_state;
     state.poses = share(std::move(poses));
-    return push(CommandId::ResetPose, tr("Reset Pose"), std::move(state));
+    return push(undoEntry(UndoStep::ResetPose), std::move(state));
 }
 
 Result<void> Document::setAnimation(anim::Clip clip) {
@@ -100,10 +101,11 @@ Result<void> Document::setAnimation(anim::Clip clip) {
             !problem.empty())
             return fail(ErrorCode::InvalidParameter, problem);
     }
-    const QString text = clip.rotations.empty() ? tr("Remove Animation") : tr("Set Animation");
+    const UndoStep step =
+        clip.rotations.empty() ? UndoStep::RemoveAnimation : UndoStep::SetAnimation;
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    return push(CommandId::SetAnimation, text, std::move(state));
+    return push(undoEntry(step), std::move(state));
 }
 
 bool KeyClipboard::empty() const {
@@ -146,7 +148,7 @@ Result<void> Document::insertKeys(std::span<const int> joints, bool root, double
     clip.length = std::max(clip.length, time);
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    return push(CommandId::InsertKeys, tr("Insert Keyframe"), std::move(state));
+    return push(undoEntry(UndoStep::InsertKeyframe), std::move(state));
 }
 
 Result<void> Document::removeKeys(std::span<const KeyRef> keys) {
@@ -161,7 +163,7 @@ Result<void> Document::removeKeys(std::span<const KeyRef> keys) {
     }
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    return push(CommandId::RemoveKeys, keys.size() == 1 ? tr("Delete Key") : tr("Delete Keys"),
+    return push(undoEntry(keys.size() == 1 ? UndoStep::DeleteKey : UndoStep::DeleteKeys),
                 std::move(state));
 }
 
@@ -202,7 +204,7 @@ Result<std::vector<KeyRef>> Document::moveKeys(std::span<const KeyRef> keys, dou
     clip.length = last;
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    if (auto pushed = push(CommandId::MoveKeys, tr("Move Keys"), std::move(state), drag); !pushed)
+    if (auto pushed = push(undoEntry(UndoStep::MoveKeys), std::move(state), drag); !pushed)
         return std::unexpected(pushed.error());
     std::ranges::sort(moved);
     moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
@@ -223,8 +225,7 @@ Result<void> Document::setKeyInterpolation(std::span<const KeyRef> keys,
     const char* names[] = {"Constant", "Linear", "Smooth"};
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    return push(CommandId::SetInterpolation,
-                tr("Interpolation: %1").arg(tr(names[static_cast<int>(interpolation)])),
+    return push(undoEntry(UndoStep::SetInterpolation, {tr(names[static_cast<int>(interpolation)])}),
                 std::move(state));
 }
 
@@ -239,7 +240,7 @@ Result<void> Document::setClipTiming(double framesPerSecond, double length, bool
         return fail(ErrorCode::InvalidParameter, problem);
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    return push(CommandId::SetClipTiming, tr("Change Clip Timing"), std::move(state));
+    return push(undoEntry(UndoStep::ChangeClipTiming), std::move(state));
 }
 
 KeyClipboard Document::copyKeys(double from, double to, std::span<const int> joints) const {
@@ -277,7 +278,7 @@ Result<void> Document::pasteKeys(const KeyClipboard& keys, double time) {
     clip.length = last;
     DocumentState state = m_state;
     state.animation = share(std::move(clip));
-    return push(CommandId::PasteKeys, tr("Paste Keys"), std::move(state));
+    return push(undoEntry(UndoStep::PasteKeys), std::move(state));
 }
 
 Result<anim::RetargetTally> Document::retargetMotion(const anim::MotionClip& clip,
@@ -295,8 +296,8 @@ Result<anim::RetargetTally> Document::retargetMotion(const anim::MotionClip& cli
     state.animation = share(std::move(retargeted->clip));
     state.motion = share(std::move(source));
     const QString name = QFileInfo(QString::fromStdString(state.motion->clipPath)).fileName();
-    if (auto pushed = push(CommandId::RetargetMotion,
-                           name.isEmpty() ? tr("Retarget Motion") : tr("Retarget %1").arg(name),
+    if (auto pushed = push(name.isEmpty() ? undoEntry(UndoStep::RetargetMotion)
+                                          : undoEntry(UndoStep::RetargetClip, {name}),
                            std::move(state));
         !pushed)
         return std::unexpected(pushed.error());

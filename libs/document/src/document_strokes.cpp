@@ -12,6 +12,8 @@ namespace inkrig::document {
 using detail::invalidEdit;
 using detail::pointText;
 using detail::share;
+using detail::undoEntry;
+using detail::UndoStep;
 
 // Strokes
 
@@ -22,7 +24,7 @@ Result<StrokeId> Document::addStroke(geometry::Outline outline) {
     std::vector<Stroke> strokes = *m_state.strokes;
     strokes.push_back({id, std::move(outline)});
     std::vector<rig::DroppedJointEdit> dropped;
-    if (auto pushed = push(CommandId::AddStroke, tr("Add Stroke"),
+    if (auto pushed = push(undoEntry(UndoStep::AddStroke),
                            withStrokes(std::move(strokes), Stage::Surface, dropped), 0, dropped);
         !pushed)
         return std::unexpected(pushed.error());
@@ -36,7 +38,7 @@ Result<void> Document::eraseStroke(StrokeId id) {
         return invalidEdit(QStringLiteral("there is no stroke %1 to erase").arg(id));
     strokes.erase(found);
     std::vector<rig::DroppedJointEdit> dropped;
-    return push(CommandId::EraseStroke, tr("Erase Stroke"),
+    return push(undoEntry(UndoStep::EraseStroke),
                 withStrokes(std::move(strokes), Stage::Surface, dropped), 0, dropped);
 }
 
@@ -49,7 +51,7 @@ Result<void> Document::editStroke(StrokeId id, geometry::Outline outline, DragId
         return invalidEdit(QStringLiteral("there is no stroke %1 to edit").arg(id));
     found->outline = std::move(outline);
     std::vector<rig::DroppedJointEdit> dropped;
-    return push(CommandId::EditStroke, tr("Edit Stroke"),
+    return push(undoEntry(UndoStep::EditStroke),
                 withStrokes(std::move(strokes), Stage::Surface, dropped), drag, dropped);
 }
 
@@ -68,15 +70,15 @@ Result<void> Document::setInflationParams(const geometry::InflationParams& param
         after = recompute(std::move(state), Stage::Surface, &dropped);
     else
         after->stale = Stage::Surface;
-    return push(CommandId::SetInflation, tr("Change Inflation"), std::move(after), 0, dropped);
+    return push(undoEntry(UndoStep::ChangeInflation), std::move(after), 0, dropped);
 }
 
 Result<void> Document::rebuildSurface() {
     if (m_state.stale == Stage::Current)
         return {};
     std::vector<rig::DroppedJointEdit> dropped;
-    return push(CommandId::RebuildSurface, tr("Rebuild Surface"),
-                recompute(m_state, m_state.stale, &dropped), 0, dropped);
+    return push(undoEntry(UndoStep::RebuildSurface), recompute(m_state, m_state.stale, &dropped), 0,
+                dropped);
 }
 
 }  // namespace inkrig::document

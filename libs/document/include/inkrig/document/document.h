@@ -15,33 +15,6 @@
 
 namespace inkrig::document {
 
-/// Merge ids of the commands (QUndoCommand::id()), one per kind of edit.
-enum class CommandId : int {
-    AddStroke = 1,
-    EraseStroke,
-    EditStroke,
-    SetInflation,
-    RebuildSurface,
-    ComputeSkeleton,
-    AddJoint,
-    RemoveJoint,
-    MoveJoint,
-    SetJointType,
-    SetJointParams,
-    BindSkin,
-    PoseJoint,
-    ResetPose,
-    SetAnimation,
-    InsertKeys,
-    RemoveKeys,
-    MoveKeys,
-    SetInterpolation,
-    SetClipTiming,
-    PasteKeys,
-    RetargetMotion,
-    AttachPiece,
-};
-
 /// A key of the animation: its joint of the first shape (−1: the root translation) and its
 /// index in that track.
 struct KeyRef {
@@ -61,7 +34,8 @@ struct KeyClipboard {
 
 namespace detail {
 class DocumentCommand;
-}
+struct UndoEntry;
+}  // namespace detail
 
 /// Where on the timeline a pose edit happens. With an animation, the edited pose starts from
 /// the animation's pose at `time` (the one the viewport shows), so the other joints stay where
@@ -220,8 +194,10 @@ private:
     friend class detail::DocumentCommand;
     /// Installs a state, with no undo step: what the commands' undo and redo do.
     void applyState(const DocumentState& state, Changes changes);
-    Result<void> push(CommandId id, const QString& text, Result<DocumentState> after,
-                      DragId drag = 0, const std::vector<rig::DroppedJointEdit>& dropped = {});
+    /// Pushes the step to `after` (nothing when it changes nothing), merging it with the last
+    /// one of the same drag.
+    Result<void> push(const detail::UndoEntry& entry, Result<DocumentState> after, DragId drag = 0,
+                      const std::vector<rig::DroppedJointEdit>& dropped = {});
     Result<DocumentState> withStrokes(std::vector<Stroke> strokes, Stage from,
                                       std::vector<rig::DroppedJointEdit>& dropped) const;
     Result<DocumentState> withSkeletonInputs(DocumentState state,
