@@ -8,11 +8,7 @@
 
 namespace inkrig::document {
 
-using detail::invalidEdit;
-using detail::pointText;
-using detail::share;
-using detail::undoEntry;
-using detail::UndoStep;
+using namespace detail;
 
 // Skeleton
 

@@ -126,11 +126,7 @@ template <bool kNormals, class Blend>
                                                             const PointShuffles& shuffles,
                                                             float* positionsOut,
                                                             float* normalsOut) {
-    const size_t count = mesh.count;
-    const auto* joints = mesh.joints;
-    const auto* weights = mesh.weights;
-    const float* positions = mesh.positions;
-    const float* normals = mesh.normals;
+    const auto [count, positions, normals, joints, weights] = mesh;
     const size_t blocks = count / 16;
     __m512 r[4], d[4], pendingR[4], pendingD[4];
     for (size_t b = 0; b < blocks; ++b) {

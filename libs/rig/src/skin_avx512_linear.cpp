@@ -150,11 +150,7 @@ template <bool kNormals>
 template <bool kNormals>
 void skinLinearFewJoints(const SkinArrays& mesh, const TransposedMatrices& table,
                          float* positionsOut, float* normalsOut) {
-    const size_t count = mesh.count;
-    const auto* joints = mesh.joints;
-    const auto* weights = mesh.weights;
-    const float* positions = mesh.positions;
-    const float* normals = mesh.normals;
+    const auto [count, positions, normals, joints, weights] = mesh;
     const size_t blocks = count / 16;
     for (size_t b = 0; b < blocks; ++b)
         skinLinearFewSixteen<kNormals>(table, joints + 64 * b, weights + 64 * b, positions + 48 * b,
@@ -171,13 +167,9 @@ void skinLinearFewJoints(const SkinArrays& mesh, const TransposedMatrices& table
 template <bool kNormals>
 void skinLinearManyJoints(const SkinArrays& mesh, const PaddedMatrix* table, float* positionsOut,
                           float* normalsOut) {
-    const size_t count = mesh.count;
+    const auto [count, positions, normals, joints, weights] = mesh;
     if (count == 0)
         return;
-    const auto* joints = mesh.joints;
-    const auto* weights = mesh.weights;
-    const float* positions = mesh.positions;
-    const float* normals = mesh.normals;
     // Blocks of sixteen whose 16-byte reads stay inside the arrays: all but the last vertex.
     // A block's normals are finished after the next block's blending is under way: their long
     // chain of dependent steps then hides behind independent work.
