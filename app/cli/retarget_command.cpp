@@ -24,7 +24,9 @@ const char* kCommand = "retarget";
 
 void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton,
                   const anim::MotionClip& clip) {
-    const anim::BodyPlan body = anim::findBodyPlan(skeleton);
+    const anim::BodyPlan body =
+        anim::applyLegRoles(anim::findBodyPlan(skeleton), skeleton, mapping.legRoles)
+            .value_or(anim::findBodyPlan(skeleton));
     std::printf("body plan        %s: %s\n", std::string(anim::bodyPlanName(body.kind)).c_str(),
                 body.reason.c_str());
     if (const std::string legs = anim::describeLegs(body, skeleton); !legs.empty())
@@ -109,12 +111,19 @@ Result<Retargeted> retargetOnto(document::Document& doc, const QString& input,
     document::MotionSource source;
     source.clipPath = QFileInfo(clipPath).absoluteFilePath().toStdString();
     source.params = params;
-    if (mapping) {
+    if (mapping && (!mapping->joints.empty() || mapping->legRoles.empty())) {
         source.mapping = std::move(*mapping);
     } else {
-        auto automatic = anim::mapMotionToSkeleton(clip, doc.rigs().front().skeleton);
+        // No mapping, or only the legs' roles (and views): the automatic one, with them.
+        anim::MappingParams mappingParams;
+        if (mapping)
+            mappingParams.legRoles = mapping->legRoles;
+        auto automatic =
+            anim::mapMotionToSkeleton(clip, doc.rigs().front().skeleton, mappingParams);
         if (!automatic)
             return std::unexpected(automatic.error());
+        if (mapping)
+            automatic->views = mapping->views;
         source.mapping = std::move(*automatic);
     }
     Retargeted retargeted;
@@ -142,7 +151,12 @@ int runRetargetCommand(const QStringList& arguments) {
     const QCommandLineOption writeMapping(
         "write-mapping", "Also write the mapping used, to edit and pass back with --mapping.",
         "map.json");
-    parser.addOptions({output, mapping, writeMapping});
+    const QCommandLineOption legRole(
+        "leg-role",
+        "Give a leg its role by hand, by its top joint: front or hind (a four-legged plan), left "
+        "or right (many legs); repeat for each leg. The automatic mapping follows them.",
+        "joint=role");
+    parser.addOptions({output, mapping, writeMapping, legRole});
     const RetargetOptions retargetOptions(parser);
     const RigOptions rigOptions(parser);
     const InflationOptions inflation(parser);
@@ -199,6 +213,31 @@ int runRetargetCommand(const QStringList& arguments) {
     const anim::MotionClip& clip = imported->clip;
 
     std::optional<anim::MotionMapping> givenMapping;
+    if (parser.isSet(legRole) && parser.isSet(mapping))
+        return usageError(kCommand,
+                          "give the legs' roles in the mapping file (\"legRoles\") or with "
+                          "--leg-role, not both");
+    if (parser.isSet(legRole)) {
+        anim::MotionMapping roles;
+        for (const QString& value : parser.values(legRole)) {
+            const qsizetype equals = value.lastIndexOf('=');
+            const QString role = equals < 0 ? QString() : value.mid(equals + 1);
+            anim::LegRoleEdit edit;
+            edit.joint = value.left(equals).toStdString();
+            bool known = false;
+            for (anim::LegRole r : {anim::LegRole::Front, anim::LegRole::Hind, anim::LegRole::Left,
+                                    anim::LegRole::Right})
+                if (role.toStdString() == anim::legRoleName(r)) {
+                    edit.role = r;
+                    known = true;
+                }
+            if (equals <= 0 || !known)
+                return usageError(
+                    kCommand, "--leg-role takes joint=front|hind|left|right, not '" + value + "'");
+            roles.legRoles.push_back(std::move(edit));
+        }
+        givenMapping = std::move(roles);
+    }
     if (parser.isSet(mapping)) {
         auto read = document::loadMotionMappingFile(parser.value(mapping));
         if (!read) {

@@ -31,6 +31,7 @@ enum Column {
     kTowardsColumn,
     kMirrorColumn,
     kRelativeColumn,
+    kLegRoleColumn,
     kColumns
 };
 
@@ -49,6 +50,9 @@ MotionPlaneChoice planeChoiceOf(const anim::RetargetParams& params) {
            : params.view == anim::SketchView::Side ? MotionPlaneChoice::SketchSide
                                                    : MotionPlaneChoice::SketchAuto;
 }
+
+constexpr anim::LegRole kLegRoles[] = {anim::LegRole::Front, anim::LegRole::Hind,
+                                       anim::LegRole::Left, anim::LegRole::Right};
 
 int motionJointIndex(const anim::MotionClip& clip, const std::string& name) {
     for (size_t j = 0; j < clip.joints.size(); ++j)
@@ -134,7 +138,10 @@ MotionPanel::MotionPanel(document::Document& document, CommandRunner& runner,
 
     m_table = new QTableWidget(0, kColumns);
     m_table->setHorizontalHeaderLabels(
-        {tr("Joint"), tr("Follows"), tr("Towards"), tr("Mirror"), tr("Relative")});
+        {tr("Joint"), tr("Follows"), tr("Towards"), tr("Mirror"), tr("Relative"), tr("Leg role")});
+    m_table->horizontalHeaderItem(kLegRoleColumn)
+        ->setToolTip(tr("A leg's role by hand, on its top joint, where the body plan guessed "
+                        "wrong or missed the leg: the automatic mapping is made again with it"));
     m_table->horizontalHeaderItem(kRelativeColumn)
         ->setToolTip(tr("Off: the bone points where the mocap bone points. On: it turns as the "
                         "mocap bone turns, keeping the angle it was drawn at."));
@@ -220,7 +227,7 @@ void MotionPanel::showClipInfo() {
                        .arg(m_clip->durationSeconds(), 0, 'f', 2);
     // How the drawing stands decides how the clip reaches it (anim::findBodyPlan()).
     if (!m_document.rigs().empty()) {
-        const anim::BodyPlan body = anim::findBodyPlan(m_document.rigs().front().skeleton);
+        const anim::BodyPlan body = bodyPlan();
         text += tr("<br>Body plan: <b>%1</b> (%2)")
                     .arg(QString::fromUtf8(anim::bodyPlanName(body.kind).data(),
                                            qsizetype(anim::bodyPlanName(body.kind).size())),
@@ -234,16 +241,56 @@ void MotionPanel::showClipInfo() {
 
 void MotionPanel::resetMapping() {
     m_mappingEdited = false;
+    // The legs' roles are the drawing's, not the clip's: they stay.
+    anim::MappingParams params;
+    params.legRoles = m_mapping.legRoles;
     m_mapping = {};
     if (m_clip && !m_document.rigs().empty()) {
-        if (auto mapping = anim::mapMotionToSkeleton(*m_clip, m_document.rigs().front().skeleton))
+        auto mapping =
+            anim::mapMotionToSkeleton(*m_clip, m_document.rigs().front().skeleton, params);
+        if (!mapping && !params.legRoles.empty()) {
+            // Roles that no longer apply (the drawing changed): the plan as found.
+            emit statusMessage(tr("The legs' roles were dropped: %1")
+                                   .arg(QString::fromStdString(mapping.error().message)));
+            mapping = anim::mapMotionToSkeleton(*m_clip, m_document.rigs().front().skeleton);
+        }
+        if (mapping) {
             m_mapping = std::move(*mapping);
-        else
+        } else {
             emit statusMessage(tr("No automatic mapping: %1")
                                    .arg(QString::fromStdString(mapping.error().message)));
+        }
     }
     preparePreview();
     rebuildTable();
+    showClipInfo();
+}
+
+anim::BodyPlan MotionPanel::bodyPlan() const {
+    const rig::Skeleton& skeleton = m_document.rigs().front().skeleton;
+    anim::BodyPlan found = anim::findBodyPlan(skeleton);
+    auto byHand = anim::applyLegRoles(found, skeleton, m_mapping.legRoles);
+    return byHand ? std::move(*byHand) : std::move(found);
+}
+
+bool MotionPanel::setLegRole(const std::string& joint, std::optional<anim::LegRole> role) {
+    std::vector<anim::LegRoleEdit> roles = m_mapping.legRoles;
+    std::erase_if(roles, [&](const anim::LegRoleEdit& r) { return r.joint == joint; });
+    if (role)
+        roles.push_back({joint, *role});
+    if (!m_document.rigs().empty())
+        if (auto plan = anim::applyLegRoles(anim::findBodyPlan(m_document.rigs().front().skeleton),
+                                            m_document.rigs().front().skeleton, roles);
+            !plan) {
+            emit statusMessage(
+                tr("Leg role refused: %1").arg(QString::fromStdString(plan.error().message)));
+            rebuildTable();  // the box shows the role as it was
+            return false;
+        }
+    m_mapping.legRoles = std::move(roles);
+    resetMapping();
+    emit previewChanged();
+    return true;
 }
 
 void MotionPanel::setMappingEntry(const std::string& joint,
@@ -353,6 +400,30 @@ void MotionPanel::rebuildTable() {
         m_table->setCellWidget(row, kTowardsColumn, towards);
         m_table->setCellWidget(row, kMirrorColumn, mirror);
         m_table->setCellWidget(row, kRelativeColumn, relative);
+        auto* legRole = new QComboBox;
+        legRole->addItem(tr("as found"), -1);
+        for (anim::LegRole r : kLegRoles)
+            legRole->addItem(QString::fromUtf8(anim::legRoleName(r).data(),
+                                               qsizetype(anim::legRoleName(r).size())),
+                             int(r));
+        const auto given = std::ranges::find(m_mapping.legRoles, name, &anim::LegRoleEdit::joint);
+        legRole->setCurrentIndex(
+            given == m_mapping.legRoles.end() ? 0 : legRole->findData(int(given->role)));
+        legRole->setEnabled(!root);
+        m_table->setCellWidget(row, kLegRoleColumn, legRole);
+        connect(legRole, &QComboBox::currentIndexChanged, this, [this, name, legRole] {
+            if (m_rebuilding)
+                return;
+            const int role = legRole->currentData().toInt();
+            // Queued: the table is rebuilt, and this box with it.
+            QMetaObject::invokeMethod(
+                this,
+                [this, name, role] {
+                    setLegRole(name, role < 0 ? std::nullopt
+                                              : std::optional<anim::LegRole>(anim::LegRole(role)));
+                },
+                Qt::QueuedConnection);
+        });
 
         // A change in a row becomes that joint's entry.
         auto apply = [this, name, follows, towards, mirror, relative, root](bool newStart) {
@@ -474,7 +545,7 @@ void MotionPanel::placePreview() {
     // character's root does (by the retargeting's root scale), so that it stays beside it.
     place.anchor = geometry::Vec3(
         maxX + 0.15 * (maxX - minX) - place.scale * (left - place.origin.x()), minY, 0.0);
-    const anim::BodyPlan body = anim::findBodyPlan(m_document.rigs().front().skeleton);
+    const anim::BodyPlan body = bodyPlan();
     if (body.topView)
         place.heading = body.headDirection.normalized();
     m_placement = place;

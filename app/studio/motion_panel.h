@@ -6,6 +6,7 @@
 
 #include <QWidget>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/performer_view.h"
 #include "inkrig/document/document.h"
 
@@ -68,6 +69,12 @@ public:
 
     QTableWidget& table() { return *m_table; }
 
+    /// Gives the leg whose top joint is `joint` a role by hand (none: as the body plan found
+    /// it) and makes the automatic mapping again with the roles. Refused, with a message and
+    /// nothing changed, when the roles do not apply (anim::applyLegRoles()).
+    bool setLegRole(const std::string& joint, std::optional<anim::LegRole> role);
+    /// The drawing's body plan with the mapping's leg roles.
+    anim::BodyPlan bodyPlan() const;
     /// The retargeting parameters as the panel's boxes set them.
     anim::RetargetParams params() const;
 

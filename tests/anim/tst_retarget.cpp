@@ -673,6 +673,111 @@ private slots:
             QVERIFY(full->find(doll.joints[size_t(leg.joints.front())].name));
     }
 
+    // Leg roles by hand: the deer's pairs swapped turn its head the other way and swap which of
+    // the performer's legs each pair follows; a doll's legs named front and hind make it a
+    // quadruped; a leg the plan missed (the robot's arm) takes a role; bad roles are refused by
+    // their index and change nothing.
+    void legRolesByHandOverrideTheBodyPlan() {
+        const test::Rigged deer = test::rigFile(test::samplePath("deer"));
+        const rig::Skeleton& skeleton = deer.rigs[0].skeleton;
+        const BodyPlan found = findBodyPlan(skeleton);
+        QCOMPARE(found.kind, BodyPlanKind::Quadruped);
+        QCOMPARE(found.frontLegs.size(), size_t(2));
+        QCOMPARE(found.hindLegs.size(), size_t(2));
+        const auto top = [&](const BodyPlan& plan, int leg) {
+            return skeleton.joints[size_t(plan.legs[size_t(leg)].joints.front())].name;
+        };
+        std::vector<LegRoleEdit> swapped;
+        for (int leg : found.frontLegs)
+            swapped.push_back({top(found, leg), LegRole::Hind});
+        for (int leg : found.hindLegs)
+            swapped.push_back({top(found, leg), LegRole::Front});
+        const auto plan = applyLegRoles(found, skeleton, swapped);
+        QVERIFY2(plan, plan ? "" : plan.error().message.c_str());
+        QCOMPARE(plan->kind, BodyPlanKind::Quadruped);
+        QCOMPARE(plan->headDirection.x(), -found.headDirection.x());
+        QVERIFY2(plan->reason.find("by hand") != std::string::npos, plan->reason.c_str());
+        std::vector<std::string> frontNow, hindBefore;
+        for (int leg : plan->frontLegs)
+            frontNow.push_back(top(*plan, leg));
+        for (int leg : found.hindLegs)
+            hindBefore.push_back(top(found, leg));
+        std::ranges::sort(frontNow);
+        std::ranges::sort(hindBefore);
+        QCOMPARE(frontNow, hindBefore);
+        // Each pair away from the (new) head first.
+        for (const std::vector<int>* pair : {&plan->frontLegs, &plan->hindLegs})
+            QVERIFY(plan->legs[size_t((*pair)[0])].foot.dot(plan->headDirection) <=
+                    plan->legs[size_t((*pair)[1])].foot.dot(plan->headDirection));
+
+        // The mapping follows the roles and keeps them; the retarget moves every leg.
+        const MotionClip clip = makeProceduralMotion();
+        MappingParams params;
+        params.legRoles = swapped;
+        const auto automatic = mapMotionToSkeleton(clip, skeleton);
+        const auto byHand = mapMotionToSkeleton(clip, skeleton, params);
+        QVERIFY(automatic && byHand);
+        QCOMPARE(byHand->legRoles, swapped);
+        QVERIFY(automatic->legRoles.empty());
+        QVERIFY(byHand->joints != automatic->joints);
+        for (const LegRoleEdit& role : swapped)
+            QVERIFY2(byHand->find(role.joint), role.joint.c_str());
+
+        // The doll's two legs as a front and a hind leg: a quadruped of one leg a pair.
+        const rig::Skeleton& doll = dollSkeleton();
+        const BodyPlan biped = findBodyPlan(doll);
+        QCOMPARE(biped.kind, BodyPlanKind::Biped);
+        QCOMPARE(biped.legs.size(), size_t(2));
+        const std::string leftLeg = doll.joints[size_t(biped.legs[0].joints.front())].name;
+        const std::string rightLeg = doll.joints[size_t(biped.legs[1].joints.front())].name;
+        const auto fourLegged = applyLegRoles(
+            biped, doll,
+            std::vector<LegRoleEdit>{{leftLeg, LegRole::Front}, {rightLeg, LegRole::Hind}});
+        QVERIFY(fourLegged);
+        QCOMPARE(fourLegged->kind, BodyPlanKind::Quadruped);
+        QCOMPARE(fourLegged->frontLegs.size(), size_t(1));
+        QCOMPARE(fourLegged->hindLegs.size(), size_t(1));
+        QVERIFY(fourLegged->headLimb >= 0);
+
+        // A joint that is no leg's top becomes a leg: its first children down to a tip.
+        const std::string arm = doll.joints.back().name;
+        const auto withArm = applyLegRoles(
+            biped, doll,
+            std::vector<LegRoleEdit>{
+                {leftLeg, LegRole::Left}, {rightLeg, LegRole::Right}, {arm, LegRole::Left}});
+        QVERIFY(withArm);
+        QCOMPARE(withArm->kind, BodyPlanKind::ManyLegged);
+        QCOMPARE(withArm->legs.size(), size_t(3));
+        QCOMPARE(withArm->leftLegs.size(), size_t(2));
+
+        // Refusals, each naming its role.
+        const struct {
+            std::vector<LegRoleEdit> roles;
+            const char* words;
+        } bad[] = {
+            {{{leftLeg, LegRole::Front}, {"limb_99_joint_1", LegRole::Hind}},
+             "legRoles[1]: there is no joint \"limb_99_joint_1\""},
+            {{{doll.joints[0].name, LegRole::Front}}, "legRoles[0]: \"root\" is the root"},
+            {{{leftLeg, LegRole::Front}, {leftLeg, LegRole::Hind}}, "legRoles[1]: the leg of \""},
+            {{{leftLeg, LegRole::Front}, {rightLeg, LegRole::Left}},
+             "legRoles[1]: a leg is front or hind"},
+        };
+        for (const auto& b : bad) {
+            const auto refused = applyLegRoles(biped, doll, b.roles);
+            QVERIFY(!refused);
+            QCOMPARE(refused.error().code, ErrorCode::InvalidParameter);
+            QVERIFY2(refused.error().message.starts_with(b.words), refused.error().message.c_str());
+            MappingParams refusedParams;
+            refusedParams.legRoles = b.roles;
+            QVERIFY(!mapMotionToSkeleton(clip, doll, refusedParams));
+        }
+        // No roles: the plan as found.
+        const auto same = applyLegRoles(biped, doll, {});
+        QVERIFY(same);
+        QCOMPARE(same->kind, biped.kind);
+        QCOMPARE(same->reason, biped.reason);
+    }
+
     // The same on the other body plans: a quadruped's and a many-legged body's legs, seen from
     // the side or from above, take nothing from a clip without legs and stay at rest (the
     // retargeting then leaves their keys at the identity), and the warning names them.

@@ -255,13 +255,13 @@ private slots:
         const Run info = inkrig({"info", project, "--json"});
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         const QJsonObject facts = QJsonDocument::fromJson(info.out.toUtf8()).object();
-        QCOMPARE(facts["formatVersion"].toInt(), 7);
+        QCOMPARE(facts["formatVersion"].toInt(), 8);
         QCOMPARE(facts["strokes"].toInt(), 1);
         QVERIFY(facts["vertices"].toInt() > 1000);
         QVERIFY(facts["joints"].toInt() >= 6);  // head, arms, legs and the root
         QVERIFY(facts["animationSeconds"].toDouble() > 3.9);
         const Run text = inkrig({"info", project});
-        QVERIFY(text.out.contains("format version 7"));
+        QVERIFY(text.out.contains("format version 8"));
 
         const QString glb = m_dir.filePath("doll-export.glb");
         const Run exported = inkrig({"export", project, "-o", glb});
@@ -410,6 +410,48 @@ private slots:
                      qPrintable(run.err));
     }
 
+    // The deer's pairs swapped by hand: the printed plan says so, the written mapping keeps the
+    // roles, and a mapping file that gives only the roles makes the same mapping.
+    void legRolesByHandReachTheMapping() {
+        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
+        const QString map = m_dir.filePath("deer-roles.json");
+        const QStringList roles = {
+            "--leg-role", "limb_9_joint_1=hind",  "--leg-role", "limb_1_joint_1=hind",
+            "--leg-role", "limb_7_joint_3=front", "--leg-role", "limb_8_joint_1=front"};
+        const Run byHand =
+            inkrig(QStringList{"retarget", sample("deer.json"), walk, "-o",
+                               m_dir.filePath("deer-roles.glb"), "--write-mapping", map} +
+                   roles);
+        QVERIFY2(byHand.exitCode == 0, qPrintable(byHand.err));
+        QVERIFY2(byHand.out.contains("by hand: limb_9_joint_1 hind, limb_1_joint_1 hind, "
+                                     "limb_7_joint_3 front, limb_8_joint_1 front"),
+                 qPrintable(byHand.out));
+        // Each pair away from the head (now on the left) first.
+        QVERIFY2(byHand.out.contains("legs           front limb_8_joint_1, limb_7_joint_3; hind "
+                                     "limb_1_joint_1, limb_9_joint_1"),
+                 qPrintable(byHand.out));
+        QFile file(map);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QByteArray text = file.readAll();
+        QVERIFY(text.contains("{\"joint\": \"limb_7_joint_3\", \"role\": \"front\"}"));
+        // Only the roles: the entries emptied.
+        const qsizetype entries = text.indexOf("\"mapping\": [");
+        QVERIFY(entries > 0);
+        text = text.left(entries) + "\"mapping\": []\n}\n";
+        const QString rolesOnly = write("roles-only.json", text);
+        const Run fromFile = inkrig({"retarget", sample("deer.json"), walk, "-o",
+                                     m_dir.filePath("deer-file.glb"), "--mapping", rolesOnly});
+        QVERIFY2(fromFile.exitCode == 0, qPrintable(fromFile.err));
+        const auto mappingLines = [](const QString& out) {
+            const qsizetype from = out.indexOf("mapping  "), to = out.indexOf("retargeted  ");
+            return out.mid(from, to - from);
+        };
+        QCOMPARE(mappingLines(fromFile.out), mappingLines(byHand.out));
+        const Run automatic =
+            inkrig({"retarget", sample("deer.json"), walk, "-o", m_dir.filePath("deer-auto.glb")});
+        QVERIFY(mappingLines(automatic.out) != mappingLines(byHand.out));
+    }
+
     void retargetRefusesBadInput_data() {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("words");
@@ -446,6 +488,35 @@ private slots:
             << QStringList{"retarget", sample("doll.json"), walk, "-o", m_dir.filePath("x.obj")}
             << ".glb or .inkrig";
         QTest::newRow("one file") << QStringList{"retarget", walk, "-o", out} << "got 1";
+        QTest::newRow("leg role of no joint")
+            << QStringList{"retarget",
+                           sample("deer.json"),
+                           walk,
+                           "-o",
+                           out,
+                           "--leg-role",
+                           "limb_1_joint_1=front",
+                           "--leg-role",
+                           "limb_99_joint_1=hind"}
+            << "legRoles[1]: there is no joint \"limb_99_joint_1\"";
+        QTest::newRow("leg role unknown")
+            << QStringList{"retarget",   sample("deer.json"), walk, "-o", out,
+                           "--leg-role", "limb_1_joint_1=up"}
+            << "joint=front|hind|left|right";
+        QTest::newRow("leg roles mixed") << QStringList{"retarget",
+                                                        sample("deer.json"),
+                                                        walk,
+                                                        "-o",
+                                                        out,
+                                                        "--leg-role",
+                                                        "limb_1_joint_1=front",
+                                                        "--leg-role",
+                                                        "limb_7_joint_3=left"}
+                                         << "legRoles[1]: a leg is front or hind";
+        QTest::newRow("leg roles twice")
+            << QStringList{"retarget",   sample("deer.json"),    walk,        "-o",  out,
+                           "--leg-role", "limb_1_joint_1=front", "--mapping", badMap}
+            << "not both";
         // Finite but absurd numbers: refused at their line, not overflowed into a crash or a
         // file of NaNs.
         const auto changed = [&](const char* name, const char* from, const char* to) {

@@ -501,16 +501,24 @@ private slots:
         QVERIFY(!doc.motionSource().params.plantFeet);
     }
 
+    // Version 7 held bone heat, and no leg roles.
+    void versionSevenFileKeepsLoading() {
+        fixtureIsAFreshDocument(7, rig::WeightMethod::Heat);
+        Document doc;
+        QVERIFY(doc.open(fixture("project-v7.inkrig")));
+        QVERIFY(doc.motionSource().mapping.legRoles.empty());
+    }
+
     // A file of the current version: saved again, the same bytes. When retargeting changes its
     // arithmetic, INKRIG_WRITE_FIXTURES=1 writes the fixture anew (look at its diff first).
-    void versionSevenFileKeepsLoading() {
+    void versionEightFileKeepsLoading() {
         if (qEnvironmentVariableIsSet("INKRIG_WRITE_FIXTURES")) {
             Document made;
             makeRetargetedDocument(made);
-            QVERIFY(made.save(fixture("project-v7.inkrig")));
-            QFile::remove(document::projectBackupPath(fixture("project-v7.inkrig")));
+            QVERIFY(made.save(fixture("project-v8.inkrig")));
+            QFile::remove(document::projectBackupPath(fixture("project-v8.inkrig")));
         }
-        fixtureIsAFreshDocument(7, rig::WeightMethod::Heat);
+        fixtureIsAFreshDocument(8, rig::WeightMethod::Heat);
     }
 
     // A motion source of a file before version 6 lets feet slide, as its keys were made.
@@ -645,6 +653,30 @@ private slots:
             QVERIFY2(QString::fromStdString(refused.error().message).contains("views[1]"),
                      refused.error().message.c_str());
         }
+        // Leg roles by hand: read back, and a bad one refused with its index.
+        anim::MotionMapping roled = mapping;
+        roled.legRoles = {{"limb_1_joint_1", anim::LegRole::Front},
+                          {"limb_2_joint_1", anim::LegRole::Hind}};
+        QCOMPARE(*document::readMotionMapping(document::writeMotionMapping(roled)), roled);
+        QVERIFY(document::writeMotionMapping(roled).contains(
+            "{\"joint\": \"limb_2_joint_1\", \"role\": \"hind\"}"));
+        for (const char* bad :
+             {R"([{"joint": "a", "role": "front"}, {"joint": "b", "role": "up"}])",
+              R"([{"joint": "a", "role": "front"}, {"joint": "a", "role": "hind"}])",
+              R"([{"joint": "a", "role": "front"}, {"role": "hind"}])",
+              R"([{"joint": "a", "role": "front"}, {"joint": "", "role": "hind"}])"}) {
+            const auto refused = document::readMotionMapping(
+                "{\"format\": \"inkrig-mapping\", \"version\": 3, \"legRoles\": " +
+                QByteArray(bad) + ", \"mapping\": []}");
+            QVERIFY(!refused);
+            QCOMPARE(refused.error().code, ErrorCode::ParseError);
+            QVERIFY2(QString::fromStdString(refused.error().message).contains("legRoles[1]"),
+                     refused.error().message.c_str());
+        }
+        // A version 2 file (no roles) still loads, with none.
+        const auto two = document::readMotionMapping(
+            "{\"format\": \"inkrig-mapping\", \"version\": 2, \"mapping\": []}");
+        QVERIFY(two && two->legRoles.empty());
         // A version 1 mapping file (no views) still loads.
         QVERIFY(document::readMotionMapping(
             "{\"format\": \"inkrig-mapping\", \"version\": 1, \"mapping\": []}"));

@@ -825,6 +825,61 @@ private slots:
         QCOMPARE(anim::SketchView(arms->currentData().toInt()), anim::SketchView::Side);
     }
 
+    // Leg roles in the Motion tab: a role set on a leg's row makes the mapping again with it,
+    // the body plan says so, the retarget and the project keep it; roles that do not go
+    // together are refused with a message and the box goes back.
+    void legRolesAreEditedInTheMotionTab() {
+        QVERIFY(window().openFile(sample("deer")));
+        QVERIFY(window().importMotion(QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh"));
+        studio::MotionPanel& motion = window().motionPanel();
+        const auto roleBox = [&](const QString& joint) -> QComboBox* {
+            for (int row = 0; row < motion.table().rowCount(); ++row)
+                if (motion.table().item(row, 0)->text() == joint)
+                    return qobject_cast<QComboBox*>(motion.table().cellWidget(row, 5));
+            return nullptr;
+        };
+        const auto setRole = [&](const QString& joint, int role) {
+            QComboBox* box = roleBox(joint);
+            QVERIFY(box);
+            box->setCurrentIndex(box->findData(role));
+            QCoreApplication::processEvents();  // the change is applied queued
+        };
+        QVERIFY(roleBox("root") && !roleBox("root")->isEnabled());
+        const auto before = motion.mapping().joints;
+        for (const char* joint : {"limb_9_joint_1", "limb_1_joint_1"})
+            setRole(joint, int(anim::LegRole::Hind));
+        for (const char* joint : {"limb_7_joint_3", "limb_8_joint_1"})
+            setRole(joint, int(anim::LegRole::Front));
+        QCOMPARE(motion.mapping().legRoles.size(), size_t(4));
+        QVERIFY(motion.mapping().joints != before);
+        QCOMPARE(motion.bodyPlan().headDirection.x(), -1.0);
+        const auto* info = motion.findChild<QLabel*>("motionInfo");
+        QVERIFY2(info->text().contains("by hand"), qPrintable(info->text()));
+        QVERIFY2(info->text().contains("Legs: front limb_8_joint_1, limb_7_joint_3"),
+                 qPrintable(info->text()));
+        // The boxes show the roles after the table is made again.
+        QCOMPARE(roleBox("limb_7_joint_3")->currentData().toInt(), int(anim::LegRole::Front));
+        // Left among front and hind: refused, nothing changed, the box as it was.
+        const auto roles = motion.mapping().legRoles;
+        setRole("limb_2_joint_1", int(anim::LegRole::Left));
+        QCOMPARE(motion.mapping().legRoles, roles);
+        QCOMPARE(roleBox("limb_2_joint_1")->currentData().toInt(), -1);
+        // Retargeted, saved and opened again: the roles are the project's.
+        QVERIFY(motion.retarget());
+        QCOMPARE(doc().motionSource().mapping.legRoles, roles);
+        QTemporaryDir dir;
+        QVERIFY(window().saveTo(dir.filePath("deer.inkrig")));
+        QVERIFY(window().openFile(sample("doll")));
+        QVERIFY(window().openFile(dir.filePath("deer.inkrig")));
+        QCOMPARE(motion.mapping().legRoles, roles);
+        QCOMPARE(roleBox("limb_9_joint_1")->currentData().toInt(), int(anim::LegRole::Hind));
+        // Back to as found: the plan's own roles again.
+        for (const anim::LegRoleEdit& role : roles)
+            setRole(QString::fromStdString(role.joint), -1);
+        QVERIFY(motion.mapping().legRoles.empty());
+        QVERIFY(!info->text().contains("by hand"));
+    }
+
     // View > Follow the Character: while the walk travels, the camera's target moves with the
     // root; off, the camera stays where it was.
     void followMovesTheViewWithTheCharacter() {

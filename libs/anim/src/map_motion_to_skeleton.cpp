@@ -247,8 +247,13 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
     if (!found)
         return std::unexpected(found.error());
     const MotionChains& chains = *found;
+    auto planned = applyLegRoles(findBodyPlan(skeleton), skeleton, params.legRoles);
+    if (!planned)
+        return std::unexpected(planned.error());
+    const BodyPlan& body = *planned;
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
     MotionMapping mapping;
+    mapping.legRoles = params.legRoles;
     if (limbs.empty())
         return mapping;
     // The root turns and moves with the hips (not a file's root joint on the ground below).
@@ -256,7 +261,6 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
                               clip.joints[size_t(findHipsJoint(clip, chains))].name, "", false,
                               false});
 
-    const BodyPlan body = findBodyPlan(skeleton);
     if (body.kind == BodyPlanKind::Quadruped) {
         mapQuadruped(clip, chains, skeleton, body, mapping);
         return mapping;

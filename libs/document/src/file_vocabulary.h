@@ -48,13 +48,18 @@ inline constexpr std::array kSketchViews{io::Named{anim::SketchView::Auto, "auto
 inline constexpr std::array kLimbGroupNames{io::Named{anim::LimbGroup::Body, "body"},
                                             io::Named{anim::LimbGroup::Arms, "arms"},
                                             io::Named{anim::LimbGroup::Legs, "legs"}};
+inline constexpr std::array kLegRoles{
+    io::Named{anim::LegRole::Front, "front"}, io::Named{anim::LegRole::Hind, "hind"},
+    io::Named{anim::LegRole::Left, "left"}, io::Named{anim::LegRole::Right, "right"}};
 
 /// The mapping's entries, one a line at `indent`: [{"joint": …, "source": …}, …].
 void writeMappingEntries(io::JsonWriter& w, const anim::MotionMapping& mapping, const char* indent);
 /// The mapping's per-group views: [{"group": "body", "view": "auto"}, …], every group.
 void writeGroupViews(io::JsonWriter& w, const anim::GroupViews& views);
-/// A mapping's "mapping" entries and "views" under `fields`, checked (no joint twice, no group
-/// twice).
+/// The legs' roles by hand: [{"joint": …, "role": "front"}, …].
+void writeLegRoles(io::JsonWriter& w, const std::vector<anim::LegRoleEdit>& roles);
+/// A mapping's "mapping" entries, "views" and "legRoles" under `fields`, checked (no joint
+/// twice, no group twice, no leg twice).
 Result<anim::MotionMapping> readMapping(const io::JsonFields& fields);
 
 inline QString fileName(const QString& path) {

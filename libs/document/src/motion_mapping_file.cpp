@@ -52,7 +52,36 @@ void writeGroupViews(JsonWriter& w, const anim::GroupViews& views) {
     w.raw("]");
 }
 
+void writeLegRoles(JsonWriter& w, const std::vector<anim::LegRoleEdit>& roles) {
+    w.raw("[");
+    for (size_t i = 0; i < roles.size(); ++i) {
+        if (i > 0)
+            w.raw(", ");
+        w.inlineObject([&] {
+            w.field("joint");
+            w.string(QString::fromStdString(roles[i].joint));
+            w.nameField("role", nameIn(kLegRoles, roles[i].role));
+        });
+    }
+    w.raw("]");
+}
+
 namespace {
+
+Result<anim::LegRoleEdit> readLegRole(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject())
+        return jsonTypeError(path, "a leg's role {\"joint\": …, \"role\": …}", value);
+    const JsonFields fields(value.toObject(), path);
+    for (const char* key : {"joint", "role"})
+        if (!fields.has(key))
+            return std::unexpected(fields.missing(key).error());
+    anim::LegRoleEdit role;
+    INKRIG_TRY(fields.text("joint", role.joint));
+    INKRIG_TRY(fields.choice("role", kLegRoles, role.role));
+    if (role.joint.empty())
+        return fail(ErrorCode::ParseError, fields.at("joint") + ": must name a joint");
+    return role;
+}
 
 Result<anim::MappedJoint> readMappedJoint(const QJsonValue& value, const std::string& path) {
     if (!value.isObject())
@@ -109,6 +138,16 @@ Result<anim::MotionMapping> readMapping(const JsonFields& fields) {
                 return fail(ErrorCode::ParseError, jsonIndexPath(fields.at("mapping"), i) +
                                                        ": joint \"" + mapping.joints[i].joint +
                                                        "\" is mapped twice");
+    auto roles = readList<anim::LegRoleEdit>(fields, "legRoles", false, readLegRole);
+    if (!roles)
+        return std::unexpected(roles.error());
+    mapping.legRoles = std::move(*roles);
+    for (size_t i = 0; i < mapping.legRoles.size(); ++i)
+        for (size_t k = 0; k < i; ++k)
+            if (mapping.legRoles[k].joint == mapping.legRoles[i].joint)
+                return fail(ErrorCode::ParseError, jsonIndexPath(fields.at("legRoles"), i) +
+                                                       ": joint \"" + mapping.legRoles[i].joint +
+                                                       "\" has a role already");
     return mapping;
 }
 
@@ -122,6 +161,8 @@ QByteArray writeMotionMapping(const anim::MotionMapping& mapping) {
     w.integer(kMappingFormatVersion);
     w.raw(",\n  \"views\": ");
     writeGroupViews(w, mapping.views);
+    w.raw(",\n  \"legRoles\": ");
+    writeLegRoles(w, mapping.legRoles);
     w.raw(",\n  \"mapping\": ");
     writeMappingEntries(w, mapping, "    ");
     w.raw("\n}\n");

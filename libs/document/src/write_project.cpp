@@ -243,6 +243,8 @@ QByteArray writeProject(const Project& project, const QString& recoveryOf) {
         w.boolean(motion.params.plantFeet);
         w.raw(",\n    \"views\": ");
         writeGroupViews(w, motion.mapping.views);
+        w.raw(",\n    \"legRoles\": ");
+        writeLegRoles(w, motion.mapping.legRoles);
         w.raw(",\n    \"mapping\": ");
         writeMappingEntries(w, motion.mapping, "      ");
         w.raw("\n  }");

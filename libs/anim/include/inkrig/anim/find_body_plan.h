@@ -1,9 +1,11 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "inkrig/base/error.h"
 #include "inkrig/rig/skeleton.h"
 
 namespace inkrig::anim {
@@ -70,5 +72,34 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton);
 /// hind c, d", a many-legged body's "left a, b, c; right d, e, f (front first)" (from the
 /// side: "a, b, c (from the right)"); empty for other plans.
 std::string describeLegs(const BodyPlan& plan, const rig::Skeleton& skeleton);
+
+/// The role a user gives a leg, where findBodyPlan() guessed wrong or missed it.
+enum class LegRole {
+    Front,  ///< a quadruped's front leg
+    Hind,   ///< a quadruped's hind leg
+    Left,   ///< a many-legged body's leg on its left (seen from above, the head up)
+    Right,  ///< on its right
+};
+
+std::string_view legRoleName(LegRole role);
+
+/// A leg's role by hand: the leg whose top joint (its hip or shoulder) is `joint`.
+struct LegRoleEdit {
+    std::string joint;
+    LegRole role = LegRole::Front;
+    bool operator==(const LegRoleEdit&) const = default;
+};
+
+/// `plan` (findBodyPlan(skeleton)) with the user's leg roles. An edit names the top joint of
+/// a leg the plan found, or of one it missed: then the leg is that joint and its first
+/// children down to a tip. Front and hind legs make the drawing a quadruped, left and right
+/// legs a many-legged body; the legs no edit names keep the roles the plan gave them when its
+/// kind stays, and take none when it changes. Each pair is ordered as findBodyPlan() orders
+/// it (drawn from the side, away from the head first: the head is towards the front legs).
+/// The reason says which roles are by hand. Fails, naming the edit ("legRoles[2]: …"), when a
+/// joint is not in the skeleton or is the root, when two edits name one leg, or when the
+/// edits mix front or hind with left or right.
+Result<BodyPlan> applyLegRoles(BodyPlan plan, const rig::Skeleton& skeleton,
+                               std::span<const LegRoleEdit> roles);
 
 }  // namespace inkrig::anim

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/find_motion_chains.h"
 #include "inkrig/anim/sketch_views.h"
 #include "inkrig/base/error.h"
@@ -40,6 +41,9 @@ struct MotionMapping {
     /// Sketch plane: the view of a limb group chosen by hand (Front, Side), or Auto to leave it
     /// to RetargetParams::view and the automatic choice. The automatic mapping leaves all Auto.
     GroupViews views;
+    /// The legs' roles given by hand (applyLegRoles()), with which the automatic mapping was
+    /// made; empty: the roles findBodyPlan() found.
+    std::vector<LegRoleEdit> legRoles;
 
     /// The entry of a character joint, or nullptr.
     const MappedJoint* find(std::string_view joint) const;
@@ -55,6 +59,9 @@ struct MappingParams {
     double headDegrees = 90.0;  ///< template direction of the head
     double armDegrees = 0.0;    ///< of the character's left arm (right arm: 180 − this)
     double legDegrees = -70.0;  ///< of the character's left leg (right leg: −180 − this)
+    /// Roles by hand for the drawing's legs (applyLegRoles()): the mapping follows them
+    /// instead of the roles findBodyPlan() found, and keeps them (MotionMapping::legRoles).
+    std::vector<LegRoleEdit> legRoles;
 
     bool operator==(const MappingParams&) const = default;
 };
@@ -96,8 +103,8 @@ struct MappingParams {
 /// one nearest t′ (later than the first), fractions measured along the followed part of the
 /// mocap chain at rest.
 ///
-/// Fails with InvalidParameter when the clip breaks its invariants (findMotionChains()) or the
-/// skeleton breaks its own.
+/// Fails with InvalidParameter when the clip breaks its invariants (findMotionChains()), the
+/// skeleton breaks its own, or a leg role does not apply (applyLegRoles(), naming the role).
 Result<MotionMapping> mapMotionToSkeleton(const MotionClip& clip, const rig::Skeleton& skeleton,
                                           const MappingParams& params = {});
 

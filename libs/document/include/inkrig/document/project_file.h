@@ -19,11 +19,13 @@ namespace inkrig::document {
 /// their largest id). Version 6 adds whether retargeting holds feet where they are put down
 /// (motion.plantFeet; older files read as false, as their keys were made without). Version 7
 /// adds the bone-heat skin weights (weights.method "heat"), the default of new documents.
-constexpr int kProjectFormatVersion = 7;
+/// Version 8 adds the legs' roles by hand to the motion source's mapping (motion.legRoles;
+/// older files have none).
+constexpr int kProjectFormatVersion = 8;
 
-/// The newest mapping file version: 2 adds the per-group views ("views"); 1 had the entries
-/// only, and still loads.
-constexpr int kMappingFormatVersion = 2;
+/// The newest mapping file version: 3 adds the legs' roles by hand ("legRoles"), 2 the
+/// per-group views ("views"); 1 had the entries only. All still load.
+constexpr int kMappingFormatVersion = 3;
 
 /// A project file's content.
 struct ProjectFile {
