@@ -480,7 +480,9 @@ Result<BodyPlan> applyLegRoles(BodyPlan plan, const rig::Skeleton& skeleton,
     if (roles.empty())
         return plan;
     const auto path = [](size_t i) { return "legRoles[" + std::to_string(i) + "]"; };
-    const auto inPairs = [](LegRole role) { return role == LegRole::Front || role == LegRole::Hind; };
+    const auto inPairs = [](LegRole role) {
+        return role == LegRole::Front || role == LegRole::Hind;
+    };
     const bool pairs = inPairs(roles.front().role);
     const std::vector<Vec3> ends = rig::restBoneEnds(skeleton);
     std::vector<int> legOf(roles.size(), -1);
@@ -488,8 +490,9 @@ Result<BodyPlan> applyLegRoles(BodyPlan plan, const rig::Skeleton& skeleton,
         const LegRoleEdit& edit = roles[i];
         if (inPairs(edit.role) != pairs)
             return fail(ErrorCode::InvalidParameter,
-                        path(i) + ": a leg is front or hind (four legs) or left or right (many "
-                                  "legs), and these roles mix the two");
+                        path(i) +
+                            ": a leg is front or hind (four legs) or left or right (many "
+                            "legs), and these roles mix the two");
         const auto found = std::ranges::find(skeleton.joints, edit.joint, &rig::Joint::name);
         if (found == skeleton.joints.end())
             return fail(ErrorCode::InvalidParameter,
@@ -521,9 +524,9 @@ Result<BodyPlan> applyLegRoles(BodyPlan plan, const rig::Skeleton& skeleton,
         legOf[i] = int(leg - plan.legs.begin());
         for (size_t k = 0; k < i; ++k)
             if (legOf[k] == legOf[i])
-                return fail(ErrorCode::InvalidParameter,
-                            path(i) + ": the leg of \"" + edit.joint + "\" has a role already (" +
-                                path(k) + ")");
+                return fail(ErrorCode::InvalidParameter, path(i) + ": the leg of \"" + edit.joint +
+                                                             "\" has a role already (" + path(k) +
+                                                             ")");
     }
 
     const BodyPlanKind kind = pairs ? BodyPlanKind::Quadruped : BodyPlanKind::ManyLegged;
@@ -565,16 +568,27 @@ Result<BodyPlan> applyLegRoles(BodyPlan plan, const rig::Skeleton& skeleton,
                            plan.headDirection.y() * foot(l).x();
                 });
             else  // away from the head first
-                std::ranges::sort(*legs, {}, [&](int l) { return foot(l).dot(plan.headDirection); });
+                std::ranges::sort(*legs, {},
+                                  [&](int l) { return foot(l).dot(plan.headDirection); });
         }
-        // The head is a limb without a leg.
-        const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
-        std::vector<DrawnLeg> withRoles;
-        for (const std::vector<int>* legs : {&plan.frontLegs, &plan.hindLegs})
-            for (int l : *legs)
-                withRoles.push_back(plan.legs[size_t(l)]);
-        if (!plan.topView)
-            plan.headLimb = highestLimbWithoutFoot(skeleton, withRoles, limbs, ends);
+        // The head: of the limbs without a leg, the one reaching furthest to the front.
+        if (!plan.topView) {
+            const std::vector<std::vector<int>> limbs = rig::limbChains(skeleton);
+            std::vector<DrawnLeg> withRoles;
+            for (const std::vector<int>* legs : {&plan.frontLegs, &plan.hindLegs})
+                for (int l : *legs)
+                    withRoles.push_back(plan.legs[size_t(l)]);
+            const std::vector<bool> hasLeg =
+                limbsWithLegs(rig::limbOfJoints(skeleton, limbs), withRoles, limbs.size());
+            plan.headLimb = -1;
+            double furthest = -1e300;
+            for (size_t l = 0; l < limbs.size(); ++l)
+                if (!hasLeg[l] &&
+                    ends[size_t(limbs[l].back())].dot(plan.headDirection) > furthest) {
+                    furthest = ends[size_t(limbs[l].back())].dot(plan.headDirection);
+                    plan.headLimb = int(l);
+                }
+        }
         plan.leftLegs.clear();
         plan.rightLegs.clear();
     } else {
