@@ -24,9 +24,7 @@ const char* kCommand = "retarget";
 
 void printMapping(const anim::MotionMapping& mapping, const rig::Skeleton& skeleton,
                   const anim::MotionClip& clip) {
-    const anim::BodyPlan body =
-        anim::applyLegRoles(anim::findBodyPlan(skeleton), skeleton, mapping.legRoles)
-            .value_or(anim::findBodyPlan(skeleton));
+    const anim::BodyPlan body = anim::findBodyPlan(skeleton, mapping.legRoles);
     std::printf("body plan        %s: %s\n", std::string(anim::bodyPlanName(body.kind)).c_str(),
                 body.reason.c_str());
     if (const std::string legs = anim::describeLegs(body, skeleton); !legs.empty())

@@ -267,10 +267,9 @@ void MotionPanel::resetMapping() {
 }
 
 anim::BodyPlan MotionPanel::bodyPlan() const {
-    const rig::Skeleton& skeleton = m_document.rigs().front().skeleton;
-    anim::BodyPlan found = anim::findBodyPlan(skeleton);
-    auto byHand = anim::applyLegRoles(found, skeleton, m_mapping.legRoles);
-    return byHand ? std::move(*byHand) : std::move(found);
+    if (m_document.rigs().empty())
+        return {};
+    return anim::findBodyPlan(m_document.rigs().front().skeleton, m_mapping.legRoles);
 }
 
 bool MotionPanel::setLegRole(const std::string& joint, std::optional<anim::LegRole> role) {

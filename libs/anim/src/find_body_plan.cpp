@@ -461,6 +461,12 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
 
 namespace inkrig::anim {
 
+BodyPlan findBodyPlan(const rig::Skeleton& skeleton, std::span<const LegRoleEdit> roles) {
+    BodyPlan found = findBodyPlan(skeleton);
+    auto byHand = applyLegRoles(found, skeleton, roles);
+    return byHand ? std::move(*byHand) : std::move(found);
+}
+
 std::string_view legRoleName(LegRole role) {
     switch (role) {
         case LegRole::Front:

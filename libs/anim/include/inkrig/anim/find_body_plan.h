@@ -102,4 +102,7 @@ struct LegRoleEdit {
 Result<BodyPlan> applyLegRoles(BodyPlan plan, const rig::Skeleton& skeleton,
                                std::span<const LegRoleEdit> roles);
 
+/// The body plan to show: findBodyPlan() with the roles, or as found when they do not apply.
+BodyPlan findBodyPlan(const rig::Skeleton& skeleton, std::span<const LegRoleEdit> roles);
+
 }  // namespace inkrig::anim
