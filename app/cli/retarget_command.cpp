@@ -223,8 +223,7 @@ int runRetargetCommand(const QStringList& arguments) {
             anim::LegRoleEdit edit;
             edit.joint = value.left(equals).toStdString();
             bool known = false;
-            for (anim::LegRole r : {anim::LegRole::Front, anim::LegRole::Hind, anim::LegRole::Left,
-                                    anim::LegRole::Right})
+            for (anim::LegRole r : anim::kLegRoles)
                 if (role.toStdString() == anim::legRoleName(r)) {
                     edit.role = r;
                     known = true;

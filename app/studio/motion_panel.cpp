@@ -51,9 +51,6 @@ MotionPlaneChoice planeChoiceOf(const anim::RetargetParams& params) {
                                                    : MotionPlaneChoice::SketchAuto;
 }
 
-constexpr anim::LegRole kLegRoles[] = {anim::LegRole::Front, anim::LegRole::Hind,
-                                       anim::LegRole::Left, anim::LegRole::Right};
-
 int motionJointIndex(const anim::MotionClip& clip, const std::string& name) {
     for (size_t j = 0; j < clip.joints.size(); ++j)
         if (clip.joints[j].name == name)
@@ -401,7 +398,7 @@ void MotionPanel::rebuildTable() {
         m_table->setCellWidget(row, kRelativeColumn, relative);
         auto* legRole = new QComboBox;
         legRole->addItem(tr("as found"), -1);
-        for (anim::LegRole r : kLegRoles)
+        for (anim::LegRole r : anim::kLegRoles)
             legRole->addItem(QString::fromUtf8(anim::legRoleName(r).data(),
                                                qsizetype(anim::legRoleName(r).size())),
                              int(r));

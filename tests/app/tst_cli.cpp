@@ -488,35 +488,20 @@ private slots:
             << QStringList{"retarget", sample("doll.json"), walk, "-o", m_dir.filePath("x.obj")}
             << ".glb or .inkrig";
         QTest::newRow("one file") << QStringList{"retarget", walk, "-o", out} << "got 1";
+        // The deer's retarget with these options.
+        const auto deer = [&](const QStringList& options) {
+            return QStringList{"retarget", sample("deer.json"), walk, "-o", out} + options;
+        };
         QTest::newRow("leg role of no joint")
-            << QStringList{"retarget",
-                           sample("deer.json"),
-                           walk,
-                           "-o",
-                           out,
-                           "--leg-role",
-                           "limb_1_joint_1=front",
-                           "--leg-role",
-                           "limb_99_joint_1=hind"}
+            << deer({"--leg-role", "limb_1_joint_1=front", "--leg-role", "limb_99_joint_1=hind"})
             << "legRoles[1]: there is no joint \"limb_99_joint_1\"";
         QTest::newRow("leg role unknown")
-            << QStringList{"retarget",   sample("deer.json"), walk, "-o", out,
-                           "--leg-role", "limb_1_joint_1=up"}
-            << "joint=front|hind|left|right";
-        QTest::newRow("leg roles mixed") << QStringList{"retarget",
-                                                        sample("deer.json"),
-                                                        walk,
-                                                        "-o",
-                                                        out,
-                                                        "--leg-role",
-                                                        "limb_1_joint_1=front",
-                                                        "--leg-role",
-                                                        "limb_7_joint_3=left"}
-                                         << "legRoles[1]: a leg is front or hind";
+            << deer({"--leg-role", "limb_1_joint_1=up"}) << "joint=front|hind|left|right";
+        QTest::newRow("leg roles mixed")
+            << deer({"--leg-role", "limb_1_joint_1=front", "--leg-role", "limb_7_joint_3=left"})
+            << "legRoles[1]: a leg is front or hind";
         QTest::newRow("leg roles twice")
-            << QStringList{"retarget",   sample("deer.json"),    walk,        "-o",  out,
-                           "--leg-role", "limb_1_joint_1=front", "--mapping", badMap}
-            << "not both";
+            << deer({"--leg-role", "limb_1_joint_1=front", "--mapping", badMap}) << "not both";
         // Finite but absurd numbers: refused at their line, not overflowed into a crash or a
         // file of NaNs.
         const auto changed = [&](const char* name, const char* from, const char* to) {

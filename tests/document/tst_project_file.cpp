@@ -253,6 +253,15 @@ private slots:
             QVERIFY2(text.contains(QByteArray("\"mode\": \"") + name + "\""), name);
             QCOMPARE(readBack(text).inflation.mode, mode);
         }
+        for (const auto& [role, name] :
+             {std::pair{anim::LegRole::Front, "front"}, std::pair{anim::LegRole::Hind, "hind"},
+              std::pair{anim::LegRole::Left, "left"}, std::pair{anim::LegRole::Right, "right"}}) {
+            anim::MotionMapping mapping;
+            mapping.legRoles = {{"limb_1_joint_1", role}};
+            const QByteArray text = document::writeMotionMapping(mapping);
+            QVERIFY2(text.contains(QByteArray("\"role\": \"") + name + "\""), name);
+            QCOMPARE(document::readMotionMapping(text)->legRoles.front().role, role);
+        }
         for (const auto& [method, name] : {std::pair{rig::WeightMethod::Smooth, "smooth"},
                                            std::pair{rig::WeightMethod::Paper, "paper"}}) {
             document::Project project;

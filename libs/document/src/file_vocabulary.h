@@ -48,7 +48,7 @@ inline constexpr std::array kSketchViews{io::Named{anim::SketchView::Auto, "auto
 inline constexpr std::array kLimbGroupNames{io::Named{anim::LimbGroup::Body, "body"},
                                             io::Named{anim::LimbGroup::Arms, "arms"},
                                             io::Named{anim::LimbGroup::Legs, "legs"}};
-inline constexpr std::array kLegRoles{
+inline constexpr std::array kLegRoleNames{
     io::Named{anim::LegRole::Front, "front"}, io::Named{anim::LegRole::Hind, "hind"},
     io::Named{anim::LegRole::Left, "left"}, io::Named{anim::LegRole::Right, "right"}};
 

@@ -60,7 +60,7 @@ void writeLegRoles(JsonWriter& w, const std::vector<anim::LegRoleEdit>& roles) {
         w.inlineObject([&] {
             w.field("joint");
             w.string(QString::fromStdString(roles[i].joint));
-            w.nameField("role", nameIn(kLegRoles, roles[i].role));
+            w.nameField("role", nameIn(kLegRoleNames, roles[i].role));
         });
     }
     w.raw("]");
@@ -68,16 +68,27 @@ void writeLegRoles(JsonWriter& w, const std::vector<anim::LegRoleEdit>& roles) {
 
 namespace {
 
+// The first entry of `entries` (at `path`) whose joint an earlier one names already.
+template <class Entry>
+Result<void> noJointTwice(const std::vector<Entry>& entries, const std::string& path,
+                          const char* what) {
+    for (size_t i = 0; i < entries.size(); ++i)
+        for (size_t k = 0; k < i; ++k)
+            if (entries[k].joint == entries[i].joint)
+                return fail(ErrorCode::ParseError, jsonIndexPath(path, qsizetype(i)) +
+                                                       ": joint \"" + entries[i].joint + "\" " +
+                                                       what);
+    return {};
+}
+
 Result<anim::LegRoleEdit> readLegRole(const QJsonValue& value, const std::string& path) {
     if (!value.isObject())
         return jsonTypeError(path, "a leg's role {\"joint\": …, \"role\": …}", value);
     const JsonFields fields(value.toObject(), path);
-    for (const char* key : {"joint", "role"})
-        if (!fields.has(key))
-            return std::unexpected(fields.missing(key).error());
+    INKRIG_TRY(fields.require({"joint", "role"}));
     anim::LegRoleEdit role;
     INKRIG_TRY(fields.text("joint", role.joint));
-    INKRIG_TRY(fields.choice("role", kLegRoles, role.role));
+    INKRIG_TRY(fields.choice("role", kLegRoleNames, role.role));
     if (role.joint.empty())
         return fail(ErrorCode::ParseError, fields.at("joint") + ": must name a joint");
     return role;
@@ -87,9 +98,7 @@ Result<anim::MappedJoint> readMappedJoint(const QJsonValue& value, const std::st
     if (!value.isObject())
         return jsonTypeError(path, "a mapping entry {\"joint\": …, \"source\": …}", value);
     const JsonFields fields(value.toObject(), path);
-    for (const char* key : {"joint", "source"})
-        if (!fields.has(key))
-            return std::unexpected(fields.missing(key).error());
+    INKRIG_TRY(fields.require({"joint", "source"}));
     anim::MappedJoint m;
     INKRIG_TRY(fields.text("joint", m.joint));
     INKRIG_TRY(fields.text("source", m.motionJoint));
@@ -118,9 +127,7 @@ Result<anim::MotionMapping> readMapping(const JsonFields& fields) {
         if (!(*views)[i].isObject())
             return jsonTypeError(path, "a view {\"group\": …, \"view\": …}", (*views)[i]);
         const JsonFields entry((*views)[i].toObject(), path);
-        for (const char* key : {"group", "view"})
-            if (!entry.has(key))
-                return std::unexpected(entry.missing(key).error());
+        INKRIG_TRY(entry.require({"group", "view"}));
         anim::LimbGroup group = anim::LimbGroup::Body;
         anim::SketchView view = anim::SketchView::Auto;
         INKRIG_TRY(entry.choice("group", kLimbGroupNames, group));
@@ -132,22 +139,12 @@ Result<anim::MotionMapping> readMapping(const JsonFields& fields) {
         seen[size_t(group)] = true;
         mapping.views[group] = view;
     }
-    for (size_t i = 0; i < mapping.joints.size(); ++i)
-        for (size_t k = 0; k < i; ++k)
-            if (mapping.joints[k].joint == mapping.joints[i].joint)
-                return fail(ErrorCode::ParseError, jsonIndexPath(fields.at("mapping"), i) +
-                                                       ": joint \"" + mapping.joints[i].joint +
-                                                       "\" is mapped twice");
+    INKRIG_TRY(noJointTwice(mapping.joints, fields.at("mapping"), "is mapped twice"));
     auto roles = readList<anim::LegRoleEdit>(fields, "legRoles", false, readLegRole);
     if (!roles)
         return std::unexpected(roles.error());
     mapping.legRoles = std::move(*roles);
-    for (size_t i = 0; i < mapping.legRoles.size(); ++i)
-        for (size_t k = 0; k < i; ++k)
-            if (mapping.legRoles[k].joint == mapping.legRoles[i].joint)
-                return fail(ErrorCode::ParseError, jsonIndexPath(fields.at("legRoles"), i) +
-                                                       ": joint \"" + mapping.legRoles[i].joint +
-                                                       "\" has a role already");
+    INKRIG_TRY(noJointTwice(mapping.legRoles, fields.at("legRoles"), "has a role already"));
     return mapping;
 }
 

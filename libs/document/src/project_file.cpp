@@ -21,8 +21,8 @@ namespace inkrig::document {
 namespace {
 
 using namespace detail;
-using io::jsonIndexPath;
 using io::JsonFields;
+using io::jsonIndexPath;
 using io::jsonTypeError;
 using io::readList;
 using io::readNumbers;
@@ -123,8 +123,8 @@ Result<rig::JointEdit> readJointEdit(const QJsonValue& value, const std::string&
         constexpr const char* kPositive = "an angle from 0 to π (radians)";
         const bool hinge = edit.type == rig::JointType::Hinge;
         // A hinge's min and max, a ball's swing and twist; the others are read as they are.
-        const auto angle = [&](bool applies, const char* key, double& out, double low,
-                               double high, const char* range) {
+        const auto angle = [&](bool applies, const char* key, double& out, double low, double high,
+                               const char* range) {
             return applies ? limits->numberWithin(key, out, low, high, range)
                            : limits->number(key, out);
         };
@@ -288,9 +288,7 @@ Result<std::pair<std::array<double, N + 1>, anim::Interpolation>> readKey(const 
 // Version 2: key-framed tracks.
 Result<anim::Clip> readKeyAnimation(const JsonFields& fields) {
     anim::Clip clip;
-    for (const char* key : {"framesPerSecond", "length"})
-        if (!fields.has(key))
-            return std::unexpected(fields.missing(key).error());
+    INKRIG_TRY(fields.require({"framesPerSecond", "length"}));
     INKRIG_TRY(fields.number("framesPerSecond", clip.framesPerSecond));
     INKRIG_TRY(fields.number("length", clip.length));
     INKRIG_TRY(checkClipTiming(clip.framesPerSecond, clip.length));

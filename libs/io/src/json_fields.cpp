@@ -20,6 +20,13 @@ Result<void> JsonFields::missing(const char* key) const {
                 (m_path.empty() ? m_whole : m_path) + " has no \"" + key + "\"");
 }
 
+Result<void> JsonFields::require(std::initializer_list<const char*> keys) const {
+    for (const char* key : keys)
+        if (!has(key))
+            return missing(key);
+    return {};
+}
+
 Result<void> JsonFields::number(const char* key, double& out) const {
     if (!has(key))
         return {};

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <span>
 #include <string>
 #include <string_view>
@@ -80,6 +81,9 @@ enum class LegRole {
     Left,   ///< a many-legged body's leg on its left (seen from above, the head up)
     Right,  ///< on its right
 };
+
+inline constexpr std::array<LegRole, 4> kLegRoles = {LegRole::Front, LegRole::Hind, LegRole::Left,
+                                                     LegRole::Right};
 
 std::string_view legRoleName(LegRole role);
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,8 @@ public:
 
     /// ParseError "<place> has no \"key\"".
     Result<void> missing(const char* key) const;
+    /// missing() for the first of `keys` the object lacks; nothing when it has them all.
+    Result<void> require(std::initializer_list<const char*> keys) const;
     /// A finite number.
     Result<void> number(const char* key, double& out) const;
     /// A number from `low` to `high`, `range` saying so in words ("from 0 to 180°").
