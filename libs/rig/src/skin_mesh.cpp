@@ -1,7 +1,6 @@
 #include "inkrig/rig/skin_mesh.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include <Eigen/Geometry>
 
