@@ -329,6 +329,7 @@ void MotionPanel::adoptDocumentSource() {
     }
     preparePreview();
     rebuildTable();
+    showClipInfo();  // the body plan with the source's leg roles
     emit previewChanged();
 }
 

@@ -831,11 +831,12 @@ private slots:
     void legRolesAreEditedInTheMotionTab() {
         QVERIFY(window().openFile(sample("deer")));
         QVERIFY(window().importMotion(QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh"));
-        studio::MotionPanel& motion = window().motionPanel();
+        // The window's panel (the test opens a second window).
+        const auto panel = [&]() -> studio::MotionPanel& { return window().motionPanel(); };
         const auto roleBox = [&](const QString& joint) -> QComboBox* {
-            for (int row = 0; row < motion.table().rowCount(); ++row)
-                if (motion.table().item(row, 0)->text() == joint)
-                    return qobject_cast<QComboBox*>(motion.table().cellWidget(row, 5));
+            for (int row = 0; row < panel().table().rowCount(); ++row)
+                if (panel().table().item(row, 0)->text() == joint)
+                    return qobject_cast<QComboBox*>(panel().table().cellWidget(row, 5));
             return nullptr;
         };
         const auto setRole = [&](const QString& joint, int role) {
@@ -845,38 +846,42 @@ private slots:
             QCoreApplication::processEvents();  // the change is applied queued
         };
         QVERIFY(roleBox("root") && !roleBox("root")->isEnabled());
-        const auto before = motion.mapping().joints;
+        const auto before = panel().mapping().joints;
         for (const char* joint : {"limb_9_joint_1", "limb_1_joint_1"})
             setRole(joint, int(anim::LegRole::Hind));
         for (const char* joint : {"limb_7_joint_3", "limb_8_joint_1"})
             setRole(joint, int(anim::LegRole::Front));
-        QCOMPARE(motion.mapping().legRoles.size(), size_t(4));
-        QVERIFY(motion.mapping().joints != before);
-        QCOMPARE(motion.bodyPlan().headDirection.x(), -1.0);
-        const auto* info = motion.findChild<QLabel*>("motionInfo");
+        QCOMPARE(panel().mapping().legRoles.size(), size_t(4));
+        QVERIFY(panel().mapping().joints != before);
+        QCOMPARE(panel().bodyPlan().headDirection.x(), -1.0);
+        const QLabel* info = panel().findChild<QLabel*>("motionInfo");
         QVERIFY2(info->text().contains("by hand"), qPrintable(info->text()));
         QVERIFY2(info->text().contains("Legs: front limb_8_joint_1, limb_7_joint_3"),
                  qPrintable(info->text()));
         // The boxes show the roles after the table is made again.
         QCOMPARE(roleBox("limb_7_joint_3")->currentData().toInt(), int(anim::LegRole::Front));
         // Left among front and hind: refused, nothing changed, the box as it was.
-        const auto roles = motion.mapping().legRoles;
+        const auto roles = panel().mapping().legRoles;
         setRole("limb_2_joint_1", int(anim::LegRole::Left));
-        QCOMPARE(motion.mapping().legRoles, roles);
+        QCOMPARE(panel().mapping().legRoles, roles);
         QCOMPARE(roleBox("limb_2_joint_1")->currentData().toInt(), -1);
         // Retargeted, saved and opened again: the roles are the project's.
-        QVERIFY(motion.retarget());
+        QVERIFY(panel().retarget());
         QCOMPARE(doc().motionSource().mapping.legRoles, roles);
         QTemporaryDir dir;
         QVERIFY(window().saveTo(dir.filePath("deer.inkrig")));
-        QVERIFY(window().openFile(sample("doll")));
+        // In a window that never saw them, as when the studio starts with the project.
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
         QVERIFY(window().openFile(dir.filePath("deer.inkrig")));
-        QCOMPARE(motion.mapping().legRoles, roles);
+        QCOMPARE(panel().mapping().legRoles, roles);
+        info = panel().findChild<QLabel*>("motionInfo");
         QCOMPARE(roleBox("limb_9_joint_1")->currentData().toInt(), int(anim::LegRole::Hind));
+        QVERIFY2(info->text().contains("by hand"), qPrintable(info->text()));
         // Back to as found: the plan's own roles again.
         for (const anim::LegRoleEdit& role : roles)
             setRole(QString::fromStdString(role.joint), -1);
-        QVERIFY(motion.mapping().legRoles.empty());
+        QVERIFY(panel().mapping().legRoles.empty());
         QVERIFY(!info->text().contains("by hand"));
     }
 
