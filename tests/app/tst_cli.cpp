@@ -229,6 +229,21 @@ private slots:
         QVERIFY2(milliseconds < 60000, qPrintable(QString::number(milliseconds)));
     }
 
+    // The project fuzzer's input that ran out of time: the doll at spacing 4, 1.3 million
+    // triangles, its limbs long chains of spine nodes. Each chain's bend search scanned the
+    // whole chain per node (80 s under the sanitizers, 1.6 s without); now it bisects (5 s and
+    // 0.5 s), finding the same 150 joints.
+    void projectOfLongChainsIsDescribedInTime() {
+        QElapsedTimer timer;
+        timer.start();
+        const Run info =
+            inkrig({"info", QString(INKRIG_TEST_DATA_DIR) + "/project-of-long-chains.inkrig"});
+        const qint64 milliseconds = timer.elapsed();
+        QVERIFY2(info.exitCode == 0, qPrintable(info.err));
+        QVERIFY2(info.out.contains("150 (145 hinge, 5 ball)"), qPrintable(info.out));
+        QVERIFY2(milliseconds < 30000, qPrintable(QString::number(milliseconds)));
+    }
+
     // The mutation campaign's input that ran out of time: an MPEG-7 elephant with a flipped bit
     // and repeated ten times, 4 591 joints over 240 000 vertices. Bone heat would solve a column
     // per joint (minutes, 8 GB); past its budget the shape keeps the falloff weights.

@@ -230,12 +230,37 @@ private:
         const double spacing = m_params.chainSpacing * width;
 
         auto arc = [&](size_t i) { return m_tree.distance[run[i]] - m_tree.distance[run.front()]; };
+        std::vector<double> arcs(run.size());
+        for (size_t i = 0; i < run.size(); ++i)
+            arcs[i] = arc(i);
+        // Along a run the arc length only grows, so the searches below bisect; they give what a
+        // scan of the whole run would (the first of equally near nodes), in O(log n) where the
+        // scan made a long run quadratic. A run that does not grow is scanned.
+        const bool growing = std::ranges::is_sorted(arcs);
         auto nodeAtArc = [&](double s) {
-            size_t best = 0;
-            for (size_t i = 0; i < run.size(); ++i)
-                if (std::abs(arc(i) - s) < std::abs(arc(best) - s))
-                    best = i;
-            return best;
+            if (!growing) {
+                size_t best = 0;
+                for (size_t i = 0; i < run.size(); ++i)
+                    if (std::abs(arcs[i] - s) < std::abs(arcs[best] - s))
+                        best = i;
+                return best;
+            }
+            const size_t above = size_t(std::ranges::lower_bound(arcs, s) - arcs.begin());
+            if (above == 0)
+                return above;
+            const size_t below =
+                size_t(std::ranges::lower_bound(arcs, arcs[above - 1]) - arcs.begin());
+            if (above == run.size() || s - arcs[below] <= arcs[above] - s)
+                return below;
+            return above;
+        };
+        // The nodes j with |arc(j) − arc(i)| < width, as [first, last).
+        auto within = [&](size_t i) {
+            if (!growing)
+                return std::pair<size_t, size_t>{0, run.size()};
+            return std::pair{
+                size_t(std::ranges::upper_bound(arcs, arcs[i] - width) - arcs.begin()),
+                size_t(std::ranges::lower_bound(arcs, arcs[i] + width) - arcs.begin())};
         };
         // Bends: the turn between the directions one width before and one width after.
         std::vector<size_t> cuts{0};
@@ -251,7 +276,8 @@ private:
             if (turn[i] < m_params.bendAngle)
                 continue;
             bool peak = true;  // the sharpest point within one width
-            for (size_t j = 1; j + 1 < run.size(); ++j)
+            const auto [first, last] = within(i);
+            for (size_t j = std::max<size_t>(first, 1); j < last && j + 1 < run.size(); ++j)
                 if (j != i && std::abs(arc(j) - arc(i)) < width && turn[j] > turn[i])
                     peak = false;
             if (peak && arc(i) - arc(cuts.back()) >= width && length - arc(i) >= width)
