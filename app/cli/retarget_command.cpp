@@ -296,8 +296,8 @@ int runRetargetCommand(const QStringList& arguments) {
     if (params.plane == anim::RetargetPlane::Sketch)
         std::printf(
             "depth            %zu limb-frames turned out of the plane to pass the body "
-            "(at most %.0f°)\n",
-            tally->layeredSamples, tally->maxLayerTiltDegrees);
+            "(at most %.0f°), %zu folded joint-frames foreshortened\n",
+            tally->layeredSamples, tally->maxLayerTiltDegrees, tally->foreshortenedSamples);
     if (params.plantFeet)
         std::printf(
             "feet             %zu footfalls held, %zu leg-frames planted (%zu out of reach)\n",

@@ -5,6 +5,7 @@ inkrig_add_library(anim SOURCES
   src/face_motion_forward.cpp
   src/find_body_plan.cpp
   src/find_motion_chains.cpp
+  src/foreshorten_joints.cpp
   src/layer_limbs_in_depth.cpp
   src/make_procedural_motion.cpp
   src/map_motion_to_skeleton.cpp

@@ -198,9 +198,10 @@ private slots:
         QVERIFY2(all.meanDegrees < 20.0, qPrintable(QString::number(all.meanDegrees)));
         // Limbs inside the body, at the worst frame. The goal is under 1%; on walks and runs
         // what is left (2-4%) is skin folding just past 1.5 limb radii of a bent joint, but a
-        // boxer's guard, a high kick and a fall to the floor still put 20-40% of the limbs
-        // inside at their worst frame. This holds what is reached.
-        QVERIFY2(inside->worst < 0.45, qPrintable(QString::number(inside->worst)));
+        // boxer's guard, a high kick and a fall to the floor still put 15-30% of the limbs
+        // inside at their worst frame (up to 37% before folded forearms were foreshortened).
+        // This holds what is reached.
+        QVERIFY2(inside->worst < 0.33, qPrintable(QString::number(inside->worst)));
         Totals& totals = m_totals[character];
         totals.frames += all.frames;
         totals.within += all.within30 * double(all.frames);
@@ -566,6 +567,39 @@ private slots:
             100.0 * worst[0], 100.0 * worst[1]);
         QVERIFY(worst[0] > 0.2);
         QVERIFY(worst[1] < 0.25 * worst[0]);
+    }
+
+    // A performer holding the forearms up in front of the chest (FAIR's jump, as they crouch to
+    // take off): flattened, the doll's forearms folded back onto the upper arms and sank with
+    // them into the body (31.5% of the limbs inside at the worst frame); foreshortened as the
+    // performer's are in the view, the hands come out in front.
+    void foldedForearmsComeOutOfTheBody() {
+        const auto imported = bvh::readBvhFile(
+            (QString(INKRIG_SHARED_DATA_DIR) + "/bvh/ad_fair1_jumping.bvh").toStdString());
+        QVERIFY(imported);
+        const test::Rigged& doll = character("doll.json");
+        const rig::Skeleton& skeleton = doll.rigs[0].skeleton;
+        const auto mapping = anim::mapMotionToSkeleton(imported->clip, skeleton);
+        QVERIFY(mapping);
+        const anim::RetargetParams params;
+        const auto result = anim::retargetMotion(imported->clip, skeleton, *mapping, params);
+        QVERIFY(result);
+        QVERIFY(result->tally.foreshortenedSamples > 0);
+        anim::InterpenetrationParams measure;
+        measure.frameStride = 2;
+        const auto inside = anim::measureInterpenetration(doll.model.shapes[0].surface, doll.rigs[0],
+                                                          result->clip, measure);
+        QVERIFY(inside);
+        qInfo("fair1 jumping onto the doll, worst frame: %.1f%% of the limbs inside the body, "
+              "%zu folded joint-frames foreshortened",
+              100.0 * inside->worst, result->tally.foreshortenedSamples);
+        QVERIFY2(inside->worst < 0.15, qPrintable(QString::number(inside->worst)));
+        // Without layering nothing leaves the plane.
+        anim::RetargetParams flat;
+        flat.layerLimbs = false;
+        const auto plain = anim::retargetMotion(imported->clip, skeleton, *mapping, flat);
+        QVERIFY(plain);
+        QCOMPARE(plain->tally.foreshortenedSamples, size_t(0));
     }
 
     void cleanupTestCase() {

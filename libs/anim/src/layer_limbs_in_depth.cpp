@@ -245,6 +245,37 @@ void turnBelow(const Model& m, size_t l, size_t k, const Quaterniond& turn, Pose
             posed.centre[i] = pivot + rotation * (posed.centre[i] - pivot);
 }
 
+void turnKey(const Model& m, const Posed& posed, int joint, const Quaterniond& turn,
+             RotationKey& key);
+
+// Limb l's first joint turned out of the plane by `turn` (posed already): the joints below
+// its second keep their orientation as far as they point out of the plane (`rise`, from
+// riseBelowFirst() before the turn), the second's key turning back, so that a forearm held
+// towards the viewer is carried in depth instead of turning into the drawing, while a limb in
+// the plane turns whole.
+// How far limb l's part below its second joint points out of the plane: the sine of its
+// chord's angle with the plane (0 for a limb of one joint).
+double riseBelowFirst(const Model& m, size_t l, const Posed& posed) {
+    const Model::Limb& limb = m.limbs[l];
+    if (limb.chain.size() < 2)
+        return 0.0;
+    const int last = limb.chain.back();
+    const Vector3d tip = posed.position[size_t(last)] + posed.rotation[size_t(last)] * limb.tipLocal;
+    const Vector3d d = tip - posed.position[size_t(limb.chain[1])];
+    const double length = d.norm();
+    return length > 0.0 ? std::abs(d.z()) / length : 0.0;
+}
+
+void keepBelowFirst(const Model& m, size_t l, const Quaterniond& turn, double rise, Posed& posed,
+                    std::vector<std::vector<RotationKey>>& keys, size_t frame) {
+    const Model::Limb& limb = m.limbs[l];
+    if (limb.chain.size() < 2 || !(rise > 0.0))
+        return;
+    const Quaterniond back = Quaterniond::Identity().slerp(rise, turn.conjugate());
+    turnKey(m, posed, limb.chain[1], back, keys[size_t(limb.chain[1])][frame]);
+    turnBelow(m, l, 1, back, posed);
+}
+
 // A joint's key changed so that the joint (and all below it) turns by `turn`, a rotation in
 // model space about the joint, on top of its posed rotation.
 void turnKey(const Model& m, const Posed& posed, int joint, const Quaterniond& turn,
@@ -328,12 +359,19 @@ std::pair<double, double> bodyNeed(const Model& m, size_t l, size_t k, const Pos
     // less as it only grazes the outline, less what it is lifted already.
     double sine = 0.0;
     const double cs = std::cos(turn), sn = outwards * std::sin(turn);
+    // Below the next joint the limb keeps its orientation as this one turns (keepsBelow):
+    // it rises as far as that joint does.
+    const double rise = k == 0 ? riseBelowFirst(m, l, posed) : 0.0;
+    const double lever = rise > 0.0 ? (posed.position[size_t(limb.chain[1])] - pivot).dot(u) : 0.0;
     for (size_t i : limb.spheres) {
         const Sphere& s = m.spheres[i];
         if (s.below < k)
             continue;
-        const double a = (posed.centre[i] - pivot).dot(u);
-        if (s.excluded || !(a > s.radius))
+        const double along = (posed.centre[i] - pivot).dot(u);
+        if (s.excluded || !(along > s.radius))
+            continue;
+        const double a = s.below > k ? rise * lever + (1.0 - rise) * along : along;
+        if (!(a > 0.0))
             continue;
         const Vector3d c = turn == 0.0 ? posed.centre[i] : turned(posed.centre[i], cs, sn);
         const rig::Vec2 q = atRest(c);
@@ -399,7 +437,7 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
     std::vector<int> changed;
     for (const Model::Limb& limb : m.limbs)
         for (size_t k = 0; k < limb.chain.size(); ++k)
-            if (limb.movable[k])
+            if (limb.movable[k] || (k == 1 && limb.movable[0]))
                 changed.push_back(limb.chain[k]);
     std::vector<std::vector<Quaterniond>> change(changed.size());
     std::vector<size_t> measured;
@@ -466,8 +504,10 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                 if (k == 0)
                     sine[l] = clamped;
                 const Quaterniond tilt = tiltAbout(u, side[l], std::asin(clamped));
+                const double rise = k == 0 ? riseBelowFirst(m, l, posed) : 0.0;
                 turnKey(m, posed, limb.chain[k], tilt, key);
                 turnBelow(m, l, k, tilt, posed);
+                keepBelowFirst(m, l, tilt, rise, posed, keys, f);
                 tally.maxTiltDegrees =
                     std::max(tally.maxTiltDegrees, std::asin(clamped) * 180.0 / std::numbers::pi);
             }
@@ -544,7 +584,11 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
                 continue;
             const double angle = std::asin(std::min(more, 1.0)) - std::asin(std::min(sine[l], 1.0));
             const int first = m.limbs[l].chain.front();
-            turnKey(m, posed, first, tiltAbout(direction[l], side[l], angle), keys[size_t(first)][f]);
+            const Quaterniond tilt = tiltAbout(direction[l], side[l], angle);
+            const double rise = riseBelowFirst(m, l, posed);
+            turnKey(m, posed, first, tilt, keys[size_t(first)][f]);
+            turnBelow(m, l, 0, tilt, posed);
+            keepBelowFirst(m, l, tilt, rise, posed, keys, f);
             tally.tiltedSamples += !crossing[l];
             tally.maxTiltDegrees =
                 std::max(tally.maxTiltDegrees, std::asin(more) * 180.0 / std::numbers::pi);

@@ -1,9 +1,11 @@
 #include "inkrig/anim/retarget_motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "chain_wave.h"
+#include "foreshorten_joints.h"
 #include "inkrig/anim/find_body_plan.h"
 #include "inkrig/anim/layer_limbs_in_depth.h"
 #include "inkrig/anim/plant_feet.h"
@@ -310,6 +312,33 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
         plan.flatten && params.layerLimbs && plan.chains.height > 0.0 && !plan.topView;
     std::vector<std::vector<double>> depths(layer ? plan.limbDepths.size() : 0,
                                             std::vector<double>(frames, 0.0));
+    // With it, the joints of an arm below its first (elbows, wrists) that flattening folds back
+    // over their parent keep the performer's angle out of the plane (the first joint's is the
+    // layering's): a forearm held up in front of the chest is foreshortened as in the view
+    // instead of lying on the upper arm, in the body.
+    std::vector<int> foreshortened;
+    if (layer) {
+        const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+        for (const CharacterLimb& limb : limbs) {
+            if (plan.joints[size_t(limb.joints.front())].group != LimbGroup::Arms)
+                continue;
+            for (size_t k = 1; k < limb.joints.size(); ++k) {
+                const rig::Joint& joint = skeleton.joints[size_t(limb.joints[k])];
+                const bool keepsAxis = joint.type == rig::JointType::Hinge &&
+                                       (joint.limitsSetByUser || params.respectGuessedLimits);
+                if (plan.joints[size_t(limb.joints[k])].start >= 0 && !keepsAxis)
+                    foreshortened.push_back(limb.joints[k]);
+            }
+        }
+    }
+    std::vector<std::vector<double>> sines(foreshortened.size(), std::vector<double>(frames, 0.0));
+    // A planar plan's posed frames tell where an arm folds past a right angle; only those
+    // frames are foreshortened (a walk's never are).
+    std::vector<bool> folding(plan.planar && !foreshortened.empty() ? frames : 0, false);
+    std::vector<std::array<double, 2>> chords2;
+    if (!folding.empty())
+        for (const Vector3d& c : detail::restChords(skeleton))
+            chords2.push_back({c.x(), c.y()});
     std::vector<Quaterniond> motionRotations;
     std::vector<Vector3d> positions;
     std::vector<Quaterniond> posed(plan.planar ? 0 : joints * kBlock);
@@ -343,6 +372,31 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             retargetPlanarBlock(plan, skeleton, params, block, planar, tally);
         else
             retargetBlock(plan, skeleton, params, block, posed, tally);
+        for (const int j : folding.empty() ? std::vector<int>() : foreshortened) {
+            const int parent = skeleton.joints[size_t(j)].parent;
+            for (size_t b = 0; b < block.count; ++b) {
+                // The chords in the plane: each rest chord turned by its joint's full angle.
+                auto chordOf = [&](int joint) {
+                    const Half h = planar[size_t(joint) * kBlock + b];
+                    const double c = h.w * h.w - h.z * h.z, s = 2.0 * h.w * h.z;
+                    const auto& r = chords2[size_t(joint)];
+                    return std::array<double, 2>{c * r[0] - s * r[1], s * r[0] + c * r[1]};
+                };
+                const auto a = chordOf(j), p = chordOf(parent);
+                if (a[0] * p[0] + a[1] * p[1] < 0.0)
+                    folding[first + b] = true;
+            }
+        }
+        for (size_t i = 0; i < foreshortened.size(); ++i) {
+            const detail::JointPlan& p = plan.joints[size_t(foreshortened[i])];
+            for (size_t b = 0; b < block.count; ++b) {
+                if (!folding.empty() && !folding[first + b])
+                    continue;
+                const Vector3d d = p.toView * (block.position(p.end, b) - block.position(p.start, b));
+                const double full = d.norm();
+                sines[i][first + b] = full > 0.0 ? d.z() / full : 0.0;
+            }
+        }
         if (layer)
             for (size_t l = 0; l < plan.limbDepths.size(); ++l) {
                 const detail::RetargetPlan::LimbDepth& limb = plan.limbDepths[l];
@@ -370,6 +424,9 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             tally.wavePeriodSeconds = stride.periodFrames / fps;
     }
     if (layer) {
+        // Before the layering, which then sees the forearms where they are.
+        tally.foreshortenedSamples =
+            detail::foreshortenJoints(skeleton, foreshortened, sines, folding, keys);
         LayerParams layering;
         layering.keepHinges = params.respectGuessedLimits;
         for (int first : plan.limbFirstJoints)

@@ -41,7 +41,11 @@ struct LayerTally {
 /// LayerParams::maxSpreadDegrees (an arm hangs beside the body instead of across it), and then
 /// turned out of the plane at that joint, about the in-plane axis across the limb (its
 /// direction in the drawing does not change), just enough that it passes in front of or behind
-/// what it still crosses.
+/// what it still crosses. The part below the limb's second joint turns with it as far as it
+/// lies in the plane and keeps its orientation as far as it points out of it (by the sine of
+/// its chord's angle with the plane, the second joint's key turning back): a forearm held
+/// towards the viewer is carried in depth, where turning it whole would swing it into the
+/// drawing, back over the upper arm.
 ///
 /// The body is the skeleton's BodyField (its height and outline); limbs are spheres along their
 /// bones (BoneFrame::radius across the plane, BoneFrame::thickness out of it). A limb's spheres

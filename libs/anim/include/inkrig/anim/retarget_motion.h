@@ -60,6 +60,9 @@ struct RetargetTally {
     size_t heldSamples = 0;     ///< joint samples blended to rest (bone pointing at the viewer)
     size_t layeredSamples = 0;  ///< limb-frames turned out of the plane to pass the body
     double maxLayerTiltDegrees = 0.0;
+    /// Joint-frames of arms below their first joint turned out of the plane as far as the
+    /// performer's segment points out of the view (foreshortened, not folded flat).
+    size_t foreshortenedSamples = 0;
     size_t plantedSamples = 0;    ///< leg-frames whose foot was held where it was put down
     size_t unreachedSamples = 0;  ///< of those, where the leg could not reach (it stretched)
     size_t footfalls = 0;         ///< contacts held, over all legs
