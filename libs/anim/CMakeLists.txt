@@ -7,6 +7,7 @@ inkrig_add_library(anim SOURCES
   src/find_motion_chains.cpp
   src/foreshorten_joints.cpp
   src/layer_limbs_in_depth.cpp
+  src/layer_model.cpp
   src/make_procedural_motion.cpp
   src/map_motion_to_skeleton.cpp
   src/measure_interpenetration.cpp
