@@ -171,9 +171,26 @@ bool chordDirection(const Model::Limb& limb, size_t k, const Posed& posed, Vecto
     const int last = limb.chain.back();
     const Vector3d tip =
         posed.position[size_t(last)] + posed.rotation[size_t(last)] * limb.tipLocal;
-    u = tip - posed.position[size_t(limb.chain[k])];
+    const Vector3d& from = posed.position[size_t(limb.chain[k])];
+    u = tip - from;
     u.z() = 0.0;
-    const double length = u.norm();
+    double length = u.norm();
+    if (k + 1 < limb.chain.size()) {
+        // Folded (the tip back near the joint): towards the next joint instead, smoothly from
+        // a chord of 0.8 of the segment's length to 0.4.
+        Vector3d segment = posed.position[size_t(limb.chain[k + 1])] - from;
+        segment.z() = 0.0;
+        const double reach = segment.norm();
+        const double t = reach > 0.0 ? std::clamp((0.8 - length / reach) / 0.4, 0.0, 1.0) : 0.0;
+        if (t > 0.0) {
+            const double w = t * t * (3.0 - 2.0 * t);
+            const Vector3d blend =
+                (1.0 - w) * (length > 0.0 ? Vector3d(u / length) : Vector3d::Zero()) +
+                w * segment / reach;
+            u = blend.norm() > 1e-6 ? blend : segment;
+            length = u.norm();
+        }
+    }
     if (!(length > 1e-9))
         return false;
     u /= length;

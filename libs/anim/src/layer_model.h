@@ -67,7 +67,9 @@ void pose(const Model& m, const std::vector<std::vector<RotationKey>>& keys, siz
           Posed& out, bool spheres = true);
 
 /// The unit in-plane direction from chain joint k of a limb to its tip, or false when it
-/// points at the viewer.
+/// points at the viewer. Where the limb folds back on itself below the joint (the tip within
+/// 0.8 of the way to the next joint, in the plane), it turns towards the next joint, all the
+/// way at 0.4: the tip's direction says nothing about the limb there.
 bool chordDirection(const Model::Limb& limb, size_t k, const Posed& posed, Eigen::Vector3d& u);
 
 /// Turns chain joint k of limb l, and all below it, by `turn` (model space, about the joint)
