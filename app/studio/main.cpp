@@ -119,8 +119,13 @@ int main(int argc, char** argv) {
     const QCommandLineOption benchmark("benchmark",
                                        "Measure start-up, stroke-to-view and posing speed, "
                                        "print them and exit.");
+    const QCommandLineOption weights(
+        "weights",
+        "With --screenshot or --filmstrip: colour the skin by this joint's weights (its name, "
+        "as the Properties panel shows it), blue 0 to red 1.",
+        "joint");
     parser.addOptions(
-        {screenshot, size, time, wholeWindow, filmstrip, frames, tile, turn, benchmark});
+        {screenshot, size, time, wholeWindow, filmstrip, frames, tile, turn, weights, benchmark});
     parser.process(app);
     const QStringList angles = parser.value(turn).split(',');
     const double yawDegrees = angles.value(0).toDouble(), pitchDegrees = angles.value(1).toDouble();
@@ -128,6 +133,15 @@ int main(int argc, char** argv) {
 
     inkrig::studio::MainWindow window;
     app.setWindow(&window);
+    // --weights, once the file is open.
+    const auto showAskedWeights = [&] {
+        if (!parser.isSet(weights))
+            return true;
+        const auto shown = window.showWeightsOf(parser.value(weights));
+        if (!shown)
+            std::fprintf(stderr, "inkrig-studio: --weights: %s\n", shown.error().message.c_str());
+        return bool(shown);
+    };
     if (parser.isSet(benchmark))
         return inkrig::studio::runStudioBenchmark(window, sinceStart);
     if (parser.isSet(filmstrip)) {
@@ -153,6 +167,8 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "inkrig-studio: %s\n", opened.error().message.c_str());
             return 2;
         }
+        if (!showAskedWeights())
+            return 2;
         const auto strip = inkrig::studio::renderFilmstrip(window, params);
         if (!strip) {
             std::fprintf(stderr, "inkrig-studio: %s\n", strip.error().message.c_str());
@@ -180,6 +196,8 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "inkrig-studio: %s\n", opened.error().message.c_str());
             return 2;
         }
+        if (!showAskedWeights())
+            return 2;
         // An animated project shows its first frame as scrubbing does (half resolution); the
         // full picture follows once the time has stayed put.
         window.timeline().keys().setCurrentTime(parser.value(time).toDouble());

@@ -97,6 +97,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         });
     }
     m_showSkeleton->setChecked(settings.value("view/skeleton", true).toBool());
+    m_showWeights->setChecked(settings.value("view/weights", false).toBool());
     m_follow->setChecked(settings.value("view/follow", false).toBool());
     setTool(static_cast<Tool>(settings.value("tools/current", int(Tool::Sketch)).toInt()));
     if (!m_viewport->has3D())
@@ -213,9 +214,36 @@ void MainWindow::createActions() {
     m_showSkeleton = view->addAction(tr("Show S&keleton"));
     m_showSkeleton->setCheckable(true);
     connect(m_showSkeleton, &QAction::toggled, m_viewport, &ViewportWidget::setSkeletonVisible);
+    m_showWeights = view->addAction(tr("Show &Weights"));
+    m_showWeights->setShortcut(QKeySequence(tr("Shift+W")));
+    m_showWeights->setCheckable(true);
+    m_showWeights->setToolTip(
+        tr("Colour the skin by the selected joint's weights, blue 0 to red 1"));
+    connect(m_showWeights, &QAction::toggled, m_viewport, &ViewportWidget::setWeightsVisible);
     for (QAction* action : view->actions())
         addAction(action);
     view->addSeparator();
+}
+
+Result<void> MainWindow::showWeightsOf(const QString& joint) {
+    const std::string name = joint.toStdString();
+    std::string names;
+    const auto& rigs = m_document.rigs();
+    for (size_t s = 0; s < rigs.size(); ++s)
+        for (size_t j = 0; j < rigs[s].skeleton.joints.size(); ++j) {
+            const std::string& candidate = rigs[s].skeleton.joints[j].name;
+            if (candidate == name) {
+                m_viewport->selectJoint({int(s), int(j)});
+                m_showWeights->setChecked(true);
+                return {};
+            }
+            if (names.size() < 400)
+                names += (names.empty() ? "" : ", ") + candidate;
+        }
+    return fail(ErrorCode::InvalidParameter,
+                "no joint named \"" + name + "\" in the drawing" +
+                    (names.empty() ? std::string(" (it has no skeleton)")
+                                   : " (its joints: " + names + ")"));
 }
 
 void MainWindow::createDocks() {

@@ -55,6 +55,10 @@ public:
     /// reading changed (edits that no longer apply, specks dropped, outlines merged) is
     /// reported.
     Result<void> openFile(const QString& path);
+    /// Selects the joint named `joint` (in the first shape that has one) and shows its weights
+    /// on the skin (View ▸ Show Weights); refused, naming the drawing's joints, when there is
+    /// no such joint.
+    Result<void> showWeightsOf(const QString& joint);
     /// Saves the project (atomic, with a backup) and adds it to the recent files.
     Result<void> saveTo(const QString& path);
     /// Exports .glb (rigged, with the animation) or .obj/.ply/.stl, on a worker thread.
@@ -124,6 +128,7 @@ private:
     QAction* m_liveUpdate = nullptr;
     QAction* m_rebuild = nullptr;
     QAction* m_showSkeleton = nullptr;
+    QAction* m_showWeights = nullptr;
     QAction* m_follow = nullptr;
     QAction* m_orthographic = nullptr;
     std::map<Tool, QAction*> m_toolActions;

@@ -358,6 +358,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
     settings.setValue("view/skeleton", m_showSkeleton->isChecked());
+    settings.setValue("view/weights", m_showWeights->isChecked());
     settings.setValue("view/follow", m_follow->isChecked());
     m_autosaver->discard();
     event->accept();

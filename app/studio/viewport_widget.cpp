@@ -144,11 +144,35 @@ void ViewportWidget::setSkeletonVisible(bool visible) {
     update();
 }
 
+void ViewportWidget::setWeightsVisible(bool visible) {
+    if (visible == m_weightsVisible)
+        return;
+    m_weightsVisible = visible;
+    showWeights();
+    scheduleRender();
+}
+
+void ViewportWidget::showWeights() {
+    if (!m_renderer)
+        return;
+    const auto& rigs = m_document.rigs();
+    for (int s = 0; s < m_renderer->meshCount(); ++s) {
+        const bool shown =
+            m_weightsVisible && m_selected.shape == s && s < static_cast<int>(rigs.size());
+        m_renderer->setMeshWeights(
+            s, shown ? rigs[size_t(s)].weights.of(m_selected.joint) : std::vector<float>());
+    }
+}
+
 void ViewportWidget::selectJoint(JointRef joint) {
     if (joint == m_selected)
         return;
     m_selected = joint;
     emit jointSelected(joint);
+    if (m_weightsVisible) {
+        showWeights();
+        scheduleRender();
+    }
     update();
 }
 
@@ -174,6 +198,7 @@ void ViewportWidget::rebuildSkinning() {
     const auto meshes = m_scene.bind(m_document.model(), m_document.rigs());
     if (m_renderer)
         m_renderer->setMeshes(meshes);
+    showWeights();
     updatePosedMeshes();
 }
 

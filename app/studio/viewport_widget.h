@@ -71,6 +71,10 @@ public:
     void setFollow(bool follow);
     bool skeletonVisible() const { return m_skeletonVisible; }
     void setSkeletonVisible(bool visible);
+    /// Colours the skin by the selected joint's weights (blue 0 to red 1), as weight painting
+    /// shows them; with no joint selected the skin stays clay.
+    void setWeightsVisible(bool visible);
+    bool weightsVisible() const { return m_weightsVisible; }
     /// True when the 3D picture can be drawn (there is a display and OpenGL).
     bool has3D() const;
 
@@ -161,6 +165,8 @@ private:
     viewport::OrbitCamera m_camera;
     Tool m_tool = Tool::Sketch;
     bool m_skeletonVisible = true;
+    bool m_weightsVisible = false;
+    void showWeights();
     // Follow: the camera target is m_followAnchor plus how far the root has moved from rest.
     bool m_follow = false;
     geometry::Vec3 m_followAnchor = geometry::Vec3::Zero();

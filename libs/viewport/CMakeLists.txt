@@ -1,4 +1,5 @@
 inkrig_add_library(viewport SOURCES
+  src/mesh_arrays.cpp
   src/orbit_camera.cpp
   src/scene_renderer.cpp)
 target_link_libraries(inkrig_viewport

@@ -91,9 +91,9 @@ private slots:
             QSKIP("no X display: run under xvfb-run for the rendering test");
         const QString project = m_dir.filePath("walk.inkrig");
         QProcess cli;
-        cli.start(INKRIG_CLI_PATH, {"retarget", QString(INKRIG_RESOURCES_DIR) + "/sketches/doll.json",
-                                    QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh", "-o",
-                                    project});
+        cli.start(INKRIG_CLI_PATH,
+                  {"retarget", QString(INKRIG_RESOURCES_DIR) + "/sketches/doll.json",
+                   QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh", "-o", project});
         QVERIFY(cli.waitForFinished(60000));
         QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
 
@@ -129,6 +129,57 @@ private slots:
         }
     }
 
+    // View ▸ Show Weights, from the command line: the skin coloured by one joint's weights,
+    // the weighted part warm, the rest deep blue where the clay was; a joint the drawing lacks
+    // is refused, naming the ones it has, and nothing is written.
+    void weightsOfAJointColourTheSkin() {
+        if (qEnvironmentVariableIsEmpty("DISPLAY"))
+            QSKIP("no X display: run under xvfb-run for the rendering test");
+        const QString doll = QString(INKRIG_RESOURCES_DIR) + "/sketches/doll.json";
+        const QString clay = m_dir.filePath("clay.png"), weights = m_dir.filePath("weights.png");
+        runStudio({"--screenshot", clay, "--size", "800x700", doll});
+        runStudio(
+            {"--screenshot", weights, "--size", "800x700", "--weights", "limb_2_joint_1", doll});
+        if (QTest::currentTestFailed())
+            return;
+        const auto count = [](const QImage& picture, auto&& is) {
+            int n = 0;
+            for (int y = 0; y < picture.height(); ++y)
+                for (int x = 0; x < picture.width(); ++x)
+                    n += is(picture.pixelColor(x, y));
+            return double(n) / double(picture.width() * picture.height());
+        };
+        const auto deepBlue = [](const QColor& c) {
+            return c.blue() > c.red() + 60 && c.blue() > c.green() + 40;
+        };
+        const auto warm = [](const QColor& c) {
+            return c.red() > c.blue() + 80 && c.green() > c.blue();
+        };
+        const QImage before(clay), after(weights);
+        QVERIFY(!before.isNull() && !after.isNull());
+        const QRect all = before.rect();
+        const double clayBefore = clayShare(before, all), clayAfter = clayShare(after, all);
+        const double blue = count(after, deepBlue), hot = count(after, warm);
+        qInfo("clay %.1f%% → %.1f%%; deep blue %.1f%%, warm %.2f%%", 100.0 * clayBefore,
+              100.0 * clayAfter, 100.0 * blue, 100.0 * hot);
+        QVERIFY(clayBefore > 0.08);
+        QVERIFY(blue > 0.5 * clayBefore);  // most of the body is not the shoulder's
+        QVERIFY(hot > 0.002);              // the upper arm is
+        QVERIFY(count(before, deepBlue) < 0.01);
+
+        QProcess studio;
+        const QString refused = m_dir.filePath("refused-weights.png");
+        studio.start(INKRIG_STUDIO_PATH,
+                     {"--screenshot", refused, "--weights", "no_such_joint", doll});
+        QVERIFY(studio.waitForFinished(60000));
+        QCOMPARE(studio.exitCode(), 2);
+        const QByteArray error = studio.readAllStandardError();
+        QVERIFY2(
+            error.contains("no joint named \"no_such_joint\"") && error.contains("limb_2_joint_1"),
+            error.constData());
+        QVERIFY(!QFile::exists(refused));
+    }
+
     // Bad arguments are refused with the reason, and no file is written.
     void filmstripRefusesBadArguments() {
         const QString out = m_dir.filePath("refused.png");
@@ -136,9 +187,9 @@ private slots:
              {QStringList{"--frames", "0"}, QStringList{"--frames", "65"},
               QStringList{"--tile", "10x10"}, QStringList{"--tile", "wide"}}) {
             QProcess studio;
-            studio.start(INKRIG_STUDIO_PATH, QStringList{"--filmstrip", out} + bad +
-                                                 QStringList{QString(INKRIG_RESOURCES_DIR) +
-                                                             "/sketches/doll.json"});
+            studio.start(INKRIG_STUDIO_PATH,
+                         QStringList{"--filmstrip", out} + bad +
+                             QStringList{QString(INKRIG_RESOURCES_DIR) + "/sketches/doll.json"});
             QVERIFY(studio.waitForFinished(60000));
             QVERIFY2(studio.exitCode() != 0, qPrintable(bad.join(' ')));
             QVERIFY2(!studio.readAllStandardError().isEmpty(), qPrintable(bad.join(' ')));

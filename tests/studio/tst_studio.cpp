@@ -828,6 +828,33 @@ private slots:
     // Leg roles in the Motion tab: a role set on a leg's row makes the mapping again with it,
     // the body plan says so, the retarget and the project keep it; roles that do not go
     // together are refused with a message and the box goes back.
+    // View ▸ Show Weights by a joint's name (what --weights does): the joint is selected and
+    // the weights shown; a name the drawing lacks changes nothing and lists the joints.
+    void weightsOfAJointAreShownByName() {
+        QVERIFY(window().openFile(sample("doll")));
+        studio::ViewportWidget& view = window().viewport();
+        view.setWeightsVisible(false);
+        QVERIFY(window().showWeightsOf("limb_2_joint_1"));
+        QVERIFY(view.weightsVisible());
+        const studio::JointRef selected = view.selectedJoint();
+        QCOMPARE(selected.shape, 0);
+        QCOMPARE(window().document().rigs()[0].skeleton.joints[size_t(selected.joint)].name,
+                 std::string("limb_2_joint_1"));
+        // Its weights: one a vertex, in [0, 1], over half on its upper arm (bone heat blends
+        // the doll's short upper arm with the joints around it: 0.85 at most).
+        const std::vector<float> weights = window().document().rigs()[0].weights.of(selected.joint);
+        QCOMPARE(weights.size(), window().document().model().shapes[0].surface.positions.size());
+        qInfo("largest weight %.3f", double(*std::max_element(weights.begin(), weights.end())));
+        QVERIFY(*std::max_element(weights.begin(), weights.end()) > 0.5f);
+        QVERIFY(*std::min_element(weights.begin(), weights.end()) >= 0.0f);
+        const auto refused = window().showWeightsOf("no_such_joint");
+        QVERIFY(!refused);
+        QVERIFY2(refused.error().message.find("limb_2_joint_1") != std::string::npos,
+                 refused.error().message.c_str());
+        QVERIFY(view.selectedJoint() == selected);
+        view.setWeightsVisible(false);
+    }
+
     void legRolesAreEditedInTheMotionTab() {
         QVERIFY(window().openFile(sample("deer")));
         QVERIFY(window().importMotion(QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh"));

@@ -231,6 +231,37 @@ private slots:
         QVERIFY(isClay(renderer.render(kSize).pixel(400, 300)));
     }
 
+    // A joint's weights shown on the skin: red where it is 1, blue where 0, through a pose;
+    // no weights give the clay back.
+    void weightsColourTheMesh() {
+        SceneRenderer renderer;
+        const MeshData sphere = makeSphere(Vec3::Zero(), 100, 48, 64);
+        renderer.setMeshes({sphere});
+        std::vector<float> weights;
+        for (size_t v = 0; v < sphere.positions.size() / 3; ++v)
+            weights.push_back(sphere.positions[3 * v + 1] > 0.0f ? 1.0f : 0.0f);
+        renderer.setMeshWeights(0, weights);
+        renderer.setMeshWeights(4, weights);       // no such mesh: ignored
+        renderer.setMeshWeights(0, {0.5f, 0.5f});  // not one a vertex: the clay
+        renderer.setMeshWeights(0, weights);
+        if (!renderer.available())
+            QSKIP("no display: the colours cannot be seen");
+        renderer.setCamera(OrbitCamera());
+        const auto check = [&](const QImage& image) {
+            const QRgb top = image.pixel(400, 240), bottom = image.pixel(400, 360);
+            QVERIFY2(qRed(top) > qGreen(top) + 60 && qRed(top) > qBlue(top) + 60,
+                     qPrintable(describe(top)));
+            QVERIFY2(qBlue(bottom) > qRed(bottom) + 40 && qBlue(bottom) > qGreen(bottom),
+                     qPrintable(describe(bottom)));
+        };
+        check(renderer.render(kSize));
+        const MeshData moved = makeSphere(Vec3(0, 1, 0), 100, 48, 64);
+        renderer.updateMesh(0, moved.positions.data(), nullptr);
+        check(renderer.render(kSize));
+        renderer.setMeshWeights(0, {});
+        QVERIFY(isClay(renderer.render(kSize).pixel(400, 240)));
+    }
+
     void jointsAppearWhereTheCameraProjectsThem() {
         REQUIRE_DISPLAY();
         SceneRenderer renderer;

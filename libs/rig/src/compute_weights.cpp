@@ -229,6 +229,15 @@ SkinWeights computeWeights(const geometry::ShapeModel& shape, const SpineTree& t
     return result;
 }
 
+std::vector<float> SkinWeights::of(int joint) const {
+    std::vector<float> result(joints.size(), 0.0f);
+    for (size_t v = 0; v < joints.size() && v < weights.size(); ++v)
+        for (size_t k = 0; k < size_t(kMaxInfluences); ++k)
+            if (joints[v][k] == joint && weights[v][k] > 0.0f)
+                result[v] += weights[v][k];
+    return result;
+}
+
 std::string SkinWeights::validate(int jointCount) const {
     if (joints.size() != weights.size())
         return "joints and weights differ in length";

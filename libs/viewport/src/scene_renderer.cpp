@@ -1,5 +1,7 @@
 #include "inkrig/viewport/scene_renderer.h"
 
+#include "mesh_arrays.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -36,6 +38,9 @@
 
 namespace inkrig::viewport {
 namespace {
+
+using detail::computeNormals;
+using detail::meshIsValid;
 
 using Rgb = std::array<double, 3>;
 
@@ -83,38 +88,6 @@ constexpr double kJointRadiusOfDiagonal = 0.012;
 constexpr double kRootScale = 1.5;
 constexpr double kHighlightScale = 1.35;
 constexpr double kBoneLineWidth = 3.0;
-
-// Area-weighted vertex normals: the caller gave none, and flat cell normals would show facets.
-void computeNormals(const float* positions, vtkIdType vertexCount,
-                    const std::vector<int>& triangles, float* normals) {
-    std::fill(normals, normals + 3 * vertexCount, 0.0f);
-    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-        const int a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
-        const Eigen::Map<const Eigen::Vector3f> pa(positions + 3 * a), pb(positions + 3 * b),
-            pc(positions + 3 * c);
-        const Eigen::Vector3f n = (pb - pa).cross(pc - pa);
-        for (const int v : {a, b, c})
-            Eigen::Map<Eigen::Vector3f>(normals + 3 * v) += n;
-    }
-    for (vtkIdType v = 0; v < vertexCount; ++v) {
-        Eigen::Map<Eigen::Vector3f> n(normals + 3 * v);
-        const float length = n.norm();
-        if (length > 0.0f)
-            n /= length;
-        else
-            n = Eigen::Vector3f::UnitZ();
-    }
-}
-
-bool meshIsValid(const MeshData& mesh) {
-    if (mesh.positions.size() % 3 != 0 || mesh.triangles.size() % 3 != 0)
-        return false;
-    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
-        return false;
-    const auto vertexCount = static_cast<long long>(mesh.positions.size() / 3);
-    return std::all_of(mesh.triangles.begin(), mesh.triangles.end(),
-                       [&](int i) { return i >= 0 && i < vertexCount; });
-}
 
 // A connection to $DISPLAY when that X server has GLX, or null. An X server resets when its
 // last client leaves (Xvfb does unless -noreset) and refuses connections for a moment while
@@ -449,6 +422,31 @@ void SceneRenderer::setMeshes(const std::vector<MeshData>& meshes) {
     }
     d.updateJointRadius();
     d.rebuildOverlay();
+}
+
+void SceneRenderer::setMeshWeights(int index, const std::vector<float>& weights) {
+    Impl& d = *m_impl;
+    if (index < 0 || index >= static_cast<int>(d.meshes.size()))
+        return;
+    MeshSlot& slot = d.meshes[index];
+    vtkMapper* mapper = slot.actor->GetMapper();
+    const vtkIdType vertexCount = slot.positions->GetNumberOfTuples();
+    if (weights.empty() || static_cast<vtkIdType>(weights.size()) != vertexCount) {
+        slot.polyData->GetPointData()->SetScalars(nullptr);
+        mapper->ScalarVisibilityOff();
+        return;
+    }
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(vertexCount);
+    for (vtkIdType v = 0; v < vertexCount; ++v) {
+        const auto rgb = detail::weightColour(weights[size_t(v)]);
+        colours->SetTypedTuple(v, rgb.data());
+    }
+    slot.polyData->GetPointData()->SetScalars(colours);
+    mapper->SetColorModeToDirectScalars();
+    mapper->SetScalarModeToUsePointData();
+    mapper->ScalarVisibilityOn();
 }
 
 void SceneRenderer::updateMesh(int index, const float* positions, const float* normals) {

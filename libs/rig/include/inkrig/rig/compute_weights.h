@@ -44,6 +44,9 @@ struct SkinWeights {
     std::vector<std::array<float, kMaxInfluences>> weights;
 
     std::string validate(int jointCount) const;
+    /// Each vertex's weight of joint `joint` (0 where it has none), for showing one joint's
+    /// influence on the skin.
+    std::vector<float> of(int joint) const;
 };
 
 /// Where a vertex is bound: the spine node it projects to and its arc-length position along

@@ -63,6 +63,10 @@ public:
     /// out of range, or a mesh drawn empty, is ignored.
     void updateMesh(int index, const float* positions, const float* normals);
     int meshCount() const;
+    /// Colours mesh `index` by one value a vertex in [0, 1] (a joint's skin weights), as
+    /// weight painting does: dark blue at 0 through cyan, green and yellow to red at 1. Empty
+    /// (or not one a vertex): the clay again. Kept through updateMesh(); setMeshes() clears it.
+    void setMeshWeights(int index, const std::vector<float>& weights);
 
     /// Replaces the skeletons, one per shape: bones as lines, joints as spheres coloured by
     /// kind (the root bigger), all drawn over the meshes, so they stay visible inside them.
