@@ -432,6 +432,8 @@ void SceneRenderer::setMeshWeights(int index, const std::vector<float>& weights)
     vtkMapper* mapper = slot.actor->GetMapper();
     const vtkIdType vertexCount = slot.positions->GetNumberOfTuples();
     if (weights.empty() || static_cast<vtkIdType>(weights.size()) != vertexCount) {
+        if (!slot.polyData->GetPointData()->GetScalars())
+            return;  // clay already: nothing to rebuild
         slot.polyData->GetPointData()->SetScalars(nullptr);
         mapper->ScalarVisibilityOff();
         return;
