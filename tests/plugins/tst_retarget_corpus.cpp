@@ -587,12 +587,13 @@ private slots:
         QVERIFY(result->tally.foreshortenedSamples > 0);
         anim::InterpenetrationParams measure;
         measure.frameStride = 2;
-        const auto inside = anim::measureInterpenetration(doll.model.shapes[0].surface, doll.rigs[0],
-                                                          result->clip, measure);
+        const auto inside = anim::measureInterpenetration(doll.model.shapes[0].surface,
+                                                          doll.rigs[0], result->clip, measure);
         QVERIFY(inside);
-        qInfo("fair1 jumping onto the doll, worst frame: %.1f%% of the limbs inside the body, "
-              "%zu folded joint-frames foreshortened",
-              100.0 * inside->worst, result->tally.foreshortenedSamples);
+        qInfo(
+            "fair1 jumping onto the doll, worst frame: %.1f%% of the limbs inside the body, "
+            "%zu folded joint-frames foreshortened",
+            100.0 * inside->worst, result->tally.foreshortenedSamples);
         QVERIFY2(inside->worst < 0.15, qPrintable(QString::number(inside->worst)));
         // Without layering nothing leaves the plane.
         anim::RetargetParams flat;

@@ -17,7 +17,8 @@ std::vector<Vector3d> restChords(const rig::Skeleton& skeleton) {
     std::vector<Vector3d> chords(skeleton.joints.size());
     for (size_t j = 0; j < chords.size(); ++j) {
         const rig::Joint& joint = skeleton.joints[j];
-        chords[j] = rig::normalizedOrIdentity(joint.orientation).conjugate() * (ends[j] - joint.position);
+        chords[j] =
+            rig::normalizedOrIdentity(joint.orientation).conjugate() * (ends[j] - joint.position);
     }
     return chords;
 }
@@ -40,15 +41,17 @@ size_t foreshortenJoints(const rig::Skeleton& skeleton, const std::vector<int>& 
     for (size_t j = 0; j < n; ++j) {
         const rig::Joint& joint = skeleton.joints[j];
         restWorld[j] = rig::normalizedOrIdentity(joint.orientation);
-        restLocal[j] = joint.parent < 0 ? restWorld[j]
-                                        : restWorld[size_t(joint.parent)].conjugate() * restWorld[j];
+        restLocal[j] = joint.parent < 0
+                           ? restWorld[j]
+                           : restWorld[size_t(joint.parent)].conjugate() * restWorld[j];
     }
     const std::vector<Vector3d> chord = restChords(skeleton);
     // Only the listed joints and those above them are posed.
     std::vector<bool> needed(n, false);
     for (size_t j = 0; j < n; ++j)
         if (entry[j] >= 0)
-            for (int k = int(j); k >= 0 && !needed[size_t(k)]; k = skeleton.joints[size_t(k)].parent)
+            for (int k = int(j); k >= 0 && !needed[size_t(k)];
+                 k = skeleton.joints[size_t(k)].parent)
                 needed[size_t(k)] = true;
     const double maxAngle = kMaxForeshortenDegrees * std::numbers::pi / 180.0;
     // The fold's weight runs over the cosine of the bend, from 0 at a right angle to
@@ -103,4 +106,3 @@ size_t foreshortenJoints(const rig::Skeleton& skeleton, const std::vector<int>& 
 }
 
 }  // namespace inkrig::anim::detail
-

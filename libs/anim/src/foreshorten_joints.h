@@ -22,8 +22,8 @@ inline constexpr double kFullFoldDegrees = 135.0;
 /// of that segment's angle out of the plane at frame f, towards the viewer positive, used up
 /// to kMaxForeshortenDegrees, and weighted by the fold in the drawing: none up to a right
 /// angle between the bone's chord and its parent's, all from kFullFoldDegrees, smoothly (a
-/// smoothstep of the bend's cosine), so that nothing jumps as an elbow bends. The forearm is then foreshortened as in the view,
-/// with the hand in front.
+/// smoothstep of the bend's cosine), so that nothing jumps as an elbow bends. The forearm is then
+/// foreshortened as in the view, with the hand in front.
 ///
 /// `keys`: one track per joint (rotations relative to the rest pose, as rig::Pose), key f at
 /// frame f, the same count in every track; the joints listed are changed in place, parents

@@ -392,7 +392,8 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             for (size_t b = 0; b < block.count; ++b) {
                 if (!folding.empty() && !folding[first + b])
                     continue;
-                const Vector3d d = p.toView * (block.position(p.end, b) - block.position(p.start, b));
+                const Vector3d d =
+                    p.toView * (block.position(p.end, b) - block.position(p.start, b));
                 const double full = d.norm();
                 sines[i][first + b] = full > 0.0 ? d.z() / full : 0.0;
             }
