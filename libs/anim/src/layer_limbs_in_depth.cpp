@@ -314,8 +314,10 @@ LayerTally layerLimbsInDepth(const rig::Skeleton& skeleton,
             const Quaterniond tilt = tiltAbout(direction[l], side[l], angle);
             const double rise = riseBelowFirst(m, l, posed);
             turnKey(m, posed, first, tilt, keys[size_t(first)][f]);
-            turnBelow(m, l, 0, tilt, posed);
-            keepBelowFirst(m, l, tilt, rise, posed, keys, f);
+            if (rise > 0.0) {  // the posed frame is needed no further than for this
+                turnBelow(m, l, 0, tilt, posed);
+                keepBelowFirst(m, l, tilt, rise, posed, keys, f);
+            }
             tally.tiltedSamples += !crossing[l];
             tally.maxTiltDegrees =
                 std::max(tally.maxTiltDegrees, std::asin(more) * 180.0 / std::numbers::pi);

@@ -180,9 +180,10 @@ bool chordDirection(const Model::Limb& limb, size_t k, const Posed& posed, Vecto
         // a chord of 0.8 of the segment's length to 0.4.
         Vector3d segment = posed.position[size_t(limb.chain[k + 1])] - from;
         segment.z() = 0.0;
-        const double reach = segment.norm();
-        const double t = reach > 0.0 ? std::clamp((0.8 - length / reach) / 0.4, 0.0, 1.0) : 0.0;
-        if (t > 0.0) {
+        const double reach2 = segment.squaredNorm();
+        if (length * length < 0.64 * reach2) {  // else unfolded: no root needed
+            const double reach = std::sqrt(reach2);
+            const double t = std::clamp((0.8 - length / reach) / 0.4, 0.0, 1.0);
             const double w = t * t * (3.0 - 2.0 * t);
             const Vector3d blend =
                 (1.0 - w) * (length > 0.0 ? Vector3d(u / length) : Vector3d::Zero()) +
@@ -215,8 +216,12 @@ double riseBelowFirst(const Model& m, size_t l, const Posed& posed) {
     if (limb.chain.size() < 2)
         return 0.0;
     const int last = limb.chain.back();
-    const Vector3d tip =
-        posed.position[size_t(last)] + posed.rotation[size_t(last)] * limb.tipLocal;
+    const Quaterniond& turn = posed.rotation[size_t(last)];
+    if (turn.x() == 0.0 && turn.y() == 0.0 &&
+        posed.position[size_t(last)].z() + limb.tipLocal.z() ==
+            posed.position[size_t(limb.chain[1])].z())
+        return 0.0;  // in the plane, as every limb of a sketch is until it is turned out of it
+    const Vector3d tip = posed.position[size_t(last)] + turn * limb.tipLocal;
     const Vector3d d = tip - posed.position[size_t(limb.chain[1])];
     const double length = d.norm();
     return length > 0.0 ? std::abs(d.z()) / length : 0.0;
