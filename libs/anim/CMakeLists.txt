@@ -4,6 +4,7 @@ inkrig_add_library(anim SOURCES
   src/clip.cpp
   src/face_motion_forward.cpp
   src/find_body_plan.cpp
+  src/leg_roles.cpp
   src/find_motion_chains.cpp
   src/foreshorten_joints.cpp
   src/layer_limbs_in_depth.cpp
