@@ -23,28 +23,21 @@ std::vector<Vector3d> restChords(const rig::Skeleton& skeleton) {
     return chords;
 }
 
-size_t foreshortenJoints(const rig::Skeleton& skeleton, const std::vector<int>& joints,
+size_t foreshortenJoints(const rig::Skeleton& skeleton, const RetargetPlan& plan,
+                         const std::vector<int>& joints,
                          const std::vector<std::vector<double>>& sines,
                          const std::vector<bool>& folding,
                          std::vector<std::vector<RotationKey>>& keys) {
     const size_t n = skeleton.joints.size();
-    if (joints.empty() || keys.size() != n || sines.size() != joints.size())
+    if (joints.empty() || keys.size() != n || plan.joints.size() != n ||
+        sines.size() != joints.size())
         return 0;
     const size_t frames = keys.front().size();
-    // Per joint: which entry of `joints` it is (−1: none), and its rest rotation relative to
-    // its parent.
+    // Per joint: which entry of `joints` it is (−1: none).
     std::vector<int> entry(n, -1);
     for (size_t i = 0; i < joints.size(); ++i)
         if (joints[i] > 0 && size_t(joints[i]) < n && sines[i].size() == frames)
             entry[size_t(joints[i])] = int(i);
-    std::vector<Quaterniond> restWorld(n), restLocal(n);
-    for (size_t j = 0; j < n; ++j) {
-        const rig::Joint& joint = skeleton.joints[j];
-        restWorld[j] = rig::normalizedOrIdentity(joint.orientation);
-        restLocal[j] = joint.parent < 0
-                           ? restWorld[j]
-                           : restWorld[size_t(joint.parent)].conjugate() * restWorld[j];
-    }
     const std::vector<Vector3d> chord = restChords(skeleton);
     // Only the listed joints and those above them are posed.
     std::vector<bool> needed(n, false);
@@ -67,8 +60,9 @@ size_t foreshortenJoints(const rig::Skeleton& skeleton, const std::vector<int>& 
                 continue;
             const int parent = skeleton.joints[j].parent;
             RotationKey& key = keys[j][f];
-            const Quaterniond frame =
-                parent < 0 ? restLocal[j] : Quaterniond(world[size_t(parent)] * restLocal[j]);
+            const Quaterniond& restLocal = plan.joints[j].restLocal;
+            const Quaterniond frame = parent < 0 ? plan.joints[j].restWorld
+                                                 : Quaterniond(world[size_t(parent)] * restLocal);
             world[j] = frame * key.value;
             if (entry[j] < 0 || parent < 0)
                 continue;

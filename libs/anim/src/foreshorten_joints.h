@@ -5,6 +5,7 @@
 
 #include "inkrig/anim/track.h"
 #include "inkrig/rig/skeleton.h"
+#include "retarget_plan.h"
 
 namespace inkrig::anim::detail {
 
@@ -25,12 +26,13 @@ inline constexpr double kFullFoldDegrees = 135.0;
 /// smoothstep of the bend's cosine), so that nothing jumps as an elbow bends. The forearm is then
 /// foreshortened as in the view, with the hand in front.
 ///
-/// `keys`: one track per joint (rotations relative to the rest pose, as rig::Pose), key f at
-/// frame f, the same count in every track; the joints listed are changed in place, parents
-/// before children (the skeleton's joint order). `folding`: the frames where a listed joint
-/// may fold past a right angle (the others are left as they are, unposed); empty: every
-/// frame. Returns the joint-frames turned.
-size_t foreshortenJoints(const rig::Skeleton& skeleton, const std::vector<int>& joints,
+/// `plan`: the retargeting's, for the joints' rest rotations. `keys`: one track per joint
+/// (rotations relative to the rest pose, as rig::Pose), key f at frame f, the same count in every
+/// track; the joints listed are changed in place, parents before children (the skeleton's joint
+/// order). `folding`: the frames where a listed joint may fold past a right angle (the others are
+/// left as they are, unposed); empty: every frame. Returns the joint-frames turned.
+size_t foreshortenJoints(const rig::Skeleton& skeleton, const RetargetPlan& plan,
+                         const std::vector<int>& joints,
                          const std::vector<std::vector<double>>& sines,
                          const std::vector<bool>& folding,
                          std::vector<std::vector<RotationKey>>& keys);

@@ -56,9 +56,11 @@ Model modelOf(const rig::Skeleton& skeleton, bool keepHinges) {
             if (limbOf[j] == int(l))
                 for (size_t k = 0; k <= size_t(chainIndex[j]) && k < limb.chain.size(); ++k)
                     limb.below[k].push_back(int(j));
-        // Only the joint at the body turns: turning a forearm out of the plane as well would
-        // shorten the whole arm in the drawing and put the hand where the performer's is not
-        // (a boxer's guard), for little gain.
+        // Only the joint at the body turns here: turning a forearm out of the plane for
+        // clearance as well would shorten the whole arm in the drawing and put the hand where
+        // the performer's is not (a boxer's guard). A folded forearm takes the performer's own
+        // turn out of the plane before this (detail::foreshortenJoints()), and keeps it as the
+        // first joint turns (keepBelowFirst()).
         for (size_t k = 0; k < limb.chain.size(); ++k) {
             const rig::Joint& joint = skeleton.joints[size_t(limb.chain[k])];
             limb.movable.push_back(k == 0 && !(joint.type == rig::JointType::Hinge &&

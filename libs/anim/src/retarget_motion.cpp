@@ -372,21 +372,22 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
             retargetPlanarBlock(plan, skeleton, params, block, planar, tally);
         else
             retargetBlock(plan, skeleton, params, block, posed, tally);
-        for (const int j : folding.empty() ? std::vector<int>() : foreshortened) {
-            const int parent = skeleton.joints[size_t(j)].parent;
-            for (size_t b = 0; b < block.count; ++b) {
-                // The chords in the plane: each rest chord turned by its joint's full angle.
-                auto chordOf = [&](int joint) {
-                    const Half h = planar[size_t(joint) * kBlock + b];
-                    const double c = h.w * h.w - h.z * h.z, s = 2.0 * h.w * h.z;
-                    const auto& r = chords2[size_t(joint)];
-                    return std::array<double, 2>{c * r[0] - s * r[1], s * r[0] + c * r[1]};
-                };
-                const auto a = chordOf(j), p = chordOf(parent);
-                if (a[0] * p[0] + a[1] * p[1] < 0.0)
-                    folding[first + b] = true;
+        if (!folding.empty())
+            for (const int j : foreshortened) {
+                const int parent = skeleton.joints[size_t(j)].parent;
+                for (size_t b = 0; b < block.count; ++b) {
+                    // The chords in the plane: each rest chord turned by its joint's full angle.
+                    auto chordOf = [&](int joint) {
+                        const Half h = planar[size_t(joint) * kBlock + b];
+                        const double c = h.w * h.w - h.z * h.z, s = 2.0 * h.w * h.z;
+                        const auto& r = chords2[size_t(joint)];
+                        return std::array<double, 2>{c * r[0] - s * r[1], s * r[0] + c * r[1]};
+                    };
+                    const auto a = chordOf(j), p = chordOf(parent);
+                    if (a[0] * p[0] + a[1] * p[1] < 0.0)
+                        folding[first + b] = true;
+                }
             }
-        }
         for (size_t i = 0; i < foreshortened.size(); ++i) {
             const detail::JointPlan& p = plan.joints[size_t(foreshortened[i])];
             for (size_t b = 0; b < block.count; ++b) {
@@ -427,7 +428,7 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     if (layer) {
         // Before the layering, which then sees the forearms where they are.
         tally.foreshortenedSamples =
-            detail::foreshortenJoints(skeleton, foreshortened, sines, folding, keys);
+            detail::foreshortenJoints(skeleton, plan, foreshortened, sines, folding, keys);
         LayerParams layering;
         layering.keepHinges = params.respectGuessedLimits;
         for (int first : plan.limbFirstJoints)
