@@ -215,9 +215,10 @@ private slots:
     }
 
     // The project fuzzer's input that ran for minutes: a doll stroke with two points pulled out
-    // 500 times its size, a shape of 941 000 vertices. Its mirror test, its parts' thickness and
-    // frames and its bones' paths were quadratic; now it is described in under a second here
-    // (the minute is a generous bound for a loaded machine and the sanitizer build).
+    // 500 times its size, a shape of 941 000 vertices before its long inner edges were split,
+    // 1 434 700 since (the split stops at half as many points again). Its mirror test, its
+    // parts' thickness and frames and its bones' paths were quadratic; now it is described in
+    // 2 s here (the minute is a generous bound for a loaded machine and the sanitizer build).
     void projectWithLongSpikesIsDescribedInTime() {
         QElapsedTimer timer;
         timer.start();
@@ -225,7 +226,7 @@ private slots:
             inkrig({"info", QString(INKRIG_TEST_DATA_DIR) + "/project-with-spikes.inkrig"});
         const qint64 milliseconds = timer.elapsed();
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
-        QVERIFY2(info.out.contains("941502"), qPrintable(info.out));
+        QVERIFY2(info.out.contains("1434700"), qPrintable(info.out));
         QVERIFY2(milliseconds < 60000, qPrintable(QString::number(milliseconds)));
     }
 

@@ -1,5 +1,7 @@
 #include <QtTest>
 
+#include <algorithm>
+
 #include "inkrig/geometry/build_model.h"
 #include "mesh_invariants.h"
 #include "synthetic_shapes.h"
@@ -156,6 +158,7 @@ private slots:
         const Model model = buildOrDie({star(5)}, {});
         const ShapeModel& shape = model.shapes[0];
         const int P = static_cast<int>(shape.triangulation.points.size());
+        int refined = 0;
         for (size_t v = 0; v < shape.surface.positions.size(); ++v) {
             const VertexOrigin& o = shape.surface.origins[v];
             const Vec3& p = shape.surface.positions[v];
@@ -179,9 +182,18 @@ private slots:
                             1e-6 * (b - a).squaredNorm());
                     break;
                 }
+                case VertexSource::Refinement:
+                    // Inside the shape, off the rim, bound to a node of the axis.
+                    QVERIFY(o.axisNode >= 0 &&
+                            o.axisNode < static_cast<int>(shape.prunedAxis.nodes.size()));
+                    QVERIFY(p.z() != 0.0);
+                    ++refined;
+                    break;
             }
             QCOMPARE(o.back, p.z() < 0);
         }
+        // The star's middle is one wide junction: its long edges are split.
+        QVERIFY(refined > 0);
     }
 
     void ringsSetTheVertexCount() {
@@ -192,15 +204,21 @@ private slots:
         const Model six = buildOrDie({star(5)}, params);
         const ShapeModel& a = three.shapes[0];
         const ShapeModel& b = six.shapes[0];
+        // The vertices of the rays, without the midpoints of split edges.
+        auto sampled = [](const ShapeModel& shape) {
+            return static_cast<long long>(
+                std::count_if(shape.surface.origins.begin(), shape.surface.origins.end(),
+                              [](const VertexOrigin& o) {
+                                  return o.source != VertexSource::Refinement;
+                              }));
+        };
         // Per half: contour + nodes + (rings − 1) per ray; the rim is shared.
-        const long long rays =
-            (static_cast<long long>(a.surface.positions.size()) + a.triangulation.points.size()) /
-                2 -
-            a.triangulation.points.size() - a.prunedAxis.nodes.size();
+        const long long rays = (sampled(a) + a.triangulation.points.size()) / 2 -
+                               a.triangulation.points.size() - a.prunedAxis.nodes.size();
         QCOMPARE(rays % 2, 0LL);
         const long long perHalfB =
             a.triangulation.points.size() + a.prunedAxis.nodes.size() + rays / 2 * 5;
-        QCOMPARE(static_cast<long long>(b.surface.positions.size()),
+        QCOMPARE(sampled(b),
                  2 * perHalfB - static_cast<long long>(a.triangulation.points.size()));
     }
 

@@ -6,7 +6,7 @@ VERTEX_GROUPS is a comma-separated count per skinned mesh (each shape's skin has
 WEIGHTS_MS: how long Inkrig took to bind the first mesh's skin; given, Blender's automatic
 weights (bone heat) are made on the same mesh and armature and compared: the time and the
 largest weight jump across an edge (half the L1 change of a vertex's weights), which must be
-no worse than Blender's.
+at most 0.35 (the goal for every drawing) or no worse than Blender's.
 Checks: exactly one armature, with JOINTS bones; the skinned meshes have those vertex group
 counts, all named like bones of the armature, and an armature modifier; its weights are
 non-zero and sum to 1 on every vertex; an action with f-curves exists, each action moves
@@ -14,6 +14,9 @@ something, and playing it deforms the first skinned mesh. Prints what it found a
 """
 import sys
 import time
+
+# The largest weight jump across an edge that Inkrig's weights may have (issue 15's goal).
+GOAL_JUMP = 0.35
 
 # Blender 3.4's glTF importer uses numpy.bool, which numpy 1.24 removed.
 import numpy
@@ -161,8 +164,9 @@ def main(argv):
                   f"{inkrig_ms:.1f} ms, Blender's automatic weights {1000 * seconds:.0f} ms "
                   f"({1000 * seconds / inkrig_ms:.0f}x); largest jump across an edge Inkrig "
                   f"{ours:.3f} ({ours_over} edges over 0.5), Blender {theirs:.3f} ({theirs_over})")
-            if ours > theirs + 1e-6:
-                problems.append(f"Inkrig's weights jump by {ours:.3f}, Blender's by {theirs:.3f}")
+            if ours > max(theirs + 1e-6, GOAL_JUMP):
+                problems.append(f"Inkrig's weights jump by {ours:.3f}, over the goal of "
+                                f"{GOAL_JUMP} and Blender's {theirs:.3f}")
 
     for problem in problems:
         print(f"check_glb: FAIL: {problem}")

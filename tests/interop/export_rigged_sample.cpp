@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
     std::vector<double> times;
     for (int run = 0; run < 11; ++run) {
         rig::ShapeRig again = (*rigs)[0];
+        // From scratch, as Blender's are: the heat system factorised again.
+        again.heat = nullptr;
         const auto start = std::chrono::steady_clock::now();
         rig::bindSkin(model->shapes[0], {}, again);
         times.push_back(

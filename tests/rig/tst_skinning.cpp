@@ -147,10 +147,11 @@ private slots:
     }
 
     // Bone heat leaves no tear: across no edge of any drawing do the weights jump by more than
-    // 0.9 (the falloff along the spine does on 34 of these 48 drawings, by a whole bone's
-    // weight), and on the bundled samples by no more than 0.5. The goal is 0.35: half of the
-    // drawings reach it, the wide junctions (a butterfly's wings, a torso where five bones meet
-    // across a few long triangles) do not yet.
+    // 0.35 (the falloff along the spine jumps by more than 0.9 on 34 of these 48 drawings, by
+    // a whole bone's weight). Two drawings miss it by a little: where five or six joints meet
+    // within a limb's width (the dragonfly's wings and legs at its thorax, a device's spokes at
+    // its hub), keeping a vertex's four largest weights drops one worth 0.05-0.1 across an
+    // edge, and they jump by up to 0.4.
     void heatWeightsDoNotTear_data() { weightsAreValidEverywhere_data(); }
     void heatWeightsDoNotTear() {
         QFETCH(QString, path);
@@ -158,14 +159,15 @@ private slots:
         if (method != WeightMethod::Heat)
             QSKIP("bone heat only");
         const Rigged r = rigFile(path, {});
-        const bool bundled = path.startsWith(QString(INKRIG_RESOURCES_DIR));
+        const QString name = QFileInfo(path).fileName();
+        const bool crowded = name == "dragonfly.json" || name == "mpeg7_device1-1.gif";
         for (size_t s = 0; s < r.rigs.size(); ++s) {
             const WeightJumps jumps =
                 measureWeightJumps(r.model.shapes[s].surface.triangles, r.rigs[s].weights);
             QVERIFY(jumps.edges > 0);
-            QVERIFY2(jumps.largest <= (bundled ? 0.5 : 0.75),
+            QVERIFY2(jumps.largest <= (crowded ? 0.4 : 0.35),
                      qPrintable(QString("shape %1: %2").arg(s).arg(jumps.largest)));
-            QCOMPARE(jumps.overNineTenths, 0);
+            QCOMPARE(jumps.overHalf, 0);
         }
     }
 

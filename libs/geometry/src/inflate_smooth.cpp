@@ -13,6 +13,20 @@ namespace {
 
 constexpr int kRelaxSweeps = 5;
 
+// No edge inside the shape is longer than this many contour spacings, unless its triangles
+// are both smaller than an equilateral one whose side is kSmallTriangle spacings.
+constexpr double kLongestEdge = 3.0;
+constexpr double kSmallTriangle = 1.5;
+
+// The mean distance between neighbouring contour samples.
+double contourSpacing(const Triangulation& tri) {
+    const int P = static_cast<int>(tri.points.size());
+    double total = 0.0;
+    for (int v = 0; v < P; ++v)
+        total += (tri.points[tri.nextOnLoop(v)] - tri.points[v]).norm();
+    return P > 0 ? total / P : 0.0;
+}
+
 // Solves −Δh = 1 with the cotangent Laplacian and lumped areas on the given triangles, h = 0
 // on vertices below `fixed` (the contour). Only vertices the triangles use get a value.
 Result<std::vector<double>> solvePoisson(const std::vector<Vec2>& points,
@@ -131,6 +145,10 @@ Result<Surface> inflateSmooth(const Triangulation& tri, const PrunedAxis& axis,
             h[ray.first + k - 1] = h0 * (1.0 - t * t);
         }
     }
+    // The sweeps start the split edges' midpoints from their ends' mean.
+    const double spacing = contourSpacing(tri);
+    splitLongEdges(layout, h, kLongestEdge * spacing,
+                   std::sqrt(3.0) / 4.0 * std::pow(kSmallTriangle * spacing, 2.0));
     relaxPoisson(layout.points, layout.triangles, P, kRelaxSweeps, h);
     HeightField field;
     field.heights.resize(layout.points.size());

@@ -28,4 +28,21 @@ struct OvalLayout {
 
 OvalLayout buildOvalLayout(const Triangulation& triangulation, const PrunedAxis& axis, int rings);
 
+// Splits every interior edge of the layout longer than `longest` that borders a triangle of
+// more than `largest` area at its midpoint, longest first, until none is left (each split
+// halves the edge and both triangles on it, so the layout stays conforming). A long edge
+// between two small triangles is a sliver's, near a node where rays fan out, and splitting it
+// only makes more slivers. Edges between two contour samples are left alone: on the contour
+// they are its spacing; across the shape they are chords, with no height to start from. A
+// new point's `values` entry is the mean of its edge's ends, and it takes the origin of an
+// end with an axis node (the node that binds it to the spine). The rays keep their samples;
+// the new points belong to none of them. At most half as many points are added as the layout had.
+// O(n log n) in the points added.
+//
+// Junctions and wide parts (a torso, the middle of a star) have rays several times longer
+// than the contour's spacing, and few of them: an edge there can be as long as a limb is
+// wide, and skin weights cannot fade smoothly across it.
+void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double longest,
+                    double largest);
+
 }  // namespace inkrig::geometry

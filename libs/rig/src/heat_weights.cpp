@@ -53,6 +53,28 @@ std::vector<double> spineDistances(const geometry::ShapeModel& shape, const Spin
     return distance;
 }
 
+// A vertex nearer to its bone than this many rim spacings is heated as if it were this far:
+// where a part is thin (an antenna, a finger) the heat 1/d² pins the weights to the nearest
+// bone so hard that they change from one bone to the next across a single edge, a blend the
+// mesh cannot show.
+constexpr double kNearestHeated = 3.0;
+
+// The mean length of the rim's edges (both ends in the sketch plane): the contour's spacing.
+double rimSpacing(const geometry::Surface& surface) {
+    double total = 0.0;
+    int edges = 0;
+    for (const geometry::Tri& t : surface.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const Vec3& a = surface.positions[size_t(t[k])];
+            const Vec3& b = surface.positions[size_t(t[(k + 1) % 3])];
+            if (a.z() == 0.0 && b.z() == 0.0) {
+                total += (a - b).norm();
+                ++edges;
+            }
+        }
+    return edges > 0 ? total / edges : 0.0;
+}
+
 // The cotangent weights of the edges, each clamped at 0 so that the heat stays in [0, 1] on
 // obtuse triangles, and each vertex's lumped area (a third of its triangles').
 void cotangentLaplacian(const geometry::Surface& surface, SparseMatrix& weights,
@@ -206,7 +228,8 @@ std::shared_ptr<const HeatSystem> makeHeatSystem(const geometry::ShapeModel& sha
     Eigen::AlignedBox3d box;
     for (const Vec3& p : surface.positions)
         box.extend(p);
-    const double floor2 = std::pow(1e-6 * box.diagonal().norm(), 2.0) + 1e-300;
+    const double floor2 = std::max(std::pow(1e-6 * box.diagonal().norm(), 2.0) + 1e-300,
+                                   std::pow(kNearestHeated * rimSpacing(surface), 2.0));
     SparseMatrix laplacian;
     std::vector<double> area;
     cotangentLaplacian(surface, laplacian, area);
