@@ -206,11 +206,9 @@ private slots:
         const ShapeModel& b = six.shapes[0];
         // The vertices of the rays, without the midpoints of split edges.
         auto sampled = [](const ShapeModel& shape) {
-            return static_cast<long long>(
-                std::count_if(shape.surface.origins.begin(), shape.surface.origins.end(),
-                              [](const VertexOrigin& o) {
-                                  return o.source != VertexSource::Refinement;
-                              }));
+            return static_cast<long long>(std::count_if(
+                shape.surface.origins.begin(), shape.surface.origins.end(),
+                [](const VertexOrigin& o) { return o.source != VertexSource::Refinement; }));
         };
         // Per half: contour + nodes + (rings − 1) per ray; the rim is shared.
         const long long rays = (sampled(a) + a.triangulation.points.size()) / 2 -
@@ -218,8 +216,7 @@ private slots:
         QCOMPARE(rays % 2, 0LL);
         const long long perHalfB =
             a.triangulation.points.size() + a.prunedAxis.nodes.size() + rays / 2 * 5;
-        QCOMPARE(sampled(b),
-                 2 * perHalfB - static_cast<long long>(a.triangulation.points.size()));
+        QCOMPARE(sampled(b), 2 * perHalfB - static_cast<long long>(a.triangulation.points.size()));
     }
 
     void deterministic() {

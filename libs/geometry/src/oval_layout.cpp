@@ -93,9 +93,7 @@ void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double long
     if (!(longest > 0.0))
         return;
     std::vector<Tri>& tris = layout.triangles;
-    auto onContour = [&](int v) {
-        return layout.origins[v].source == VertexSource::ContourSample;
-    };
+    auto onContour = [&](int v) { return layout.origins[v].source == VertexSource::ContourSample; };
     auto areaOf = [&](int f) {
         const Tri& t = tris[f];
         const Vec2 u = layout.points[t[1]] - layout.points[t[0]];
@@ -211,7 +209,7 @@ void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double long
         tris[g] = {w, m, d};
         tris.push_back({m, w, c});
         tris.push_back({m, u, d});
-        twin.resize(3 * tris.size());
+        twin.resize(3 * tris.size(), -1);
         version.resize(tris.size(), 0);
         ++version[f];
         ++version[g];
@@ -220,10 +218,10 @@ void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double long
             if (y >= 0)
                 twin[y] = x;
         };
-        link(3 * f, 3 * g2);       // u→m, m→u
+        link(3 * f, 3 * g2);          // u→m, m→u
         link(3 * f + 1, 3 * f2 + 2);  // m→c, c→m
         link(3 * f + 2, cu);
-        link(3 * f2, 3 * g);       // m→w, w→m
+        link(3 * f2, 3 * g);  // m→w, w→m
         link(3 * f2 + 1, wc);
         link(3 * g + 1, 3 * g2 + 2);  // m→d, d→m
         link(3 * g + 2, dw);

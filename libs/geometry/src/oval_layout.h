@@ -36,8 +36,8 @@ OvalLayout buildOvalLayout(const Triangulation& triangulation, const PrunedAxis&
 // they are its spacing; across the shape they are chords, with no height to start from. A
 // new point's `values` entry is the mean of its edge's ends, and it takes the origin of an
 // end with an axis node (the node that binds it to the spine). The rays keep their samples;
-// the new points belong to none of them. At most half as many points are added as the layout had.
-// O(n log n) in the points added.
+// the new points belong to none of them. At most half as many points are added as the layout
+// had; O(n log n) in the points added.
 //
 // Junctions and wide parts (a torso, the middle of a star) have rays several times longer
 // than the contour's spacing, and few of them: an edge there can be as long as a limb is

@@ -13,14 +13,14 @@ enum class VertexSource : std::uint8_t {
     ContourSample,  ///< a contour sample, on the rim (z = 0), shared by front and back
     AxisNode,       ///< an elevated node of the pruned chordal axis (Teddy mode)
     CrossSection,   ///< a sample of the cross-section from an axis node to a contour sample
-    Refinement,     ///< the midpoint of a long interior edge (smooth mode), near an axis node
+    Refinement,     ///< the midpoint of a long inner edge (smooth mode), bound by its axisNode
 };
 
 /// The triangulation element a vertex comes from: a contour sample, an axis node, or the
 /// cross-section (the ray) joining the two.
 struct VertexOrigin {
     VertexSource source = VertexSource::ContourSample;
-    int contourPoint = -1;  ///< ContourSample, CrossSection (Refinement: one, or −1): the Triangulation point
+    int contourPoint = -1;  ///< ContourSample, CrossSection: the Triangulation point
     int axisNode = -1;      ///< AxisNode, CrossSection, Refinement: the PrunedAxis node
     bool back = false;      ///< on the back half (z < 0)
 };
