@@ -100,16 +100,17 @@ void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double long
         const Vec2 w = layout.points[t[2]] - layout.points[t[0]];
         return 0.5 * std::abs(u.x() * w.y() - u.y() * w.x());
     };
+    // An edge's length, 0 between two contour samples (never split).
+    auto innerLength = [&](int a, int b) {
+        return onContour(a) && onContour(b) ? 0.0 : (layout.points[a] - layout.points[b]).norm();
+    };
     // Most shapes at a coarse spacing have nothing to split.
     auto splittable = [&](int f) {
         if (!(areaOf(f) > largest))
             return false;
-        for (int k = 0; k < 3; ++k) {
-            const int a = tris[f][k], b = tris[f][(k + 1) % 3];
-            if (!(onContour(a) && onContour(b)) &&
-                (layout.points[a] - layout.points[b]).norm() > longest)
+        for (int k = 0; k < 3; ++k)
+            if (innerLength(tris[f][k], tris[f][(k + 1) % 3]) > longest)
                 return true;
-        }
         return false;
     };
     bool any = false;
@@ -168,9 +169,9 @@ void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double long
     auto consider = [&](int e) {
         const int a = corner(e, 0), b = corner(e, 1);
         // Each edge once, from the side where it runs up.
-        if (twin[e] < 0 || a > b || (onContour(a) && onContour(b)))
+        if (twin[e] < 0 || a > b)
             return;
-        const double length = (layout.points[a] - layout.points[b]).norm();
+        const double length = innerLength(a, b);
         if (length > longest && std::max(areaOf(e / 3), areaOf(twin[e] / 3)) > largest)
             queue.push({length, e, version[e / 3]});
     };
