@@ -12,7 +12,8 @@ inkrig_add_library(geometry SOURCES
   src/prune_chordal_axis.cpp
   src/surface.cpp
   src/triangulate_shape.cpp
-  src/types.cpp)
+  src/types.cpp
+  src/winding_tree.cpp)
 target_link_libraries(inkrig_geometry
   PUBLIC inkrig::base Eigen3::Eigen
   PRIVATE CGAL::CGAL PkgConfig::POLYCLIPPING)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "inkrig/geometry/build_model.h"
+#include "inkrig/geometry/winding_tree.h"
 #include "mesh_invariants.h"
 #include "synthetic_shapes.h"
 
@@ -94,6 +95,37 @@ private slots:
         // Euler characteristic V − E + F = 2 − 2g: a ring is a torus (g = 1).
         const long long V = s.positions.size(), F = s.triangles.size(), E = 3 * F / 2;
         QCOMPARE(V - E + F, 0LL);
+    }
+
+    // The winding number reads 1 inside the inflated ring, 0 in its hole and far away, and
+    // follows the surface when it moves (refit): 2 where two copies overlap.
+    // Far clusters count as dipoles, so it is right to a few hundredths, not exactly.
+    void windingNumberSeesInsideAndOutside() {
+        InflationParams params;
+        params.fillHoles = false;
+        const Model model = buildOrDie(shapeById(6), params);
+        const Surface& s = model.shapes[0].surface;
+        WindingTree tree(s.triangles);
+        tree.build(s.positions);
+        QVERIFY(std::abs(tree.windingNumber(Vec3(-80, 0, 0)) - 1.0) < 0.05);
+        QVERIFY(std::abs(tree.windingNumber(Vec3(20, 0, 0))) < 0.05);
+        QVERIFY(std::abs(tree.windingNumber(Vec3(0, 0, 500))) < 0.05);
+        // Two copies, the second moved by 10: a point inside both counts twice.
+        Surface both = s;
+        const int V = int(s.positions.size());
+        for (const Vec3& p : s.positions)
+            both.positions.push_back(p + Vec3(10, 0, 0));
+        for (const Tri& t : s.triangles)
+            both.triangles.push_back({t[0] + V, t[1] + V, t[2] + V});
+        WindingTree twice(both.triangles);
+        twice.build(both.positions);
+        QVERIFY(std::abs(twice.windingNumber(Vec3(-80, 0, 0)) - 2.0) < 0.05);
+        std::vector<Vec3> moved = both.positions;
+        for (Vec3& p : moved)
+            p.x() += 1000.0;
+        twice.refit(moved);
+        QVERIFY(std::abs(twice.windingNumber(Vec3(-80, 0, 0))) < 0.05);
+        QVERIFY(std::abs(twice.windingNumber(Vec3(920, 0, 0)) - 2.0) < 0.05);
     }
 
     void smoothStripIsRound() {

@@ -2,6 +2,7 @@
 
 #include <QDir>
 
+#include "inkrig/geometry/winding_tree.h"
 #include "inkrig/rig/make_demo_motion.h"
 #include "inkrig/rig/pose.h"
 #include "inkrig/rig/skin_mesh.h"
@@ -62,10 +63,40 @@ TwoBones twoBones() {
     return t;
 }
 
+// The limb's radius at a joint: the median half-width along the bones it starts (its own
+// part; the node it sits on may be a junction as wide as the body).
+double limbRadius(const geometry::ShapeModel& shape, const Skeleton& skeleton, int joint) {
+    std::vector<double> radii;
+    for (const Bone& bone : skeleton.bones)
+        if (bone.joint == joint)
+            for (const BoneFrame& frame : bone.frames)
+                radii.push_back(frame.radius);
+    if (radii.empty())
+        return shape.prunedAxis.radius[size_t(skeleton.joints[size_t(joint)].node)];
+    std::nth_element(radii.begin(), radii.begin() + ptrdiff_t(radii.size() / 2), radii.end());
+    return radii[radii.size() / 2];
+}
+
+// The share of a ball's grid points inside the surface (winding number above ½): the solid
+// volume within the ball, a fold through itself counted once.
+int pointsInside(const geometry::WindingTree& tree, const Vec3& centre, double reach) {
+    constexpr int kSteps = 7;  // grid points per ball radius
+    const double h = reach / kSteps;
+    int inside = 0;
+    for (int i = -kSteps; i <= kSteps; ++i)
+        for (int j = -kSteps; j <= kSteps; ++j)
+            for (int k = -kSteps; k <= kSteps; ++k) {
+                const Vec3 offset = h * Vec3(i, j, k);
+                if (offset.norm() <= reach && tree.windingNumber(centre + offset) > 0.5)
+                    ++inside;
+            }
+    return inside;
+}
+
 // The skin around a joint bent by `angle` about the sketch normal, against its rest: the
-// volume of the cone from the joint to the triangles within 1.5 part radii of it (a collapse
-// or a candy wrapper loses it), and the triangles whose normal turned against their main
-// bone's turn (a fold through itself).
+// solid volume within 1.5 limb radii of the joint (a collapse or a candy wrapper loses it),
+// and the triangles there whose normal turned against their main bone's turn (a fold
+// through itself).
 struct Bend {
     double volumeKept = 1.0;
     int flipped = 0;
@@ -73,36 +104,38 @@ struct Bend {
 Bend bendJoint(const geometry::ShapeModel& shape, const Skeleton& skeleton,
                const SkinWeights& weights, int joint, double angle, bool dualQuaternion) {
     const geometry::Surface& surface = shape.surface;
-    const geometry::PrunedAxis& axis = shape.prunedAxis;
     const SkinningMesh mesh = SkinningMesh::from(surface, weights);
     Pose pose = Pose::rest(skeleton);
     pose.rotations[size_t(joint)] = Eigen::AngleAxisd(angle, Vec3::UnitZ());
     const auto matrices = skinningMatrices(skeleton, pose);
-    const std::vector<float> posed = skin(mesh, matrices, dualQuaternion);
+    const std::vector<float> skinned = skin(mesh, matrices, dualQuaternion);
+    std::vector<Vec3> posed(surface.positions.size());
+    for (size_t v = 0; v < posed.size(); ++v)
+        posed[v] = Vec3(skinned[3 * v], skinned[3 * v + 1], skinned[3 * v + 2]);
     const Vec3 centre = skeleton.joints[size_t(joint)].position;
     const Vec3 moved = posedTransforms(skeleton, pose)[size_t(joint)].translation();
-    const double reach = 1.5 * axis.radius[size_t(skeleton.joints[size_t(joint)].node)];
-    auto at = [&](int v) {
-        return Vec3(posed[3 * size_t(v)], posed[3 * size_t(v) + 1], posed[3 * size_t(v) + 2]);
-    };
-    double rest = 0.0, bent = 0.0;
+    const double reach = 1.5 * limbRadius(shape, skeleton, joint);
+
+    geometry::WindingTree tree(surface.triangles);
+    tree.build(surface.positions);
+    const int rest = pointsInside(tree, centre, reach);
+    tree.refit(posed);
+    const int bent = pointsInside(tree, moved, reach);
     Bend bend;
+    bend.volumeKept = rest > 0 ? double(bent) / rest : 1.0;
     for (const geometry::Tri& t : surface.triangles) {
         const Vec3 &a = surface.positions[size_t(t[0])], &b = surface.positions[size_t(t[1])],
                    &c = surface.positions[size_t(t[2])];
         if ((a - centre).norm() > reach || (b - centre).norm() > reach ||
             (c - centre).norm() > reach)
             continue;
-        const Vec3 pa = at(t[0]), pb = at(t[1]), pc = at(t[2]);
-        rest += (a - centre).dot((b - centre).cross(c - centre)) / 6.0;
-        bent += (pa - moved).dot((pb - moved).cross(pc - moved)) / 6.0;
+        const Vec3 &pa = posed[size_t(t[0])], &pb = posed[size_t(t[1])], &pc = posed[size_t(t[2])];
         // The main bone of the triangle's first vertex turns its rest normal.
         const Eigen::Matrix3d turn =
             matrices[weights.joints[size_t(t[0])][0]].leftCols<3>().cast<double>();
         if ((turn * (b - a).cross(c - a)).dot((pb - pa).cross(pc - pa)) < 0.0)
             ++bend.flipped;
     }
-    bend.volumeKept = rest > 0.0 ? bent / rest : 1.0;
     return bend;
 }
 
@@ -148,10 +181,7 @@ private slots:
 
     // Bone heat leaves no tear: across no edge of any drawing do the weights jump by more than
     // 0.35 (the falloff along the spine jumps by more than 0.9 on 34 of these 48 drawings, by
-    // a whole bone's weight). Two drawings miss it by a little: where five or six joints meet
-    // within a limb's width (the dragonfly's wings and legs at its thorax, a device's spokes at
-    // its hub), keeping a vertex's four largest weights drops one worth 0.05-0.1 across an
-    // edge, and they jump by up to 0.4.
+    // a whole bone's weight).
     void heatWeightsDoNotTear_data() { weightsAreValidEverywhere_data(); }
     void heatWeightsDoNotTear() {
         QFETCH(QString, path);
@@ -159,25 +189,23 @@ private slots:
         if (method != WeightMethod::Heat)
             QSKIP("bone heat only");
         const Rigged r = rigFile(path, {});
-        const QString name = QFileInfo(path).fileName();
-        const bool crowded = name == "dragonfly.json" || name == "mpeg7_device1-1.gif";
         for (size_t s = 0; s < r.rigs.size(); ++s) {
             const WeightJumps jumps =
                 measureWeightJumps(r.model.shapes[s].surface.triangles, r.rigs[s].weights);
             QVERIFY(jumps.edges > 0);
-            QVERIFY2(jumps.largest <= (crowded ? 0.4 : 0.35),
+            QVERIFY2(jumps.largest <= 0.35,
                      qPrintable(QString("shape %1: %2").arg(s).arg(jumps.largest)));
             QCOMPARE(jumps.overHalf, 0);
         }
     }
 
     // Every joint of the bundled samples bent 90° each way in the drawing's plane: the skin
-    // within 1.5 part radii of the joint (its volume, its triangles turned inside out), with
-    // bone heat against the falloff along the spine, for linear blend skinning (what the glb
-    // carries) and dual quaternions (the studio's choice for volume). Bone heat folds fewer
-    // triangles in both, and with dual quaternions keeps at least 70% of the volume at every
-    // bend. (The goal is 80% and no fold; with linear blending bone heat's wider blend loses
-    // more volume than the falloff's narrow one.)
+    // within 1.5 limb radii of the joint (its solid volume, its triangles turned inside out),
+    // with bone heat against the falloff along the spine, for linear blend skinning (what the
+    // glb carries) and dual quaternions (the studio's choice for volume). Bone heat folds fewer
+    // triangles in both, and keeps at least 80% of the volume at every bend with dual
+    // quaternions, 75% with linear blending (which shrinks a bend's middle by cos 45° across
+    // and along the limb alike).
     void bentJointsFoldLessWithBoneHeat_data() {
         QTest::addColumn<QString>("sample");
         for (const QFileInfo& f : QDir(QString(INKRIG_RESOURCES_DIR) + "/sketches")
@@ -216,8 +244,8 @@ private slots:
                 qPrintable(sample), dualQuaternion ? "dual quaternions" : "linear blending",
                 100.0 * heat.least, 100.0 * smooth.least, heat.flipped, smooth.flipped);
             QVERIFY(heat.flipped <= smooth.flipped);
-            if (dualQuaternion)
-                QVERIFY2(heat.least >= 0.7, qPrintable(QString::number(heat.least)));
+            QVERIFY2(heat.least >= (dualQuaternion ? 0.8 : 0.75),
+                     qPrintable(QString::number(heat.least)));
         }
     }
 

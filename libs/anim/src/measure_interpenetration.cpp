@@ -1,163 +1,14 @@
 #include "inkrig/anim/measure_interpenetration.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <numbers>
 
 #include "inkrig/anim/map_motion_to_skeleton.h"
+#include "inkrig/geometry/winding_tree.h"
 #include "inkrig/rig/pose.h"
 #include "inkrig/rig/skin_mesh.h"
 
 namespace inkrig::anim {
-namespace {
-
-using Eigen::Vector3d;
-
-// A bounding-volume tree over the triangles, built once at rest; each frame refits what a
-// node sums up of its triangles: the area-weighted normal (a dipole's moment), the
-// area-weighted centre, and a radius about that centre that holds them all.
-class WindingTree {
-public:
-    explicit WindingTree(const std::vector<std::array<int, 3>>& triangles) : m_triangles(triangles) {
-        m_order.resize(triangles.size());
-        for (size_t t = 0; t < triangles.size(); ++t)
-            m_order[t] = int(t);
-    }
-
-    // Rest positions give the tree its shape; positions then change, the shape stays.
-    void build(const std::vector<Vector3d>& positions) {
-        std::vector<Vector3d> centres(m_triangles.size());
-        for (size_t t = 0; t < m_triangles.size(); ++t)
-            centres[t] = (positions[size_t(m_triangles[t][0])] + positions[size_t(m_triangles[t][1])] +
-                          positions[size_t(m_triangles[t][2])]) /
-                         3.0;
-        m_nodes.clear();
-        m_nodes.reserve(2 * m_triangles.size() / kLeaf + 2);
-        split(0, int(m_triangles.size()), centres);
-    }
-
-    void refit(const std::vector<Vector3d>& positions) {
-        m_positions = &positions;
-        for (size_t n = m_nodes.size(); n-- > 0;) {
-            Node& node = m_nodes[n];
-            if (node.left < 0) {
-                node.normal.setZero();
-                Vector3d centre = Vector3d::Zero();
-                double area = 0.0;
-                for (int k = node.first; k < node.first + node.count; ++k) {
-                    const auto& t = m_triangles[size_t(m_order[size_t(k)])];
-                    const Vector3d& a = positions[size_t(t[0])];
-                    const Vector3d& b = positions[size_t(t[1])];
-                    const Vector3d& c = positions[size_t(t[2])];
-                    const Vector3d n2 = 0.5 * (b - a).cross(c - a);
-                    const double w = n2.norm();
-                    node.normal += n2;
-                    centre += w * (a + b + c) / 3.0;
-                    area += w;
-                }
-                node.area = area;
-                node.centre = area > 0.0 ? Vector3d(centre / area)
-                                         : positions[size_t(m_triangles[size_t(m_order[size_t(node.first)])][0])];
-                double radius = 0.0;
-                for (int k = node.first; k < node.first + node.count; ++k)
-                    for (int v : m_triangles[size_t(m_order[size_t(k)])])
-                        radius = std::max(radius, (positions[size_t(v)] - node.centre).norm());
-                node.radius = radius;
-            } else {
-                const Node& l = m_nodes[size_t(node.left)];
-                const Node& r = m_nodes[size_t(node.right)];
-                node.normal = l.normal + r.normal;
-                node.area = l.area + r.area;
-                node.centre = node.area > 0.0 ? Vector3d((l.area * l.centre + r.area * r.centre) / node.area)
-                                              : Vector3d(0.5 * (l.centre + r.centre));
-                node.radius = std::max(l.radius + (l.centre - node.centre).norm(),
-                                       r.radius + (r.centre - node.centre).norm());
-            }
-        }
-    }
-
-    // The generalized winding number at q: 1 inside a closed, outward surface, 0 outside.
-    double windingNumber(const Vector3d& q) const {
-        double sum = 0.0;
-        int stack[128];
-        int top = 0;
-        stack[top++] = 0;
-        while (top > 0) {
-            const Node& node = m_nodes[size_t(stack[--top])];
-            const Vector3d d = node.centre - q;
-            const double distance = d.norm();
-            if (distance > kFar * node.radius && node.radius > 0.0) {
-                // Far: the cluster as a dipole.
-                sum += d.dot(node.normal) / (distance * distance * distance);
-                continue;
-            }
-            if (node.left < 0 || top + 2 > 128) {
-                for (int k = node.first; k < node.first + node.count; ++k)
-                    sum += solidAngle(m_triangles[size_t(m_order[size_t(k)])], q);
-                continue;
-            }
-            stack[top++] = node.left;
-            stack[top++] = node.right;
-        }
-        return sum / (4.0 * std::numbers::pi);
-    }
-
-private:
-    static constexpr int kLeaf = 8;
-    static constexpr double kFar = 1.5;
-
-    struct Node {
-        int first = 0, count = 0;
-        int left = -1, right = -1;
-        Vector3d normal = Vector3d::Zero();
-        Vector3d centre = Vector3d::Zero();
-        double area = 0.0;
-        double radius = 0.0;
-    };
-
-    int split(int first, int count, const std::vector<Vector3d>& centres) {
-        const int index = int(m_nodes.size());
-        m_nodes.push_back({first, count, -1, -1});
-        if (count <= kLeaf)
-            return index;
-        Eigen::AlignedBox3d box;
-        for (int k = first; k < first + count; ++k)
-            box.extend(centres[size_t(m_order[size_t(k)])]);
-        Eigen::Index axis = 0;
-        box.sizes().maxCoeff(&axis);
-        const int middle = first + count / 2;
-        std::nth_element(m_order.begin() + first, m_order.begin() + middle,
-                         m_order.begin() + first + count, [&](int a, int b) {
-                             return centres[size_t(a)][axis] < centres[size_t(b)][axis];
-                         });
-        const int left = split(first, middle - first, centres);
-        const int right = split(middle, first + count - middle, centres);
-        m_nodes[size_t(index)].left = left;
-        m_nodes[size_t(index)].right = right;
-        return index;
-    }
-
-    // The signed solid angle of a triangle seen from q (Van Oosterom and Strackee).
-    double solidAngle(const std::array<int, 3>& t, const Vector3d& q) const {
-        const Vector3d a = (*m_positions)[size_t(t[0])] - q;
-        const Vector3d b = (*m_positions)[size_t(t[1])] - q;
-        const Vector3d c = (*m_positions)[size_t(t[2])] - q;
-        const double la = a.norm(), lb = b.norm(), lc = c.norm();
-        const double det = a.dot(b.cross(c));
-        const double div = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-        if (det == 0.0 && div == 0.0)
-            return 0.0;
-        return 2.0 * std::atan2(det, div);
-    }
-
-    const std::vector<std::array<int, 3>>& m_triangles;
-    std::vector<int> m_order;
-    std::vector<Node> m_nodes;
-    const std::vector<Vector3d>* m_positions = nullptr;
-};
-
-}  // namespace
 
 Result<Interpenetration> measureInterpenetration(const geometry::Surface& surface,
                                                  const rig::ShapeRig& rig, const Clip& clip,
@@ -207,8 +58,8 @@ Result<Interpenetration> measureInterpenetration(const geometry::Surface& surfac
     for (int l : countedLimb)
         ++limbCounted[size_t(l)];
     const rig::SkinningMesh mesh = rig::SkinningMesh::from(surface, rig.weights);
-    std::vector<Vector3d> positions(surface.positions.begin(), surface.positions.end());
-    WindingTree tree(surface.triangles);
+    std::vector<rig::Vec3> positions(surface.positions.begin(), surface.positions.end());
+    geometry::WindingTree tree(surface.triangles);
     tree.build(positions);
     std::vector<float> skinned(mesh.positions.size());
     const std::vector<bool> hinge = hingeJoints(skeleton);
@@ -221,7 +72,7 @@ Result<Interpenetration> measureInterpenetration(const geometry::Surface& surfac
         const auto matrices = rig::skinningMatrices(skeleton, pose);
         rig::skinLinear(mesh, matrices, skinned.data());
         for (size_t v = 0; v < positions.size(); ++v)
-            positions[v] = Vector3d(skinned[3 * v], skinned[3 * v + 1], skinned[3 * v + 2]);
+            positions[v] = rig::Vec3(skinned[3 * v], skinned[3 * v + 1], skinned[3 * v + 2]);
         tree.refit(positions);
         size_t inside = 0;
         std::fill(limbInside.begin(), limbInside.end(), 0);

@@ -198,6 +198,80 @@ std::uint64_t digestOf(const geometry::ShapeModel& shape, const SpineTree& tree,
     return digest.value();
 }
 
+// Inside a limb, each joint's heat spreads over this many part radii on either side of it
+// along the spine: there the vertices heat both bones, by a smooth step of how far past the
+// joint they are. Bone heat alone blends over about one radius, so steeply that the inside of
+// a bend folds through itself and the weights jump by up to 0.4 across an edge.
+constexpr double kSpread = 1.5;
+
+// How a vertex's heat is shared between its own bone, the bone before it and the bone after
+// it: within kSpread radii of a joint that is not at a junction, smoothstep of the offset.
+struct Share {
+    int before = -1, after = -1;  // the joints that take part of it, or -1
+    double toBefore = 0.0, toAfter = 0.0;
+};
+
+double smoothStep(double offset, double halfWidth) {
+    const double u = std::clamp((offset + halfWidth) / (2.0 * halfWidth), 0.0, 1.0);
+    return u * u * (3.0 - 2.0 * u);
+}
+
+// For each vertex, how its heat is spread across the joints near it (see kSpread). A joint at
+// a junction node does not spread: the parts meeting there share it through the diffusion.
+std::vector<Share> spreadAcrossJoints(const geometry::ShapeModel& shape, const SpineTree& tree,
+                                      const Skeleton& skeleton,
+                                      const std::vector<Binding>& bindings) {
+    const geometry::PrunedAxis& axis = shape.prunedAxis;
+    const int N = int(axis.nodes.size());
+    const int J = int(skeleton.joints.size());
+    // The spreading joints, and the nodes before each within its reach (up the spine until a
+    // junction or another joint).
+    std::vector<double> reach(size_t(J), 0.0);
+    std::vector<int> jointAt(size_t(N), -1), ahead(size_t(N), -1);
+    for (int j = 1; j < J; ++j) {
+        const Joint& joint = skeleton.joints[size_t(j)];
+        if (joint.node >= 0 && joint.node < N)
+            jointAt[size_t(joint.node)] = j;
+    }
+    for (int j = 1; j < J; ++j) {
+        const Joint& joint = skeleton.joints[size_t(j)];
+        const int n = joint.node;
+        if (joint.parent < 0 || n < 0 || n >= N || tree.branch[size_t(n)])
+            continue;
+        reach[size_t(j)] = kSpread * axis.radius[size_t(n)];
+        if (reach[size_t(j)] <= 0.0)
+            continue;
+        for (int x = tree.parent[size_t(n)];
+             x >= 0 && !tree.branch[size_t(x)] && jointAt[size_t(x)] < 0 &&
+             tree.distance[size_t(n)] - tree.distance[size_t(x)] < reach[size_t(j)];
+             x = tree.parent[size_t(x)])
+            ahead[size_t(x)] = j;
+    }
+    std::vector<Share> shares(bindings.size());
+    for (size_t v = 0; v < bindings.size(); ++v) {
+        const Binding& b = bindings[v];
+        const int own = std::clamp(b.joint, 0, J - 1);
+        Share& share = shares[v];
+        if (const double r = reach[size_t(own)]; r > 0.0) {
+            const double past = b.arc - tree.distance[size_t(skeleton.joints[size_t(own)].node)];
+            if (past < r) {
+                share.before = skeleton.joints[size_t(own)].parent;
+                share.toBefore = 1.0 - smoothStep(past, r);
+            }
+        }
+        if (b.node >= 0 && b.node < N) {
+            const int next = ahead[size_t(b.node)];
+            if (next >= 0 && skeleton.joints[size_t(next)].parent == own) {
+                const double before =
+                    b.arc - tree.distance[size_t(skeleton.joints[size_t(next)].node)];
+                share.after = next;
+                share.toAfter = (1.0 - share.toBefore) * smoothStep(before, reach[size_t(next)]);
+            }
+        }
+    }
+    return shares;
+}
+
 }  // namespace
 
 struct HeatSystem {
@@ -294,10 +368,24 @@ SkinWeights computeHeatWeights(const geometry::ShapeModel& shape, const SpineTre
     const std::vector<double>& heat = system->heat;
     const int R = system->unknowns;
 
+    // Each vertex heats its own bone, and near a joint inside a limb the one across it too.
     Eigen::MatrixXd sources = Eigen::MatrixXd::Zero(R, Eigen::Index(jointOfColumn.size()));
-    for (int v = 0; v < V; ++v)
-        sources(fold[size_t(v)], column[size_t(std::clamp(bindings[size_t(v)].joint, 0, J - 1))]) +=
-            heat[size_t(v)];
+    const std::vector<Share> shares = spreadAcrossJoints(shape, tree, skeleton, bindings);
+    for (int v = 0; v < V; ++v) {
+        const Share& share = shares[size_t(v)];
+        const int row = fold[size_t(v)];
+        const double h = heat[size_t(v)];
+        double own = 1.0;
+        if (share.before >= 0 && column[size_t(share.before)] >= 0) {
+            sources(row, column[size_t(share.before)]) += share.toBefore * h;
+            own -= share.toBefore;
+        }
+        if (share.after >= 0 && column[size_t(share.after)] >= 0) {
+            sources(row, column[size_t(share.after)]) += share.toAfter * h;
+            own -= share.toAfter;
+        }
+        sources(row, column[size_t(std::clamp(bindings[size_t(v)].joint, 0, J - 1))]) += own * h;
+    }
     const Eigen::MatrixXd solution = system->solver.solve(sources);
     if (system->solver.info() != Eigen::Success || !solution.allFinite())
         return {};
