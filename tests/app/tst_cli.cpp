@@ -216,7 +216,8 @@ private slots:
 
     // The project fuzzer's input that ran for minutes: a doll stroke with two points pulled out
     // 500 times its size, a shape of 941 000 vertices before its long inner edges were split,
-    // 1 434 700 since (the split stops at half as many points again). Its mirror test, its
+    // 1 434 700 with them (the split stops at half as many points again), 942 272 since the
+    // samples of rays that run side by side are merged. Its mirror test, its
     // parts' thickness and frames and its bones' paths were quadratic; now it is described in
     // 2 s here (the minute is a generous bound for a loaded machine and the sanitizer build).
     void projectWithLongSpikesIsDescribedInTime() {
@@ -226,7 +227,7 @@ private slots:
             inkrig({"info", QString(INKRIG_TEST_DATA_DIR) + "/project-with-spikes.inkrig"});
         const qint64 milliseconds = timer.elapsed();
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
-        QVERIFY2(info.out.contains("1434700"), qPrintable(info.out));
+        QVERIFY2(info.out.contains("942272"), qPrintable(info.out));
         QVERIFY2(milliseconds < 60000, qPrintable(QString::number(milliseconds)));
     }
 

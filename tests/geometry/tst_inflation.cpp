@@ -228,8 +228,11 @@ private slots:
         QVERIFY(refined > 0);
     }
 
+    // In the Teddy mode every ray has rings − 1 samples; the smooth mode then merges the
+    // samples of rays that run side by side and splits long edges, so it only grows with them.
     void ringsSetTheVertexCount() {
         InflationParams params;
+        params.mode = InflationMode::Teddy;
         params.rings = 3;
         const Model three = buildOrDie({star(5)}, params);
         params.rings = 6;
@@ -249,6 +252,14 @@ private slots:
         const long long perHalfB =
             a.triangulation.points.size() + a.prunedAxis.nodes.size() + rays / 2 * 5;
         QCOMPARE(sampled(b), 2 * perHalfB - static_cast<long long>(a.triangulation.points.size()));
+        params.mode = InflationMode::Smooth;
+        params.rings = 3;
+        const Model smoothThree = buildOrDie({star(5)}, params);
+        params.rings = 6;
+        const Model smoothSix = buildOrDie({star(5)}, params);
+        QVERIFY(smoothSix.shapes[0].surface.positions.size() >
+                smoothThree.shapes[0].surface.positions.size() + rays);
+        QVERIFY(smoothSix.shapes[0].surface.positions.size() <= b.surface.positions.size() * 3 / 2);
     }
 
     void deterministic() {

@@ -17,6 +17,8 @@ constexpr int kRelaxSweeps = 5;
 // are both smaller than an equilateral one whose side is kSmallTriangle spacings.
 constexpr double kLongestEdge = 3.0;
 constexpr double kSmallTriangle = 1.5;
+// Nor shorter than this many, between two samples of the cross-sections.
+constexpr double kShortestEdge = 0.25;
 
 // The mean distance between neighbouring contour samples.
 double contourSpacing(const Triangulation& tri) {
@@ -145,15 +147,19 @@ Result<Surface> inflateSmooth(const Triangulation& tri, const PrunedAxis& axis,
             h[ray.first + k - 1] = h0 * (1.0 - t * t);
         }
     }
-    // The sweeps start the split edges' midpoints from their ends' mean.
+    // The sweeps start the split edges' midpoints, and the merged points of the short
+    // edges, from their ends' mean. Once the heights are there, the needles left are
+    // flipped away where the surface is flat.
     const double spacing = contourSpacing(tri);
     splitLongEdges(layout, h, kLongestEdge * spacing,
                    std::sqrt(3.0) / 4.0 * std::pow(kSmallTriangle * spacing, 2.0));
+    collapseShortEdges(layout, h, kShortestEdge * spacing);
     relaxPoisson(layout.points, layout.triangles, P, kRelaxSweeps, h);
     HeightField field;
     field.heights.resize(layout.points.size());
     for (size_t v = 0; v < h.size(); ++v)
         field.heights[v] = params.amount * std::sqrt(2.0 * h[v]);
+    flipToDelaunay(layout.points, field.heights, layout.origins, layout.triangles);
     field.points = std::move(layout.points);
     field.origins = std::move(layout.origins);
     field.triangles = std::move(layout.triangles);

@@ -45,4 +45,25 @@ OvalLayout buildOvalLayout(const Triangulation& triangulation, const PrunedAxis&
 void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double longest,
                     double largest);
 
+// Merges the two ends of every inner edge shorter than `shortest` whose ends are both
+// cross-section or refinement points into its midpoint (their `values` averaged), shortest
+// first, where the surface stays a disc around it and no triangle turns over in the plane.
+// The merged point is a refinement point (on neither ray), with the first end's origin.
+// Two rays that leave one contour sample for two nodes run side by side at first, and their
+// samples make needles: a short edge between two long ones. The contour samples and the
+// axis nodes stay, and the points keep their order; `rays` is cleared (its samples are gone).
+void collapseShortEdges(OvalLayout& layout, std::vector<double>& values, double shortest);
+
+// Flips each inner edge of the layout, lifted to `heights`, that borders a needle or a flat
+// triangle (its height under a tenth of its longest side) and is not Delaunay on the surface
+// (its two opposite angles sum to more than π), where the flip makes the worse of the two
+// triangles better, the surface turns by less than 15° across the edge and the two triangles
+// form a convex quad in the plane. Rays that converge on a contour sample or fan out from a
+// node leave such triangles, a fifth to a third of a figure's before collapseShortEdges();
+// they bend badly under skinning (a weight change of a hundredth turns one over) and make
+// the Laplacian's weights negative. Other edges keep their diagonal (along a limb's regular
+// strips the choice is the shading's), and so do edges between two contour samples.
+void flipToDelaunay(const std::vector<Vec2>& points, const std::vector<double>& heights,
+                    const std::vector<VertexOrigin>& origins, std::vector<Tri>& tris);
+
 }  // namespace inkrig::geometry

@@ -13,7 +13,9 @@ enum class VertexSource : std::uint8_t {
     ContourSample,  ///< a contour sample, on the rim (z = 0), shared by front and back
     AxisNode,       ///< an elevated node of the pruned chordal axis (Teddy mode)
     CrossSection,   ///< a sample of the cross-section from an axis node to a contour sample
-    Refinement,     ///< the midpoint of a long inner edge (smooth mode), bound by its axisNode
+    /// the midpoint of a long inner edge, or of a short one's two ends merged (smooth mode),
+    /// bound by its axisNode
+    Refinement,
 };
 
 /// The triangulation element a vertex comes from: a contour sample, an axis node, or the
