@@ -1,5 +1,7 @@
 #include <QtTest>
 
+#include <algorithm>
+
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -61,16 +63,32 @@ private slots:
         auto model = buildModel(file->outlines, params);
         QVERIFY2(model, model ? "" : model.error().message.c_str());
         QVERIFY(!model->shapes.empty());
-        qint64 samples = 0, vertices = 0, triangles = 0;
+        qint64 samples = 0, vertices = 0, triangles = 0, needles = 0;
         for (const ShapeModel& shape : model->shapes) {
             const test::InvariantReport report = test::checkShapeInvariants(shape);
             QVERIFY2(report.ok(), report.problem.c_str());
             samples += shape.triangulation.points.size();
             vertices += shape.surface.positions.size();
             triangles += shape.surface.triangles.size();
+            for (const Tri& t : shape.surface.triangles) {
+                const Vec3& a = shape.surface.positions[size_t(t[0])];
+                const Vec3& b = shape.surface.positions[size_t(t[1])];
+                const Vec3& c = shape.surface.positions[size_t(t[2])];
+                const double longest =
+                    std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+                if ((b - a).cross(c - a).norm() < 0.1 * longest)
+                    ++needles;
+            }
         }
         if (kind != "sample")
             return;
+        // The smooth mesh of a figure has few needles (triangles under a tenth as high as
+        // their longest side; 20-34% of them before the short edges between side-by-side
+        // rays were merged). A round blob keeps its fan: every ray leaves one node.
+        const QString name = QFileInfo(path).completeBaseName();
+        if (mode == InflationMode::Smooth && name != "egg")
+            QVERIFY2(needles <= triangles * 12 / 100,
+                     qPrintable(QString("%1 needles of %2 triangles").arg(needles).arg(triangles)));
         const QString key = QFileInfo(path).completeBaseName() + " " + modeName(mode);
         const QJsonObject counts{{"shapes", qint64(model->shapes.size())},
                                  {"samples", samples},
