@@ -18,10 +18,6 @@ bool sweepsBefore(const Vec2& p, const Vec2& q) {
     return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
 }
 
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
 bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
     return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
            std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());

@@ -20,21 +20,38 @@ constexpr double kSliver = 0.1;
 // would cut a corner off the shape).
 constexpr double kFlatDihedral = 15.0 * std::numbers::pi / 180.0;
 
+// The triangles around each vertex, in compressed rows: those around v are
+// around[start[v]] … around[start[v + 1] − 1], in triangle order. With `only`, the rows of the
+// other vertices are left empty.
+struct TrianglesAround {
+    std::vector<int> start, around;
+};
+TrianglesAround trianglesAround(const std::vector<Tri>& tris, size_t V,
+                                const std::vector<char>& only = {}) {
+    auto wanted = [&](int v) { return only.empty() || only[size_t(v)]; };
+    TrianglesAround rows;
+    rows.start.assign(V + 1, 0);
+    for (const Tri& t : tris)
+        for (const int v : t)
+            if (wanted(v))
+                ++rows.start[size_t(v) + 1];
+    for (size_t v = 0; v < V; ++v)
+        rows.start[v + 1] += rows.start[v];
+    rows.around.resize(static_cast<size_t>(rows.start[V]));
+    std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
+    for (size_t f = 0; f < tris.size(); ++f)
+        for (const int v : tris[f])
+            if (wanted(v))
+                rows.around[size_t(fill[size_t(v)]++)] = static_cast<int>(f);
+    return rows;
+}
+
 // Edge 3f + k runs from corner k of triangle f to corner k + 1; twin[e] is the same edge in
 // the other triangle on it, or −1 on the contour.
 std::vector<int> twinEdges(const std::vector<Tri>& tris, size_t V) {
     std::vector<int> twin(3 * tris.size(), -1);
     // The triangles around each vertex, then each edge's twin among those around its end.
-    std::vector<int> start(V + 1, 0), around(3 * tris.size());
-    for (const Tri& t : tris)
-        for (const int v : t)
-            ++start[size_t(v) + 1];
-    for (size_t v = 0; v < V; ++v)
-        start[v + 1] += start[v];
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (size_t f = 0; f < tris.size(); ++f)
-        for (const int v : tris[f])
-            around[size_t(fill[size_t(v)]++)] = static_cast<int>(f);
+    const auto [start, around] = trianglesAround(tris, V);
     for (size_t f = 0; f < tris.size(); ++f)
         for (int k = 0; k < 3; ++k) {
             const int a = tris[f][k], b = tris[f][(k + 1) % 3];
@@ -145,9 +162,8 @@ void splitLongEdges(OvalLayout& layout, std::vector<double>& values, double long
     auto onContour = [&](int v) { return layout.origins[v].source == VertexSource::ContourSample; };
     auto areaOf = [&](int f) {
         const Tri& t = tris[f];
-        const Vec2 u = layout.points[t[1]] - layout.points[t[0]];
-        const Vec2 w = layout.points[t[2]] - layout.points[t[0]];
-        return 0.5 * std::abs(u.x() * w.y() - u.y() * w.x());
+        return 0.5 *
+               std::abs(orient(layout.points[t[0]], layout.points[t[1]], layout.points[t[2]]));
     };
     // An edge's length, 0 between two contour samples (never split).
     auto innerLength = [&](int a, int b) {
@@ -261,10 +277,6 @@ void flipToDelaunay(const std::vector<Vec2>& points, const std::vector<double>& 
         const Vec3 dw = at(w) - at(d), du = at(u) - at(d);
         return cu.cross(cw).norm() * dw.dot(du) + cu.dot(cw) * dw.cross(du).norm() < 0.0;
     };
-    auto orient = [&](int a, int b, int c) {
-        const Vec2 u = points[b] - points[a], w = points[c] - points[a];
-        return u.x() * w.y() - u.y() * w.x();
-    };
     const double flat = std::cos(kFlatDihedral);
     // Twice the area over the longest side squared: √3/2 for an equilateral triangle.
     auto quality = [&](int a, int b, int c) {
@@ -297,7 +309,8 @@ void flipToDelaunay(const std::vector<Vec2>& points, const std::vector<double>& 
             std::min(quality(u, d, c), quality(d, w, c)) <= before)
             return false;
         // The quad stays convex in the plane, and the surface is nearly flat across the edge.
-        if (orient(u, d, c) <= 0.0 || orient(d, w, c) <= 0.0)
+        if (orient(points[u], points[d], points[c]) <= 0.0 ||
+            orient(points[d], points[w], points[c]) <= 0.0)
             return false;
         const Vec3 nf = (at(w) - at(u)).cross(at(c) - at(u)).normalized();
         const Vec3 ng = (at(u) - at(w)).cross(at(d) - at(w)).normalized();
@@ -382,21 +395,10 @@ void collapseShortEdges(OvalLayout& layout, std::vector<double>& values, double 
     // The triangles around each end of a candidate (only those are ever looked at), in
     // compressed rows; a point that absorbed others also owns their rows (`next` chains
     // the points merged into each survivor).
-    std::vector<int> start(V + 1, 0);
     std::vector<char> end(V, 0);
     for (const Candidate& candidate : candidates)
         end[size_t(candidate.a)] = end[size_t(candidate.b)] = 1;
-    for (const Tri& t : tris)
-        for (const int v : t)
-            if (end[size_t(v)])
-                ++start[size_t(v) + 1];
-    for (size_t v = 0; v < V; ++v)
-        start[v + 1] += start[v];
-    std::vector<int> around(static_cast<size_t>(start[V])), fill(start.begin(), start.end() - 1);
-    for (size_t f = 0; f < tris.size(); ++f)
-        for (const int v : tris[f])
-            if (end[size_t(v)])
-                around[size_t(fill[size_t(v)]++)] = static_cast<int>(f);
+    const auto [start, around] = trianglesAround(tris, V, end);
     std::vector<int> next(V, -1);
     std::vector<char> deadTriangle(tris.size(), 0), deadVertex(V, 0);
     // Calls `visit(f)` for every live triangle around v.
@@ -405,10 +407,6 @@ void collapseShortEdges(OvalLayout& layout, std::vector<double>& values, double 
             for (int i = start[size_t(member)]; i < start[size_t(member) + 1]; ++i)
                 if (const int f = around[size_t(i)]; !deadTriangle[size_t(f)])
                     visit(f);
-    };
-    auto orient = [&](const Vec2& a, const Vec2& b, const Vec2& c) {
-        const Vec2 u = b - a, w = c - a;
-        return u.x() * w.y() - u.y() * w.x();
     };
     const double tiny = 1e-6 * shortest * shortest;
     // Stamps of the points around the current candidate's first end.

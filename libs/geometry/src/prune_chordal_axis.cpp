@@ -10,10 +10,6 @@ namespace {
 
 constexpr double kCircleTolerance = 1e-9;
 
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
 int internalEdgeOfTerminal(const Triangulation& tri, int t) {
     for (int k = 0; k < 3; ++k)
         if (tri.neighbors[t][k] >= 0)

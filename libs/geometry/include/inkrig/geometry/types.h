@@ -26,6 +26,11 @@ struct Outline {
     bool operator==(const Outline&) const = default;  ///< to the bit
 };
 
+/// Twice the signed area of the triangle a, b, c: positive when counter-clockwise.
+inline double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
 /// Twice the signed area of a closed polygon: positive when counter-clockwise.
 double signedArea2(const std::vector<Vec2>& polygon);
 
