@@ -77,7 +77,7 @@ double limbRadius(const geometry::ShapeModel& shape, const Skeleton& skeleton, i
     return radii[radii.size() / 2];
 }
 
-// The share of a ball's grid points inside the surface (winding number above ½): the solid
+// How many of a ball's grid points are inside the surface (winding number above ½): the solid
 // volume within the ball, a fold through itself counted once.
 int pointsInside(const geometry::WindingTree& tree, const Vec3& centre, double reach) {
     constexpr int kSteps = 7;  // grid points per ball radius
