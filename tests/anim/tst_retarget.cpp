@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include <QFile>
 #include <QTest>
@@ -524,6 +525,59 @@ private slots:
         QVERIFY2(quality->meanTargetErrorDegrees < maxMeanError,
                  qPrintable(QString::number(quality->meanTargetErrorDegrees)));
         QVERIFY(quality->contactSamples > 0);
+    }
+
+    // The doll's body is the performer's whole trunk: it turns as the hips-to-chest line does,
+    // not as the pelvis alone (which rolls under a side kick while the chest stays up), in the
+    // sketch plane and in 3D; and it still leans with the trunk.
+    void rootTurnsAsTheTrunk_data() {
+        QTest::addColumn<RetargetPlane>("plane");
+        QTest::addColumn<double>("spineCounterTurn");  // the chest's turn against the hips'
+        QTest::newRow("pelvis rolls, chest stays, sketch") << RetargetPlane::Sketch << -1.0;
+        QTest::newRow("pelvis rolls, chest stays, 3d") << RetargetPlane::Full3D << -1.0;
+        QTest::newRow("whole trunk leans, sketch") << RetargetPlane::Sketch << 0.0;
+    }
+    void rootTurnsAsTheTrunk() {
+        QFETCH(RetargetPlane, plane);
+        QFETCH(double, spineCounterTurn);
+        MotionClip clip = stillClip(makeProceduralMotion());
+        size_t hips = 0, spine = 0;
+        for (size_t j = 0; j < clip.joints.size(); ++j) {
+            hips = clip.joints[j].name == "Hips" ? j : hips;
+            spine = clip.joints[j].name == "Spine" ? j : spine;
+        }
+        QVERIFY(spine > 0);
+        // The pelvis rolls 40° about the performer's forward (+z), in every frame (less than
+        // the 45° at which a clip counts as lying at rest, rebaseOnStandingFrame()).
+        const double roll = 40.0 * std::numbers::pi / 180.0;
+        const Quaterniond pelvis(Eigen::AngleAxisd(roll, Vector3d::UnitZ()));
+        const Quaterniond counter(Eigen::AngleAxisd(spineCounterTurn * roll, Vector3d::UnitZ()));
+        for (size_t f = 0; f < clip.frameCount(); ++f) {
+            clip.rotations[f * clip.joints.size() + hips] = pelvis;
+            clip.rotations[f * clip.joints.size() + spine] = counter;
+        }
+        // Hips to chest: the spine's offset turned with the pelvis, the chest's with both.
+        const Vector3d rest = Vector3d(0, 10, 0) + Vector3d(0, 15, 0);
+        const Vector3d now = pelvis * Vector3d(0, 10, 0) + pelvis * counter * Vector3d(0, 15, 0);
+        const double expected = std::acos(rest.normalized().dot(now.normalized()));
+        const rig::Skeleton& doll = dollSkeleton();
+        const auto mapping = mapMotionToSkeleton(clip, doll);
+        QVERIFY(mapping);
+        RetargetParams rp;
+        rp.plane = plane;
+        rp.layerLimbs = false;
+        const auto result = retargetMotion(clip, doll, *mapping, rp);
+        QVERIFY(result);
+        size_t root = 0;
+        while (doll.joints[root].parent >= 0)
+            ++root;
+        for (const RotationKey& key : result->clip.rotations[root].keys()) {
+            const double turn = angleOf(key.value);
+            QVERIFY2(std::abs(turn - expected) < 1e-3,
+                     qPrintable(QString("the body turned %1°, its trunk %2°")
+                                    .arg(turn * 180.0 / std::numbers::pi)
+                                    .arg(expected * 180.0 / std::numbers::pi)));
+        }
     }
 
     // By default retargeting follows the performer's range: the guessed limits do not hold, a

@@ -148,6 +148,15 @@ struct Block {
         return (*motionRotations)[size_t(joint) * kBlock + b];
     }
     double time(size_t b) const { return double(first + b) / framesPerSecond; }
+    // The character root's turn (detail::rootTurn()).
+    Quaterniond rootTurn(const detail::RetargetPlan& plan, size_t b,
+                         const Quaterniond& rootRest) const {
+        const int hips = plan.rootMotionJoint;
+        if (plan.trunkTopJoint < 0)
+            return detail::rootTurn(plan, motionRotation(hips, b), nullptr, rootRest);
+        const Vector3d spine = position(plan.trunkTopJoint, b) - position(hips, b);
+        return detail::rootTurn(plan, motionRotation(hips, b), &spine, rootRest);
+    }
 };
 
 // A block of a planar plan (RetargetPlan::planar): the same steps as retargetBlock(), with
@@ -168,8 +177,7 @@ void retargetPlanarBlock(const detail::RetargetPlan& plan, const rig::Skeleton& 
             Half rotation;
             if (parent < 0) {
                 if (plan.rootMotionJoint >= 0) {
-                    const Quaterniond turn = detail::rootTurn(
-                        plan, block.motionRotation(plan.rootMotionJoint, b), p.restWorld);
+                    const Quaterniond turn = block.rootTurn(plan, b, p.restWorld);
                     rotation = {turn.w(), turn.z()};
                 }
                 out[b] = times({p.restWorld.w(), p.restWorld.z()}, rotation);
@@ -232,8 +240,7 @@ void retargetBlock(const detail::RetargetPlan& plan, const rig::Skeleton& skelet
             Quaterniond rotation = Quaterniond::Identity();
             if (parent < 0) {
                 if (plan.rootMotionJoint >= 0)
-                    rotation = detail::rootTurn(plan, block.motionRotation(plan.rootMotionJoint, b),
-                                                p.restWorld);
+                    rotation = block.rootTurn(plan, b, p.restWorld);
                 out[b] = p.restWorld * rotation;
             } else {
                 const Quaterniond frame = parentPosed[b] * p.restLocal;

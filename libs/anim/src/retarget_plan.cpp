@@ -117,17 +117,41 @@ Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& joint,
     return d;
 }
 
-Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld,
+Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld, const Vector3d* spine,
                      const Quaterniond& rootRest) {
     if (plan.topView && plan.flatten)
         return Quaterniond::Identity();
-    const Quaterniond& toView = plan.toViewRotation[size_t(LimbGroup::Body)];
-    Quaterniond turn = toView * hipsWorld * toView.conjugate();
-    turn = plan.viewToDrawing * turn * plan.viewToDrawing.conjugate();
-    if (plan.flatten) {
+    const bool trunk = plan.trunkTopJoint >= 0 && spine && spine->squaredNorm() > 0.0;
+    const Quaterniond toDrawing = plan.viewToDrawing * plan.toViewRotation[size_t(LimbGroup::Body)];
+    Quaterniond turn = toDrawing * hipsWorld * toDrawing.conjugate();
+    if (!plan.flatten) {
+        if (trunk)  // the hips' turn, then the spine to where it is
+            turn = Quaterniond::FromTwoVectors(toDrawing * (hipsWorld * plan.trunkRest),
+                                               toDrawing * *spine) *
+                   turn;
+    } else {
         // The twist about the sketch normal.
         Quaterniond twist(turn.w(), 0.0, 0.0, turn.z());
         turn = twist.norm() > 1e-12 ? twist.normalized() : Quaterniond::Identity();
+        if (trunk) {
+            // What the viewer sees of the trunk is its spine's turn in the plane: the twist of
+            // the 3D turn also counts a lean carried round by a turn about the vertical (a
+            // performer turned sideways and leaning back would lean aside). The twist takes
+            // over as the spine points at the viewer, as a bone's rest does.
+            const Vector3d rest = toDrawing * plan.trunkRest, now = toDrawing * *spine;
+            const double restFlat = std::hypot(rest.x(), rest.y());
+            const double nowFlat = std::hypot(now.x(), now.y());
+            const double weight =
+                restFlat > 0.0 ? std::clamp((nowFlat / now.norm() - 0.5 * plan.flatThreshold) /
+                                                (0.5 * plan.flatThreshold),
+                                            0.0, 1.0)
+                               : 0.0;
+            if (weight > 0.0) {
+                const double angle = std::atan2(rest.x() * now.y() - rest.y() * now.x(),
+                                                rest.x() * now.x() + rest.y() * now.y());
+                turn = turn.slerp(weight, Quaterniond(Eigen::AngleAxisd(angle, Vector3d::UnitZ())));
+            }
+        }
     }
     return (rootRest.conjugate() * turn * rootRest).normalized();
 }
@@ -149,6 +173,7 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
 
     RetargetPlan plan;
     plan.chains = std::move(*chains);
+    plan.flatThreshold = params.flatThreshold;
     for (LimbGroup group : kLimbGroups) {
         // Side: a quarter turn about the sketch's up takes the performer's forward (+z, towards
         // the viewer) to +x and their left to −z (away from the viewer).
@@ -159,7 +184,8 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         plan.toViewRotation[size_t(group)] = Quaterniond(plan.toView[size_t(group)]).normalized();
     }
     plan.flatten = params.plane == RetargetPlane::Sketch;
-    if (const BodyPlan body = findBodyPlan(skeleton); body.topView) {
+    const BodyPlan body = findBodyPlan(skeleton);
+    if (body.topView) {
         plan.topView = true;
         plan.heading = body.headDirection.normalized();
         const double heading = std::atan2(plan.heading.y(), plan.heading.x());
@@ -276,6 +302,26 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
         p.alignSin = 2.0 * p.align.w() * p.align.z();
         seen[j] = true;
         ++plan.mapped;
+    }
+
+    // The root of an upright person turns as the performer's trunk does when no character
+    // joint follows the performer's spine above the joint it follows. (A horizontal body does
+    // not take the performer's lean: a person bending to jump is no animal rearing.)
+    if (const MotionChain* spine = plan.chains.find(ChainKind::Spine);
+        spine && body.kind == BodyPlanKind::Biped && plan.rootMotionJoint >= 0 &&
+        spine->joints.back() != plan.rootMotionJoint &&
+        isDescendant(plan.motionParents, spine->joints.back(), plan.rootMotionJoint)) {
+        const Vector3d axis =
+            rest[size_t(spine->joints.back())] - rest[size_t(plan.rootMotionJoint)];
+        bool spineFollowed = false;
+        for (const JointPlan& p : plan.joints)
+            spineFollowed = spineFollowed || (p.start >= 0 && p.start != plan.rootMotionJoint &&
+                                              std::find(spine->joints.begin(), spine->joints.end(),
+                                                        p.start) != spine->joints.end());
+        if (!spineFollowed && axis.norm() > 1e-9 * plan.chains.height) {
+            plan.trunkTopJoint = spine->joints.back();
+            plan.trunkRest = axis.normalized();
+        }
     }
 
     plan.motionRotationNeeded.assign(clip.joints.size(), false);

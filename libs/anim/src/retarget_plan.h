@@ -81,6 +81,14 @@ struct RetargetPlan {
     // the root follows.
     std::vector<bool> motionRotationNeeded;
     int rootMotionJoint = -1;  // the mocap joint the root follows, -1: the root stays
+    // Where the character's root is the whole trunk (no joint of it follows the performer's
+    // spine), the top of the performer's spine (the chest), and its rest direction from the
+    // joint the root follows, unit, file axes: the root turns as the trunk does (rootTurn()),
+    // not as the pelvis alone, which rolls and tips under a kick while the chest stays up.
+    // -1: the root turns as the joint it follows.
+    int trunkTopJoint = -1;
+    Eigen::Vector3d trunkRest = Eigen::Vector3d::UnitY();
+    double flatThreshold = 0.3;  // RetargetParams::flatThreshold
     double rootScale = 0.0;
     double restRootHeight = 0.0;  // mocap rest: the followed joint's height above the lowest
                                   // joint, file units
@@ -146,9 +154,13 @@ Eigen::Vector3d segmentDirection(const RetargetPlan& plan, const JointPlan& join
 // The group of the chain a mocap joint is in; fingers and toes go with their arm or leg.
 LimbGroup limbGroupOf(const MotionChains& chains, const std::vector<int>& parents, int joint);
 
-// The mocap root's world rotation, as a turn of the character root (the body's view, turned
-// into a drawing from above, flattened to a turn about z as planned).
+// The mocap root's world rotation (file axes, relative to rest), as a turn of the character
+// root (the body's view, turned into a drawing from above, flattened to a turn about z as
+// planned). With a trunk top (RetargetPlan::trunkTopJoint) and `spine`, the frame's hips to
+// chest (file axes): in 3D the hips' turn and then the shortest turn that takes the rest
+// spine it carries to the frame's; flattened, the spine's turn in the plane, blending to the
+// twist about the sketch normal as the spine points at the viewer.
 Eigen::Quaterniond rootTurn(const RetargetPlan& plan, const Eigen::Quaterniond& hipsWorld,
-                            const Eigen::Quaterniond& rootRest);
+                            const Eigen::Vector3d* spine, const Eigen::Quaterniond& rootRest);
 
 }  // namespace inkrig::anim::detail
