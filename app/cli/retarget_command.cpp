@@ -304,9 +304,12 @@ int runRetargetCommand(const QStringList& arguments) {
             tally->footfalls, tally->plantedSamples, tally->unreachedSamples);
     if (tally->wavedJoints > 0)
         std::printf(
-            "wave             the performer's stride runs down the chain: %zu joints bent, "
+            "wave             the performer's stride runs down the %s: %zu joints bent, "
             "one wavelength every %.2f s\n",
-            tally->wavedJoints, tally->wavePeriodSeconds);
+            tally->heldBase ? "stem from the top" : "chain", tally->wavedJoints,
+            tally->wavePeriodSeconds);
+    if (tally->heldBase)
+        std::printf("base             held where it is drawn: the object stands on it\n");
     std::printf("root motion      x %.3g sketch units per motion unit\n", tally->rootScale);
     for (const std::string& note : tally->notes)
         std::fprintf(stderr, "inkrig: warning: %s\n", note.c_str());

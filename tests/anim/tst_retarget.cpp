@@ -578,6 +578,21 @@ private slots:
                                     .arg(turn * 180.0 / std::numbers::pi)
                                     .arg(expected * 180.0 / std::numbers::pi)));
         }
+        // It turns about its hips (the middle of where its legs join it), which stay where the
+        // performer's (still) hips put them across the ground; turning about the root, in the
+        // middle of the body, would swing them aside.
+        rig::Vec3 legsTop = rig::Vec3::Zero();
+        for (const DrawnLeg& leg : findBodyPlan(doll).legs)
+            legsTop += 0.5 * doll.joints[size_t(leg.joints.front())].position;
+        const std::vector<bool> hinge = hingeJoints(doll);
+        rig::Pose pose;
+        for (double time : {0.0, 0.5 * result->clip.length, result->clip.length}) {
+            samplePose(result->clip, hinge, time, pose);
+            const Eigen::Isometry3d body = rig::posedTransforms(doll, pose)[root];
+            const rig::Vec3 posed = body * (rig::restTransforms(doll)[root].inverse() * legsTop);
+            QVERIFY2(std::abs(posed.x() - legsTop.x()) < 1e-6 * doll.joints[root].position.norm(),
+                     qPrintable(QString("the hips moved %1 across").arg(posed.x() - legsTop.x())));
+        }
     }
 
     // By default retargeting follows the performer's range: the guessed limits do not hold, a
@@ -963,6 +978,95 @@ private slots:
         QCOMPARE(sliding->tally.footfalls, size_t(0));
         // The limbs still point as the performer's do.
         QVERIFY(held->overall.within30 >= slid->overall.within30 - 0.02);
+    }
+
+    // The bundled samples' body plans: the desk lamp is an object on its base (its two ends
+    // reaching apart along the ground, from a joint of its arm), the egg and the snail chains.
+    void findsObjectsAndChains_data() {
+        QTest::addColumn<QString>("sample");
+        QTest::addColumn<BodyPlanKind>("kind");
+        QTest::newRow("desk lamp") << "desk_lamp" << BodyPlanKind::Object;
+        QTest::newRow("egg") << "egg" << BodyPlanKind::Chain;
+        QTest::newRow("snail") << "snail" << BodyPlanKind::Chain;
+        QTest::newRow("doll") << "doll" << BodyPlanKind::Biped;
+        QTest::newRow("robot") << "robot" << BodyPlanKind::Biped;
+    }
+    void findsObjectsAndChains() {
+        QFETCH(QString, sample);
+        QFETCH(BodyPlanKind, kind);
+        const test::Rigged rigged = test::rigFile(test::samplePath(sample));
+        const rig::Skeleton& skeleton = rigged.rigs[0].skeleton;
+        const BodyPlan body = findBodyPlan(skeleton);
+        QVERIFY2(body.kind == kind, body.reason.c_str());
+        if (kind != BodyPlanKind::Object) {
+            QCOMPARE(body.baseJoint, -1);
+            return;
+        }
+        // The base: two ends, one to each side of the joint they branch from, below it.
+        QVERIFY(body.baseJoint > 0);
+        QCOMPARE(body.legs.size(), size_t(2));
+        const rig::Vec3& base = skeleton.joints[size_t(body.baseJoint)].position;
+        QVERIFY(body.legs[0].foot.x() < base.x() && body.legs[1].foot.x() > base.x());
+        for (const DrawnLeg& end : body.legs)
+            QVERIFY(end.foot.y() < base.y());
+    }
+
+    // An object stays on its base: whatever the clip, the base's joint keeps its drawn place
+    // and orientation in every frame (so its ends do not slide), while its stem sways with the
+    // performer's stride and the top (the lamp's shade, at the root) moves.
+    void objectStandsOnItsBase() {
+        const test::Rigged rigged = test::rigFile(test::samplePath("desk_lamp"));
+        const rig::Skeleton& skeleton = rigged.rigs[0].skeleton;
+        const BodyPlan body = findBodyPlan(skeleton);
+        QCOMPARE(body.kind, BodyPlanKind::Object);
+        const MotionClip clip = makeProceduralMotion();
+        const auto mapping = mapMotionToSkeleton(clip, skeleton);
+        QVERIFY(mapping);
+        const auto result = retargetMotion(clip, skeleton, *mapping);
+        QVERIFY(result);
+        QVERIFY(result->tally.heldBase);
+        QVERIFY(result->tally.wavedJoints >= 2);
+        QVERIFY(result->tally.notes.empty());
+        const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
+        const Eigen::Isometry3d& base = rest[size_t(body.baseJoint)];
+        const std::vector<bool> hinge = hingeJoints(skeleton);
+        double lowest = 1e300, highest = -1e300, travel = 0.0;
+        rig::Pose pose;
+        for (size_t f = 0; f < clip.frameCount(); ++f) {
+            samplePose(result->clip, hinge, double(f) / clip.framesPerSecond, pose);
+            const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
+            const Eigen::Isometry3d& now = posed[size_t(body.baseJoint)];
+            QVERIFY2((now.translation() - base.translation()).norm() < 1e-9,
+                     qPrintable(QString::number(f)));
+            QVERIFY(angleOf(Quaterniond(now.linear() * base.linear().transpose())) < 1e-9);
+            // The top's turn in the drawing's plane, and how far it moves.
+            const Eigen::Vector3d x =
+                posed[0].linear() * rest[0].linear().transpose() * Eigen::Vector3d::UnitX();
+            const double turn = std::atan2(x.y(), x.x());
+            lowest = std::min(lowest, turn);
+            highest = std::max(highest, turn);
+            travel = std::max(travel, (posed[0].translation() - rest[0].translation()).norm());
+        }
+        const double swing = (highest - lowest) * 180.0 / std::numbers::pi;
+        std::printf(
+            "desk lamp on the procedural walk: the top turns %.1f° peak to peak, moves "
+            "up to %.1f\n",
+            swing, travel);
+        QVERIFY2(swing > 10.0, qPrintable(QString::number(swing)));
+        QVERIFY(travel > 0.02 * rest[size_t(body.baseJoint)].translation().norm());
+        // The measure of foot sliding counts the base's ends in every frame pair.
+        const auto quality = measureRetargetQuality(clip, skeleton, *mapping, result->clip);
+        QVERIFY(quality);
+        QCOMPARE(quality->contactSamples, 2 * (clip.frameCount() - 1));
+        QVERIFY(quality->footSlideLegsPerSecond < 1e-9);
+        // An upper-body clip has no stride: the lamp stands still, on its base.
+        const MotionClip upper = withoutLegs(clip);
+        const auto still = retargetMotion(upper, skeleton, *mapMotionToSkeleton(upper, skeleton));
+        QVERIFY(still);
+        QCOMPARE(still->tally.wavedJoints, size_t(0));
+        for (const RotationTrack& track : still->clip.rotations)
+            for (const RotationKey& key : track.keys())
+                QVERIFY(angleOf(key.value) < 1e-9);
     }
 
     // plantFeet() itself: the foot's tip stays put through a contact, the knee keeps bending

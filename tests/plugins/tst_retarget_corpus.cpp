@@ -102,6 +102,17 @@ Result<Retargeted> retargetFileOnto(const QString& file, const rig::Skeleton& sk
     return Retargeted{std::move(imported->clip), std::move(*mapping), std::move(*result)};
 }
 
+// The walking clips the body plans are tried on: the bundled walk, Bandai's and CMU 01_01
+// (forward jumps on a playground: both feet leave and land together).
+struct WalkingClips {
+    QString walk, bandai, jumps;
+};
+WalkingClips walkingClips() {
+    const QString data = QString(INKRIG_SHARED_DATA_DIR) + "/bvh/";
+    return {QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh",
+            data + "bandai2_walk_elderly_002.bvh", data + "assimp_01_01.bvh"};
+}
+
 double peakToPeakDegrees(const std::vector<double>& radians) {
     const auto [low, high] = std::ranges::minmax(radians);
     return (high - low) * 180.0 / std::numbers::pi;
@@ -298,11 +309,7 @@ private slots:
         QTest::addColumn<bool>("fromAbove");
         QTest::addColumn<QString>("file");
         QTest::addColumn<bool>("alternating");
-        const QString walk = QString(INKRIG_RESOURCES_DIR) + "/motions/walk.bvh";
-        const QString bandai =
-            QString(INKRIG_SHARED_DATA_DIR) + "/bvh/bandai2_walk_elderly_002.bvh";
-        // CMU 01_01 is forward jumps on a playground: both feet leave and land together.
-        const QString jumps = QString(INKRIG_SHARED_DATA_DIR) + "/bvh/assimp_01_01.bvh";
+        const auto [walk, bandai, jumps] = walkingClips();
         for (const auto& [sketch, fromAbove] :
              {std::pair{"deer.json", false}, std::pair{"crocodile.json", true}}) {
             const QByteArray name(sketch);
@@ -394,6 +401,58 @@ private slots:
         const double stride = correlation(swing[size_t(body.hindLegs[0])], thighSwing);
         std::printf("  the first hind leg against the performer's left thigh: %.2f\n", stride);
         QVERIFY2(stride > 0.5, qPrintable(QString::number(stride)));
+    }
+
+    // An object on a base (the bundled desk lamp, the MPEG-7 glass) stands where it is drawn
+    // through the real walking clips: its base's ends do not slide at all, and the stride
+    // sways it (its top turns at least 10° peak to peak; on CMU's forward jumps, where both
+    // legs swing together, only the few steps between them do, by a few degrees).
+    void objectsStandOnTheirBase_data() {
+        QTest::addColumn<QString>("sketch");
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<bool>("sways");
+        const auto [walk, bandai, jumps] = walkingClips();
+        for (const char* sketch : {"desk_lamp.json", "mpeg7_Glas-1.gif"}) {
+            const QByteArray name(sketch);
+            QTest::newRow(name + ", bundled walk") << QString(sketch) << walk << true;
+            QTest::newRow(name + ", Bandai walk") << QString(sketch) << bandai << true;
+            QTest::newRow(name + ", CMU 01_01 jumps") << QString(sketch) << jumps << false;
+        }
+    }
+    void objectsStandOnTheirBase() {
+        QFETCH(QString, sketch);
+        QFETCH(QString, file);
+        QFETCH(bool, sways);
+        const rig::Skeleton& skeleton = character(sketch).rigs[0].skeleton;
+        const anim::BodyPlan body = anim::findBodyPlan(skeleton);
+        QVERIFY2(body.kind == anim::BodyPlanKind::Object, body.reason.c_str());
+        const auto retargeted = retargetFileOnto(file, skeleton);
+        QVERIFY2(retargeted, retargeted ? "" : retargeted.error().message.c_str());
+        const anim::RetargetResult& result = retargeted->result;
+        QVERIFY(result.tally.heldBase);
+        const auto quality = anim::measureRetargetQuality(retargeted->clip, skeleton,
+                                                          retargeted->mapping, result.clip, {});
+        QVERIFY(quality);
+        QCOMPARE(quality->contactSamples, 2 * (result.clip.frameCount() - 1));
+        const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
+        const std::vector<bool> hinge = anim::hingeJoints(skeleton);
+        std::vector<double> turns;
+        rig::Pose pose;
+        for (size_t f = 0; f < std::min<size_t>(result.clip.frameCount(), 900); ++f) {
+            anim::samplePose(result.clip, hinge, double(f) / result.clip.framesPerSecond, pose);
+            const Eigen::Vector3d x = rig::posedTransforms(skeleton, pose)[0].linear() *
+                                      rest[0].linear().transpose() * Eigen::Vector3d::UnitX();
+            turns.push_back(std::atan2(x.y(), x.x()));
+        }
+        std::printf(
+            "object: %s, %s: base ends slide %.2g stems a second, the top turns %.1f° "
+            "peak to peak\n",
+            qPrintable(sketch), qPrintable(QFileInfo(file).fileName()),
+            quality->footSlideLegsPerSecond, peakToPeakDegrees(turns));
+        QVERIFY2(quality->footSlideLegsPerSecond < 1e-9,
+                 qPrintable(QString::number(quality->footSlideLegsPerSecond)));
+        if (sways)
+            QVERIFY(peakToPeakDegrees(turns) >= 10.0);
     }
 
     // An animal drawn from the side with each pair's far leg hidden behind the near one (the

@@ -65,6 +65,32 @@ Stride performerStride(const RetargetPlan& plan, const MotionClip& clip) {
     return stride;
 }
 
+namespace {
+
+// Joint j bends about the sketch normal as the stride did `place` of a period before (a period
+// later where that is before the clip starts: the gait repeats), by `gain` times the stride's
+// angle, at most 60°, within its limits where they hold.
+void bendAsTheStride(const rig::Skeleton& skeleton, size_t j, double place, double gain,
+                     const Stride& stride, const std::vector<bool>& limits,
+                     std::vector<std::vector<RotationKey>>& keys) {
+    const size_t frames = stride.angle.size();
+    const double most = 60.0 * std::numbers::pi / 180.0;
+    const double delay = place * stride.periodFrames;
+    for (size_t f = 0; f < frames; ++f) {
+        double at = double(f) - delay;
+        while (at < 0.0)
+            at += stride.periodFrames;
+        const size_t k = std::min(frames - 1, size_t(std::lround(at)));
+        const double bend = std::clamp(gain * stride.angle[k], -most, most);
+        Quaterniond& key = keys[j][f].value;
+        key = (key * Quaterniond(Eigen::AngleAxisd(bend, Vector3d::UnitZ()))).normalized();
+        if (j < limits.size() && limits[j])
+            key = rig::clampJointToLimits(skeleton.joints[j], key);
+    }
+}
+
+}  // namespace
+
 size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<CharacterLimb>& limbs,
                       const Stride& stride, const std::vector<bool>& limits,
                       std::vector<std::vector<RotationKey>>& keys) {
@@ -80,7 +106,7 @@ size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<Character
     }
     if (joints == 0 || !(length > 0.0))
         return 0;
-    const double gain = 4.0 / double(joints), most = 60.0 * std::numbers::pi / 180.0;
+    const double gain = 4.0 / double(joints);
     size_t bent = 0;
     for (size_t l = 0; l < limbs.size(); ++l) {
         const CharacterLimb& limb = limbs[l];
@@ -98,24 +124,67 @@ size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<Character
                                  : l == 0          ? (limb.length - arc) / length
                                                    : (limbs[0].length + arc) / length;
             const double sign = l == 0 && limbs.size() == 2 ? -1.0 : 1.0;
-            const double delay = place * stride.periodFrames;
-            for (size_t f = 0; f < frames; ++f) {
-                // The stride `delay` frames before, a period later where that is before the
-                // clip starts (the gait repeats).
-                double at = double(f) - delay;
-                while (at < 0.0)
-                    at += stride.periodFrames;
-                const size_t k = std::min(frames - 1, size_t(std::lround(at)));
-                const double bend = std::clamp(sign * gain * stride.angle[k], -most, most);
-                Quaterniond& key = keys[j][f].value;
-                key = (key * Quaterniond(Eigen::AngleAxisd(bend, Vector3d::UnitZ()))).normalized();
-                if (j < limits.size() && limits[j])
-                    key = rig::clampJointToLimits(skeleton.joints[j], key);
-            }
+            bendAsTheStride(skeleton, j, place, sign * gain, stride, limits, keys);
             ++bent;
         }
     }
     return bent;
+}
+
+size_t swayOnBase(const rig::Skeleton& skeleton, int baseJoint, const Stride& stride,
+                  const std::vector<bool>& limits, std::vector<std::vector<RotationKey>>& keys) {
+    if (baseJoint <= 0 || size_t(baseJoint) >= skeleton.joints.size() ||
+        !(stride.periodFrames > 0.0) || keys.size() != skeleton.joints.size())
+        return 0;
+    // The stem: the base's joint up to the root's child, placed by their distance from the
+    // root along it.
+    std::vector<size_t> stem;
+    for (int j = baseJoint; j > 0; j = skeleton.joints[size_t(j)].parent)
+        stem.push_back(size_t(j));
+    std::vector<double> along(stem.size(), 0.0);
+    double length = 0.0;
+    for (size_t i = stem.size(); i-- > 0;) {
+        const size_t parent = size_t(skeleton.joints[stem[i]].parent);
+        length += (skeleton.joints[stem[i]].position - skeleton.joints[parent].position).norm();
+        along[i] = length;
+    }
+    if (!(length > 0.0))
+        return 0;
+    const double gain = std::min(1.0, 4.0 / double(stem.size()));
+    size_t bent = 0;
+    for (size_t i = 0; i < stem.size(); ++i) {
+        if (keys[stem[i]].size() != stride.angle.size())
+            continue;
+        bendAsTheStride(skeleton, stem[i], along[i] / length, gain, stride, limits, keys);
+        ++bent;
+    }
+    return bent;
+}
+
+void holdBase(const rig::Skeleton& skeleton, int baseJoint,
+              std::vector<std::vector<RotationKey>>& keys, std::vector<Vector3d>& moves) {
+    const size_t joints = skeleton.joints.size();
+    if (baseJoint <= 0 || size_t(baseJoint) >= joints || keys.size() != joints ||
+        keys.front().size() != moves.size())
+        return;
+    const std::vector<Eigen::Isometry3d> rest = rig::restTransforms(skeleton);
+    const Eigen::Isometry3d& base = rest[size_t(baseJoint)];
+    const Quaterniond rootRest(rest[0].linear());
+    const Vector3d rootAt = rest[0].translation();
+    rig::Pose pose = rig::Pose::rest(skeleton);
+    for (size_t f = 0; f < moves.size(); ++f) {
+        for (size_t j = 0; j < joints; ++j)
+            pose.rotations[j] = keys[j][f].value;
+        pose.rootTranslation = moves[f];
+        const std::vector<Eigen::Isometry3d> posed = rig::posedTransforms(skeleton, pose);
+        // The whole figure moved by `back` puts the base where it is drawn: the root's posed
+        // frame T(t) R₀ r becomes back T(t) R₀ r.
+        const Eigen::Isometry3d back = base * posed[size_t(baseJoint)].inverse();
+        const Quaterniond turn(back.linear());
+        Quaterniond& key = keys[0][f].value;
+        key = (rootRest.conjugate() * turn * rootRest * key).normalized();
+        moves[f] = back * (moves[f] + rootAt) - rootAt;
+    }
 }
 
 }  // namespace inkrig::anim::detail

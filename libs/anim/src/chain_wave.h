@@ -28,4 +28,16 @@ size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<Character
                       const Stride& stride, const std::vector<bool>& limits,
                       std::vector<std::vector<RotationKey>>& keys);
 
+/// An object on a base (BodyPlanKind::Object): the stride bends its stem, the joints from the
+/// base's joint up to the root's child, as waveAlongChain() bends a chain, from the root's end,
+/// by the stride's angle times min(1, 4 / the stem's joints). Returns the joints bent.
+size_t swayOnBase(const rig::Skeleton& skeleton, int baseJoint, const Stride& stride,
+                  const std::vector<bool>& limits, std::vector<std::vector<RotationKey>>& keys);
+
+/// Holds an object's base where it is drawn: in every frame the root's key (`keys[0]`) and
+/// translation (`moves`, one per frame) change so that the whole figure moves rigidly to put
+/// the base's joint at its rest position and orientation.
+void holdBase(const rig::Skeleton& skeleton, int baseJoint,
+              std::vector<std::vector<RotationKey>>& keys, std::vector<Eigen::Vector3d>& moves);
+
 }  // namespace inkrig::anim::detail

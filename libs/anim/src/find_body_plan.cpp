@@ -1,6 +1,7 @@
 #include "inkrig/anim/find_body_plan.h"
 
 #include "body_plan_detail.h"
+#include "inkrig/anim/map_motion_to_skeleton.h"
 
 #include <algorithm>
 #include <cmath>
@@ -297,6 +298,55 @@ std::optional<BodyPlan> manyLeggedFromAbove(const rig::Skeleton& skeleton,
     return plan;
 }
 
+// An object standing on a base: the widest pair of leaf bones that reach apart along the
+// ground from a joint other than the root (findBodyPlan()).
+std::optional<BodyPlan> objectOnBase(const rig::Skeleton& skeleton, const std::vector<Vec3>& ends,
+                                     const std::vector<int>& children, double bottom, double height,
+                                     double width) {
+    const double level = std::tan(40.0 * std::numbers::pi / 180.0);
+    std::vector<int> leftEnds, rightEnds;
+    for (size_t j = 1; j < skeleton.joints.size(); ++j) {
+        const Vec3 d = ends[j] - skeleton.joints[j].position;
+        if (children[j] != 0 || ends[j].y() > bottom + 0.2 * height ||
+            !(std::abs(d.y()) <= level * std::abs(d.x())))
+            continue;
+        (d.x() < 0.0 ? leftEnds : rightEnds).push_back(int(j));
+    }
+    int bestLeft = -1, bestRight = -1, base = -1;
+    double bestSpan = 0.25 * width;
+    std::vector<int> up;
+    for (int a : leftEnds) {
+        up.clear();
+        for (int j = a; j >= 0; j = skeleton.joints[size_t(j)].parent)
+            up.push_back(j);
+        for (int b : rightEnds) {
+            const double span = ends[size_t(b)].x() - ends[size_t(a)].x();
+            if (!(span >= bestSpan))
+                continue;
+            int common = -1;
+            for (int j = b; j >= 0 && common < 0; j = skeleton.joints[size_t(j)].parent)
+                if (std::ranges::find(up, j) != up.end())
+                    common = j;
+            if (common <= 0)
+                continue;  // the root: two legs, not one base
+            bestSpan = span;
+            bestLeft = a;
+            bestRight = b;
+            base = common;
+        }
+    }
+    if (base < 0)
+        return std::nullopt;
+    BodyPlan plan;
+    plan.kind = BodyPlanKind::Object;
+    plan.baseJoint = base;
+    for (int end : {bestLeft, bestRight})
+        plan.legs.push_back({{end}, ends[size_t(end)]});
+    plan.reason = "a base " + number(bestSpan) + " wide along the ground, from " +
+                  skeleton.joints[size_t(base)].name;
+    return plan;
+}
+
 }  // namespace
 
 std::string_view bodyPlanName(BodyPlanKind kind) {
@@ -307,6 +357,10 @@ std::string_view bodyPlanName(BodyPlanKind kind) {
             return "quadruped";
         case BodyPlanKind::ManyLegged:
             return "many-legged";
+        case BodyPlanKind::Chain:
+            return "chain";
+        case BodyPlanKind::Object:
+            return "object";
         case BodyPlanKind::Other:
             break;
     }
@@ -333,7 +387,10 @@ std::string describeLegs(const BodyPlan& plan, const rig::Skeleton& skeleton) {
     return {};
 }
 
-BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
+namespace {
+
+// Every plan but a chain (findBodyPlan()).
+BodyPlan legsOf(const rig::Skeleton& skeleton) {
     BodyPlan plan;
     const size_t count = skeleton.joints.size();
     if (count < 2) {
@@ -355,6 +412,8 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
         }
     }
     const double height = top - bottom, width = right - left;
+    if (auto object = objectOnBase(skeleton, ends, children, bottom, height, width))
+        return *object;
     for (size_t leaf = 1; leaf < count; ++leaf) {
         if (children[leaf] != 0 || ends[leaf].y() > bottom + 0.2 * height)
             continue;
@@ -392,8 +451,9 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
                 plan.hindLegs = {headRight ? 1 - rightLeg : rightLeg};
                 plan.kind = BodyPlanKind::Quadruped;
                 plan.headDirection = headRight ? Vec3::UnitX() : Vec3(-Vec3::UnitX());
-                plan.reason += " " + number(gap) + " apart under a body " + number(width) +
-                               " wide and " + number(height) +
+                plan.reason += " ";
+                plan.reason += number(gap) + " apart under a body " + number(width) + " wide and " +
+                               number(height) +
                                " tall: a front and a hind leg, each pair drawn as one; the "
                                "head at the " +
                                (headRight ? "right" : "left");
@@ -457,6 +517,23 @@ BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
     plan.reason += ", in a front and a hind pair " + number(gap) + " apart; the head " +
                    (plan.headLimb < 0 ? std::string("not found, the front taken on the left")
                                       : std::string("at the ") + (headRight ? "right" : "left"));
+    return plan;
+}
+
+}  // namespace
+
+BodyPlan findBodyPlan(const rig::Skeleton& skeleton) {
+    BodyPlan plan = legsOf(skeleton);
+    if (plan.kind != BodyPlanKind::Other)
+        return plan;
+    const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+    if (limbs.empty() || isChainLike(limbs)) {
+        plan.kind = BodyPlanKind::Chain;
+        plan.legs.clear();
+        plan.reason = limbs.empty()       ? "no limbs"
+                      : limbs.size() == 1 ? "one limb: a chain"
+                                          : "two limbs pointing apart: a chain";
+    }
     return plan;
 }
 

@@ -269,6 +269,8 @@ Result<MotionMapping> mapMotionToSkeleton(const MotionClip& original, const rig:
         mapManyLegged(clip, chains, skeleton, body, mapping);
         return mapping;
     }
+    if (body.kind == BodyPlanKind::Object)
+        return mapping;  // it stays on its base and sways with the stride (retargetMotion())
     const MotionChain* spine = chains.find(ChainKind::Spine);
     const MotionChain* head = chains.find(ChainKind::Head);
     if (isChainLike(limbs)) {

@@ -116,6 +116,20 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
     std::vector<Vector3d> positions;
     std::vector<std::vector<Vector3d>> mocapFeet(plan.legs.size(), std::vector<Vector3d>(frames));
     std::vector<std::vector<Vector3d>> characterFeet = mocapFeet;
+    // An object's base: its two ends count as feet that are always down, its stem (the base's
+    // joint up to the root) as the leg length.
+    const BodyPlan body = findBodyPlan(skeleton);
+    std::vector<int> baseEnds;
+    double stemLength = 0.0;
+    if (plan.baseJoint > 0 && body.baseJoint == plan.baseJoint) {
+        for (const DrawnLeg& end : body.legs)
+            baseEnds.push_back(end.joints.back());
+        for (int j = plan.baseJoint; j > 0; j = skeleton.joints[size_t(j)].parent)
+            stemLength += (skeleton.joints[size_t(j)].position -
+                           skeleton.joints[size_t(skeleton.joints[size_t(j)].parent)].position)
+                              .norm();
+    }
+    std::vector<std::vector<Vector3d>> baseFeet(baseEnds.size(), std::vector<Vector3d>(frames));
     rig::Pose pose;
     RetargetQuality quality;
     double errorSum = 0.0, rawSum = 0.0;
@@ -157,6 +171,12 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
                                   posed[size_t(last)].linear() * plan.legs[k].tipLocal;
             mocapFeet[k][f] = positions[size_t(plan.legs[k].contactJoint)];
         }
+        for (size_t k = 0; k < baseEnds.size(); ++k) {
+            const size_t end = size_t(baseEnds[k]);
+            baseFeet[k][f] =
+                posed[end].translation() + posed[end].linear() * rest[end].linear().transpose() *
+                                               (boneEnds[end] - skeleton.joints[end].position);
+        }
     }
     if (samples > 0) {
         quality.meanTargetErrorDegrees = errorSum / double(samples);
@@ -173,21 +193,30 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
 
     const std::vector<std::vector<bool>> down = detail::footDown(plan, mocapFeet, fps);
     // The sketch's up is y, or z for a body drawn from above (it stands on the drawing's plane).
-    const int upAxis = findBodyPlan(skeleton).topView ? 2 : 1;
+    const int upAxis = body.topView ? 2 : 1;
     double slideSum = 0.0;
+    auto slideOf = [&](const std::vector<Vector3d>& foot, size_t f) {
+        Vector3d slide = foot[f + 1] - foot[f];
+        slide[upAxis] = 0.0;  // along the ground only
+        return slide.norm() * fps;
+    };
     for (size_t k = 0; k < plan.legs.size(); ++k)
         for (size_t f = 0; f + 1 < frames; ++f) {
             if (!down[k][f])
                 continue;
-            Vector3d slide = characterFeet[k][f + 1] - characterFeet[k][f];
-            slide[upAxis] = 0.0;  // along the ground only
-            slideSum += slide.norm() * fps;
+            slideSum += slideOf(characterFeet[k], f);
+            ++quality.contactSamples;
+        }
+    for (const std::vector<Vector3d>& foot : baseFeet)
+        for (size_t f = 0; f + 1 < frames; ++f) {
+            slideSum += slideOf(foot, f);
             ++quality.contactSamples;
         }
     if (quality.contactSamples > 0) {
         quality.footSlideSpeed = slideSum / double(quality.contactSamples);
-        if (plan.characterLegLength > 0.0)
-            quality.footSlideLegsPerSecond = quality.footSlideSpeed / plan.characterLegLength;
+        const double legLength = baseEnds.empty() ? plan.characterLegLength : stemLength;
+        if (legLength > 0.0)
+            quality.footSlideLegsPerSecond = quality.footSlideSpeed / legLength;
     }
     return quality;
 }

@@ -423,12 +423,16 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
     }
     // A chain-like drawing (a snake, a worm) has no limbs to take the performer's: their
     // stride runs down it as a travelling wave.
-    if (const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton); isChainLike(limbs)) {
+    // An object on a base sways on it the same way, from the root's end of its stem.
+    if (const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
+        isChainLike(limbs) || plan.baseJoint > 0) {
         const detail::Stride stride = detail::performerStride(plan, clip);
         std::vector<bool> limits(joints);
         for (size_t j = 0; j < joints; ++j)
             limits[j] = skeleton.joints[j].limitsSetByUser || params.respectGuessedLimits;
-        tally.wavedJoints = detail::waveAlongChain(skeleton, limbs, stride, limits, keys);
+        tally.wavedJoints = plan.baseJoint > 0
+                                ? detail::swayOnBase(skeleton, plan.baseJoint, stride, limits, keys)
+                                : detail::waveAlongChain(skeleton, limbs, stride, limits, keys);
         if (tally.wavedJoints > 0)
             tally.wavePeriodSeconds = stride.periodFrames / fps;
     }
@@ -468,6 +472,18 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
         }
         moves[f] = move;
     }
+    // The body turns about its hips: the root moves as far as its turn about itself would
+    // swing them (unless it is to stay where it is drawn).
+    if (plan.hipPoint && params.moveRoot) {
+        const Quaterniond rootRest = rig::normalizedOrIdentity(skeleton.joints[0].orientation);
+        const Vector3d arm = *plan.hipPoint - skeleton.joints[0].position;
+        for (size_t f = 0; f < frames; ++f) {
+            const Vector3d turned = rootRest * (keys[0][f].value * (rootRest.conjugate() * arm));
+            moves[f] += arm - turned;
+            if (plan.flatten)
+                moves[f].z() = 0.0;
+        }
+    }
 
     // Feet on the ground: held where they are put down while the performer's foot is down (for
     // a body drawn from above, on the drawing's plane, up being +z).
@@ -495,6 +511,12 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
         tally.plantedSamples = planted.heldSamples;
         tally.unreachedSamples = planted.shortSamples;
         tally.footfalls = planted.contacts;
+    }
+
+    // An object stands where it is drawn, on its base.
+    if (plan.baseJoint > 0) {
+        detail::holdBase(skeleton, plan.baseJoint, keys, moves);
+        tally.heldBase = true;
     }
 
     for (size_t j = 0; j < joints; ++j)

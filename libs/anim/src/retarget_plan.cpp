@@ -146,10 +146,13 @@ Quaterniond rootTurn(const RetargetPlan& plan, const Quaterniond& hipsWorld, con
                                                 (0.5 * plan.flatThreshold),
                                             0.0, 1.0)
                                : 0.0;
-            if (weight > 0.0) {
-                const double angle = std::atan2(rest.x() * now.y() - rest.y() * now.x(),
-                                                rest.x() * now.x() + rest.y() * now.y());
-                turn = turn.slerp(weight, Quaterniond(Eigen::AngleAxisd(angle, Vector3d::UnitZ())));
+            // The turn from the rest line to the frame's, in the plane, by its half angle:
+            // (|r||n| + r·n, r × n) normalised.
+            Quaterniond seen(restFlat * nowFlat + rest.x() * now.x() + rest.y() * now.y(), 0.0, 0.0,
+                             rest.x() * now.y() - rest.y() * now.x());
+            if (weight > 0.0 && seen.norm() > 1e-12 * restFlat * nowFlat) {
+                seen.normalize();
+                turn = weight < 1.0 ? turn.slerp(weight, seen) : seen;
             }
         }
     }
@@ -185,6 +188,7 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     }
     plan.flatten = params.plane == RetargetPlane::Sketch;
     const BodyPlan body = findBodyPlan(skeleton);
+    plan.baseJoint = body.kind == BodyPlanKind::Object ? body.baseJoint : -1;
     if (body.topView) {
         plan.topView = true;
         plan.heading = body.headDirection.normalized();
@@ -341,8 +345,9 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
     // Root motion scale: leg lengths, else heights.
     const std::vector<CharacterLimb> limbs = findCharacterLimbs(skeleton);
     plan.hipsJoint = findHipsJoint(clip, plan.chains);
+    // (An object's limbs follow no chain: its stem sways, the rest keeps its shape.)
     for (const CharacterLimb& limb : limbs)
-        if (plan.joints[size_t(limb.joints.front())].start < 0)
+        if (plan.joints[size_t(limb.joints.front())].start < 0 && plan.baseJoint < 0)
             plan.notes.push_back(skeleton.joints[size_t(limb.joints.front())].name +
                                  ": stays at rest (the mapping gives it no chain of the clip)");
     for (const CharacterLimb& limb : limbs) {
@@ -390,6 +395,12 @@ Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& s
                 (boneEnds[size_t(last)] - skeleton.joints[size_t(last)].position);
             plan.legs.push_back(std::move(leg));
         }
+    }
+    if (plan.trunkTopJoint >= 0 && !plan.legs.empty()) {
+        Vector3d sum = Vector3d::Zero();
+        for (const RetargetPlan::Leg& leg : plan.legs)
+            sum += skeleton.joints[size_t(leg.joints.front())].position;
+        plan.hipPoint = sum / double(plan.legs.size());
     }
     if (legs > 0 && plan.chains.legLength > 0.0) {
         plan.characterLegLength = legSum / legs;

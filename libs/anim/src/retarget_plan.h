@@ -87,6 +87,9 @@ struct RetargetPlan {
     // not as the pelvis alone, which rolls and tips under a kick while the chest stays up.
     // -1: the root turns as the joint it follows.
     int trunkTopJoint = -1;
+    // An object on a base (BodyPlanKind::Object): the base's joint, held where it is drawn;
+    // -1 otherwise.
+    int baseJoint = -1;
     Eigen::Vector3d trunkRest = Eigen::Vector3d::UnitY();
     double flatThreshold = 0.3;  // RetargetParams::flatThreshold
     double rootScale = 0.0;
@@ -114,6 +117,12 @@ struct RetargetPlan {
     };
     std::vector<Leg> legs;
     double characterLegLength = 0.0;
+    // Where the root turns as the trunk does (trunkTopJoint): the middle of the rest positions
+    // of the joints where the legs join the body, model space. The body turns about it, as the
+    // performer's trunk turns about their hips, and not about the root (a doll's is at the
+    // middle of its body: leaning forward about it would swing the legs back). Unset: it
+    // turns about the root.
+    std::optional<Eigen::Vector3d> hipPoint;
 };
 
 Result<RetargetPlan> planRetarget(const MotionClip& clip, const rig::Skeleton& skeleton,

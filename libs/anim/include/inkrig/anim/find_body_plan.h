@@ -16,7 +16,9 @@ enum class BodyPlanKind {
     Biped,       ///< two feet on the ground: a person
     Quadruped,   ///< four feet in a front and a hind pair under a horizontal body
     ManyLegged,  ///< five feet or more on the ground, or five legs or more seen from above
-    Other,       ///< no feet, one or three: a chain, an object, a drawing standing otherwise
+    Chain,       ///< no limbs, one, or two pointing apart: an egg, a snake, a worm, a spring
+    Object,      ///< an object standing on a base: a desk lamp, a glass
+    Other,       ///< anything else: one foot or three, a drawing standing otherwise
 };
 
 std::string_view bodyPlanName(BodyPlanKind kind);
@@ -45,6 +47,12 @@ struct DrawnLeg {
 /// side, leaving out those more than 1.8 times as long as their median (claws); its head is
 /// at the end of the line where more of the other limbs reach (on a tie, away from the
 /// longest of them).
+///
+/// Before all that, an object standing on a base is looked for: two leaf bones reaching apart
+/// along the ground (within 40° of level, one to each side, their tips in the lowest fifth and
+/// at least a quarter of the drawing's width apart) that branch from a joint other than the
+/// root, the base's joint (a lamp's foot, a glass's). After it, a drawing none of these fits is
+/// a chain when it has no limbs, one, or two pointing apart by more than 120° (isChainLike()).
 struct BodyPlan {
     BodyPlanKind kind = BodyPlanKind::Other;
     std::vector<DrawnLeg> legs;  ///< in joint order
@@ -64,6 +72,9 @@ struct BodyPlan {
     /// Quadrupeds: the limb (rig::limbChains() index) that carries the head: the highest tip
     /// among the limbs without a foot; -1 when there is none.
     int headLimb = -1;
+    /// Objects: the joint the base's two ends branch from; the base is that joint's subtree
+    /// towards them, and `legs` its two ends (each one joint, its tip the end). -1 otherwise.
+    int baseJoint = -1;
     std::string reason;  ///< why, in words ("4 feet, in pairs 120 apart; the head at the front")
 };
 

@@ -44,7 +44,9 @@ struct RetargetQuality {
     /// Foot sliding: the mean horizontal speed of the tips of the character limbs that follow
     /// legs, over the frame pairs in which the mocap foot is in contact (its contact joint
     /// within 10 % of the leg length of its lowest height and moving slower than half a leg
-    /// length per second). Sketch units per second, and leg lengths per second.
+    /// length per second). Sketch units per second, and leg lengths per second. An object on a
+    /// base (BodyPlanKind::Object) counts its base's two ends in every frame pair, and its stem
+    /// (the base's joint up to the root) as the leg length.
     double footSlideSpeed = 0.0;
     double footSlideLegsPerSecond = 0.0;
     size_t contactSamples = 0;  ///< frame pairs × feet counted in the foot sliding

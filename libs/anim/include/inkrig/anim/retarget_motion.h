@@ -66,10 +66,14 @@ struct RetargetTally {
     size_t plantedSamples = 0;    ///< leg-frames whose foot was held where it was put down
     size_t unreachedSamples = 0;  ///< of those, where the leg could not reach (it stretched)
     size_t footfalls = 0;         ///< contacts held, over all legs
-    /// A chain-like drawing (isChainLike()): the joints a travelling wave bends with the
-    /// performer's stride, and the stride's period (0: no stride, no wave).
+    /// A chain-like drawing (isChainLike()), or an object's stem (BodyPlanKind::Object): the
+    /// joints a travelling wave bends with the performer's stride, and the stride's period
+    /// (0: no stride, no wave).
     size_t wavedJoints = 0;
     double wavePeriodSeconds = 0.0;
+    /// An object on a base: the whole figure moved, frame by frame, to keep its base where it
+    /// is drawn.
+    bool heldBase = false;
     double rootScale = 0.0;  ///< sketch units per mocap unit for the root motion
     /// Sketch plane: the view each limb group was seen from (all resolved); Front in 3D.
     GroupViews views{{SketchView::Front, SketchView::Front, SketchView::Front}};
