@@ -1064,6 +1064,9 @@ private slots:
         const auto still = retargetMotion(upper, skeleton, *mapMotionToSkeleton(upper, skeleton));
         QVERIFY(still);
         QCOMPARE(still->tally.wavedJoints, size_t(0));
+        QCOMPARE(still->tally.notes.size(), size_t(1));
+        QVERIFY2(still->tally.notes.front().find("no stride") != std::string::npos,
+                 still->tally.notes.front().c_str());
         for (const RotationTrack& track : still->clip.rotations)
             for (const RotationKey& key : track.keys())
                 QVERIFY(angleOf(key.value) < 1e-9);

@@ -435,6 +435,10 @@ Result<RetargetResult> retargetMotion(const MotionClip& original, const rig::Ske
                                 : detail::waveAlongChain(skeleton, limbs, stride, limits, keys);
         if (tally.wavedJoints > 0)
             tally.wavePeriodSeconds = stride.periodFrames / fps;
+        else if (!(stride.periodFrames > 0.0))
+            tally.notes.push_back(std::string(plan.baseJoint > 0 ? "the object" : "the chain") +
+                                  " stays as drawn: the clip has no stride (no two legs swinging "
+                                  "in turn) to sway it");
     }
     if (layer) {
         // Before the layering, which then sees the forearms where they are.
