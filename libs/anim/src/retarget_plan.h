@@ -87,11 +87,11 @@ struct RetargetPlan {
     // not as the pelvis alone, which rolls and tips under a kick while the chest stays up.
     // -1: the root turns as the joint it follows.
     int trunkTopJoint = -1;
+    Eigen::Vector3d trunkRest = Eigen::Vector3d::UnitY();
+    double flatThreshold = 0.3;  // RetargetParams::flatThreshold
     // An object on a base (BodyPlanKind::Object): the base's joint, held where it is drawn;
     // -1 otherwise.
     int baseJoint = -1;
-    Eigen::Vector3d trunkRest = Eigen::Vector3d::UnitY();
-    double flatThreshold = 0.3;  // RetargetParams::flatThreshold
     double rootScale = 0.0;
     double restRootHeight = 0.0;  // mocap rest: the followed joint's height above the lowest
                                   // joint, file units
