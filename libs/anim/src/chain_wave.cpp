@@ -131,31 +131,35 @@ size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<Character
     return bent;
 }
 
+Stem stemOf(const rig::Skeleton& skeleton, int baseJoint) {
+    Stem stem;
+    if (baseJoint <= 0 || size_t(baseJoint) >= skeleton.joints.size())
+        return stem;
+    for (int j = baseJoint; j > 0; j = skeleton.joints[size_t(j)].parent)
+        stem.joints.push_back(size_t(j));
+    stem.fromRoot.assign(stem.joints.size(), 0.0);
+    for (size_t i = stem.joints.size(); i-- > 0;) {
+        const rig::Joint& joint = skeleton.joints[stem.joints[i]];
+        stem.length += (joint.position - skeleton.joints[size_t(joint.parent)].position).norm();
+        stem.fromRoot[i] = stem.length;
+    }
+    return stem;
+}
+
 size_t swayOnBase(const rig::Skeleton& skeleton, int baseJoint, const Stride& stride,
                   const std::vector<bool>& limits, std::vector<std::vector<RotationKey>>& keys) {
-    if (baseJoint <= 0 || size_t(baseJoint) >= skeleton.joints.size() ||
-        !(stride.periodFrames > 0.0) || keys.size() != skeleton.joints.size())
+    const Stem stem = stemOf(skeleton, baseJoint);
+    if (!(stem.length > 0.0) || !(stride.periodFrames > 0.0) ||
+        keys.size() != skeleton.joints.size())
         return 0;
-    // The stem: the base's joint up to the root's child, placed by their distance from the
-    // root along it.
-    std::vector<size_t> stem;
-    for (int j = baseJoint; j > 0; j = skeleton.joints[size_t(j)].parent)
-        stem.push_back(size_t(j));
-    std::vector<double> along(stem.size(), 0.0);
-    double length = 0.0;
-    for (size_t i = stem.size(); i-- > 0;) {
-        const size_t parent = size_t(skeleton.joints[stem[i]].parent);
-        length += (skeleton.joints[stem[i]].position - skeleton.joints[parent].position).norm();
-        along[i] = length;
-    }
-    if (!(length > 0.0))
-        return 0;
-    const double gain = std::min(1.0, 4.0 / double(stem.size()));
+    // Placed by their distance from the root along the stem.
+    const double gain = std::min(1.0, 4.0 / double(stem.joints.size()));
     size_t bent = 0;
-    for (size_t i = 0; i < stem.size(); ++i) {
-        if (keys[stem[i]].size() != stride.angle.size())
+    for (size_t i = 0; i < stem.joints.size(); ++i) {
+        const size_t j = stem.joints[i];
+        if (keys[j].size() != stride.angle.size())
             continue;
-        bendAsTheStride(skeleton, stem[i], along[i] / length, gain, stride, limits, keys);
+        bendAsTheStride(skeleton, j, stem.fromRoot[i] / stem.length, gain, stride, limits, keys);
         ++bent;
     }
     return bent;

@@ -28,6 +28,15 @@ size_t waveAlongChain(const rig::Skeleton& skeleton, const std::vector<Character
                       const Stride& stride, const std::vector<bool>& limits,
                       std::vector<std::vector<RotationKey>>& keys);
 
+/// An object's stem (BodyPlanKind::Object): the joints from the base's joint up to the root's
+/// child, each one's distance from the root along the stem, and the stem's length.
+struct Stem {
+    std::vector<size_t> joints;
+    std::vector<double> fromRoot;
+    double length = 0.0;
+};
+Stem stemOf(const rig::Skeleton& skeleton, int baseJoint);
+
 /// An object on a base (BodyPlanKind::Object): the stride bends its stem, the joints from the
 /// base's joint up to the root's child, as waveAlongChain() bends a chain, from the root's end,
 /// by the stride's angle times min(1, 4 / the stem's joints). Returns the joints bent.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "chain_wave.h"
 #include "inkrig/anim/find_body_plan.h"
 #include "inkrig/rig/pose.h"
 #include "retarget_plan.h"
@@ -120,15 +121,10 @@ Result<RetargetQuality> measureRetargetQuality(const MotionClip& original,
     // joint up to the root) as the leg length.
     const BodyPlan body = findBodyPlan(skeleton);
     std::vector<int> baseEnds;
-    double stemLength = 0.0;
-    if (plan.baseJoint > 0 && body.baseJoint == plan.baseJoint) {
+    if (plan.baseJoint > 0)
         for (const DrawnLeg& end : body.legs)
             baseEnds.push_back(end.joints.back());
-        for (int j = plan.baseJoint; j > 0; j = skeleton.joints[size_t(j)].parent)
-            stemLength += (skeleton.joints[size_t(j)].position -
-                           skeleton.joints[size_t(skeleton.joints[size_t(j)].parent)].position)
-                              .norm();
-    }
+    const double stemLength = detail::stemOf(skeleton, plan.baseJoint).length;
     std::vector<std::vector<Vector3d>> baseFeet(baseEnds.size(), std::vector<Vector3d>(frames));
     rig::Pose pose;
     RetargetQuality quality;
